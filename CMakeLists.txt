@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(hemuro VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEMURO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HEMURO_BUILD_BENCH "Build the bench_* executables" ON)
+option(HEMURO_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HemuroDependencies)
+include(HemuroWarnings)
+
+# Each folder is one layer, built as an object library with only the
+# dependencies that layer may use; `hemuro` is the one library they make up.
+#   planning  : pure C++ (tasks, decomposition, estimates, allocation, battery rules)
+#   physics   : Bullet, urdfdom, assimp, sdformat; never CAF
+#   config    : YAML -> validated scenario and model descriptions
+#   protocols : CAF message types and typed actor interfaces
+#   actors    : CAF actors
+#   runtime   : assembles a run (actor system, clock, outputs)
+option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
+if(HEMURO_PHYSICS_ONLY)
+  add_subdirectory(physics)
+  if(HEMURO_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
+  if(HEMURO_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(test)
+  endif()
+  return()
+endif()
+
+add_subdirectory(planning)
+add_subdirectory(physics)
+add_subdirectory(config)
+add_subdirectory(protocols)
+add_subdirectory(actors)
+add_subdirectory(runtime)
+
+add_library(hemuro STATIC)
+target_link_libraries(hemuro PUBLIC
+  hemuro_planning hemuro_physics hemuro_config
+  hemuro_protocols hemuro_actors hemuro_runtime)
+add_library(hemuro::hemuro ALIAS hemuro)
+
+add_subdirectory(cli)
+
+if(HEMURO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(HEMURO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,100 @@
+#include "actors/directory.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace hemuro::actors {
+
+namespace {
+
+class DirectoryActor : public ActorBase<proto::Directory> {
+public:
+  DirectoryActor(caf::actor_config& cfg, Environment env)
+    : ActorBase(cfg, std::move(env), ActorKind::directory, "Directory") {}
+
+  behavior_type make_behavior() override {
+    set_down_handler([this](const caf::down_msg& down) { on_down(down); });
+    return {
+      [this](const proto::RegisterRobot& r) -> bool {
+        const auto& e = r.entry;
+        if (robots_.count(e.name) || stations_.count(e.name)) return false;
+        robots_[e.name] = Robot{e, proto::AgentStatus{e.name, proto::RobotStatus::available, {}, 0, 0, "", now()}};
+        departed_.erase(e.name);
+        monitor(e.robot);
+        return true;
+      },
+      [this](const proto::RegisterStation& r) -> bool {
+        const auto& e = r.entry;
+        if (robots_.count(e.name) || stations_.count(e.name)) return false;
+        stations_[e.name] = e;
+        monitor(e.station);
+        return true;
+      },
+      [this](const proto::AgentStatus& s) {
+        auto it = robots_.find(s.name);
+        if (it != robots_.end()) it->second.status = s;
+      },
+      [this](const proto::FindRobots& q) {
+        std::vector<proto::RobotEntry> out;
+        for (const auto& [name, r] : robots_) {
+          if (r.status.status == proto::RobotStatus::failure) continue;
+          if (!q.categories.empty() &&
+              std::find(q.categories.begin(), q.categories.end(), r.entry.category) == q.categories.end())
+            continue;
+          out.push_back(r.entry);
+        }
+        return out;
+      },
+      [this](const proto::FindStations&) {
+        std::vector<proto::StationEntry> out;
+        for (const auto& [name, s] : stations_) out.push_back(s);
+        return out;
+      },
+      [this](const proto::DirectorySnapshot&) {
+        std::vector<proto::AgentStatus> out;
+        for (const auto& [name, r] : robots_) out.push_back(r.status);
+        return out;
+      },
+      [this](const proto::LastStatus& q) {
+        std::vector<proto::AgentStatus> out;
+        if (auto it = robots_.find(q.name); it != robots_.end()) out.push_back(it->second.status);
+        else if (auto d = departed_.find(q.name); d != departed_.end()) out.push_back(d->second);
+        return out;
+      },
+    };
+  }
+
+private:
+  struct Robot {
+    proto::RobotEntry entry;
+    proto::AgentStatus status;
+  };
+
+  void on_down(const caf::down_msg& down) {
+    for (auto it = robots_.begin(); it != robots_.end(); ++it)
+      if (it->second.entry.robot.address() == down.source) {
+        say("Robot " + it->first + " went down; removed from the directory");
+        departed_[it->first] = it->second.status;
+        robots_.erase(it);
+        return;
+      }
+    for (auto it = stations_.begin(); it != stations_.end(); ++it)
+      if (it->second.station.address() == down.source) {
+        say("Station " + it->first + " went down; removed from the directory");
+        stations_.erase(it);
+        return;
+      }
+  }
+
+  std::map<std::string, Robot> robots_;
+  std::map<std::string, proto::StationEntry> stations_;
+  std::map<std::string, proto::AgentStatus> departed_;  // last word of robots that went down
+};
+
+} // namespace
+
+proto::Directory spawn_directory(caf::actor_system& sys, Environment env) {
+  return spawn_counted<DirectoryActor>(sys, std::move(env));
+}
+
+} // namespace hemuro::actors

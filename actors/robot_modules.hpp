@@ -1,0 +1,74 @@
+#pragma once
+// The modules of a robot agent (protocols/robot_modules.hpp), each an actor
+// the agent spawns, links and restarts.
+//
+// Bidder          receives EstimateOffer; replies BidEstimate. Decomposes the task (Algorithm 1),
+//                 asks the world for the planned length of every leg, estimates energy and time,
+//                 applies the bid rules. Stateless.
+// Executor        receives ExecuteMission, AbortExecution, ChargingDone; its step and deadline timers.
+//                 Runs the atomic steps one by one (motion through the world, timed steps on its
+//                 timers, the charge step by waiting for ChargingDone), enforces the relative deadline,
+//                 reports ExecutionProgress, ConsumeEnergy and ExecutionEnded to the agent.
+// BatteryManager  receives MotionUpdate, ConsumeEnergy, MissionEnergy, Docked, CancelCharge and the
+//                 charging client's messages; its check timer and charging-auction timers.
+//                 Owns the battery level; checks the battery rule every check period (the first one
+//                 at a seeded offset) and at once when the level crosses the low threshold; runs the
+//                 charging auction; reports BatteryLevel, ChargeNeeded, ChargeFinished to the agent.
+// StatusReporter  receives RobotSnapshot; sends AgentStatus to the directory every status period.
+
+#include "actors/actor_base.hpp"
+#include "planning/bid_rules.hpp"
+#include "planning/battery_rule.hpp"
+#include "planning/robot_model.hpp"
+#include "protocols/robot_modules.hpp"
+
+#include <memory>
+
+namespace hemuro::actors {
+
+// What every module of one robot knows about it.
+struct RobotIdentity {
+  std::string name;
+  std::shared_ptr<const planning::RobotModel> model;
+  planning::Position base;       // where goToBasis returns
+};
+
+struct BidderConfig {
+  RobotIdentity robot;
+  planning::BidParams params;
+  double world_timeout = 2.0;    // [s] bound on the leg-length query
+};
+
+struct ExecutorConfig {
+  RobotIdentity robot;
+  proto::ModuleHost host;
+  double speed_noise = 0.0;      // speed factor uniform in [1 - n, 1 + n]
+  double duration_noise = 0.0;   // timed steps last duration * uniform[1 - n, 1 + n]
+  double charge_timeout = 600.0; // [s] bound on waiting at a spot
+};
+
+struct BatteryConfig {
+  RobotIdentity robot;
+  proto::ModuleHost host;
+  proto::ChargingClient client;  // the agent's handle, where stations answer
+  double initial_level = 100.0;  // [%]
+  planning::BatteryRule rule;
+  double check_period = 5.0;     // [s]
+  double bid_window = 5.0;       // [s] charging auction
+  double award_window = 2.0;     // [s]
+};
+
+struct ReporterConfig {
+  proto::RobotSnapshot initial;
+  double period = 1.0;           // [s]
+};
+
+proto::BidderModule spawn_bidder(caf::local_actor& parent, Environment env, BidderConfig config);
+proto::ExecutorModule spawn_executor(caf::local_actor& parent, Environment env, ExecutorConfig config);
+proto::BatteryModule spawn_battery_manager(caf::local_actor& parent, Environment env, BatteryConfig config);
+proto::StatusReporterModule spawn_status_reporter(caf::local_actor& parent, Environment env, ReporterConfig config);
+
+// The motion cost factor of a ground model: the cost_per_m of its first drive task [%/m].
+double drive_cost_per_m(const planning::RobotModel& model);
+
+} // namespace hemuro::actors

@@ -1,0 +1,41 @@
+#include "actors/robot_modules.hpp"
+
+#include <caf/atom.hpp>
+
+namespace hemuro::actors {
+
+namespace {
+
+using report_atom = caf::atom_constant<caf::atom("report")>;
+using ReporterIface = proto::StatusReporterModule::extend<caf::reacts_to<report_atom>>;
+
+class StatusReporter : public ActorBase<ReporterIface> {
+public:
+  StatusReporter(caf::actor_config& cfg, Environment env, ReporterConfig config)
+    : ActorBase(cfg, std::move(env), ActorKind::reporter, config.initial.name), config_(std::move(config)),
+      snapshot_(config_.initial) {}
+
+  behavior_type make_behavior() override {
+    send(this, report_atom::value);
+    return {
+      [this](const proto::RobotSnapshot& s) { snapshot_ = s; },
+      [this](report_atom) {
+        send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position,
+                                                      snapshot_.yaw, snapshot_.battery, snapshot_.mission, now()});
+        delayed_send(this, after(config_.period), report_atom::value);
+      },
+    };
+  }
+
+private:
+  ReporterConfig config_;
+  proto::RobotSnapshot snapshot_;
+};
+
+} // namespace
+
+proto::StatusReporterModule spawn_status_reporter(caf::local_actor& parent, Environment env, ReporterConfig config) {
+  return spawn_counted<StatusReporter>(parent, std::move(env), std::move(config));
+}
+
+} // namespace hemuro::actors

@@ -1,0 +1,163 @@
+#include "actors/world_actor.hpp"
+
+#include "physics/world.hpp"
+
+#include <caf/atom.hpp>
+#include <caf/typed_response_promise.hpp>
+
+#include <optional>
+
+namespace hemuro::actors {
+
+namespace {
+
+using step_atom = caf::atom_constant<caf::atom("step")>;
+using WorldActorIface = proto::WorldService::extend<caf::reacts_to<step_atom>>;
+
+physics::Vec3 vec(const proto::Position& p) { return {p.x, p.y, p.z}; }
+proto::Position pos(const physics::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+physics::MotionKind motion_kind(proto::MoveKind k) {
+  switch (k) {
+    case proto::MoveKind::navigate: return physics::MotionKind::navigate;
+    case proto::MoveKind::fly_to: return physics::MotionKind::fly_to;
+    case proto::MoveKind::take_off: return physics::MotionKind::take_off;
+    case proto::MoveKind::land: return physics::MotionKind::land;
+  }
+  return physics::MotionKind::hold;
+}
+
+class WorldActor : public ActorBase<WorldActorIface> {
+public:
+  WorldActor(caf::actor_config& cfg, Environment env, WorldActorConfig config)
+    : ActorBase(cfg, std::move(env), ActorKind::world, "World"), config_(std::move(config)),
+      dt_(1.0 / config_.control_rate) {
+    const std::size_t n = config_.world->robot_count();
+    for (std::size_t i = 0; i < n; ++i) index_[config_.world->robot_name(i)] = i;
+    robots_.resize(n);
+  }
+
+  behavior_type make_behavior() override {
+    return {
+      [this](const proto::Attach& a) -> proto::AttachAck {
+        auto i = find(a.robot_name);
+        if (!i) return {false, "no robot named '" + a.robot_name + "' in this world", {}};
+        robots_[*i].subscriber = a.subscriber;
+        return {true, {}, update_of(*i)};
+      },
+      [this](const proto::PlanLegs& q) -> proto::LegPlans {
+        proto::LegPlans out;
+        auto i = find(q.robot_name);
+        for (const auto& leg : q.legs) {
+          if (!i) {
+            out.legs.push_back({false, 0, "no robot named '" + q.robot_name + "'"});
+            continue;
+          }
+          const auto est = config_.world->estimate_path(*i, vec(leg.from), vec(leg.to), leg.airborne);
+          out.legs.push_back({est.reachable, est.length, est.reason});
+        }
+        return out;
+      },
+      [this](const proto::MoveCommand& cmd) -> caf::result<proto::MotionDone> {
+        auto i = find(cmd.robot_name);
+        if (!i) return proto::MotionDone{cmd.robot_name, false, "no robot named '" + cmd.robot_name + "'", 0, 0, {}};
+        Robot& r = robots_[*i];
+        if (r.pending) finish(*i, false, "replaced");
+        physics::MotionCommand pc;
+        pc.kind = motion_kind(cmd.kind);
+        pc.target = vec(cmd.target);
+        pc.speed_scale = cmd.speed_scale;
+        pc.timeout = cmd.timeout;
+        config_.world->command(*i, pc);
+        auto promise = make_response_promise<proto::MotionDone>();
+        r.pending = promise;
+        r.last_update = now();
+        if (!settle(*i)) keep_stepping();
+        return promise;
+      },
+      [this](const proto::StopMotion& s) {
+        auto i = find(s.robot_name);
+        if (!i || !robots_[*i].pending) return;
+        config_.world->command(*i, physics::MotionCommand{});
+        finish(*i, false, "stopped");
+      },
+      [this](step_atom) { on_step(); },
+    };
+  }
+
+private:
+  struct Robot {
+    proto::MotionSubscriber subscriber;
+    std::optional<caf::typed_response_promise<proto::MotionDone>> pending;
+    double last_update = 0.0;
+  };
+
+  std::optional<std::size_t> find(const std::string& name) const {
+    auto it = index_.find(name);
+    return it == index_.end() ? std::nullopt : std::optional<std::size_t>{it->second};
+  }
+
+  proto::MotionUpdate update_of(std::size_t i) const {
+    const auto& s = config_.world->robot(i);
+    return {config_.world->robot_name(i), pos(s.pose.position), s.pose.yaw, s.airborne, s.odometer, s.airborne_time,
+            now()};
+  }
+
+  void push_update(std::size_t i) {
+    Robot& r = robots_[i];
+    r.last_update = now();
+    if (r.subscriber) send(r.subscriber, update_of(i));
+  }
+
+  // Delivers the pending MotionDone of robot i, after a last MotionUpdate.
+  void finish(std::size_t i, bool ok, std::string failure) {
+    Robot& r = robots_[i];
+    if (!r.pending) return;
+    push_update(i);
+    const auto& s = config_.world->robot(i);
+    r.pending->deliver(proto::MotionDone{config_.world->robot_name(i), ok, std::move(failure), s.motion.distance,
+                                         s.motion.elapsed, pos(s.pose.position)});
+    r.pending.reset();
+  }
+
+  // Finishes robot i's motion if physics says it ended; returns whether it did.
+  bool settle(std::size_t i) {
+    const auto& m = config_.world->robot(i).motion;
+    if (m.phase == physics::MotionPhase::succeeded) finish(i, true, {});
+    else if (m.phase == physics::MotionPhase::failed) finish(i, false, m.failure);
+    else return false;
+    return true;
+  }
+
+  void keep_stepping() {
+    if (stepping_) return;
+    stepping_ = true;
+    delayed_send(this, after(dt_), step_atom{});
+  }
+
+  void on_step() {
+    stepping_ = false;
+    config_.world->step(dt_);
+    bool active = false;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      if (!robots_[i].pending || settle(i)) continue;
+      active = true;
+      if (now() - robots_[i].last_update >= config_.status_period - 1e-9) push_update(i);
+    }
+    if (active) keep_stepping();
+  }
+
+  WorldActorConfig config_;
+  double dt_;
+  std::map<std::string, std::size_t> index_;
+  std::vector<Robot> robots_;
+  bool stepping_ = false;
+};
+
+} // namespace
+
+proto::WorldService spawn_world_actor(caf::actor_system& sys, Environment env, WorldActorConfig config) {
+  return spawn_counted<WorldActor>(sys, std::move(env), std::move(config));
+}
+
+} // namespace hemuro::actors

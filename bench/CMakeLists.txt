@@ -1,0 +1,17 @@
+# Each bench_<what> prints one figure per line: `name value [unit]`.
+# hemuro_bench(NAME SOURCES... LIBS libs...)
+function(hemuro_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} hemuro_warnings)
+  target_compile_definitions(${name} PRIVATE HEMURO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# -- physics (links the physics layer only) --
+hemuro_bench(bench_physics SOURCES bench_physics.cpp LIBS hemuro_physics)
+
+if(HEMURO_PHYSICS_ONLY)
+  return()
+endif()
+
+# -- runtime --

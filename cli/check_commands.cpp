@@ -1,0 +1,58 @@
+#include "cli/commands.hpp"
+
+#include "physics/inspect.hpp"
+#include "physics/urdf_loader.hpp"
+#include "physics/world_loader.hpp"
+#include "runtime/prepared_run.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace hemuro::cli {
+
+int check_scenario_command(const std::string& scenario) {
+  const runtime::PreparedRun run = runtime::prepare_run(scenario);
+  const auto& s = run.scenario;
+  std::printf("%s: ok\n", scenario.c_str());
+  std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));
+  std::printf("  world      %s (%s backend, %zu shapes, %zu triangles, %zu named positions)\n",
+              s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane", run.backend.c_str(), run.world->shapes.size(),
+              run.world->triangle_count(), run.world->waypoints.size() + s.positions.size());
+  for (const auto& [name, model] : run.models) {
+    const auto& body = run.bodies.at(name);
+    std::printf("  model      %s (%s, %zu tasks, radius %.3f m%s)\n", name.c_str(),
+                std::string{planning::to_string(model->category)}.c_str(), model->tasks.size(), body.radius,
+                body.geometry ? (", URDF " + model->urdf).c_str() : "");
+  }
+  for (const auto& r : s.robots)
+    std::printf("  robot      %s (%s) at (%.2f, %.2f), battery %.0f %%\n", r.name.c_str(), r.model.c_str(),
+                r.start.value.x, r.start.value.y, r.battery);
+  for (const auto& st : s.stations)
+    std::printf("  station    %s at (%.2f, %.2f), %zu spots\n", st.name.c_str(), st.position.value.x, st.position.value.y,
+                st.spots.size());
+  std::printf("  missions   %zu (allocator %s)\n", s.missions.size(), s.auction.allocator.c_str());
+  for (const auto& w : run.world->warnings) std::printf("  warning    %s\n", w.c_str());
+  for (const auto& [name, body] : run.bodies)
+    if (body.geometry)
+      for (const auto& w : body.geometry->warnings) std::printf("  warning    %s: %s\n", name.c_str(), w.c_str());
+  return 0;
+}
+
+int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths) {
+  std::vector<std::filesystem::path> paths(package_paths.begin(), package_paths.end());
+  const auto robot = physics::load_urdf(urdf, paths);
+  std::fputs(physics::describe(*robot).c_str(), stdout);
+  return 0;
+}
+
+int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
+                        const std::string& waypoints) {
+  physics::WorldLoadOptions options;
+  for (const auto& p : model_paths) options.model_paths.emplace_back(p);
+  if (!waypoints.empty()) options.waypoints_file = std::filesystem::path(waypoints);
+  const auto loaded = physics::load_world(world, options);
+  std::fputs(physics::describe(*loaded).c_str(), stdout);
+  return 0;
+}
+
+} // namespace hemuro::cli

@@ -1,0 +1,131 @@
+#include "config/model_file.hpp"
+
+#include "config/yaml_entry.hpp"
+#include "planning/decomposition.hpp"
+
+#include <filesystem>
+
+namespace hemuro::config {
+
+namespace {
+
+using planning::ActionKind;
+
+const char* const drives[] = {"unicycle", "differential", "skid_steer", "quadrotor"};
+
+planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
+  e.only_keys({"drive", "max_speed", "max_accel", "max_yaw_rate", "arrival_tolerance", "radius", "height",
+               "climb_rate", "cruise_altitude"});
+  planning::MotionSpec m;
+  if (auto d = e.find("drive")) {
+    m.drive = d->as_string();
+    bool known = false;
+    for (const char* k : drives) known = known || m.drive == k;
+    if (!known) d->fail("unknown drive '" + m.drive + "' (known: unicycle, differential, skid_steer, quadrotor)");
+    if ((m.drive == "quadrotor") != (category == planning::Category::uav))
+      d->fail("drive '" + m.drive + "' does not fit category " + std::string{to_string(category)});
+  } else if (category == planning::Category::uav) {
+    m.drive = "quadrotor";
+  }
+  if (auto v = e.find("max_speed")) m.max_speed = v->positive();
+  if (auto v = e.find("max_accel")) m.max_accel = v->positive();
+  if (auto v = e.find("max_yaw_rate")) m.max_yaw_rate = v->positive();
+  if (auto v = e.find("arrival_tolerance")) m.arrival_tolerance = v->positive();
+  m.radius = 0.0;  // 0: from the URDF's footprint, else the default
+  if (auto v = e.find("radius")) m.radius = v->positive();
+  if (auto v = e.find("height")) m.height = v->positive();
+  if (auto v = e.find("climb_rate")) m.climb_rate = v->positive();
+  if (auto v = e.find("cruise_altitude")) m.cruise_altitude = v->positive();
+  return m;
+}
+
+planning::BatterySpec read_battery(const Entry& e) {
+  e.only_keys({"capacity", "charge_rate", "airborne_drain"});
+  planning::BatterySpec b;
+  if (auto v = e.find("capacity")) b.capacity = v->positive();
+  if (auto v = e.find("charge_rate")) b.charge_rate = v->positive();
+  if (auto v = e.find("airborne_drain")) b.airborne_drain = v->non_negative();
+  return b;
+}
+
+planning::AtomicTaskSpec read_atomic(const std::string& name, const Entry& e) {
+  e.only_keys({"action", "cost", "duration", "cost_per_m", "estimate_speed", "altitude", "message"});
+  planning::AtomicTaskSpec s;
+  s.name = name;
+  const Entry action = e.at("action");
+  auto kind = planning::parse_action(action.as_string());
+  if (!kind)
+    action.fail("unknown action '" + action.as_string() +
+                "' (known: drive, drive_home, fly, fly_home, take_off, land, arm, disarm, timed, charge)");
+  s.action = *kind;
+  if (auto v = e.find("cost")) s.cost = v->non_negative();
+  if (auto v = e.find("duration")) s.duration = v->non_negative();
+  if (auto v = e.find("cost_per_m")) s.cost_per_m = v->non_negative();
+  if (auto v = e.find("estimate_speed")) s.estimate_speed = v->positive();
+  if (auto v = e.find("altitude")) s.altitude = v->positive();
+  s.message = e.get("message", "");
+  if (planning::is_travel(s.action) && s.estimate_speed <= 0)
+    e.fail("a " + std::string{to_string(s.action)} + " task needs estimate_speed (m/s) for its time estimates");
+  return s;
+}
+
+void append_steps(const Entry& list, std::vector<std::string>& steps) {
+  for (const Entry& item : list.items()) {
+    if (item.is_scalar()) {
+      steps.push_back(item.as_string());
+      continue;
+    }
+    item.only_keys({"repeat", "steps"});
+    const long long times = item.at("repeat").as_int();
+    if (times < 1 || times > 1000) item.at("repeat").fail("must be between 1 and 1000");
+    std::vector<std::string> group;
+    append_steps(item.at("steps"), group);
+    for (long long i = 0; i < times; ++i) steps.insert(steps.end(), group.begin(), group.end());
+  }
+}
+
+planning::DecompositionSpec read_task(const std::string& name, const Entry& e) {
+  planning::DecompositionSpec spec;
+  spec.task = name;
+  if (e.is_sequence()) {
+    append_steps(e, spec.steps);
+  } else {
+    e.only_keys({"steps", "starts_airborne"});
+    append_steps(e.at("steps"), spec.steps);
+    spec.starts_airborne = e.get_bool("starts_airborne", false);
+  }
+  return spec;
+}
+
+} // namespace
+
+planning::RobotModel load_robot_model(const std::string& file) {
+  const Entry root = Entry::load_file(file);
+  root.only_keys({"model", "category", "description", "urdf", "motion", "battery", "atomic_tasks", "tasks"});
+  planning::RobotModel model;
+  model.source_file = file;
+  model.name = root.at("model").as_string();
+  const Entry cat = root.at("category");
+  auto category = planning::parse_category(cat.as_string());
+  if (!category) cat.fail("unknown category '" + cat.as_string() + "' (known: ugv, uav)");
+  model.category = *category;
+  if (auto urdf = root.find("urdf")) {
+    std::filesystem::path p = urdf->as_string();
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    model.urdf = p.lexically_normal().string();
+  }
+  if (auto m = root.find("motion")) model.motion = read_motion(*m, model.category);
+  else model.motion = read_motion(Entry{YAML::Node(YAML::NodeType::Map), file, "motion"}, model.category);
+  if (auto b = root.find("battery")) model.battery = read_battery(*b);
+  for (const auto& [name, e] : root.at("atomic_tasks").members()) model.atomic_tasks[name] = read_atomic(name, e);
+  const Entry tasks = root.at("tasks");
+  for (const auto& [name, e] : tasks.members()) {
+    planning::DecompositionSpec spec = read_task(name, e);
+    if (auto why = planning::check_consistency(model, spec)) e.fail(*why);
+    model.tasks[name] = std::move(spec);
+  }
+  if (model.tasks.empty()) tasks.fail("a model must declare at least one task");
+  return model;
+}
+
+} // namespace hemuro::config

@@ -1,0 +1,119 @@
+#pragma once
+// A scenario as read from its YAML file (schema: docs/scenario-format.md):
+// the world, named positions, robot models and instances, charging stations,
+// missions and the protocol parameters. All times are simulated seconds.
+
+#include "planning/charging.hpp"
+#include "planning/robot_model.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hemuro::config {
+
+// A position given by name (resolved against the scenario's and the world's
+// named positions) or by coordinates. `entry` and `line` locate it for errors.
+struct PositionRef {
+  std::string name;                       // "" when given as coordinates
+  planning::Position value;               // resolved world position [m]
+  bool resolved = false;
+  std::string entry;                      // e.g. "missions[3].goals[1]"
+  int line = 0;
+};
+
+struct WorldSpec {
+  std::string kind = "empty";             // "empty" (kinematic, no geometry) or "sdf"
+  std::string file;                       // sdf: the world file, resolved against the scenario file
+  std::vector<std::string> model_paths;   // sdf: where model:// URIs are looked up
+  std::string waypoints;                  // sdf: named positions file ("" = beside the world file)
+  std::string backend;                    // "kinematic" | "bullet" ("" = kinematic for empty, bullet for sdf)
+};
+
+struct RobotSpec {
+  std::string name;
+  std::string model;                      // a model name of Scenario::models
+  PositionRef start;
+  double yaw = 0.0;                       // [rad]
+  double battery = 100.0;                 // [%] at start
+  std::optional<PositionRef> base;        // where goToBasis returns; default: the start
+};
+
+struct SpotDecl {
+  planning::SpotSpec spec;                // spec.position is set by resolve_positions
+  std::optional<PositionRef> at;          // an explicit position, or else:
+  planning::Position offset;              // relative to the station [m]
+};
+
+struct StationSpec {
+  std::string name;
+  PositionRef position;
+  double fixed_cost = 0.0;                // added to every spot offer
+  std::vector<SpotDecl> spots;
+};
+
+struct MissionSpec {
+  std::string id;                         // unique, e.g. "M01"
+  std::string task;                       // decomposable task name
+  std::vector<PositionRef> goals;
+  double deadline = 0.0;                  // [s] relative, counted from the start of execution
+  double offer_at = 0.0;                  // [s] when the owner first offers it
+  std::string owner;                      // agent that offers it (a station or a robot)
+  std::vector<planning::Category> categories; // filter; empty: any
+  std::vector<std::string> models;        // filter; empty: any
+  std::string assign;                     // "" = auction; else the robot it is given to directly (addTask)
+  bool emergency = false;                 // with assign: addEmergency, pre-empting the robot's mission
+  double expires_at = 0.0;                // [s] absolute; 0 = never: the owner gives up after it
+  std::string entry;                      // where it was declared, for errors
+  int line = 0;
+};
+
+struct AuctionParams {
+  double bid_window = 5.0;                // [s] proposals accepted for this long after a call
+  double award_window = 2.0;              // [s] for the winner to confirm
+  double reoffer_interval = 5.0;          // [s] before a mission without bids is offered again
+  double alpha = 0.5;                     // energy weight in the price
+  std::string allocator = "joint";        // planning::make_allocator name
+  double aging = 0.1;                     // joint: price units per second a mission has waited
+  int max_reallocations = 20;             // then the mission is failed
+  double watchdog_grace = 10.0;           // [s] past the relative deadline before the owner gives up on an executor
+  double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
+  double bid_latency_max = 0.05;
+  double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
+};
+
+struct BatteryParams {
+  double check_period = 5.0;              // [s] while OK
+  double low_threshold = 30.0;            // [%]
+  double charge_bid_window = 5.0;         // [s]
+  double charge_award_window = 2.0;       // [s]
+  double arrival_margin = 30.0;           // [s] a reserved spot waits this long past the robot's ETA
+  double charge_tick = 1.0;               // [s] between charge deliveries
+};
+
+struct NoiseParams {
+  double speed = 0.05;                    // execution speed factor uniform in [1 - speed, 1 + speed]
+  double duration = 0.1;                  // timed tasks last duration * uniform[1 - d, 1 + d]
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;                       // the scenario file
+  std::uint64_t seed = 1;
+  WorldSpec world;
+  std::map<std::string, planning::Position> positions;  // declared in the scenario
+  std::map<std::string, planning::RobotModel> models;   // by model name
+  std::vector<RobotSpec> robots;
+  std::vector<StationSpec> stations;
+  std::vector<MissionSpec> missions;
+  AuctionParams auction;
+  BatteryParams battery;
+  NoiseParams noise;
+  double status_period = 1.0;             // [s] robots report to the directory
+  double control_rate = 20.0;             // [Hz] physics stepping
+  double max_time = 36000.0;              // [s] simulated; the run stops there
+};
+
+} // namespace hemuro::config

@@ -1,0 +1,391 @@
+#include "config/scenario_file.hpp"
+
+#include "config/model_file.hpp"
+#include "config/yaml_entry.hpp"
+#include "planning/allocation.hpp"
+#include "planning/decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace hemuro::config {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::initializer_list<const char*> top_level_keys = {
+  "name", "extends", "seed", "world", "positions", "models", "robots", "stations", "missions", "mission_rounds",
+  "auction", "battery", "noise", "status", "physics", "run"};
+
+// Top-level sections, each from the file that set it last (`extends:` layering).
+using Sections = std::map<std::string, Entry>;
+
+std::string relative_to(const std::string& file, const std::string& path) {
+  fs::path p = path;
+  if (p.is_relative()) p = fs::path(file).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+void read_layers(const std::string& file, Sections& sections, std::set<std::string>& visiting) {
+  const std::string key = fs::weakly_canonical(fs::path(file)).string();
+  if (!visiting.insert(key).second) throw ConfigError(file, 0, "extends", "extends itself (a cycle)");
+  const Entry root = Entry::load_file(file);
+  root.only_keys(top_level_keys);
+  if (auto base = root.find("extends")) {
+    const std::string base_file = relative_to(file, base->as_string());
+    try {
+      read_layers(base_file, sections, visiting);
+    } catch (const ConfigError& e) {
+      if (e.message() != "no such file") throw;
+      base->fail("no such file '" + base_file + "'");
+    }
+  }
+  for (auto& [name, entry] : root.members())
+    if (name != "extends") sections.insert_or_assign(name, entry);
+}
+
+PositionRef read_position(const Entry& e) {
+  PositionRef ref;
+  ref.entry = e.path();
+  ref.line = e.line();
+  if (e.is_scalar()) {
+    ref.name = e.as_string();
+    return ref;
+  }
+  const auto xyz = e.as_doubles();
+  if (xyz.size() < 2 || xyz.size() > 3) e.fail("a position is a name or [x, y] or [x, y, z] in metres");
+  ref.value = planning::Position{xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0};
+  ref.resolved = true;
+  return ref;
+}
+
+std::vector<planning::Category> read_categories(const Entry& e) {
+  std::vector<planning::Category> out;
+  for (const auto& text : e.as_strings()) {
+    auto c = planning::parse_category(text);
+    if (!c) e.fail("unknown category '" + text + "' (known: ugv, uav)");
+    out.push_back(*c);
+  }
+  return out;
+}
+
+void read_world(const Entry& e, Scenario& s) {
+  e.only_keys({"kind", "file", "model_paths", "waypoints", "backend"});
+  s.world.kind = e.get("kind", "empty");
+  if (s.world.kind != "empty" && s.world.kind != "sdf")
+    e.at("kind").fail("unknown world kind '" + s.world.kind + "' (known: empty, sdf)");
+  if (s.world.kind == "sdf") {
+    s.world.file = relative_to(e.file(), e.at("file").as_string());
+    if (auto mp = e.find("model_paths"))
+      for (const auto& p : mp->as_strings()) s.world.model_paths.push_back(relative_to(e.file(), p));
+    if (auto w = e.find("waypoints")) s.world.waypoints = relative_to(e.file(), w->as_string());
+  } else if (e.has("file")) {
+    e.at("file").fail("an empty world has no file (use kind: sdf)");
+  }
+  s.world.backend = e.get("backend", "");
+  if (!s.world.backend.empty() && s.world.backend != "kinematic" && s.world.backend != "bullet")
+    e.at("backend").fail("unknown backend '" + s.world.backend + "' (known: kinematic, bullet)");
+  if (s.world.kind == "empty" && s.world.backend == "bullet")
+    e.at("backend").fail("the bullet backend needs a world with geometry (kind: sdf)");
+}
+
+void read_models(const Entry& e, Scenario& s) {
+  for (const Entry& item : e.items()) {
+    const std::string file = relative_to(item.file(), item.as_string());
+    planning::RobotModel model;
+    try {
+      model = load_robot_model(file);
+    } catch (const ConfigError& err) {
+      if (err.file() == file && err.message() == "no such file") item.fail("model file '" + file + "' does not exist");
+      throw;
+    }
+    if (s.models.count(model.name)) item.fail("model '" + model.name + "' is listed twice");
+    s.models.emplace(model.name, std::move(model));
+  }
+}
+
+void read_robots(const Entry& e, Scenario& s, std::set<std::string>& names) {
+  for (const Entry& item : e.items()) {
+    item.only_keys({"name", "model", "start", "yaw", "battery", "base"});
+    RobotSpec r;
+    r.name = item.at("name").as_string();
+    if (!names.insert(r.name).second) item.at("name").fail("the name '" + r.name + "' is used twice");
+    r.model = item.at("model").as_string();
+    if (!s.models.count(r.model)) {
+      std::string known;
+      for (const auto& [name, m] : s.models) known += (known.empty() ? "" : ", ") + name;
+      item.at("model").fail("unknown model '" + r.model + "' (models listed: " + (known.empty() ? "none" : known) + ")");
+    }
+    r.start = read_position(item.at("start"));
+    if (auto yaw = item.find("yaw")) r.yaw = yaw->as_double();
+    if (auto b = item.find("battery")) r.battery = b->in_range(0, 100);
+    if (auto base = item.find("base")) r.base = read_position(*base);
+    s.robots.push_back(std::move(r));
+  }
+  if (s.robots.empty()) e.fail("a scenario needs at least one robot");
+}
+
+std::vector<SpotDecl> default_spots() {
+  // The original's spots around a station at P: P (ugv), P + (1, 0, 0) (uav), P - (1, 0, 0) (ugv).
+  using planning::Category;
+  return {SpotDecl{{"Spot1", {}, {Category::ugv}, {}, 0}, std::nullopt, {0, 0, 0}},
+          SpotDecl{{"Spot2", {}, {Category::uav}, {}, 0}, std::nullopt, {1, 0, 0}},
+          SpotDecl{{"Spot3", {}, {Category::ugv}, {}, 0}, std::nullopt, {-1, 0, 0}}};
+}
+
+void read_stations(const Entry& e, Scenario& s, std::set<std::string>& names) {
+  for (const Entry& item : e.items()) {
+    item.only_keys({"name", "position", "fixed_cost", "spots"});
+    StationSpec st;
+    st.name = item.at("name").as_string();
+    if (!names.insert(st.name).second) item.at("name").fail("the name '" + st.name + "' is used twice");
+    st.position = read_position(item.at("position"));
+    if (auto c = item.find("fixed_cost")) st.fixed_cost = c->non_negative();
+    if (auto spots = item.find("spots")) {
+      std::set<std::string> spot_names;
+      for (const Entry& sp : spots->items()) {
+        sp.only_keys({"name", "offset", "position", "categories", "models", "max_rate"});
+        SpotDecl d;
+        d.spec.name = sp.at("name").as_string();
+        if (!spot_names.insert(d.spec.name).second) sp.at("name").fail("spot '" + d.spec.name + "' is declared twice");
+        if (sp.has("offset") && sp.has("position")) sp.fail("give either offset or position, not both");
+        if (auto off = sp.find("offset")) {
+          const auto xyz = off->as_doubles();
+          if (xyz.size() < 2 || xyz.size() > 3) off->fail("an offset is [dx, dy] or [dx, dy, dz] in metres");
+          d.offset = {xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0};
+        }
+        if (auto at = sp.find("position")) d.at = read_position(*at);
+        d.spec.categories = read_categories(sp.at("categories"));
+        if (auto m = sp.find("models")) d.spec.models = m->as_strings();
+        if (auto r = sp.find("max_rate")) d.spec.max_rate = r->positive();
+        st.spots.push_back(std::move(d));
+      }
+      if (st.spots.empty()) spots->fail("a station needs at least one spot (or omit spots for the default three)");
+    } else {
+      st.spots = default_spots();
+    }
+    s.stations.push_back(std::move(st));
+  }
+}
+
+std::string mission_id(std::size_t index, std::size_t total) {
+  const std::size_t width = std::max<std::size_t>(2, std::to_string(total).size());
+  std::string n = std::to_string(index + 1);
+  return "M" + std::string(width - std::min(width, n.size()), '0') + n;
+}
+
+void check_task_is_doable(const Entry& item, const MissionSpec& m, const Scenario& s) {
+  std::vector<std::string> able;
+  for (const auto& r : s.robots) {
+    const auto& model = s.models.at(r.model);
+    if (!model.can_do(m.task)) continue;
+    if (!m.categories.empty() &&
+        std::find(m.categories.begin(), m.categories.end(), model.category) == m.categories.end())
+      continue;
+    if (!m.models.empty() && std::find(m.models.begin(), m.models.end(), model.name) == m.models.end()) continue;
+    const std::size_t needed = planning::goals_needed(model, model.tasks.at(m.task));
+    if (needed != m.goals.size())
+      item.at("goals").fail("task '" + m.task + "' needs " + std::to_string(needed) + " goal(s) for model '" +
+                            model.name + "', got " + std::to_string(m.goals.size()));
+    able.push_back(r.name);
+  }
+  if (able.empty()) {
+    std::string models;
+    for (const auto& [name, model] : s.models) models += (models.empty() ? "" : ", ") + name;
+    item.at("task").fail("no robot in this scenario can do task '" + m.task + "' within the mission's filters (models: " +
+                         models + ")");
+  }
+  if (!m.assign.empty()) {
+    auto robot = std::find_if(s.robots.begin(), s.robots.end(), [&](const RobotSpec& r) { return r.name == m.assign; });
+    if (robot == s.robots.end()) item.at("assign").fail("no robot named '" + m.assign + "'");
+    if (!s.models.at(robot->model).can_do(m.task))
+      item.at("assign").fail("robot '" + m.assign + "' (model " + robot->model + ") cannot do task '" + m.task + "'");
+  }
+}
+
+void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set<std::string>& agents) {
+  const auto items = e.items();
+  if (items.empty()) e.fail("a scenario needs at least one mission");
+  const std::size_t total = items.size() * static_cast<std::size_t>(rounds);
+  std::set<std::string> ids;
+  for (long long round = 0; round < rounds; ++round) {
+    for (const Entry& item : items) {
+      item.only_keys({"id", "task", "goals", "deadline", "at", "owner", "categories", "models", "assign", "emergency",
+                      "expires_at"});
+      MissionSpec m;
+      m.entry = item.path();
+      m.line = item.line();
+      m.task = item.at("task").as_string();
+      if (auto g = item.find("goals"))
+        for (const Entry& goal : (g->is_scalar() ? std::vector<Entry>{*g} : g->items())) m.goals.push_back(read_position(goal));
+      m.deadline = item.at("deadline").positive();
+      if (auto at = item.find("at")) m.offer_at = at->non_negative();
+      m.owner = item.at("owner").as_string();
+      if (!agents.count(m.owner)) item.at("owner").fail("no station or robot named '" + m.owner + "' to offer it");
+      if (auto c = item.find("categories")) m.categories = read_categories(*c);
+      if (auto models = item.find("models")) {
+        m.models = models->as_strings();
+        for (const auto& name : m.models)
+          if (!s.models.count(name)) models->fail("unknown model '" + name + "'");
+      }
+      m.assign = item.get("assign", "");
+      m.emergency = item.get_bool("emergency", false);
+      if (m.emergency && m.assign.empty()) item.at("emergency").fail("an emergency names the robot it goes to (assign)");
+      if (auto x = item.find("expires_at")) {
+        m.expires_at = x->positive();
+        if (m.expires_at <= m.offer_at) x->fail("must be later than the offer time 'at'");
+      }
+      if (auto id = item.find("id")) m.id = rounds > 1 ? id->as_string() + "-" + std::to_string(round + 1) : id->as_string();
+      else m.id = mission_id(s.missions.size(), total);
+      if (!ids.insert(m.id).second) item.fail("mission id '" + m.id + "' is used twice");
+      check_task_is_doable(item, m, s);
+      s.missions.push_back(std::move(m));
+    }
+  }
+}
+
+void read_auction(const Entry& e, AuctionParams& a) {
+  e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
+               "watchdog_grace", "bid_latency", "battery_reserve", "aging"});
+  if (auto v = e.find("bid_window")) a.bid_window = v->positive();
+  if (auto v = e.find("award_window")) a.award_window = v->positive();
+  if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->positive();
+  if (auto v = e.find("alpha")) a.alpha = v->in_range(0, 1);
+  if (auto v = e.find("allocator")) {
+    a.allocator = v->as_string();
+    const auto names = planning::allocator_names();
+    if (std::find(names.begin(), names.end(), a.allocator) == names.end())
+      v->fail("unknown allocator '" + a.allocator + "' (known: contract_net, joint)");
+  }
+  if (auto v = e.find("max_reallocations")) a.max_reallocations = static_cast<int>(v->in_range(0, 1000));
+  if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->non_negative();
+  if (auto v = e.find("bid_latency")) {
+    const auto range = v->as_doubles();
+    if (range.size() != 2 || range[0] < 0 || range[1] < range[0]) v->fail("expected [min, max] seconds with 0 <= min <= max");
+    if (range[1] >= a.bid_window) v->fail("the latency must stay below the bid window");
+    a.bid_latency_min = range[0];
+    a.bid_latency_max = range[1];
+  }
+  if (auto v = e.find("battery_reserve")) a.battery_reserve = v->in_range(0, 100);
+  if (auto v = e.find("aging")) a.aging = v->non_negative();
+}
+
+void read_battery(const Entry& e, BatteryParams& b) {
+  e.only_keys({"check_period", "low_threshold", "charge_bid_window", "charge_award_window", "arrival_margin",
+               "charge_tick"});
+  if (auto v = e.find("check_period")) b.check_period = v->positive();
+  if (auto v = e.find("low_threshold")) b.low_threshold = v->in_range(0, 100);
+  if (auto v = e.find("charge_bid_window")) b.charge_bid_window = v->positive();
+  if (auto v = e.find("charge_award_window")) b.charge_award_window = v->positive();
+  if (auto v = e.find("arrival_margin")) b.arrival_margin = v->non_negative();
+  if (auto v = e.find("charge_tick")) b.charge_tick = v->positive();
+}
+
+} // namespace
+
+Scenario load_scenario(const std::string& file) {
+  Sections sections;
+  std::set<std::string> visiting;
+  read_layers(file, sections, visiting);
+  auto section = [&](const char* key) -> std::optional<Entry> {
+    auto it = sections.find(key);
+    return it == sections.end() ? std::nullopt : std::optional<Entry>{it->second};
+  };
+  auto required = [&](const char* key) -> Entry {
+    if (auto e = section(key)) return *e;
+    throw ConfigError(file, 0, "", std::string{"missing required key '"} + key + "'");
+  };
+
+  Scenario s;
+  s.file = file;
+  s.name = section("name") ? section("name")->as_string() : fs::path(file).stem().string();
+  if (auto seed = section("seed")) {
+    const long long v = seed->as_int();
+    if (v < 0) seed->fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(v);
+  }
+  if (auto w = section("world")) read_world(*w, s);
+  if (auto p = section("positions"))
+    for (const auto& [name, e] : p->members()) {
+      PositionRef ref = read_position(e);
+      if (!ref.resolved) e.fail("a declared position needs coordinates [x, y] or [x, y, z]");
+      s.positions[name] = ref.value;
+    }
+  read_models(required("models"), s);
+  std::set<std::string> agents;
+  read_robots(required("robots"), s, agents);
+  if (auto st = section("stations")) read_stations(*st, s, agents);
+  long long rounds = 1;
+  if (auto r = section("mission_rounds")) {
+    rounds = r->as_int();
+    if (rounds < 1 || rounds > 10000) r->fail("must be between 1 and 10000");
+  }
+  read_missions(required("missions"), rounds, s, agents);
+  if (auto a = section("auction")) read_auction(*a, s.auction);
+  if (auto b = section("battery")) read_battery(*b, s.battery);
+  if (auto n = section("noise")) {
+    n->only_keys({"speed", "duration"});
+    if (auto v = n->find("speed")) s.noise.speed = v->in_range(0, 0.9);
+    if (auto v = n->find("duration")) s.noise.duration = v->in_range(0, 0.9);
+  }
+  if (auto st = section("status")) {
+    st->only_keys({"period"});
+    if (auto v = st->find("period")) s.status_period = v->positive();
+  }
+  if (auto ph = section("physics")) {
+    ph->only_keys({"rate_hz"});
+    if (auto v = ph->find("rate_hz")) s.control_rate = v->in_range(20, 1000);
+  }
+  if (auto run = section("run")) {
+    run->only_keys({"max_time"});
+    if (auto v = run->find("max_time")) s.max_time = v->positive();
+  }
+  return s;
+}
+
+namespace {
+
+void resolve(PositionRef& ref, const std::string& file, const Scenario& s,
+             const std::map<std::string, planning::Position>& world) {
+  if (ref.resolved) return;
+  if (auto it = s.positions.find(ref.name); it != s.positions.end()) ref.value = it->second;
+  else if (auto w = world.find(ref.name); w != world.end()) ref.value = w->second;
+  else {
+    std::set<std::string> known;
+    for (const auto& [name, p] : s.positions) known.insert(name);
+    for (const auto& [name, p] : world) known.insert(name);
+    std::string list;
+    for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
+    throw ConfigError(file, ref.line, ref.entry,
+                      "unknown position '" + ref.name + "' (known: " + (list.empty() ? "none" : list) + ")");
+  }
+  ref.resolved = true;
+}
+
+} // namespace
+
+void resolve_positions(Scenario& s, const std::map<std::string, planning::Position>& world) {
+  for (auto& r : s.robots) {
+    resolve(r.start, s.file, s, world);
+    if (r.base) resolve(*r.base, s.file, s, world);
+  }
+  for (auto& st : s.stations) {
+    resolve(st.position, s.file, s, world);
+    for (auto& spot : st.spots) {
+      if (spot.at) {
+        resolve(*spot.at, s.file, s, world);
+        spot.spec.position = spot.at->value;
+      } else {
+        const auto& p = st.position.value;
+        spot.spec.position = {p.x + spot.offset.x, p.y + spot.offset.y, p.z + spot.offset.z};
+      }
+    }
+  }
+  for (auto& m : s.missions)
+    for (auto& g : m.goals) resolve(g, s.file, s, world);
+}
+
+} // namespace hemuro::config

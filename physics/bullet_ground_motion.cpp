@@ -1,0 +1,363 @@
+// Ground robots in the Bullet backend: a path on the robot's grid, followed by
+// the drive controller; traffic decides where it must stop for other robots;
+// a robot that waits in vain replans around the robots standing in its way, and
+// of two robots waiting for each other one steps aside. A guard never lets two
+// footprints overlap. See physics/traffic.hpp for who gives way.
+
+#include "physics/detail/bullet_convert.hpp"
+#include "physics/detail/bullet_world.hpp"
+#include "physics/motion_accounting.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace hemuro::physics::detail {
+namespace {
+
+constexpr double kLookahead = 0.4;          // [m] pure-pursuit look-ahead
+constexpr double kTrafficLookahead = 1.2;   // [m] watched ahead for other robots, plus the stopping distance
+constexpr double kYieldSafety = 0.15;       // [m] beyond the sum of radii: a robot giving way keeps this far off the other's trail
+constexpr double kObstacleSafety = 0.05;    // [m] beyond the sum of radii: a standing robot closer to the trail is in the way
+constexpr double kStampMargin = 0.25;       // [m] beyond the sum of radii: a replan keeps this far from a robot
+constexpr double kTightStampMargin = 0.05;  // [m] a second replan squeezes past this close
+constexpr double kStampRange = 6.0;         // [m] stationary robots this close are stamped into a replan
+constexpr double kStopShort = 0.05;         // [m] a robot giving way stops this far before the conflict
+constexpr double kParkedReplanWait = 0.5;   // [s] before replanning around a robot without a path
+constexpr double kYieldReplanWait = 4.0;    // [s] before replanning around any stationary robot
+constexpr double kReplanInterval = 2.0;     // [s] between two replans of one robot
+constexpr double kProgressStep = 0.05;      // [m] along the path that counts as progress
+constexpr double kEvadeClearance = 0.3;     // [m] beyond the sum of radii: a spot stepped aside to is this far off the other's path
+constexpr double kEvadeReach = 4.0;         // [m] the farthest spot considered for stepping aside (either axis)
+constexpr double kEvadeHold = 4.0;          // [s] held on the spot before heading for the goal again
+constexpr double kGeometryCheckRange = 0.1; // [m] beyond the footprint: closer to geometry, a move is checked for touching it
+
+} // namespace
+
+void BulletWorld::ensure_map(BulletRobot& robot) {
+  if (robot.has_map) return;
+  robot.map = ground_.map_for(robot.footprint, robot.slab_height, robot.ground_z);
+  robot.has_map = true;
+}
+
+void BulletWorld::start_drive(std::size_t index, const Vec2& goal) {
+  BulletRobot& robot = *robots_[index];
+  ensure_map(robot);
+  const GridPath path = ground_.route(robot.map, robot.state.pose.position.head<2>(), goal);
+  if (!path.found) return fail(robot, "unreachable: " + path.reason);
+  robot.goal = goal;
+  robot.follower.start(path.points);
+  robot.activity = Activity::drive;
+  robot.best_progress = 0.0;
+  robot.last_progress = time_;
+  robot.last_replan = -1e9;
+  refresh_agent(index);
+}
+
+bool BulletWorld::would_touch_geometry(BulletRobot& robot, const Pose& next) {
+  // The grid says whether it is near enough to check; Bullet says whether it would touch.
+  if (!ground_.has_obstacles(robot.map)) return false;
+  const GroundMap& map = ground_.map(robot.map);
+  const OccupancyGrid& grid = *map.obstacles;
+  const Cell cell = grid.cell_of(next.position.head<2>());
+  if (grid.contains(cell) && (*map.distance)[grid.index(cell)] > robot.footprint + kGeometryCheckRange) return false;
+  if (touches_geometry(robot, robot.state.pose)) return false; // already touching: let it move out
+  return touches_geometry(robot, next);
+}
+
+bool BulletWorld::touches_geometry(BulletRobot& robot, const Pose& pose) {
+  struct Touch : btCollisionWorld::ContactResultCallback {
+    bool touching = false;
+    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      if (point.getDistance() < 0) touching = true;
+      return 0;
+    }
+  } touch;
+  touch.m_collisionFilterGroup = kRobotGroup;
+  touch.m_collisionFilterMask = kStaticGroup;
+  const btTransform current = robot.object->getWorldTransform();
+  robot.object->setWorldTransform(to_bt(pose));
+  collision_.contactTest(robot.object.get(), touch);
+  robot.object->setWorldTransform(current);
+  return touch.touching;
+}
+
+double BulletWorld::traffic_lookahead(const BulletRobot& robot) const {
+  const double accel = robot.body.limits.max_accel > 0.0 ? robot.body.limits.max_accel : 1e9;
+  const double speed = robot.drive.linear;
+  return kTrafficLookahead + speed * speed / (2.0 * accel);
+}
+
+// Replans `index` around the robots standing near it; true when it found a path.
+bool BulletWorld::replan_around(std::size_t index) {
+  return replan_around(index, kStampMargin) || replan_around(index, kTightStampMargin);
+}
+
+bool BulletWorld::replan_around(std::size_t index, double margin) {
+  BulletRobot& robot = *robots_[index];
+  robot.last_replan = now_;
+  GridPlanner& planner = ground_.planner(robot.map);
+  const Vec2 here = robot.state.pose.position.head<2>();
+  const double cell = planner.map().blocked.resolution();
+  planner.clear_stamps();
+  for (std::size_t j = 0; j < agents_.size(); ++j) {
+    const TrafficAgent& other = agents_[j];
+    if (j == index || !other.on_ground || (other.driving && j != robot.blocker)) continue;
+    const double distance = (other.position - here).norm();
+    if (distance > kStampRange) continue;
+    planner.stamp_disc(other.position, std::min(robot.footprint + other.radius + margin, distance - cell));
+  }
+  const GridPath path = planner.plan(here, robot.goal);
+  planner.clear_stamps();
+  const std::string& blocker = robot.blocker != kNoRobot ? robots_[robot.blocker]->name : robot.name;
+  if (!path.found) {
+    spdlog::debug("t={:.2f} {}: no way around {} ({})", now_, robot.name, blocker, path.reason);
+    return false;
+  }
+  if (robot.blocker != kNoRobot && !keeps_clear(index, robot.blocker, path.points)) {
+    spdlog::debug("t={:.2f} {}: the way around {} passes too close", now_, robot.name, blocker);
+    return false;
+  }
+  spdlog::debug("t={:.2f} {}: replanned around {} ({:.2f} m)", now_, robot.name, blocker, path.length);
+  robot.follower.start(path.points);
+  robot.best_progress = 0.0;
+  robot.waiting = false;
+  robot.blocker = kNoRobot;
+  robot.evasion = BulletRobot::Evasion::none;
+  refresh_agent(index);
+  return true;
+}
+
+// Whether following `points` keeps `index` out of the way of robot `other` where it stands.
+bool BulletWorld::keeps_clear(std::size_t index, std::size_t other, const std::vector<Vec2>& points) const {
+  TrafficAgent probe = agents_[index];
+  probe.trail_size = 1;
+  for (std::size_t i = 0; i < points.size() && probe.trail_size < kTrailCapacity; ++i)
+    if ((points[i] - probe.trail[probe.trail_size - 1]).norm() > 1e-9) probe.trail[probe.trail_size++] = points[i];
+  return !std::isfinite(conflict_arc(probe, agents_[other], false, kObstacleSafety));
+}
+
+// Two robots waiting for each other: the one whose goal the other stands on
+// (else the higher index) steps aside to a free spot off the other's path.
+bool BulletWorld::should_evade(std::size_t index) const {
+  const BulletRobot& robot = *robots_[index];
+  const BulletRobot& other = *robots_[robot.blocker];
+  if (!other.waiting || other.blocker != index) return false;
+  const double apart = robot.footprint + other.footprint + robot.body.limits.arrival_tolerance;
+  const bool my_goal_taken = (agents_[robot.blocker].position - robot.goal).norm() < apart;
+  const bool their_goal_taken = agents_[robot.blocker].has_path && (agents_[index].position - other.goal).norm() < apart;
+  if (my_goal_taken != their_goal_taken) return my_goal_taken;
+  return index > robot.blocker;
+}
+
+bool BulletWorld::evade(std::size_t index) {
+  BulletRobot& robot = *robots_[index];
+  const std::size_t blocker_index = robot.blocker;
+  const BulletRobot& other = *robots_[blocker_index];
+  GridPlanner& planner = ground_.planner(robot.map);
+  const OccupancyGrid& grid = planner.map().blocked;
+  const Vec2 here = agents_[index].position;
+  const Vec2 there = agents_[blocker_index].position;
+  const double keep_off = robot.footprint + other.footprint + kEvadeClearance;
+  // The other's way: from where it stands along its path.
+  std::vector<Vec2> way{there};
+  if (!other.follower.empty()) {
+    const auto& points = other.follower.points();
+    for (std::size_t i = other.follower.segment() + 1; i < points.size(); ++i) way.push_back(points[i]);
+  }
+  auto off_the_way = [&](const Vec2& p) {
+    for (std::size_t i = 0; i < way.size(); ++i) {
+      const Vec2 a = way[i];
+      const Vec2 b = i + 1 < way.size() ? way[i + 1] : way[i];
+      const Vec2 ab = b - a;
+      const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      if ((a + t * ab - p).norm() < keep_off) return false;
+    }
+    return true;
+  };
+  // The nearest free spot off the way, by a breadth-first search over the grid with the other robot stamped in.
+  // The stamp may cover the start: the path then leaves it by the nearest free cell, away from the other robot.
+  planner.clear_stamps();
+  planner.stamp_disc(there, robot.footprint + other.footprint + kTightStampMargin);
+  const double escape = planner.map().clearance + planner.map().snap_distance; // the search may cross this near the start
+  const Cell start = grid.cell_of(here);
+  const int reach = static_cast<int>(kEvadeReach / grid.resolution());
+  const int side = 2 * reach + 1;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(side) * side, 0);
+  std::vector<Cell> queue{start};
+  seen[static_cast<std::size_t>(reach) * side + reach] = 1;
+  std::optional<Cell> spot;
+  for (std::size_t head = 0; head < queue.size() && !spot; ++head) {
+    const Cell cell = queue[head];
+    if (head > 0 && !planner.blocked(cell) && off_the_way(grid.centre(cell))) {
+      spot = cell;
+      break;
+    }
+    for (const Cell& step : {Cell(1, 0), Cell(-1, 0), Cell(0, 1), Cell(0, -1)}) {
+      const Cell next = cell + step;
+      const Cell local = next - start + Cell(reach, reach);
+      if (local.x() < 0 || local.y() < 0 || local.x() >= side || local.y() >= side) continue;
+      std::uint8_t& mark = seen[static_cast<std::size_t>(local.y()) * side + local.x()];
+      if (mark || (planner.blocked(next) && (grid.centre(next) - here).norm() > escape)) continue;
+      mark = 1;
+      queue.push_back(next);
+    }
+  }
+  robot.last_replan = now_;
+  if (!spot) {
+    planner.clear_stamps();
+    return false;
+  }
+  const GridPath path = planner.plan(here, grid.centre(*spot));
+  planner.clear_stamps();
+  if (!path.found) return false;
+  spdlog::debug("t={:.2f} {}: steps aside for {} to ({:.2f}, {:.2f})", now_, robot.name, other.name,
+                path.points.back().x(), path.points.back().y());
+  robot.follower.start(path.points);
+  robot.best_progress = 0.0;
+  robot.waiting = false;
+  robot.blocker = kNoRobot;
+  robot.evasion = BulletRobot::Evasion::moving;
+  robot.evading = blocker_index;
+  refresh_agent(index);
+  return true;
+}
+
+// The arc along `index`'s trail before which it must stop for another robot, and that robot.
+std::pair<double, std::size_t> BulletWorld::traffic_stop(std::size_t index) const {
+  std::pair<double, std::size_t> stop{std::numeric_limits<double>::infinity(), kNoRobot};
+  const TrafficAgent& me = agents_[index];
+  const BulletRobot& robot = *robots_[index];
+  for (std::size_t j = 0; j < agents_.size(); ++j) {
+    if (j == index || !agents_[j].on_ground) continue;
+    if (robot.evasion == BulletRobot::Evasion::moving && j == robot.evading) continue;
+    const TrafficAgent& other = agents_[j];
+    double arc = 0.0;
+    if (other.driving) {
+      arc = conflict_arc(me, other, true, kYieldSafety);
+      if (!std::isfinite(arc) || arc >= stop.first) continue;
+      const bool already_giving_way = robot.waiting && robot.blocker == j;
+      if (!already_giving_way && !gives_way(index, j, arc, conflict_arc(other, me, me.has_path, kYieldSafety)))
+        continue;
+    } else {
+      arc = conflict_arc(me, other, false, kObstacleSafety);
+      if (!std::isfinite(arc) || arc >= stop.first) continue;
+    }
+    stop = {arc, j};
+  }
+  return stop;
+}
+
+// Waiting for a robot that stands in the way: replan around it when waiting will not help.
+bool BulletWorld::maybe_replan(std::size_t index) {
+  BulletRobot& robot = *robots_[index];
+  if (now_ - robot.last_replan < kReplanInterval) return false;
+  const BulletRobot& other = *robots_[robot.blocker];
+  const bool yields_to_me = other.waiting && other.blocker == index;
+  const bool parked = !agents_[robot.blocker].has_path;
+  const double waited = now_ - robot.wait_since;
+  if (!(yields_to_me || (parked && waited >= kParkedReplanWait) || waited >= kYieldReplanWait)) return false;
+  if (replan_around(index)) return true;
+  return should_evade(index) && evade(index);
+}
+
+// Stepping aside: on the spot, hold a while, then head for the goal again.
+bool BulletWorld::advance_evasion(std::size_t index, double h) {
+  BulletRobot& robot = *robots_[index];
+  if (robot.evasion == BulletRobot::Evasion::moving && robot.follower.length() - robot.follower.progress() < 0.05) {
+    robot.evasion = BulletRobot::Evasion::holding;
+    robot.hold_until = now_ + kEvadeHold;
+    robot.follower.clear();
+  }
+  if (robot.evasion != BulletRobot::Evasion::holding) return false;
+  if (now_ >= robot.hold_until) {
+    const GridPath path = ground_.route(robot.map, agents_[index].position, robot.goal);
+    if (path.found) {
+      robot.follower.start(path.points);
+      robot.best_progress = 0.0;
+      robot.evasion = BulletRobot::Evasion::none;
+      refresh_agent(index);
+      return false;
+    }
+    robot.hold_until = now_ + kEvadeHold;
+  }
+  robot.drive = brake(robot.body.drive, robot.body.limits, robot.drive, h);
+  Pose next = robot.state.pose;
+  integrate_drive(next, robot.drive, h);
+  if (move_blocker(agents_, index, next.position.head<2>(), kGuard) == kNoRobot) robot.state.pose = next;
+  refresh_agent(index);
+  if (now_ - robot.last_progress > options_.stuck_timeout)
+    fail(robot, fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f}) after stepping aside",
+                            options_.stuck_timeout, next.position.x(), next.position.y()));
+  return true;
+}
+
+void BulletWorld::advance_drive(std::size_t index, double h) {
+  BulletRobot& robot = *robots_[index];
+  const DriveLimits& limits = robot.body.limits;
+  const Vec2 here = robot.state.pose.position.head<2>();
+  if ((robot.goal - here).norm() < limits.arrival_tolerance) return succeed(robot);
+  if (advance_evasion(index, h)) return;
+
+  PathGuidance guidance = robot.follower.update(here, kLookahead);
+  set_trail(agents_[index], robot.follower, traffic_lookahead(robot));
+  auto [stop_arc, blocker] = traffic_stop(index);
+  if (blocker != kNoRobot) {
+    if (!robot.waiting || robot.blocker != blocker) robot.wait_since = now_;
+    robot.waiting = true;
+    robot.blocker = blocker;
+    if (!agents_[blocker].driving && maybe_replan(index)) {
+      guidance = robot.follower.update(here, kLookahead);
+      std::tie(stop_arc, blocker) = traffic_stop(index);
+    }
+  }
+  if (blocker == kNoRobot) {
+    robot.waiting = false;
+    robot.blocker = kNoRobot;
+  }
+  double distance_to_stop = guidance.distance_to_stop;
+  if (blocker != kNoRobot) distance_to_stop = std::min(distance_to_stop, std::max(0.0, stop_arc - kStopShort));
+  robot.drive = drive_towards(robot.body.drive, limits, robot.command.speed_scale, robot.state.pose, robot.drive,
+                              {guidance.aim, distance_to_stop, true}, h);
+
+  Pose next = robot.state.pose;
+  integrate_drive(next, robot.drive, h);
+  if (const std::size_t guard = move_blocker(agents_, index, next.position.head<2>(), kGuard); guard != kNoRobot) {
+    // Held back by the guard: that is waiting too, so that replanning and stepping aside apply.
+    robot.drive.linear = 0.0;
+    next = robot.state.pose;
+    integrate_drive(next, robot.drive, h);
+    if (!robot.waiting || robot.blocker != guard) robot.wait_since = now_;
+    robot.waiting = true;
+    robot.blocker = guard;
+    if (!agents_[guard].driving) maybe_replan(index); // takes effect from the next step
+  }
+  if (would_touch_geometry(robot, next)) {
+    // Off the planned path into a wall (corner cut, replanned from a tight spot): turn only, or not at all.
+    robot.drive.linear = 0.0;
+    next = robot.state.pose;
+    integrate_drive(next, robot.drive, h);
+    if (would_touch_geometry(robot, next)) next = robot.state.pose;
+  }
+  robot.state.pose = next;
+  refresh_agent(index);
+
+  if ((robot.goal - next.position.head<2>()).norm() < limits.arrival_tolerance) return succeed(robot);
+  if (robot.follower.progress() > robot.best_progress + kProgressStep) {
+    robot.best_progress = robot.follower.progress();
+    robot.last_progress = now_;
+  } else if (now_ - robot.last_progress > options_.stuck_timeout) {
+    std::string reason = fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f})", options_.stuck_timeout,
+                                     next.position.x(), next.position.y());
+    if (robot.waiting && robot.blocker != kNoRobot) reason += ", waiting for " + robots_[robot.blocker]->name;
+    fail(robot, std::move(reason));
+  }
+}
+
+} // namespace hemuro::physics::detail

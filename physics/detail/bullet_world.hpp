@@ -1,0 +1,161 @@
+#pragma once
+// The Bullet backend's run state, shared by its three source files:
+//   bullet_world.cpp         scene, robots, commands, stepping, contacts, rays
+//   bullet_ground_motion.cpp ground robots: path following, traffic, replanning, stepping aside
+//   bullet_flight.cpp        quadrotors: take-off, flight legs over geometry, landing
+// Internal: use make_bullet_world() from physics/world.hpp.
+
+#include "physics/bullet_scene.hpp"
+#include "physics/contact_counter.hpp"
+#include "physics/flight_follower.hpp"
+#include "physics/flight_planner.hpp"
+#include "physics/ground_planner.hpp"
+#include "physics/path_follower.hpp"
+#include "physics/traffic.hpp"
+#include "physics/world.hpp"
+
+#include <btBulletCollisionCommon.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace hemuro::physics::detail {
+
+// Collision filter groups.
+constexpr int kStaticGroup = 1;
+constexpr int kFloorGroup = 2;
+constexpr int kRobotGroup = 4;
+// btCollisionObject::getUserIndex2(): what the object is; getUserIndex(): its index among those.
+constexpr int kKindStatic = 0;
+constexpr int kKindFloor = 1;
+constexpr int kKindRobot = 2;
+
+constexpr double kAirborneHeight = 0.005; // [m] above the surface under it a robot is airborne
+constexpr double kGuard = 0.02;           // [m] footprints of ground robots never come closer than this
+
+enum class Activity { none, drive, fly, hold };
+
+// One robot: what it is (fixed at add_robot) and what it is doing.
+struct BulletRobot {
+  std::string name;
+  BodySpec body;
+  RobotState state;
+  MotionCommand command;
+  Activity activity = Activity::none;
+
+  RobotShape shape;
+  std::unique_ptr<btCollisionObject> object;
+  double ground_z = 0.0;    // [m] floor of a ground robot; surface under a landed quadrotor
+  double footprint = 0.0;   // [m] planning radius
+  double slab_height = 0.0; // [m] height of the body above its floor
+  GroundPlanner::MapId map = 0;
+  bool has_map = false;
+
+  // ground motion
+  PathFollower follower;
+  DriveVelocity drive;          // last velocity command
+  Vec2 goal = Vec2::Zero();     // world frame [m]
+  bool waiting = false;         // stopped (or stopping) for `blocker`
+  double wait_since = 0.0;      // [s] simulated
+  std::size_t blocker = kNoRobot;
+  double last_replan = -1e9;    // [s]
+  double best_progress = 0.0;   // [m] along the current path
+  double last_progress = 0.0;   // [s] when it last progressed
+  enum class Evasion { none, moving, holding } evasion = Evasion::none; // stepping aside for another robot
+  double hold_until = 0.0;      // [s] holding: when to head for the goal again
+  std::size_t evading = kNoRobot; // the robot it steps aside for (only the guard keeps them apart meanwhile)
+
+  // flight
+  FlightFollower flight;
+  Vec2 flight_target = Vec2::Zero(); // fly_to: world frame [m]
+  bool landing = false;
+  double next_flight_check = 0.0;    // [s]
+  double sweep_radius = 0.0;         // [m] of the sphere swept for flight checks
+  double sweep_offset = 0.0;         // [m] of its centre above the pose
+};
+
+// Sweeps of one robot's sphere against static geometry and the other robots.
+class RobotFlightSpace final : public FlightSpace {
+public:
+  RobotFlightSpace(const btCollisionWorld& world, const BulletRobot& robot);
+  double free_fraction(const Vec3& from, const Vec3& to) const override;
+
+private:
+  const btCollisionWorld& world_;
+  const btCollisionObject* self_;
+  btSphereShape sphere_;
+  double offset_;
+};
+
+class BulletWorld final : public World {
+public:
+  BulletWorld(std::shared_ptr<const StaticWorld> world, BulletOptions options);
+  ~BulletWorld() override;
+
+  RobotIndex add_robot(const std::string& name, const BodySpec& body, const Pose& start) override;
+  std::size_t robot_count() const override { return robots_.size(); }
+  const std::string& robot_name(RobotIndex robot) const override { return at(robot).name; }
+  PathEstimate estimate_path(RobotIndex robot, const Vec3& from, const Vec3& to, bool airborne) override;
+  void command(RobotIndex robot, const MotionCommand& cmd) override;
+  void step(double dt) override;
+  const RobotState& robot(RobotIndex robot) const override { return at(robot).state; }
+  ContactCounts contacts() const override { return contacts_.counts(); }
+  double time() const override { return time_; }
+  RayHit ray_test(const Vec3& from, const Vec3& to) const override;
+
+private:
+  BulletRobot& at(RobotIndex robot);
+  const BulletRobot& at(RobotIndex robot) const;
+  void refresh_agent(std::size_t index);
+  void advance(std::size_t index, double h);
+  void count_contacts();
+  static void fail(BulletRobot& robot, std::string reason);
+  static void succeed(BulletRobot& robot);
+
+  // bullet_ground_motion.cpp
+  void ensure_map(BulletRobot& robot);
+  void start_drive(std::size_t index, const Vec2& goal);
+  void advance_drive(std::size_t index, double h);
+  double traffic_lookahead(const BulletRobot& robot) const;
+  // Whether moving to `next` would bring the robot's body into touch with static geometry.
+  bool would_touch_geometry(BulletRobot& robot, const Pose& next);
+  bool touches_geometry(BulletRobot& robot, const Pose& pose);
+  std::pair<double, std::size_t> traffic_stop(std::size_t index) const;
+  bool maybe_replan(std::size_t index);
+  bool replan_around(std::size_t index);
+  bool replan_around(std::size_t index, double margin);
+  bool keeps_clear(std::size_t index, std::size_t other, const std::vector<Vec2>& points) const;
+  bool should_evade(std::size_t index) const;
+  bool evade(std::size_t index);
+  bool advance_evasion(std::size_t index, double h);
+
+  // bullet_flight.cpp
+  void start_fly_to(BulletRobot& robot, const Vec2& target);
+  void start_take_off(BulletRobot& robot, double altitude);
+  void start_land(BulletRobot& robot);
+  void advance_flight(BulletRobot& robot, double h);
+  PathEstimate estimate_flight(BulletRobot& robot, const Vec3& from, const Vec3& to);
+  std::optional<double> surface_below(const Vec3& at) const;
+
+  std::shared_ptr<const StaticWorld> world_;
+  BulletOptions options_;
+  std::shared_ptr<const StaticScene> scene_;
+  btDefaultCollisionConfiguration configuration_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btCollisionWorld collision_;
+  std::vector<std::unique_ptr<btCollisionObject>> static_objects_;
+  GroundPlanner ground_;
+  ContactCounter contacts_;
+  std::vector<std::unique_ptr<BulletRobot>> robots_;
+  std::vector<TrafficAgent> agents_; // robots_[i] as traffic sees it
+  std::map<std::tuple<int, long, long, long, long, long>, PathEstimate> flight_estimates_; // (robot, from, to) in mm
+  double time_ = 0.0; // [s] simulated
+  double now_ = 0.0;  // [s] end of the sub-step being integrated
+};
+
+} // namespace hemuro::physics::detail

@@ -1,0 +1,141 @@
+#pragma once
+// The ground planner on an occupancy grid: A* (8-connected, octile heuristic,
+// no corner cutting) with line-of-sight smoothing, and goal distance fields
+// (Dijkstra from a goal, expanded lazily) that give the path to that goal from
+// anywhere. Step costs are integers (29 straight, 41 diagonal) so that both
+// searches run on bucket queues; smoothing makes the paths any-angle anyway.
+
+#include "physics/occupancy_grid.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hemuro::physics {
+
+// What a robot of one size may not enter. Immutable once built; shared by
+// every robot of that size.
+struct GroundMap {
+  std::shared_ptr<const OccupancyGrid> obstacles;      // the static geometry in the robot's slab
+  std::shared_ptr<const std::vector<float>> distance;  // [m] from each cell centre to the nearest obstacle cell
+  OccupancyGrid blocked;                               // obstacles inflated by `clearance`
+  double clearance = 0.0;                              // [m] least distance of a free cell centre to an obstacle cell
+  double snap_distance = 0.0;                          // [m] how far a blocked start or goal may move to a free cell
+  // `blocked` with a border of blocked cells all around, so that searches need no bounds checks.
+  std::vector<std::uint8_t> padded;
+  int stride = 0; // = blocked.width() + 2
+  std::size_t padded_index(const Cell& cell) const {
+    return static_cast<std::size_t>(cell.y() + 1) * stride + static_cast<std::size_t>(cell.x() + 1);
+  }
+  Cell padded_cell(std::size_t index) const {
+    return Cell(static_cast<int>(index % stride) - 1, static_cast<int>(index / stride) - 1);
+  }
+
+  static std::shared_ptr<const GroundMap> build(std::shared_ptr<const OccupancyGrid> obstacles,
+                                                std::shared_ptr<const std::vector<float>> distance,
+                                                double clearance, double snap_distance);
+};
+
+// A monotone priority queue for small integer step costs (Dial's buckets): a
+// key pushed is never below the last key popped nor more than `span` above it.
+// Among equal keys, the last pushed comes first.
+class BucketQueue {
+public:
+  explicit BucketQueue(std::uint32_t span) : ring_(span + 1) {}
+  void clear();
+  bool empty() const { return size_ == 0; }
+  void push(std::uint32_t key, std::uint32_t value);
+  std::pair<std::uint32_t, std::uint32_t> pop(); // (key, value)
+
+private:
+  std::vector<std::vector<std::uint32_t>> ring_;
+  std::uint32_t current_ = 0;
+  std::size_t size_ = 0;
+};
+
+// Step costs of the searches, in units of 1/29 cell: 41/29 = 1.4138 for a diagonal.
+constexpr std::uint32_t kStraightCost = 29;
+constexpr std::uint32_t kDiagonalCost = 41;
+
+struct GridPath {
+  bool found = false;
+  std::vector<Vec2> points; // world frame [m], `from` first, the goal (or the free cell next to it) last
+  double length = 0.0;      // [m] along points
+  std::string reason;       // not found only
+};
+
+// Where a query starts and ends on the grid, or why it cannot.
+struct GridEndpoints {
+  bool valid = false;
+  Cell start, goal;
+  bool start_moved = false, goal_moved = false; // snapped to the nearest free cell
+  std::string reason;
+};
+
+class GridPlanner {
+public:
+  explicit GridPlanner(std::shared_ptr<const GroundMap> map);
+
+  const GroundMap& map() const { return *map_; }
+
+  // A* from `from` to `to`, smoothed.
+  GridPath plan(const Vec2& from, const Vec2& to);
+
+  // Temporarily blocked discs (other robots); they apply to plan() and line_of_sight().
+  void stamp_disc(const Vec2& centre, double radius);
+  void clear_stamps();
+
+  bool blocked(const Cell& cell) const;
+  // True when every cell that the segment a-b passes through is free.
+  bool line_of_sight(const Vec2& a, const Vec2& b) const;
+
+  GridEndpoints endpoints(const Vec2& from, const Vec2& to) const;
+
+  // Line-of-sight shortcuts over a dense path (cell centres), greedy from either end,
+  // the shorter kept; the first and last points stay.
+  void smooth(std::vector<Vec2>& points) const;
+
+  std::size_t expanded_last() const { return expanded_; } // cells expanded by the last plan()
+
+private:
+  bool nearest_free(const Cell& cell, double within, Cell& out) const;
+
+  std::shared_ptr<const GroundMap> map_;
+  std::vector<std::uint8_t> blocked_;  // map_->padded with the stamps; indexed like it
+  std::vector<std::uint32_t> g_;       // [1/29 cell] cost from the start
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint32_t> seen_;    // == generation_: g_ valid
+  std::vector<std::uint32_t> closed_;  // == generation_: expanded
+  std::uint32_t generation_ = 0;
+  std::vector<std::size_t> stamped_;   // padded indices blocked by stamps
+  BucketQueue open_{2 * kDiagonalCost};
+  std::size_t expanded_ = 0;
+};
+
+// Dijkstra from one goal cell over a map's free cells, settled lazily as far
+// as the queries need. Not thread-safe; one per goal and map.
+class GoalField {
+public:
+  GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal);
+
+  const Cell& goal() const { return goal_; }
+  // Path cost [m] (octile metric) from `cell` to the goal; +inf when unreachable.
+  double cost(const Cell& cell);
+  // The optimal grid path from `cell` to the goal as cell centres (empty when unreachable).
+  void descend(const Cell& cell, std::vector<Vec2>& out);
+  std::size_t settled() const { return settled_; }
+
+private:
+  void settle_until(std::size_t index);
+
+  std::shared_ptr<const GroundMap> map_;
+  Cell goal_;
+  std::vector<std::uint32_t> cost_; // [1/29 cell] by padded index; max until reached
+  std::vector<std::uint8_t> done_;
+  BucketQueue open_{kDiagonalCost};
+  std::size_t settled_ = 0;
+};
+
+} // namespace hemuro::physics

@@ -1,0 +1,42 @@
+#pragma once
+// Turns the URIs found in robot and world descriptions into existing files:
+// package://pkg/rest, model://name/rest, file://path and plain paths.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hemuro::physics {
+
+struct UriSearchPaths {
+  // A directory D serves package://pkg/... when D/pkg exists or D itself is named pkg.
+  std::vector<std::filesystem::path> package_paths;
+  // A directory P serves model://name/... when P/name exists (GAZEBO_MODEL_PATH convention).
+  std::vector<std::filesystem::path> model_paths;
+};
+
+struct UriResolution {
+  std::filesystem::path path; // the existing file or directory; empty when unresolved
+  std::string error;          // why it could not be resolved, naming the directories searched
+  bool ok() const { return error.empty(); }
+};
+
+class UriResolver {
+public:
+  explicit UriResolver(UriSearchPaths paths);
+
+  // Plain and file:// paths that are relative are taken relative to the
+  // directory of `referencing_file`. Throws LoadError(referencing_file, element, ...)
+  // naming the URI and the directories searched when no existing file matches.
+  std::filesystem::path resolve(const std::string& uri, const std::filesystem::path& referencing_file,
+                                const std::string& element) const;
+
+  UriResolution try_resolve(const std::string& uri, const std::filesystem::path& referencing_file) const;
+
+  const UriSearchPaths& search_paths() const { return paths_; }
+
+private:
+  UriSearchPaths paths_;
+};
+
+} // namespace hemuro::physics

@@ -1,0 +1,13 @@
+# planning: the pure core (rmf_task's house style): tasks, decomposition,
+# estimates, prices, allocation policies, battery and charging rules.
+# Standard C++ only: no CAF, no physics, no I/O.
+hemuro_layer(hemuro_planning
+  SOURCES
+    allocation.cpp
+    assignment.cpp
+    atomic_task.cpp
+    battery_rule.cpp
+    bid_rules.cpp
+    charging.cpp
+    decomposition.cpp
+    estimate.cpp)

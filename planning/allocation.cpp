@@ -1,0 +1,119 @@
+#include "planning/allocation.hpp"
+
+#include "planning/assignment.hpp"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+namespace hemuro::planning {
+
+bool better_bid(const Bid& a, const Bid& b) {
+  if (a.price != b.price) return a.price < b.price;
+  return a.arrival < b.arrival;
+}
+
+namespace {
+
+Ranking bids_by_mission(const AuctionRound& round) {
+  Ranking ranking;
+  for (const auto& m : round.missions) ranking[m];
+  for (const auto& bid : round.bids) {
+    auto it = ranking.find(bid.mission);
+    if (it != ranking.end()) it->second.push_back(bid);
+  }
+  for (auto& [mission, bids] : ranking) std::stable_sort(bids.begin(), bids.end(), better_bid);
+  return ranking;
+}
+
+class ContractNetAllocator final : public Allocator {
+public:
+  std::string_view name() const override { return "contract_net"; }
+  Ranking rank(const AuctionRound& round) const override { return bids_by_mission(round); }
+};
+
+class JointAllocator final : public Allocator {
+public:
+  explicit JointAllocator(AllocatorOptions options) : options_(options) {}
+  std::string_view name() const override { return "joint"; }
+
+  Ranking rank(const AuctionRound& round) const override {
+    Ranking ranking = bids_by_mission(round);
+    std::vector<std::string> missions, bidders;
+    for (const auto& [mission, bids] : ranking)
+      if (!bids.empty()) missions.push_back(mission);
+    {
+      std::set<std::string> seen;
+      for (const auto& mission : missions)
+        for (const auto& bid : ranking[mission])
+          if (seen.insert(bid.bidder).second) bidders.push_back(bid.bidder);
+    }
+    if (missions.empty()) return ranking;
+
+    // Rows are the smaller side so that every row gets a column.
+    const bool missions_are_rows = missions.size() <= bidders.size();
+    const std::size_t rows = missions_are_rows ? missions.size() : bidders.size();
+    const std::size_t cols = missions_are_rows ? bidders.size() : missions.size();
+    auto waited = [&](const std::string& mission) {
+      auto w = round.waiting.find(mission);
+      return w == round.waiting.end() ? 0.0 : w->second;
+    };
+    double max_price = 0.0, max_bonus = 0.0;
+    for (const auto& bid : round.bids) max_price = std::max(max_price, bid.price);
+    for (const auto& m : missions) max_bonus = std::max(max_bonus, options_.aging * waited(m));
+    max_price += max_bonus;
+    // A missing bid costs more than any assignment of real bids: cardinality first.
+    const double missing = (max_price + 1.0) * static_cast<double>(rows + 1) * 4.0;
+    std::vector<double> cost(rows * cols, missing);
+    std::vector<std::vector<const Bid*>> bid_at(missions.size(), std::vector<const Bid*>(bidders.size(), nullptr));
+    for (std::size_t m = 0; m < missions.size(); ++m) {
+      for (const auto& bid : ranking[missions[m]]) {
+        const std::size_t b = static_cast<std::size_t>(
+          std::find(bidders.begin(), bidders.end(), bid.bidder) - bidders.begin());
+        if (bid_at[m][b] && !better_bid(bid, *bid_at[m][b])) continue;
+        bid_at[m][b] = &bid;
+        // Ties between equal prices go to the earliest bid.
+        const double c = bid.price + max_bonus - options_.aging * waited(missions[m]) +
+                         1e-9 * static_cast<double>(bid.arrival);
+        if (missions_are_rows) cost[m * cols + b] = c;
+        else cost[b * cols + m] = c;
+      }
+    }
+    const auto assigned = min_cost_assignment(cost, rows, cols);
+
+    std::map<std::string, std::string> winner;  // mission -> bidder
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::size_t m = missions_are_rows ? r : assigned[r];
+      const std::size_t b = missions_are_rows ? assigned[r] : r;
+      if (bid_at[m][b]) winner[missions[m]] = bidders[b];
+    }
+    std::set<std::string> taken;
+    for (const auto& [mission, bidder] : winner) taken.insert(bidder);
+    for (auto& [mission, bids] : ranking) {
+      auto w = winner.find(mission);
+      // Its own winner first, then the bidders no other mission of the round holds.
+      std::vector<Bid> ordered;
+      for (const auto& bid : bids)
+        if (w != winner.end() && bid.bidder == w->second) ordered.push_back(bid);
+      for (const auto& bid : bids)
+        if (!taken.count(bid.bidder)) ordered.push_back(bid);
+      bids = std::move(ordered);
+    }
+    return ranking;
+  }
+
+private:
+  AllocatorOptions options_;
+};
+
+} // namespace
+
+std::unique_ptr<Allocator> make_allocator(std::string_view name, AllocatorOptions options) {
+  if (name == "contract_net") return std::make_unique<ContractNetAllocator>();
+  if (name == "joint") return std::make_unique<JointAllocator>(options);
+  throw std::invalid_argument("unknown allocator '" + std::string{name} + "' (known: contract_net, joint)");
+}
+
+std::vector<std::string> allocator_names() { return {"contract_net", "joint"}; }
+
+} // namespace hemuro::planning

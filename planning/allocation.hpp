@@ -1,0 +1,60 @@
+#pragma once
+// Allocation policies: how a mission owner turns the bids of one auction
+// round into an ordered list of candidates per mission. The owner awards the
+// first candidate and falls back to the next when one declines. Pure.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hemuro::planning {
+
+struct Bid {
+  std::string mission;
+  std::string bidder;
+  double price = 0.0;
+  double energy = 0.0;       // [battery %] estimated
+  double duration = 0.0;     // [s] estimated
+  std::uint64_t arrival = 0; // order of arrival at the owner: lower is earlier
+};
+
+// The missions whose bidding windows closed together, and all their bids.
+struct AuctionRound {
+  std::vector<std::string> missions;
+  std::vector<Bid> bids;
+  std::map<std::string, double> waiting;  // [s] since each mission was first offered (absent: 0)
+};
+
+struct AllocatorOptions {
+  double aging = 0.1;  // joint: price units a mission gains per second it has waited, so that none starves
+};
+
+// mission -> candidates, best first (missions without bids map to an empty list).
+using Ranking = std::map<std::string, std::vector<Bid>>;
+
+class Allocator {
+public:
+  virtual ~Allocator() = default;
+  virtual std::string_view name() const = 0;
+  virtual Ranking rank(const AuctionRound& round) const = 0;
+};
+
+// "contract_net": the thesis's rule, each mission on its own: lowest price
+//   first, ties to the earliest bid.
+// "joint": the missions of a round together: an assignment of at most one
+//   mission per robot that first maximises the number of missions assigned,
+//   then minimises the sum of (price - aging * waiting time) (Hungarian
+//   method), so that cheap new missions do not starve old ones; each mission's list
+//   starts with its assigned robot, then by price the bidders that no other
+//   mission of the round was assigned (never a robot that is about to be
+//   busy). Solves the thesis's mission1/mission2 example.
+std::unique_ptr<Allocator> make_allocator(std::string_view name, AllocatorOptions options = {}); // throws std::invalid_argument
+std::vector<std::string> allocator_names();
+
+// Bids ordered by (price, arrival): the thesis's winner selection.
+bool better_bid(const Bid& a, const Bid& b);
+
+} // namespace hemuro::planning

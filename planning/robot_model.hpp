@@ -1,0 +1,54 @@
+#pragma once
+// A robot model as declared in its model file (models/*.yaml): what it is, how
+// it moves, its battery, its atomic tasks and the decomposable tasks it can do.
+// Loaded once, shared read-only by every robot of the model.
+
+#include "planning/atomic_task.hpp"
+#include "planning/category.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hemuro::planning {
+
+struct MotionSpec {
+  std::string drive = "unicycle";  // unicycle | differential | skid_steer | quadrotor
+  double max_speed = 1.0;          // [m/s] controller limit during execution
+  double max_accel = 1.0;          // [m/s^2]
+  double max_yaw_rate = 1.5;       // [rad/s]
+  double arrival_tolerance = 0.1;  // [m]
+  double radius = 0.25;            // [m] footprint radius for planning (from the URDF when given)
+  double height = 0.3;             // [m]
+  double climb_rate = 0.5;         // [m/s] quadrotor only
+  double cruise_altitude = 1.5;    // [m] quadrotor only
+};
+
+struct BatterySpec {
+  double capacity = 84.0;        // [Wh] informative; costs are in battery %
+  double charge_rate = 3.57;     // [%/s] when docked at a spot that can supply it
+  double airborne_drain = 0.0;   // [%/s] while airborne (UAV: 100 % / 300 s)
+};
+
+// A decomposable task (thesis Definition 3.4.8): an ordered sequence of atomic
+// task names, with repeated groups already unrolled.
+struct DecompositionSpec {
+  std::string task;                // e.g. "inspectArea"
+  std::vector<std::string> steps;  // atomic task names, in order
+  bool starts_airborne = false;    // run from the air (emergencyLanding); otherwise from the ground
+};
+
+struct RobotModel {
+  std::string name;                                  // e.g. "rosbot2"
+  std::string source_file;                           // the model file it came from
+  Category category = Category::ugv;
+  MotionSpec motion;
+  BatterySpec battery;
+  std::string urdf;                                  // URDF path, resolved against the model file; "" = none
+  std::map<std::string, AtomicTaskSpec> atomic_tasks;    // by name
+  std::map<std::string, DecompositionSpec> tasks;        // decomposable tasks by name
+
+  bool can_do(const std::string& task) const { return tasks.count(task) != 0; }
+};
+
+} // namespace hemuro::planning

@@ -1,0 +1,108 @@
+#pragma once
+// The directory replaces the original's UDP broadcast: who is there, what
+// they are, where they are and how they are doing.
+//
+//   robot   --RegisterRobot------> directory   reply true, or false when the name is taken by a live agent
+//   station --RegisterStation----> directory   reply true / false
+//   robot   --AgentStatus--------> directory   every status period (1 s): status, pose, battery, mission
+//   owner   --FindRobots---------> directory   reply RobotEntries: alive and not in failure, by category
+//   robot   --FindStations-------> directory   reply StationEntries
+//   anyone  --DirectorySnapshot--> directory   reply the latest status of every robot (dashboard, reports)
+//   supervisor --LastStatus-------> directory   reply the last status of a robot, also of one that went down
+//                                               (empty when never seen): a restarted agent resumes from it
+// The directory monitors everything registered and drops what goes down.
+// Requesters bound every request with a timeout.
+
+#include "protocols/charging.hpp"
+#include "protocols/robot.hpp"
+
+namespace hemuro::proto {
+
+struct RobotEntry {
+  std::string name;
+  Category category = Category::ugv;
+  std::string model;
+  RobotPublic robot;
+};
+
+struct StationEntry {
+  std::string name;
+  Position position;
+  ChargingStation station;
+};
+
+struct RegisterRobot {
+  RobotEntry entry;
+};
+
+struct RegisterStation {
+  StationEntry entry;
+};
+
+struct AgentStatus {
+  std::string name;
+  RobotStatus status = RobotStatus::available;
+  Position position;
+  double yaw = 0.0;
+  double battery = 0.0;     // [%]
+  std::string mission;      // "" when none
+  double time = 0.0;        // [s] simulated, when the robot reported it
+};
+
+struct FindRobots {
+  std::vector<Category> categories;  // empty: every category
+};
+
+struct FindStations {};
+
+struct DirectorySnapshot {};
+
+struct LastStatus {
+  std::string name;
+};
+
+using Directory = caf::typed_actor<
+  caf::replies_to<RegisterRobot>::with<bool>, caf::replies_to<RegisterStation>::with<bool>,
+  caf::reacts_to<AgentStatus>, caf::replies_to<FindRobots>::with<std::vector<RobotEntry>>,
+  caf::replies_to<FindStations>::with<std::vector<StationEntry>>,
+  caf::replies_to<DirectorySnapshot>::with<std::vector<AgentStatus>>,
+  caf::replies_to<LastStatus>::with<std::vector<AgentStatus>>>;
+
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, RobotEntry& x) {
+  return f(caf::meta::type_name("RobotEntry"), x.name, x.category, x.model, x.robot);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, StationEntry& x) {
+  return f(caf::meta::type_name("StationEntry"), x.name, x.position, x.station);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, RegisterRobot& x) {
+  return f(caf::meta::type_name("RegisterRobot"), x.entry);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, RegisterStation& x) {
+  return f(caf::meta::type_name("RegisterStation"), x.entry);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, AgentStatus& x) {
+  return f(caf::meta::type_name("AgentStatus"), x.name, x.status, x.position, x.yaw, x.battery, x.mission, x.time);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, FindRobots& x) {
+  return f(caf::meta::type_name("FindRobots"), x.categories);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, FindStations&) {
+  return f(caf::meta::type_name("FindStations"));
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, DirectorySnapshot&) {
+  return f(caf::meta::type_name("DirectorySnapshot"));
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, LastStatus& x) {
+  return f(caf::meta::type_name("LastStatus"), x.name);
+}
+
+} // namespace hemuro::proto

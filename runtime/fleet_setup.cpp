@@ -1,0 +1,88 @@
+#include "runtime/fleet_setup.hpp"
+
+#include "physics/world.hpp"
+
+#include <map>
+
+namespace hemuro::runtime {
+
+namespace {
+
+proto::MissionOffer offer_of(const config::MissionSpec& m) {
+  proto::MissionOffer o;
+  o.mission = m.id;
+  o.task = m.task;
+  for (const auto& g : m.goals) o.goals.push_back({g.name, g.value});
+  o.deadline = m.deadline;
+  o.categories = m.categories;
+  o.models = m.models;
+  return o;
+}
+
+} // namespace
+
+actors::FleetConfig make_fleet_config(const PreparedRun& run) {
+  const config::Scenario& s = run.scenario;
+  actors::FleetConfig fleet;
+  for (const auto& st : s.stations) {
+    actors::StationConfig c;
+    c.name = st.name;
+    c.position = st.position.value;
+    c.fixed_cost = st.fixed_cost;
+    for (const auto& spot : st.spots) c.spots.push_back(spot.spec);
+    c.arrival_margin = s.battery.arrival_margin;
+    c.charge_tick = s.battery.charge_tick;
+    fleet.stations.push_back(std::move(c));
+  }
+  for (const auto& r : s.robots) {
+    const auto& model = run.models.at(r.model);
+    actors::RobotAgentConfig c;
+    c.robot = actors::RobotIdentity{r.name, model, r.base ? r.base->value : r.start.value};
+    c.initial.name = r.name;
+    c.initial.model = model->name;
+    c.initial.category = model->category;
+    c.initial.position = r.start.value;
+    c.initial.yaw = r.yaw;
+    c.initial.battery = r.battery;
+    c.bid = planning::BidParams{s.auction.alpha, s.auction.battery_reserve, s.battery.low_threshold};
+    c.bid_latency_min = s.auction.bid_latency_min;
+    c.bid_latency_max = s.auction.bid_latency_max;
+    c.bid_window = s.auction.bid_window;
+    c.award_window = s.auction.award_window;
+    c.battery_rule = planning::BatteryRule{s.battery.low_threshold};
+    c.battery_check_period = s.battery.check_period;
+    c.charge_bid_window = s.battery.charge_bid_window;
+    c.charge_award_window = s.battery.charge_award_window;
+    c.status_period = s.status_period;
+    c.speed_noise = s.noise.speed;
+    c.duration_noise = s.noise.duration;
+    fleet.robots.push_back(std::move(c));
+  }
+  std::shared_ptr<const planning::Allocator> allocator =
+    planning::make_allocator(s.auction.allocator, planning::AllocatorOptions{s.auction.aging});
+  std::map<std::string, actors::OwnerConfig> owners;
+  for (const auto& m : s.missions) {
+    auto& o = owners[m.owner];
+    o.name = m.owner;
+    o.allocator = allocator;
+    o.auction = actors::AuctionSettings{s.auction.bid_window, s.auction.award_window, s.auction.reoffer_interval,
+                                        s.auction.max_reallocations, s.auction.watchdog_grace};
+    o.missions.push_back(actors::OwnedMission{offer_of(m), m.offer_at, m.assign, m.emergency, m.expires_at});
+  }
+  for (auto& [name, o] : owners) fleet.owners.push_back(std::move(o));
+  return fleet;
+}
+
+std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run) {
+  std::shared_ptr<physics::World> world =
+    run.backend == "bullet" ? physics::make_bullet_world(run.world) : physics::make_kinematic_world(run.world);
+  for (const auto& r : run.scenario.robots) {
+    physics::Pose start;
+    start.position = {r.start.value.x, r.start.value.y, r.start.value.z};
+    start.yaw = r.yaw;
+    world->add_robot(r.name, run.bodies.at(r.model), start);
+  }
+  return world;
+}
+
+} // namespace hemuro::runtime

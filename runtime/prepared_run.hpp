@@ -1,0 +1,31 @@
+#pragma once
+// Everything a run needs, loaded and checked once: the scenario, its robot
+// models, the static world and the robots' bodies. `hemuro check` stops here;
+// `hemuro run` and the benchmarks go on to run it, any number of times.
+
+#include "config/scenario.hpp"
+#include "physics/body.hpp"
+#include "physics/static_world.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace hemuro::runtime {
+
+struct PreparedRun {
+  config::Scenario scenario;                                                // positions resolved
+  std::shared_ptr<const physics::StaticWorld> world;
+  std::string backend;                                                      // "kinematic" or "bullet"
+  std::map<std::string, std::shared_ptr<const planning::RobotModel>> models; // by model name
+  std::map<std::string, physics::BodySpec> bodies;                          // by model name
+};
+
+// Loads and checks `scenario_file`, its model files, URDFs and world. Throws
+// config::ConfigError naming the file (the scenario, a model file) and the entry.
+PreparedRun prepare_run(const std::string& scenario_file);
+
+// The same for a scenario already parsed (benchmarks build scenarios in code).
+PreparedRun prepare_run(config::Scenario scenario);
+
+} // namespace hemuro::runtime

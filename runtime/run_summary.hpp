@@ -1,0 +1,51 @@
+#pragma once
+// The figures of one run, as written to summary.json.
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace hemuro::runtime {
+
+struct RobotFigures {
+  std::size_t missions_completed = 0;
+  double distance_m = 0.0;        // driven or flown
+  double airborne_s = 0.0;
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string allocator;
+  std::string backend;
+  double realtime_requested = 0.0;  // 0: virtual time
+  std::string end_reason;           // all_missions_done | max_time | stalled
+
+  std::size_t missions_declared = 0;
+  std::size_t missions_offered = 0;
+  std::size_t missions_completed = 0;
+  std::size_t missions_failed = 0;
+  std::size_t missions_lost = 0;        // never finished and no owner holds them any more
+  std::size_t missions_unfinished = 0;  // still held by a live owner when the run stopped
+  std::uint64_t reallocations = 0;
+  std::map<std::string, std::uint64_t> reallocations_by_reason;
+
+  std::uint64_t charging_requests = 0;
+  std::uint64_t charging_granted = 0;
+  std::uint64_t charging_completed = 0;
+  std::uint64_t charging_aborted = 0;
+  std::uint64_t charging_no_offer = 0;
+
+  double makespan_s = 0.0;        // simulated: when the last mission completed or failed
+  double sim_end_s = 0.0;         // simulated: when the run stopped
+  double wall_s = 0.0;
+  double realtime_factor = 0.0;   // sim_end_s / wall_s
+
+  std::uint64_t messages = 0;     // between actors (an actor's own timers are not counted)
+  std::map<std::string, std::uint64_t> messages_by_receiver;
+  std::uint64_t collisions_robot_world = 0;
+  std::uint64_t collisions_robot_robot = 0;
+  std::map<std::string, RobotFigures> robots;
+};
+
+} // namespace hemuro::runtime

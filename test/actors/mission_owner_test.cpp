@@ -1,0 +1,157 @@
+// Contract-Net from the owner's side, against scripted robots, on the virtual
+// clock: winner selection, fallbacks, re-offers and every timeout.
+
+#include "actors/mission_owner.hpp"
+
+#include "fakes.hpp"
+#include "virtual_run.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace hemuro;
+using namespace hemuro::testing;
+using Script = FakeRobotScript;
+
+namespace {
+
+actors::OwnedMission mission(std::string id, double deadline = 50.0, double at = 0.0) {
+  actors::OwnedMission m;
+  m.offer.mission = std::move(id);
+  m.offer.task = "inspectPlace";
+  m.offer.goals = {{"B", {10, 0, 0}}};
+  m.offer.deadline = deadline;
+  m.offer_at = at;
+  return m;
+}
+
+struct OwnerTest : ::testing::Test {
+  VirtualRun run;
+  Journal journal = std::make_shared<std::vector<Received>>();
+
+  proto::RobotPublic robot(Script s) {
+    return run.keep(spawn_fake_robot(run.sys(), std::move(s), run.env.services.directory, run.origin(), journal));
+  }
+
+  void owner(std::vector<actors::OwnedMission> missions, std::string allocator = "contract_net", int max_realloc = 20) {
+    actors::OwnerConfig cfg;
+    cfg.name = "Owner";
+    cfg.missions = std::move(missions);
+    cfg.auction.max_reallocations = max_realloc;
+    cfg.allocator = planning::make_allocator(allocator);
+    run.keep(actors::spawn_mission_owner(run.sys(), run.env, cfg));
+  }
+
+  const actors::MissionRow& row(const std::string& id) { return run.record->missions.at(id); }
+};
+
+} // namespace
+
+TEST_F(OwnerTest, LowestPriceWinsAfterTheBidWindowAndTheOthersAreRejected) {
+  robot({.name = "A", .price = 2.0});
+  robot({.name = "B", .price = 1.0});
+  owner({mission("M1")});
+  run.run_until(4.9);
+  EXPECT_EQ(count(journal, "cfp M1 #1"), 2);
+  EXPECT_EQ(count(journal, "accept M1 #1"), 0) << "nothing is awarded before the 5 s bid window closes";
+  run.run_until(20);
+  EXPECT_DOUBLE_EQ(first_time(journal, "accept M1 #1"), 5.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "start M1 #1"), 5.0);
+  EXPECT_EQ(count(journal, "reject M1 #1"), 1);
+  EXPECT_EQ(row("M1").status, "Complete");
+  EXPECT_EQ(row("M1").executor, "B");
+  EXPECT_DOUBLE_EQ(row("M1").finished, 6.0) << "B reports done 1 s after its start";
+}
+
+TEST_F(OwnerTest, TiesGoToTheEarliestBid) {
+  robot({.name = "Late", .price = 1.0, .latency = 0.2});
+  robot({.name = "Early", .price = 1.0, .latency = 0.1});
+  owner({mission("M1")});
+  run.run_until(20);
+  EXPECT_EQ(row("M1").executor, "Early");
+}
+
+TEST_F(OwnerTest, SilentWinnerLosesTheAwardAfterTheAwardWindow) {
+  robot({.name = "A", .price = 1.0, .on_accept = Script::OnAccept::ignore});
+  robot({.name = "B", .price = 2.0});
+  owner({mission("M1")});
+  run.run_until(20);
+  EXPECT_DOUBLE_EQ(first_time(journal, "accept M1 #1"), 5.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "start M1 #1"), 7.0) << "next best after the 2 s award window";
+  EXPECT_EQ(row("M1").executor, "B");
+}
+
+TEST_F(OwnerTest, RefusingWinnerFallsBackAtOnce) {
+  robot({.name = "A", .price = 1.0, .on_accept = Script::OnAccept::refuse});
+  robot({.name = "B", .price = 2.0});
+  owner({mission("M1")});
+  run.run_until(20);
+  EXPECT_DOUBLE_EQ(first_time(journal, "start M1 #1"), 5.0);
+  EXPECT_EQ(row("M1").executor, "B");
+}
+
+TEST_F(OwnerTest, NoBidderLeftMeansOfferedAgainAfterTheReofferInterval) {
+  robot({.name = "A", .price = 1.0, .on_accept = Script::OnAccept::ignore});
+  robot({.name = "B", .price = 2.0, .on_accept = Script::OnAccept::ignore});
+  owner({mission("M1")});
+  run.run_until(30);
+  // 5 s bids, 2 s for A, 2 s for B, then 5 s before the next offer.
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M1 #2"), 14.0);
+  EXPECT_EQ(row("M1").status, "Allocating");
+}
+
+TEST_F(OwnerTest, NoBidsAtAllMeansOfferedAgainEveryInterval) {
+  robot({.name = "A", .bids = false});
+  owner({mission("M1")});
+  run.run_until(21);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M1 #2"), 10.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M1 #3"), 20.0);
+  EXPECT_EQ(row("M1").auctions, 3u);
+}
+
+TEST_F(OwnerTest, SilentExecutorIsWithdrawnByTheWatchdogAndReauctioned) {
+  robot({.name = "A", .price = 1.0, .on_start = Script::OnStart::ignore});
+  owner({mission("M1", 50.0)});
+  run.run_until(70);
+  // Started at 5; deadline 50 s plus 10 s of grace.
+  EXPECT_DOUBLE_EQ(first_time(journal, "cancel M1 #1"), 65.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M1 #2"), 65.0);
+  ASSERT_EQ(row("M1").reasons.size(), 1u);
+  EXPECT_EQ(row("M1").reasons[0], "owner_timeout");
+}
+
+TEST_F(OwnerTest, ReportedFailureIsReauctionedUntilTheLimitThenFailed) {
+  robot({.name = "A", .price = 1.0, .on_start = Script::OnStart::fail});
+  owner({mission("M1")}, "contract_net", 2);
+  run.run_until(100);
+  const auto& r = row("M1");
+  EXPECT_EQ(r.status, "Failed");
+  EXPECT_EQ(r.reallocations, 3);
+  EXPECT_EQ(r.reasons, (std::vector<std::string>{"low_battery", "low_battery", "low_battery", "gave_up:low_battery"}));
+  EXPECT_EQ(run.record->reallocations_by_reason.at("low_battery"), 3u);
+  EXPECT_EQ(run.record->failed, 1u);
+}
+
+TEST_F(OwnerTest, ExecutorThatGoesDownIsReplaced) {
+  auto a = robot({.name = "A", .price = 1.0, .on_start = Script::OnStart::ignore});
+  robot({.name = "B", .price = 2.0});
+  owner({mission("M1")});
+  run.run_until(6);
+  ASSERT_DOUBLE_EQ(first_time(journal, "start M1 #1"), 5.0);
+  caf::anon_send_exit(a, caf::exit_reason::kill);
+  run.run_until(30);
+  ASSERT_EQ(row("M1").reasons.size(), 1u);
+  EXPECT_EQ(row("M1").reasons[0], "executor_lost");
+  EXPECT_EQ(row("M1").status, "Complete");
+  EXPECT_EQ(row("M1").executor, "B");
+}
+
+TEST_F(OwnerTest, MissionsOfferedTogetherShareOneRound) {
+  robot({.name = "A", .price = 1.0});
+  owner({mission("M1"), mission("M2"), mission("M3", 50.0, 3.0)});
+  run.run_until(4);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M1 #1"), 0.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M2 #1"), 0.0);
+  EXPECT_DOUBLE_EQ(first_time(journal, "cfp M3 #1"), 3.0) << "offered at its own time";
+  run.run_until(60);
+  EXPECT_EQ(run.record->completed, 3u) << "one robot does all three, one after the other";
+}

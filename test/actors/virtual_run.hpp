@@ -1,0 +1,91 @@
+#pragma once
+// A deterministic actor system on CAF's virtual clock for actor tests: the
+// services (logger, directory, world) and helpers to advance simulated time.
+
+#include "actors/directory.hpp"
+#include "actors/logger.hpp"
+#include "actors/world_actor.hpp"
+#include "physics/world.hpp"
+#include "protocols/registry.hpp"
+
+#include <caf/actor_system.hpp>
+#include <caf/actor_system_config.hpp>
+#include <caf/scheduler/test_coordinator.hpp>
+#include <caf/send.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace hemuro::testing {
+
+inline caf::actor_system_config& virtual_config(caf::actor_system_config& cfg) {
+  proto::register_protocols(cfg);
+  cfg.set("scheduler.policy", caf::atom("testing"));
+  return cfg;
+}
+
+class VirtualRun {
+public:
+  explicit VirtualRun(std::uint64_t seed = 1, std::shared_ptr<physics::World> world = nullptr)
+    : sys_(virtual_config(cfg_)), sched_(dynamic_cast<caf::scheduler::test_coordinator&>(sys_.scheduler())) {
+    auto run = std::make_shared<actors::RunContext>();
+    run->seed = seed;
+    run->origin = sys_.clock().now();
+    context_ = run;
+    record = std::make_shared<actors::RunRecord>();
+    env.run = context_;
+    env.services.logger = keep(actors::spawn_logger(sys_, env, {}, record));
+    env.services.directory = keep(actors::spawn_directory(sys_, env));
+    world_ = world ? world : physics::make_kinematic_world(physics::make_empty_world({}));
+    env.services.world = keep(actors::spawn_world_actor(sys_, env, {world_, 20.0, 1.0}));
+  }
+
+  ~VirtualRun() {
+    for (auto& h : handles_) caf::anon_send_exit(h, caf::exit_reason::user_shutdown);
+    sched_.run();
+  }
+
+  caf::actor_system& sys() { return sys_; }
+  physics::World& world() { return *world_; }
+  const actors::MessageCounters& counters() const { return *context_->counters; }
+
+  caf::actor_clock::time_point origin() const { return context_->origin; }
+
+  double now() const { return std::chrono::duration<double>(sched_.clock().now() - context_->origin).count(); }
+
+  // Runs every event due at or before simulated time t, then leaves the clock at t.
+  void run_until(double t) {
+    for (;;) {
+      sched_.run();
+      if (sched_.has_pending_timeout()) {
+        const double next = std::chrono::duration<double>(sched_.clock().schedule().begin()->first - context_->origin).count();
+        if (next <= t + 1e-9) {
+          sched_.trigger_timeout();
+          continue;
+        }
+      }
+      const auto step = std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(t - now()));
+      if (step.count() <= 0) return;
+      sched_.advance_time(step);
+    }
+  }
+
+  template <class Handle>
+  Handle keep(Handle h) {
+    handles_.push_back(caf::actor_cast<caf::actor>(h));
+    return h;
+  }
+
+  actors::Environment env;
+  std::shared_ptr<actors::RunRecord> record;
+
+private:
+  caf::actor_system_config cfg_;
+  caf::actor_system sys_;
+  caf::scheduler::test_coordinator& sched_;
+  std::shared_ptr<const actors::RunContext> context_;
+  std::shared_ptr<physics::World> world_;
+  std::vector<caf::actor> handles_;
+};
+
+} // namespace hemuro::testing

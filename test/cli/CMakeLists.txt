@@ -1,0 +1,36 @@
+# The hemuro command line, run as a user would: exit codes and messages.
+set(HEMURO_CLI $<TARGET_FILE:hemuro_cli>)
+set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
+
+function(hemuro_cli_test name)
+  cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+  if(C_FAILS)
+    # A non-zero exit whose message matches: both must hold.
+    add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120)
+  endif()
+  if(C_EXPECT)
+    set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
+  endif()
+endfunction()
+
+hemuro_cli_test(help ARGS --help EXPECT "run.*check.*check-model.*check-world")
+hemuro_cli_test(run_help ARGS run --help EXPECT "--realtime")
+hemuro_cli_test(check_empty ARGS check scenarios/empty.yaml EXPECT "empty.yaml: ok")
+hemuro_cli_test(run_empty ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_empty
+                EXPECT "4 offered, 4 completed, 0 failed, 0 lost")
+hemuro_cli_test(missing_scenario FAILS ARGS check no/such/scenario.yaml EXPECT "no/such/scenario.yaml: no such file")
+hemuro_cli_test(malformed_yaml FAILS ARGS check ${FIXTURES}/malformed.yaml EXPECT "malformed.yaml:[0-9]+: malformed YAML")
+hemuro_cli_test(unknown_task FAILS ARGS check ${FIXTURES}/unknown_task.yaml
+                EXPECT "unknown_task.yaml:4: missions\\[1\\].task: no robot in this scenario can do task 'flyToTheMoon'")
+hemuro_cli_test(unknown_model FAILS ARGS run ${FIXTURES}/unknown_model.yaml
+                EXPECT "robots\\[1\\].model: unknown model 'hovercraft'")
+hemuro_cli_test(bad_decomposition FAILS ARGS check ${FIXTURES}/bad_decomposition.yaml
+                EXPECT "bad_flight_model.yaml:[0-9]+: tasks.checkPosition: task 'checkPosition' step 2 'goTo' flies before takeOff")
+hemuro_cli_test(negative_deadline FAILS ARGS check ${FIXTURES}/negative_deadline.yaml
+                EXPECT "missions\\[0\\].deadline: must be > 0 \\(got -5\\)")
+hemuro_cli_test(unknown_position FAILS ARGS run ${FIXTURES}/unknown_position.yaml
+                EXPECT "missions\\[1\\].goals\\[0\\]: unknown position 'Room99'")
+hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a factor > 0")

@@ -1,0 +1,156 @@
+// Unit tests of the pieces the Bullet backend moves robots with: the drive
+// controller, the path follower, traffic conflicts, the flight planner.
+
+#include "physics/drive_controller.hpp"
+#include "physics/flight_planner.hpp"
+#include "physics/path_follower.hpp"
+#include "physics/traffic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace hemuro::physics {
+namespace {
+
+DriveLimits differential_limits() {
+  DriveLimits limits;
+  limits.max_speed = 0.5;
+  limits.max_accel = 1.0;
+  limits.max_yaw_rate = 1.5;
+  return limits;
+}
+
+TEST(DriveController, DifferentialDriveRespectsItsLimits) {
+  const DriveLimits limits = differential_limits();
+  Pose pose;
+  DriveVelocity velocity;
+  double previous = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    velocity = drive_towards(DriveKind::differential, limits, 1.0, pose, velocity, {Vec2(5, 1), 5.0}, 0.05);
+    EXPECT_LE(velocity.linear, limits.max_speed + 1e-12);
+    EXPECT_LE(std::abs(velocity.angular), limits.max_yaw_rate + 1e-12);
+    EXPECT_LE(velocity.linear - previous, limits.max_accel * 0.05 + 1e-12);
+    previous = velocity.linear;
+    integrate_drive(pose, velocity, 0.05);
+  }
+  EXPECT_NEAR(velocity.linear, 0.5, 0.01); // at full speed, less the cosine of a small heading error
+}
+
+TEST(DriveController, TurnsInPlaceBeforeDrivingToAPointBehind) {
+  const DriveLimits limits = differential_limits();
+  Pose pose;
+  const DriveVelocity velocity = drive_towards(DriveKind::skid_steer, limits, 1.0, pose, {}, {Vec2(-2, 0.1), 2.0}, 0.05);
+  EXPECT_DOUBLE_EQ(velocity.linear, 0.0);
+  EXPECT_NEAR(std::abs(velocity.angular), limits.max_yaw_rate, 1e-12);
+}
+
+TEST(DriveController, StopsAtTheStopPointWithoutOvershooting) {
+  const DriveLimits limits = differential_limits();
+  Pose pose;
+  DriveVelocity velocity{0.5, 0.0};
+  for (int i = 0; i < 200; ++i) {
+    const double left = 2.0 - pose.position.x();
+    velocity = drive_towards(DriveKind::differential, limits, 1.0, pose, velocity, {Vec2(3, 0), left}, 0.05);
+    integrate_drive(pose, velocity, 0.05);
+  }
+  EXPECT_LE(pose.position.x(), 2.0 + 1e-9);
+  EXPECT_GT(pose.position.x(), 1.97);
+}
+
+TEST(DriveController, IntegratesArcsExactly) {
+  Pose pose;
+  integrate_drive(pose, {1.0, std::numbers::pi / 2}, 1.0); // a quarter circle of radius 2/pi
+  EXPECT_NEAR(pose.position.x(), 2.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(pose.position.y(), 2.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(pose.yaw, std::numbers::pi / 2, 1e-12);
+}
+
+TEST(PathFollower, StopsAtSharpCornersAndNeverGoesBackwards) {
+  PathFollower follower;
+  follower.start({Vec2(0, 0), Vec2(2, 0), Vec2(2, 2)});
+  EXPECT_DOUBLE_EQ(follower.length(), 4.0);
+  PathGuidance guidance = follower.update(Vec2(0.5, 0.05), 0.4);
+  EXPECT_NEAR(guidance.distance_to_stop, 1.5, 1e-9); // the 90 degree corner is a stop
+  EXPECT_NEAR(guidance.aim.x(), 0.9, 1e-9);
+  EXPECT_NEAR(guidance.remaining, 3.5, 1e-9);
+  guidance = follower.update(Vec2(1.9, 0.0), 0.4);
+  EXPECT_NEAR(guidance.aim.x(), 2.0, 1e-9); // the look-ahead does not pass the corner
+  EXPECT_NEAR(guidance.aim.y(), 0.0, 1e-9);
+  guidance = follower.update(Vec2(1.99, 0.0), 0.4);
+  EXPECT_NEAR(guidance.aim.y(), 0.4, 0.02); // corner reached: on to the next leg
+  guidance = follower.update(Vec2(0.0, 0.0), 0.4);
+  EXPECT_GT(follower.progress(), 1.9);     // progress never decreases
+}
+
+TEST(Traffic, CrossingRobotsSeeTheConflictAndOneGivesWay) {
+  PathFollower east, north;
+  east.start({Vec2(-6, 0), Vec2(6, 0)});
+  north.start({Vec2(0, -6), Vec2(0, 6)});
+  TrafficAgent a, b;
+  a.position = Vec2(-1.5, 0);
+  b.position = Vec2(0, -1.5);
+  a.radius = b.radius = 0.2;
+  a.has_path = a.driving = b.has_path = b.driving = true;
+  east.update(a.position, 0.4);
+  north.update(b.position, 0.4);
+  set_trail(a, east, 1.3);
+  set_trail(b, north, 1.3);
+  const double arc_a = conflict_arc(a, b, true, 0.15);
+  const double arc_b = conflict_arc(b, a, true, 0.15);
+  ASSERT_TRUE(std::isfinite(arc_a));
+  EXPECT_NEAR(arc_a, arc_b, 1e-9);
+  EXPECT_LT(arc_a, 1.3);
+  EXPECT_NE(gives_way(0, 1, arc_a, arc_b), gives_way(1, 0, arc_b, arc_a)); // exactly one gives way
+  EXPECT_TRUE(gives_way(1, 0, arc_b, arc_a));
+  // Far apart, there is no conflict.
+  b.position = Vec2(0, -5);
+  north.update(b.position, 0.4);
+  set_trail(b, north, 1.3);
+  EXPECT_TRUE(std::isinf(conflict_arc(a, b, true, 0.15)));
+}
+
+TEST(Traffic, GuardStopsFootprintsFromOverlapping) {
+  std::vector<TrafficAgent> agents(2);
+  agents[0].position = Vec2(0, 0);
+  agents[1].position = Vec2(0.5, 0);
+  agents[0].radius = agents[1].radius = 0.24;
+  EXPECT_EQ(move_blocker(agents, 0, Vec2(0.05, 0), 0.02), 1u); // 0.45 < 0.5: blocked
+  EXPECT_EQ(move_blocker(agents, 0, Vec2(-0.05, 0), 0.02), kNoRobot); // moving away is free
+  agents[1].on_ground = false; // flying over
+  EXPECT_EQ(move_blocker(agents, 0, Vec2(0.05, 0), 0.02), kNoRobot);
+}
+
+// A wall 2 m high across x = 5 (y anywhere), nothing else: free unless a segment crosses it below 2 m + 0.3 m.
+class WallSpace final : public FlightSpace {
+public:
+  double free_fraction(const Vec3& from, const Vec3& to) const override {
+    const double reach = 0.3; // the sweep's radius
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const Vec3 p = from + t * (to - from);
+      if (std::abs(p.x() - 5.0) < 0.05 + reach && p.z() < 2.0 + reach) return t;
+    }
+    return 1.0;
+  }
+};
+
+TEST(FlightPlanner, ClimbsOverAWallAndComesBackDown) {
+  const FlightPlan plan = plan_flight(WallSpace(), Vec3(0, 0, 1.5), Vec2(10, 0));
+  ASSERT_TRUE(plan.ok) << plan.reason;
+  EXPECT_GE(plan.peak, 2.3 - 1e-9);
+  EXPECT_LT(plan.peak, 2.5);
+  EXPECT_EQ(plan.waypoints.back(), Vec3(10, 0, 1.5));
+  // Horizontal 10 m, up and down again by the climb.
+  EXPECT_NEAR(plan.length, 10.0 + 2.0 * (plan.peak - 1.5), 1e-9);
+  for (const Vec3& w : plan.waypoints) EXPECT_TRUE(std::abs(w.x() - 5.0) > 0.35 || w.z() >= 2.3 - 1e-9);
+
+  const FlightPlan clear = plan_flight(WallSpace(), Vec3(0, 0, 2.5), Vec2(10, 0));
+  ASSERT_TRUE(clear.ok);
+  EXPECT_EQ(clear.waypoints.size(), 1u);
+  EXPECT_DOUBLE_EQ(clear.length, 10.0);
+}
+
+} // namespace
+} // namespace hemuro::physics

@@ -1,0 +1,100 @@
+#include "physics/load_error.hpp"
+#include "physics/uri_resolver.hpp"
+
+#include "asset_test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace hemuro::physics {
+namespace {
+
+using test::ScratchDir;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+class UriResolverTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir.write("ws/src/robot_pkg/meshes/base.stl", "x");
+    dir.write("overlay/robot_pkg/urdf/robot.urdf", "x");
+    dir.write("models/shelf/model.sdf", "x");
+    dir.write("models/shelf/meshes/shelf.dae", "x");
+    dir.write("other_models/crate/model.sdf", "x");
+    dir.write("world/meshes/floor.obj", "x");
+    dir.write("world/world.sdf", "x");
+  }
+  ScratchDir dir;
+};
+
+TEST_F(UriResolverTest, PackageFromAParentDirectory) {
+  UriResolver r({{dir.path() / "ws" / "src"}, {}});
+  EXPECT_EQ(r.resolve("package://robot_pkg/meshes/base.stl", dir.path() / "a.urdf", "link 'x'"),
+            (dir.path() / "ws/src/robot_pkg/meshes/base.stl").lexically_normal());
+}
+
+TEST_F(UriResolverTest, PackageFromADirectoryNamedLikeThePackage) {
+  UriResolver r({{dir.path() / "ws" / "src" / "robot_pkg/"}, {}});
+  EXPECT_EQ(r.resolve("package://robot_pkg/meshes/base.stl", dir.path() / "a.urdf", ""),
+            (dir.path() / "ws/src/robot_pkg/meshes/base.stl").lexically_normal());
+}
+
+TEST_F(UriResolverTest, PackageSearchesEveryDirectoryServingIt) {
+  UriResolver r({{dir.path() / "ws" / "src", dir.path() / "overlay"}, {}});
+  EXPECT_EQ(r.resolve("package://robot_pkg/urdf/robot.urdf", dir.path() / "a.urdf", ""),
+            (dir.path() / "overlay/robot_pkg/urdf/robot.urdf").lexically_normal());
+}
+
+TEST_F(UriResolverTest, ModelUrisFollowTheGazeboModelPath) {
+  UriResolver r({{}, {dir.path() / "other_models", dir.path() / "models"}});
+  EXPECT_EQ(r.resolve("model://shelf/meshes/shelf.dae", dir.path() / "w.sdf", ""),
+            (dir.path() / "models/shelf/meshes/shelf.dae").lexically_normal());
+  EXPECT_EQ(r.resolve("model://crate", dir.path() / "w.sdf", ""), (dir.path() / "other_models/crate").lexically_normal());
+}
+
+TEST_F(UriResolverTest, RelativeAndFileUrisAreRelativeToTheReferencingFile) {
+  UriResolver r({});
+  const fs::path world = dir.path() / "world" / "world.sdf";
+  const fs::path floor = (dir.path() / "world/meshes/floor.obj").lexically_normal();
+  EXPECT_EQ(r.resolve("meshes/floor.obj", world, ""), floor);
+  EXPECT_EQ(r.resolve("file://meshes/floor.obj", world, ""), floor);
+  EXPECT_EQ(r.resolve("file://" + floor.string(), dir.path() / "elsewhere.sdf", ""), floor);
+  EXPECT_EQ(r.resolve(floor.string(), dir.path() / "elsewhere.sdf", ""), floor);
+}
+
+TEST_F(UriResolverTest, UnknownPackageNamesFileElementUriAndDirectories) {
+  UriResolver r({{dir.path() / "ws" / "src", dir.path() / "overlay"}, {}});
+  try {
+    r.resolve("package://no_such_pkg/meshes/base.stl", "robots/a.urdf", "link 'base' / collision 0 / mesh");
+    FAIL() << "no LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "robots/a.urdf");
+    EXPECT_EQ(e.element(), "link 'base' / collision 0 / mesh");
+    EXPECT_THAT(e.message(), HasSubstr("unknown package 'no_such_pkg'"));
+    EXPECT_THAT(e.message(), HasSubstr("package://no_such_pkg/meshes/base.stl"));
+    EXPECT_THAT(e.message(), HasSubstr((dir.path() / "ws" / "src").string()));
+    EXPECT_THAT(e.message(), HasSubstr((dir.path() / "overlay").string()));
+  }
+}
+
+TEST_F(UriResolverTest, MissingFileInAKnownPackageSaysWhereItLooked) {
+  UriResolver r({{dir.path() / "ws" / "src"}, {}});
+  const auto result = r.try_resolve("package://robot_pkg/meshes/missing.stl", dir.path() / "a.urdf");
+  EXPECT_FALSE(result.ok());
+  EXPECT_THAT(result.error, HasSubstr("no file 'meshes/missing.stl' in package 'robot_pkg'"));
+  EXPECT_THAT(result.error, HasSubstr((dir.path() / "ws/src/robot_pkg").string()));
+}
+
+TEST_F(UriResolverTest, UnknownModelAndMissingRelativeFileAndUnsupportedScheme) {
+  UriResolver r({{}, {dir.path() / "models"}});
+  EXPECT_THAT(r.try_resolve("model://no_such_model", dir.path() / "w.sdf").error,
+              HasSubstr("unknown model 'no_such_model'"));
+  EXPECT_THAT(r.try_resolve("meshes/nothing.obj", dir.path() / "world" / "world.sdf").error,
+              HasSubstr("does not exist"));
+  EXPECT_THAT(r.try_resolve("https://example.org/a.dae", dir.path() / "w.sdf").error,
+              HasSubstr("unsupported URI scheme 'https://'"));
+  EXPECT_THAT(r.try_resolve("model://shelf", dir.path() / "w.sdf").error, ::testing::IsEmpty());
+}
+
+} // namespace
+} // namespace hemuro::physics

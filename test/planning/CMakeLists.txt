@@ -1,0 +1,3 @@
+hemuro_test(planning_test
+  SOURCES allocation_test.cpp battery_and_charging_test.cpp bid_rules_test.cpp decomposition_test.cpp estimate_test.cpp
+  LIBS hemuro_planning)
