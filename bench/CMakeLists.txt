@@ -15,3 +15,4 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 # -- runtime --
+hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)

@@ -33,6 +33,7 @@ planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
   if (auto v = e.find("arrival_tolerance")) m.arrival_tolerance = v->positive();
   m.radius = 0.0;  // 0: from the URDF's footprint, else the default
   if (auto v = e.find("radius")) m.radius = v->positive();
+  m.height = 0.0;  // 0: from the URDF's extent, else the default
   if (auto v = e.find("height")) m.height = v->positive();
   if (auto v = e.find("climb_rate")) m.climb_rate = v->positive();
   if (auto v = e.find("cruise_altitude")) m.cruise_altitude = v->positive();

@@ -8,7 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace hemuro::physics {
 namespace {

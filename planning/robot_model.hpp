@@ -18,8 +18,8 @@ struct MotionSpec {
   double max_accel = 1.0;          // [m/s^2]
   double max_yaw_rate = 1.5;       // [rad/s]
   double arrival_tolerance = 0.1;  // [m]
-  double radius = 0.25;            // [m] footprint radius for planning (from the URDF when given)
-  double height = 0.3;             // [m]
+  double radius = 0.25;            // [m] footprint radius for planning; 0 in a model file without one: from its URDF
+  double height = 0.3;             // [m] body height; 0 in a model file without one: from its URDF
   double climb_rate = 0.5;         // [m/s] quadrotor only
   double cruise_altitude = 1.5;    // [m] quadrotor only
 };

@@ -32,7 +32,7 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
   body.limits.arrival_tolerance = model.motion.arrival_tolerance;
   body.limits.climb_rate = model.motion.climb_rate;
   body.limits.cruise_altitude = model.motion.cruise_altitude;
-  body.height = model.motion.height;
+  body.height = model.motion.height > 0 ? model.motion.height : 0.3;
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
   if (!model.urdf.empty()) {
     try {
@@ -42,7 +42,8 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
     if (model.motion.radius <= 0 && body.geometry->footprint_radius > 0) body.radius = body.geometry->footprint_radius;
-    if (!body.geometry->extent.isEmpty()) body.height = std::max(0.05, body.geometry->extent.max().z());
+    if (model.motion.height <= 0 && !body.geometry->extent.isEmpty())
+      body.height = std::max(0.05, body.geometry->extent.max().z());
   }
   return body;
 }

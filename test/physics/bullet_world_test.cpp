@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace hemuro::physics {
 namespace {
@@ -146,6 +147,7 @@ TEST(BulletWorld, HeadOnInACorridorBothPassAndArrive) {
   EXPECT_EQ(world->robot(a).motion.phase, MotionPhase::succeeded) << world->robot(a).motion.failure;
   EXPECT_EQ(world->robot(b).motion.phase, MotionPhase::succeeded) << world->robot(b).motion.failure;
   EXPECT_GT(separation.minimum, 0.0);
+  EXPECT_LT(separation.minimum, 0.5); // they did pass each other
   EXPECT_EQ(world->contacts().robot_robot, 0u);
   EXPECT_EQ(world->contacts().robot_world, 0u);
 }
@@ -160,6 +162,7 @@ TEST(BulletWorld, CrossingRobotsDoNotPassThroughEachOther) {
   EXPECT_EQ(world->robot(a).motion.phase, MotionPhase::succeeded) << world->robot(a).motion.failure;
   EXPECT_EQ(world->robot(b).motion.phase, MotionPhase::succeeded) << world->robot(b).motion.failure;
   EXPECT_GT(separation.minimum, 0.0);
+  EXPECT_LT(separation.minimum, 0.5); // they met at the crossing
   EXPECT_EQ(world->contacts().robot_robot, 0u);
   EXPECT_EQ(world->contacts().robot_world, 0u);
 }
@@ -319,6 +322,29 @@ TEST(BulletWorld, IsDeterministic) {
   }
   EXPECT_EQ(first.second.robot_robot, second.second.robot_robot);
   EXPECT_EQ(first.second.robot_world, second.second.robot_world);
+}
+
+TEST(BulletWorld, RunsShareOneLoadedWorldAcrossThreads) {
+  const auto shared = crossing_corridors().build(); // one StaticWorld; its Bullet scene and grids are shared
+  auto run = [&shared](Vec3& end, ContactCounts& contacts) {
+    auto world = make_bullet_world(shared);
+    const RobotIndex a = world->add_robot("a", rosbot_body(), pose_at(-6, 0));
+    const RobotIndex b = world->add_robot("b", pioneer_body(), pose_at(6, 0, 3.14159));
+    world->command(a, make_command(MotionKind::navigate, Vec3(6, 0, 0)));
+    world->command(b, make_command(MotionKind::navigate, Vec3(0, -6, 0)));
+    for (int i = 0; i < 1000; ++i) world->step(0.05);
+    end = world->robot(a).pose.position + world->robot(b).pose.position;
+    contacts = world->contacts();
+  };
+  std::vector<Vec3> ends(4);
+  std::vector<ContactCounts> contacts(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) threads.emplace_back(run, std::ref(ends[i]), std::ref(contacts[i]));
+  for (auto& thread : threads) thread.join();
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_EQ(ends[i], ends[0]);
+    EXPECT_EQ(contacts[i].robot_robot, contacts[0].robot_robot);
+  }
 }
 
 } // namespace

@@ -108,6 +108,7 @@ TEST_F(HospitalWorld, TwoRobotsHeadOnInTheCorridorPassAndArrive) {
   const Pass pass = run_robots(*world, {thor, zeus}, {rosbot_.radius, p3dx_.radius}, 300.0);
   EXPECT_TRUE(pass.all_arrived) << world->robot(thor).motion.failure << " / " << world->robot(zeus).motion.failure;
   EXPECT_GT(pass.min_gap, 0.0);
+  EXPECT_LT(pass.min_gap, 0.5); // they did pass each other
   EXPECT_EQ(world->contacts().robot_robot, 0u);
   EXPECT_EQ(world->contacts().robot_world, 0u);
 }
@@ -115,13 +116,14 @@ TEST_F(HospitalWorld, TwoRobotsHeadOnInTheCorridorPassAndArrive) {
 TEST_F(HospitalWorld, TwoRobotsCrossingDoNotPassThroughEachOther) {
   auto world = make_bullet_world(hospital_);
   // One along the corridor, one from the reception up into the big room: their paths cross at about (0, 7).
-  const RobotIndex athena = world->add_robot("Athena", p3dx_, pose_at(-4, 7, 0.0));
-  const RobotIndex thor = world->add_robot("Thor", rosbot_, pose_at(0, 3.2, 1.5708));
+  const RobotIndex athena = world->add_robot("Athena", p3dx_, pose_at(-3, 7, 0.0));
+  const RobotIndex thor = world->add_robot("Thor", rosbot_, pose_at(0, 2.6, 1.5708));
   world->command(athena, make_command(MotionKind::navigate, Vec3(5, 7, 0)));
   world->command(thor, make_command(MotionKind::navigate, at("BigRoom02")));
   const Pass pass = run_robots(*world, {athena, thor}, {p3dx_.radius, rosbot_.radius}, 300.0);
   EXPECT_TRUE(pass.all_arrived) << world->robot(athena).motion.failure << " / " << world->robot(thor).motion.failure;
   EXPECT_GT(pass.min_gap, 0.0);
+  EXPECT_LT(pass.min_gap, 0.5); // they did meet at the crossing
   EXPECT_EQ(world->contacts().robot_robot, 0u);
   EXPECT_EQ(world->contacts().robot_world, 0u);
 }
