@@ -4,6 +4,7 @@
 // spawn_counted so that what they receive is counted.
 
 #include "actors/environment.hpp"
+#include "protocols/faults.hpp"
 
 #include <caf/actor_system.hpp>
 #include <caf/mailbox_element.hpp>
@@ -25,7 +26,18 @@ public:
 
   ActorBase(caf::actor_config& cfg, Environment env, ActorKind kind, std::string agent)
     : super(cfg), env_(std::move(env)), kind_(kind), agent_(std::move(agent)),
-      rng_(stream_seed(env_.run->seed, agent_, kind)) {}
+      rng_(stream_seed(env_.run->seed, agent_, kind)) {
+    // A handler that throws ends the actor with the exception's text as its exit reason.
+    this->set_exception_handler([](caf::scheduled_actor*, std::exception_ptr& e) -> caf::error {
+      try {
+        std::rethrow_exception(e);
+      } catch (const std::exception& x) {
+        return caf::make_error(caf::sec::runtime_error, x.what());
+      } catch (...) {
+        return caf::make_error(caf::sec::runtime_error, "unknown exception");
+      }
+    });
+  }
 
   ActorKind kind() const { return kind_; }
   const std::string& agent() const { return agent_; }
@@ -45,6 +57,11 @@ public:
 
   std::mt19937_64& rng() { return rng_; }
   double uniform(double lo, double hi) { return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng_); }
+
+  // Fault injection: crash as a real fault would.
+  [[noreturn]] static void crash(const proto::InjectFault& f) {
+    throw std::runtime_error("injected fault" + (f.reason.empty() ? std::string{} : ": " + f.reason));
+  }
 
   // A line for the event log, as `[agent] text`.
   void say(std::string text) { this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)}); }

@@ -37,6 +37,7 @@ public:
     delayed_send(this, after(uniform(0.0, config_.check_period)), check_atom::value);
     return {
       [this](const proto::MotionUpdate& u) { on_motion(u); },
+      [](const proto::InjectFault& f) { crash(f); },
       [this](const proto::ConsumeEnergy& c) { change(-c.amount); },
       [this](const proto::MissionEnergy& m) { remaining_ = m.remaining; },
       [this](const proto::Docked& d) {
@@ -258,8 +259,8 @@ private:
 
 } // namespace
 
-proto::BatteryModule spawn_battery_manager(caf::local_actor& parent, Environment env, BatteryConfig config) {
-  return spawn_counted<BatteryManager>(parent, std::move(env), std::move(config));
+proto::BatteryModule spawn_battery_manager(caf::actor_system& sys, Environment env, BatteryConfig config) {
+  return spawn_counted<BatteryManager>(sys, std::move(env), std::move(config));
 }
 
 } // namespace hemuro::actors

@@ -16,6 +16,7 @@ public:
   behavior_type make_behavior() override {
     return {
       [this](const proto::EstimateOffer& q) -> caf::result<proto::BidEstimate> { return estimate(q); },
+      [](const proto::InjectFault& f) { crash(f); },
     };
   }
 
@@ -61,8 +62,8 @@ private:
 
 } // namespace
 
-proto::BidderModule spawn_bidder(caf::local_actor& parent, Environment env, BidderConfig config) {
-  return spawn_counted<Bidder>(parent, std::move(env), std::move(config));
+proto::BidderModule spawn_bidder(caf::actor_system& sys, Environment env, BidderConfig config) {
+  return spawn_counted<Bidder>(sys, std::move(env), std::move(config));
 }
 
 double drive_cost_per_m(const planning::RobotModel& model) {

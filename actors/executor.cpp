@@ -42,6 +42,7 @@ public:
   behavior_type make_behavior() override {
     return {
       [this](const proto::ExecuteMission& cmd) { begin(cmd); },
+      [](const proto::InjectFault& f) { crash(f); },
       [this](const proto::AbortExecution& a) {
         if (!run_ || (!a.mission.empty() && a.mission != run_->cmd.offer.mission)) return;
         send(services().world, proto::StopMotion{agent()});
@@ -151,12 +152,12 @@ private:
     switch (spec.action) {
       case ActionKind::drive:
       case ActionKind::drive_home:
-        return move(proto::MoveKind::navigate, step.goal->position, spec.name + " to " + step.goal->name);
+        return move(proto::MoveKind::navigate, step.goal->position, spec.name + " " + step.goal->name);
       case ActionKind::fly:
       case ActionKind::fly_home: {
         proto::Position target = step.goal->position;
         target.z = run_->position.z;
-        return move(proto::MoveKind::fly_to, target, spec.name + " to " + step.goal->name);
+        return move(proto::MoveKind::fly_to, target, spec.name + " " + step.goal->name);
       }
       case ActionKind::take_off: {
         proto::Position target = run_->position;
@@ -180,6 +181,7 @@ private:
   }
 
   void move(proto::MoveKind kind, const proto::Position& target, const std::string& what) {
+    if (run_->plan.steps[run_->step].spec.message.empty()) say(what);
     const double n = config_.speed_noise;
     const double timeout = 3.0 * step_estimate(run_->step) + 30.0;
     proto::MoveCommand cmd{agent(), kind, target, uniform(1.0 - n, 1.0 + n), timeout};
@@ -227,8 +229,8 @@ private:
 
 } // namespace
 
-proto::ExecutorModule spawn_executor(caf::local_actor& parent, Environment env, ExecutorConfig config) {
-  return spawn_counted<Executor>(parent, std::move(env), std::move(config));
+proto::ExecutorModule spawn_executor(caf::actor_system& sys, Environment env, ExecutorConfig config) {
+  return spawn_counted<Executor>(sys, std::move(env), std::move(config));
 }
 
 } // namespace hemuro::actors

@@ -60,12 +60,15 @@ public:
       },
       // -- world --
       [this](const proto::MotionUpdate& u) {
+        last_motion_ = u;
         snap_.position = u.position;
         snap_.yaw = u.yaw;
         snap_.airborne = u.airborne;
         send(battery_, u);
         publish();
       },
+      // -- fault injection --
+      [this](const proto::InjectFault& f) { inject(f); },
       // -- modules --
       [this](const proto::ExecutionProgress& p) { on_progress(p); },
       [this](const proto::ExecutionEnded& e) { on_ended(e); },
@@ -107,22 +110,23 @@ private:
     const Environment& e = env();
     switch (m) {
       case Module::bidder:
-        bidder_ = spawn_bidder(*this, e, {config_.robot, config_.bid, 0.5 * config_.bid_window});
+        bidder_ = spawn_bidder(system(), e, {config_.robot, config_.bid, 0.5 * config_.bid_window});
         link_to(bidder_);
         break;
       case Module::executor:
-        executor_ = spawn_executor(*this, e, {config_.robot, host_handle(), config_.speed_noise, config_.duration_noise, 600.0});
+        executor_ = spawn_executor(system(), e, {config_.robot, host_handle(), config_.speed_noise, config_.duration_noise, 600.0});
         link_to(executor_);
         break;
       case Module::battery:
-        battery_ = spawn_battery_manager(*this, e,
+        battery_ = spawn_battery_manager(system(), e,
                                          {config_.robot, host_handle(), self_handle(), snap_.battery, config_.battery_rule,
                                           config_.battery_check_period, config_.charge_bid_window,
                                           config_.charge_award_window});
         link_to(battery_);
+        if (last_motion_) send(battery_, *last_motion_);  // its odometer baseline
         break;
       case Module::reporter:
-        reporter_ = spawn_status_reporter(*this, e, {snap_, config_.status_period});
+        reporter_ = spawn_status_reporter(system(), e, {snap_, config_.status_period});
         link_to(reporter_);
         break;
     }
@@ -159,6 +163,17 @@ private:
     }
   }
 
+  // The target crashes by throwing, as a real fault would: its supervisor sees an abnormal exit.
+  void inject(const proto::InjectFault& f) {
+    say("Fault injected into " + f.target + (f.reason.empty() ? "" : " (" + f.reason + ")"));
+    if (f.target == "agent") crash(f);
+    if (f.target == "executor") return send(executor_, f);
+    if (f.target == "bidder") return send(bidder_, f);
+    if (f.target == "battery") return send(battery_, f);
+    if (f.target == "reporter") return send(reporter_, f);
+    say("No module named '" + f.target + "' (executor, bidder, battery, reporter, agent)");
+  }
+
   // -- registration --
 
   void join() {
@@ -173,6 +188,7 @@ private:
           snap_.position = ack.state.position;
           snap_.yaw = ack.state.yaw;
           snap_.airborne = ack.state.airborne;
+          last_motion_ = ack.state;
           send(battery_, ack.state);
           publish();
         },
@@ -406,6 +422,7 @@ private:
   std::optional<Job> reserved_;
   std::optional<Job> running_;
   std::optional<Job> next_;
+  std::optional<proto::MotionUpdate> last_motion_;
 };
 
 } // namespace

@@ -5,7 +5,7 @@
 //   receives: CallForProposals, AcceptProposal, RejectProposal, StartMission, CancelMission, AddTask,
 //             AddEmergency, Charge* (from stations and spots), MotionUpdate (from the world);
 //             ExecutionProgress, ExecutionEnded, ConsumeEnergy, BatteryLevel, ChargeNeeded,
-//             ChargeFinished (from its modules); its reservation timer
+//             ChargeFinished (from its modules); its reservation timer; InjectFault (protocols/faults.hpp)
 //   sends:    Proposal, Refusal, Confirm, InformDone, Failure (to owners); work to its modules
 //   owns:     the robot's snapshot (status, pose, battery) and its jobs: the reserved mission, the
 //             running job (a mission or its charging sequence) and the one queued behind it

@@ -63,10 +63,10 @@ struct ReporterConfig {
   double period = 1.0;           // [s]
 };
 
-proto::BidderModule spawn_bidder(caf::local_actor& parent, Environment env, BidderConfig config);
-proto::ExecutorModule spawn_executor(caf::local_actor& parent, Environment env, ExecutorConfig config);
-proto::BatteryModule spawn_battery_manager(caf::local_actor& parent, Environment env, BatteryConfig config);
-proto::StatusReporterModule spawn_status_reporter(caf::local_actor& parent, Environment env, ReporterConfig config);
+proto::BidderModule spawn_bidder(caf::actor_system& sys, Environment env, BidderConfig config);
+proto::ExecutorModule spawn_executor(caf::actor_system& sys, Environment env, ExecutorConfig config);
+proto::BatteryModule spawn_battery_manager(caf::actor_system& sys, Environment env, BatteryConfig config);
+proto::StatusReporterModule spawn_status_reporter(caf::actor_system& sys, Environment env, ReporterConfig config);
 
 // The motion cost factor of a ground model: the cost_per_m of its first drive task [%/m].
 double drive_cost_per_m(const planning::RobotModel& model);

@@ -19,6 +19,7 @@ public:
     send(this, report_atom::value);
     return {
       [this](const proto::RobotSnapshot& s) { snapshot_ = s; },
+      [](const proto::InjectFault& f) { crash(f); },
       [this](report_atom) {
         send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position,
                                                       snapshot_.yaw, snapshot_.battery, snapshot_.mission, now()});
@@ -34,8 +35,8 @@ private:
 
 } // namespace
 
-proto::StatusReporterModule spawn_status_reporter(caf::local_actor& parent, Environment env, ReporterConfig config) {
-  return spawn_counted<StatusReporter>(parent, std::move(env), std::move(config));
+proto::StatusReporterModule spawn_status_reporter(caf::actor_system& sys, Environment env, ReporterConfig config) {
+  return spawn_counted<StatusReporter>(sys, std::move(env), std::move(config));
 }
 
 } // namespace hemuro::actors

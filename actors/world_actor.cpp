@@ -90,6 +90,7 @@ private:
     proto::MotionSubscriber subscriber;
     std::optional<caf::typed_response_promise<proto::MotionDone>> pending;
     double last_update = 0.0;
+    double reported_odometer = 0.0; // [m] in the last MotionUpdate
   };
 
   std::optional<std::size_t> find(const std::string& name) const {
@@ -106,6 +107,7 @@ private:
   void push_update(std::size_t i) {
     Robot& r = robots_[i];
     r.last_update = now();
+    r.reported_odometer = config_.world->robot(i).odometer;
     if (r.subscriber) send(r.subscriber, update_of(i));
   }
 
@@ -135,14 +137,21 @@ private:
     delayed_send(this, after(dt_), step_atom{});
   }
 
+  // Steps while any motion is pending, any robot moves (the world may move a
+  // parked robot out of another's way) or flies (a hovering UAV keeps flying,
+  // and its battery keeps draining, between commands).
   void on_step() {
     stepping_ = false;
     config_.world->step(dt_);
     bool active = false;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
-      if (!robots_[i].pending || settle(i)) continue;
+      const auto& s = config_.world->robot(i);
+      const bool pending = robots_[i].pending && !settle(i);
+      const bool moved = s.odometer != robots_[i].reported_odometer;
+      if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) continue;
       active = true;
-      if (now() - robots_[i].last_update >= config_.status_period - 1e-9) push_update(i);
+      const bool came_to_rest = !pending && moved && s.velocity.squaredNorm() == 0.0;
+      if (now() - robots_[i].last_update >= config_.status_period - 1e-9 || came_to_rest) push_update(i);
     }
     if (active) keep_stepping();
   }

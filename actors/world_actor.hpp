@@ -2,9 +2,11 @@
 // World actor: the run's physics as a service (protocols/world.hpp).
 //   receives: Attach, PlanLegs, MoveCommand, StopMotion; its own step timer
 //   replies:  AttachAck, LegPlans, MotionDone (when the motion ends)
-//   sends:    MotionUpdate to each attached robot every status period while it moves and at each motion's end
+//   sends:    MotionUpdate to each attached robot every status period while it moves or flies, and at
+//             each motion's end
 //   owns:     the physics::World (mutable run state over a shared static world); steps it at the
-//             control rate in simulated time while any motion is active, and not at all otherwise
+//             control rate in simulated time while any motion is active or any robot is airborne,
+//             and not at all otherwise
 //   supervised by: the runtime (a service)
 
 #include "actors/actor_base.hpp"

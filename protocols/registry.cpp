@@ -3,6 +3,7 @@
 #include "protocols/charging.hpp"
 #include "protocols/contract_net.hpp"
 #include "protocols/directory.hpp"
+#include "protocols/faults.hpp"
 #include "protocols/logging.hpp"
 #include "protocols/robot_modules.hpp"
 #include "protocols/task_module.hpp"
@@ -66,6 +67,8 @@ void register_protocols(caf::actor_system_config& cfg) {
     .add_message_type<FindStations>("hemuro::FindStations")
     .add_message_type<DirectorySnapshot>("hemuro::DirectorySnapshot")
     .add_message_type<LastStatus>("hemuro::LastStatus");
+  // faults.hpp
+  cfg.add_message_type<InjectFault>("hemuro::InjectFault");
   // logging.hpp
   cfg.add_message_type<LogLine>("hemuro::LogLine")
     .add_message_type<MissionEvent>("hemuro::MissionEvent")

@@ -5,11 +5,12 @@
 
 #include "protocols/charging.hpp"
 #include "protocols/contract_net.hpp"
+#include "protocols/faults.hpp"
 #include "protocols/task_module.hpp"
 #include "protocols/world.hpp"
 
 namespace hemuro::proto {
 
-using RobotPublic = MissionParticipant::extend_with<TaskModule, ChargingClient, MotionSubscriber>;
+using RobotPublic = MissionParticipant::extend_with<TaskModule, ChargingClient, MotionSubscriber, FaultTarget>;
 
 } // namespace hemuro::proto

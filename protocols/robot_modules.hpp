@@ -25,6 +25,7 @@
 
 #include "protocols/charging.hpp"
 #include "protocols/contract_net.hpp"
+#include "protocols/faults.hpp"
 #include "protocols/world.hpp"
 
 namespace hemuro::proto {
@@ -130,16 +131,17 @@ struct ChargeFinished {
   double battery = 0.0;
 };
 
-using BidderModule = caf::typed_actor<caf::replies_to<EstimateOffer>::with<BidEstimate>>;
+// Every module also takes InjectFault (protocols/faults.hpp), on which it crashes.
+using BidderModule = caf::typed_actor<caf::replies_to<EstimateOffer>::with<BidEstimate>>::extend_with<FaultTarget>;
 
-using ExecutorModule =
-  caf::typed_actor<caf::reacts_to<ExecuteMission>, caf::reacts_to<AbortExecution>, caf::reacts_to<ChargingDone>>;
+using ExecutorModule = caf::typed_actor<caf::reacts_to<ExecuteMission>, caf::reacts_to<AbortExecution>,
+                                        caf::reacts_to<ChargingDone>>::extend_with<FaultTarget>;
 
 using BatteryModule =
   caf::typed_actor<caf::reacts_to<MotionUpdate>, caf::reacts_to<ConsumeEnergy>, caf::reacts_to<MissionEnergy>,
-                   caf::reacts_to<Docked>, caf::reacts_to<CancelCharge>>::extend_with<ChargingClient>;
+                   caf::reacts_to<Docked>, caf::reacts_to<CancelCharge>>::extend_with<ChargingClient, FaultTarget>;
 
-using StatusReporterModule = caf::typed_actor<caf::reacts_to<RobotSnapshot>>;
+using StatusReporterModule = caf::typed_actor<caf::reacts_to<RobotSnapshot>>::extend_with<FaultTarget>;
 
 // The agent as its modules see it.
 using ModuleHost =

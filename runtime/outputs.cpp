@@ -101,7 +101,8 @@ std::string summary_json(const RunSummary& s) {
   j["collisions"] = {{"robot_world", s.collisions_robot_world}, {"robot_robot", s.collisions_robot_robot}};
   nlohmann::ordered_json robots = nlohmann::ordered_json::object();
   for (const auto& [name, r] : s.robots)
-    robots[name] = {{"missions_completed", r.missions_completed}, {"distance_m", r.distance_m}, {"airborne_s", r.airborne_s}};
+    robots[name] = {{"missions_completed", r.missions_completed}, {"distance_m", r.distance_m}, {"airborne_s", r.airborne_s},
+                    {"battery_end", r.battery_end}, {"status_end", r.status_end}};
   j["robots"] = robots;
   return j.dump(2) + "\n";
 }

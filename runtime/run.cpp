@@ -12,12 +12,14 @@
 #include <caf/actor_system.hpp>
 #include <caf/actor_system_config.hpp>
 #include <caf/scheduler/test_coordinator.hpp>
+#include <caf/event_based_actor.hpp>
 #include <caf/send.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <set>
+#include <thread>
 
 namespace hemuro::runtime {
 
@@ -54,6 +56,18 @@ Services spawn_all(caf::actor_system& sys, const PreparedRun& run, std::shared_p
     lost->names.insert(owner);
   });
   return s;
+}
+
+using Statuses = std::vector<proto::AgentStatus>;
+
+// The directory's last word on every robot, asked just before the actors stop.
+std::shared_ptr<Statuses> ask_final_statuses(caf::actor_system& sys, const proto::Directory& directory) {
+  auto out = std::make_shared<Statuses>();
+  sys.spawn([directory, out](caf::event_based_actor* self) {
+    self->request(directory, std::chrono::seconds(5), proto::DirectorySnapshot{})
+      .then([out](const Statuses& s) { *out = s; }, [](const caf::error&) {});
+  });
+  return out;
 }
 
 void stop_all(const Services& s) {
@@ -212,6 +226,14 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     const std::string end_reason =
       virtual_time ? drive_virtual(sys, *record, run.scenario.max_time, context->origin, sim_end, options.on_progress)
                    : drive_realtime(*record, run.scenario.max_time, options.realtime, sim_end, options.on_progress);
+    auto statuses = ask_final_statuses(sys, services.directory);
+    if (virtual_time) {
+      dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()).run();
+    } else {
+      const auto asked = wall_clock::now();
+      while (statuses->empty() && wall_clock::now() - asked < std::chrono::seconds(2))
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     stop_all(services);
     if (virtual_time) dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()).run();
     else sys.await_all_actors_done();
@@ -222,6 +244,11 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     }
     std::lock_guard lock{record->mutex};
     summary = summarise(run, seed, options.realtime, *record, *context->counters, *world, lost_owners);
+    for (const auto& st : *statuses) {
+      auto& r = summary.robots[st.name];
+      r.battery_end = st.battery;
+      r.status_end = std::string{proto::to_string(st.status)};
+    }
     summary.end_reason = end_reason;
     summary.sim_end_s = sim_end;
   }

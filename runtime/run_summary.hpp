@@ -11,6 +11,8 @@ struct RobotFigures {
   std::size_t missions_completed = 0;
   double distance_m = 0.0;        // driven or flown
   double airborne_s = 0.0;
+  double battery_end = -1.0;      // [%] last level the directory heard of; -1 when unknown
+  std::string status_end;         // last status the directory heard of
 };
 
 struct RunSummary {

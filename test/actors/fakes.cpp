@@ -2,7 +2,7 @@
 
 #include <caf/atom.hpp>
 
-namespace hemuro::testing {
+namespace hemuro::test_support {
 
 namespace {
 
@@ -68,6 +68,7 @@ public:
       [](const proto::ChargeDelivered&) {},
       [](const proto::ChargeComplete&) {},
       [](const proto::MotionUpdate&) {},
+      [](const proto::InjectFault&) {},
     };
   }
 
@@ -146,4 +147,4 @@ proto::ChargingClient spawn_fake_charging_client(caf::actor_system& sys, caf::ac
   return sys.spawn<FakeChargingClient>(origin, std::move(journal), std::move(last_accept));
 }
 
-} // namespace hemuro::testing
+} // namespace hemuro::test_support

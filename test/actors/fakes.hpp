@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace hemuro::testing {
+namespace hemuro::test_support {
 
 struct Received {
   double time = 0.0;
@@ -58,4 +58,4 @@ proto::MissionInitiator spawn_fake_owner(caf::actor_system& sys, caf::actor_cloc
 proto::ChargingClient spawn_fake_charging_client(caf::actor_system& sys, caf::actor_clock::time_point origin,
                                                  Journal journal, std::shared_ptr<proto::ChargeAccept> last_accept);
 
-} // namespace hemuro::testing
+} // namespace hemuro::test_support

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 using namespace hemuro;
-using namespace hemuro::testing;
+using namespace hemuro::test_support;
 using Script = FakeRobotScript;
 
 namespace {

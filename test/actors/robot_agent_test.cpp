@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 using namespace hemuro;
-using namespace hemuro::testing;
+using namespace hemuro::test_support;
 using ::testing::HasSubstr;
 
 namespace {
@@ -169,4 +169,67 @@ TEST_F(AgentTest, GoingLowMidMissionRedirectsItAndCharges) {
   EXPECT_EQ(run.record->charging_requests, 1u);
   EXPECT_EQ(run.record->charging_completed, 1u);
   EXPECT_NEAR(run.world().robot(0).pose.position.y(), 2.0, 0.15) << "it drove to the spot";
+}
+
+TEST_F(AgentTest, DirectTaskIsAcceptedWhenAvailableAndReported) {
+  auto r = agent();
+  caf::anon_send(r, proto::AddTask{offer("T1", "inspectPlace", {{"B", {5, 0, 0}}}, 50.0), 1, "Owner", owner});
+  run.run_until(30);
+  EXPECT_GT(first_time(journal, "done T1 #1"), 5.0);
+}
+
+TEST_F(AgentTest, EmergencyPreemptsTheRunningMission) {
+  auto r = agent();
+  const auto m1 = offer("M1", "inspectPlace", {{"Far", {30, 0, 0}}}, 100.0);
+  accept(r, m1);
+  run.run_until(0.5);
+  start(r, "M1");
+  run.run_until(5.0);
+  caf::anon_send(r, proto::AddEmergency{offer("E1", "measureTemperature", {{"Here", {0, 3, 0}}}, 60.0), 1, "Owner", owner});
+  run.run_until(60);
+  EXPECT_DOUBLE_EQ(first_time(journal, "failure M1 #1 preempted"), 5.0);
+  EXPECT_GT(first_time(journal, "done E1 #1"), 5.0);
+  EXPECT_EQ(count(journal, "done M1 #1"), 0);
+}
+
+TEST_F(AgentTest, CrashedExecutorIsRestartedAndItsMissionReportedFailed) {
+  auto r = agent();
+  const auto m1 = offer("M1", "inspectPlace", {{"Far", {30, 0, 0}}}, 100.0);
+  accept(r, m1);
+  run.run_until(0.5);
+  start(r, "M1");
+  run.run_until(5.0);
+  caf::anon_send(r, proto::InjectFault{"executor", "test"});
+  run.run_until(6.0);
+  EXPECT_THAT(first_starting("failure M1 #1"), HasSubstr("failure"));
+  EXPECT_THAT(run.log(), HasSubstr("[R1] The executor crashed")) << run.log();
+  // The new executor runs the next mission.
+  const auto m2 = offer("M2", "inspectPlace", {{"B", {0, 4, 0}}}, 100.0);
+  accept(r, m2);
+  run.run_until(7.0);
+  start(r, "M2");
+  run.run_until(60);
+  EXPECT_GT(first_time(journal, "done M2 #1"), 7.0);
+}
+
+TEST_F(AgentTest, RestartedBatteryManagerKeepsTheLevel) {
+  auto r = agent(20.0);
+  cfp(r, offer("M1", "inspectPlace", {{"B", {5, 0, 0}}}, 50.0));
+  run.run_until(1.0);
+  EXPECT_THAT(first_starting("refusal M1 #1"), HasSubstr("battery 20.00 %"));
+  caf::anon_send(r, proto::InjectFault{"battery", "test"});
+  run.run_until(2.0);
+  cfp(r, offer("M1", "inspectPlace", {{"B", {5, 0, 0}}}, 50.0), 2);
+  run.run_until(3.0);
+  EXPECT_THAT(first_starting("refusal M1 #2"), HasSubstr("battery 20.00 %")) << "not reset to a fresh battery";
+}
+
+TEST_F(AgentTest, ModuleCrashingTooOftenTakesTheAgentDown) {
+  auto r = agent();
+  for (int i = 0; i < 6; ++i) {
+    caf::anon_send(r, proto::InjectFault{"bidder", "test"});
+    run.run_until(1.0 + i);
+  }
+  EXPECT_THAT(run.log(), HasSubstr("[R1] The bidder crashed too often; giving up"));
+  EXPECT_THAT(run.log(), HasSubstr("[Directory] Robot R1 went down"));
 }

@@ -12,11 +12,15 @@
 #include <caf/actor_system_config.hpp>
 #include <caf/scheduler/test_coordinator.hpp>
 #include <caf/send.hpp>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <sstream>
 
 #include <memory>
 #include <vector>
 
-namespace hemuro::testing {
+namespace hemuro::test_support {
 
 inline caf::actor_system_config& virtual_config(caf::actor_system_config& cfg) {
   proto::register_protocols(cfg);
@@ -25,6 +29,8 @@ inline caf::actor_system_config& virtual_config(caf::actor_system_config& cfg) {
 }
 
 class VirtualRun {
+  std::ostringstream log_;  // first: the logger writes into it until the system is gone
+
 public:
   explicit VirtualRun(std::uint64_t seed = 1, std::shared_ptr<physics::World> world = nullptr)
     : sys_(virtual_config(cfg_)), sched_(dynamic_cast<caf::scheduler::test_coordinator&>(sys_.scheduler())) {
@@ -34,7 +40,10 @@ public:
     context_ = run;
     record = std::make_shared<actors::RunRecord>();
     env.run = context_;
-    env.services.logger = keep(actors::spawn_logger(sys_, env, {}, record));
+    auto sink = std::make_shared<spdlog::sinks::ostream_sink_st>(log_);
+    auto events = std::make_shared<spdlog::logger>("test-events", sink);
+    events->set_pattern("%v");
+    env.services.logger = keep(actors::spawn_logger(sys_, env, {events, nullptr}, record));
     env.services.directory = keep(actors::spawn_directory(sys_, env));
     world_ = world ? world : physics::make_kinematic_world(physics::make_empty_world({}));
     env.services.world = keep(actors::spawn_world_actor(sys_, env, {world_, 20.0, 1.0}));
@@ -76,6 +85,9 @@ public:
     return h;
   }
 
+  // The event log so far, `[12.3456 s][Agent] text` per line.
+  std::string log() const { return log_.str(); }
+
   actors::Environment env;
   std::shared_ptr<actors::RunRecord> record;
 
@@ -88,4 +100,4 @@ private:
   std::vector<caf::actor> handles_;
 };
 
-} // namespace hemuro::testing
+} // namespace hemuro::test_support

@@ -127,3 +127,29 @@ TEST(Run, RealTimeModeRunsTheSameActorsAgainstTheWallClock) {
   EXPECT_EQ(s.missions_lost, 0u);
   EXPECT_GT(s.wall_s, s.makespan_s / 50.0 * 0.8) << "paced by the wall clock, not as fast as possible";
 }
+
+TEST(Run, HospitalOnBulletCompletesWithoutContacts) {
+  const auto result = run("hospital.yaml", {});
+  const auto& s = result.summary;
+  EXPECT_EQ(s.backend, "bullet");
+  EXPECT_EQ(s.missions_completed, 8u);
+  EXPECT_EQ(s.missions_lost, 0u);
+  EXPECT_EQ(s.collisions_robot_world, 0u);
+  EXPECT_EQ(s.collisions_robot_robot, 0u);
+  EXPECT_GT(s.robots.at("Thor").distance_m, 10.0);
+  EXPECT_GT(s.robots.at("Afrodite").distance_m, 10.0);
+}
+
+TEST(Run, WarehouseUavFliesItsInspectionsAndTheUgvDelivers) {
+  const auto result = run("warehouse.yaml", {});
+  const auto& s = result.summary;
+  EXPECT_EQ(s.missions_completed, 4u);
+  EXPECT_EQ(s.collisions_robot_world, 0u);
+  EXPECT_EQ(s.robots.at("Hermes").missions_completed, 2u) << "inspectArea is for the Clover";
+  EXPECT_EQ(s.robots.at("Zeus").missions_completed, 2u);
+  EXPECT_GT(s.robots.at("Hermes").airborne_s, 100.0);
+  EXPECT_DOUBLE_EQ(s.robots.at("Zeus").airborne_s, 0.0);
+  // Two inspections: per flight arm 1 %, takeOff 1.5 %, five pictures 5 %, land 1 %; plus 0.333 %/s airborne.
+  const double expected = 100.0 - 2 * (1.0 + 1.5 + 5.0 + 1.0) - 0.333 * s.robots.at("Hermes").airborne_s;
+  EXPECT_NEAR(s.robots.at("Hermes").battery_end, expected, 1.5) << "the last status report may be up to 1 s old";
+}

@@ -1,0 +1,86 @@
+// The battery manager's accounting: drain by odometer (UGV) and by airborne
+// time (UAV), fixed step costs, and the low-threshold crossing.
+
+#include "actors/robot_modules.hpp"
+#include "config/model_file.hpp"
+
+#include "virtual_run.hpp"
+
+#include <caf/event_based_actor.hpp>
+#include <gtest/gtest.h>
+
+using namespace hemuro;
+
+namespace {
+
+// Records the levels the battery reports to its agent.
+class FakeHost : public proto::ModuleHost::base {
+public:
+  FakeHost(caf::actor_config& cfg, std::shared_ptr<std::vector<double>> levels)
+    : proto::ModuleHost::base(cfg), levels_(std::move(levels)) {}
+  behavior_type make_behavior() override {
+    return {
+      [](const proto::ExecutionProgress&) {}, [](const proto::ExecutionEnded&) {},
+      [](const proto::ConsumeEnergy&) {},     [this](const proto::BatteryLevel& b) { levels_->push_back(b.level); },
+      [](const proto::ChargeNeeded&) {},      [](const proto::ChargeFinished&) {},
+    };
+  }
+
+private:
+  std::shared_ptr<std::vector<double>> levels_;
+};
+
+struct BatteryTest : ::testing::Test {
+  test_support::VirtualRun run;
+  std::shared_ptr<std::vector<double>> levels = std::make_shared<std::vector<double>>();
+
+  proto::BatteryModule battery(const std::string& model_file, double level) {
+    auto model = std::make_shared<planning::RobotModel>(
+      config::load_robot_model(std::string{HEMURO_SOURCE_DIR} + "/models/" + model_file));
+    auto host = run.keep(run.sys().spawn<FakeHost>(levels));
+    actors::BatteryConfig c;
+    c.robot = actors::RobotIdentity{"R1", model, {0, 0, 0}};
+    c.host = host;
+    c.initial_level = level;
+    c.check_period = 1000.0;  // no periodic check inside these tests
+    return run.keep(actors::spawn_battery_manager(run.sys(), run.env, c));
+  }
+
+  static proto::MotionUpdate at(double odometer, double airborne_time) {
+    proto::MotionUpdate u;
+    u.robot_name = "R1";
+    u.odometer = odometer;
+    u.airborne_time = airborne_time;
+    return u;
+  }
+};
+
+} // namespace
+
+TEST_F(BatteryTest, GroundRobotDrainsByTheMetreOfItsDriveTask) {
+  auto b = battery("rosbot2.yaml", 60.0);
+  caf::anon_send(b, at(2.0, 0.0));  // baseline: whatever was driven before counts not
+  caf::anon_send(b, at(12.0, 0.0));
+  caf::anon_send(b, proto::ConsumeEnergy{1.0, "pickUp"});
+  run.run_until(1.0);
+  ASSERT_GE(levels->size(), 2u);
+  EXPECT_NEAR((*levels)[0], 60.0 - 10.0 * 0.09921, 1e-9) << "10 m at the model's 0.09921 %/m";
+  EXPECT_NEAR(levels->back(), 60.0 - 10.0 * 0.09921 - 1.0, 1e-9);
+}
+
+TEST_F(BatteryTest, UavDrainsPerSecondOfFlight) {
+  auto b = battery("clover.yaml", 100.0);
+  caf::anon_send(b, at(0.0, 0.0));
+  caf::anon_send(b, at(24.0, 30.0));
+  run.run_until(1.0);
+  ASSERT_FALSE(levels->empty());
+  EXPECT_NEAR(levels->back(), 100.0 - 30.0 * 0.333, 1e-9) << "the Clover flies no drive task: only airborne time drains";
+}
+
+TEST_F(BatteryTest, CrossingTheLowThresholdAsksForAChargingSpotAtOnce) {
+  auto b = battery("generic_ugv.yaml", 31.0);
+  caf::anon_send(b, at(0.0, 0.0));
+  caf::anon_send(b, at(3.0, 0.0));  // 1.19 %: down to 29.8 %
+  run.run_until(2.0);
+  EXPECT_EQ(run.record->charging_requests, 1u) << "well before the periodic check";
+}
