@@ -30,7 +30,9 @@ class BatteryManager : public ActorBase<BatteryIface> {
 public:
   BatteryManager(caf::actor_config& cfg, Environment env, BatteryConfig config)
     : ActorBase(cfg, std::move(env), ActorKind::battery, config.robot.name), config_(std::move(config)),
-      level_(config_.initial_level), cost_per_m_(drive_cost_per_m(*config_.robot.model)) {}
+      level_(config_.initial_level), drain_(config_.robot.model->battery) {
+    if (drain_.drive_drain_per_m < 0) drain_.drive_drain_per_m = planning::drive_cost_per_m(*config_.robot.model);
+  }
 
   behavior_type make_behavior() override {
     // Robots check out of step with each other: the first check comes after a seeded fraction of the period.
@@ -131,12 +133,14 @@ private:
     if (!baseline_) {
       baseline_ = true;
     } else {
-      const double drain = std::max(0.0, u.odometer - odometer_) * cost_per_m_ +
-                           std::max(0.0, u.airborne_time - airborne_time_) * config_.robot.model->battery.airborne_drain;
+      const double drain = std::max(0.0, u.driving_distance - driving_distance_) * drain_.drive_drain_per_m +
+                           std::max(0.0, u.driving_time - driving_time_) * drain_.drive_drain_per_s +
+                           std::max(0.0, u.airborne_time - airborne_time_) * drain_.airborne_drain;
       if (drain > 0) change(-drain);
     }
-    odometer_ = u.odometer;
+    driving_distance_ = u.driving_distance;
     airborne_time_ = u.airborne_time;
+    driving_time_ = u.driving_time;
   }
 
   void to_idle() {
@@ -240,10 +244,11 @@ private:
 
   BatteryConfig config_;
   double level_;
-  double cost_per_m_;
+  planning::BatterySpec drain_;  // what the battery really spends
   bool baseline_ = false;
-  double odometer_ = 0.0;
+  double driving_distance_ = 0.0;
   double airborne_time_ = 0.0;
+  double driving_time_ = 0.0;
   proto::Position position_;
   double remaining_ = 0.0;
   Phase phase_ = Phase::idle;

@@ -66,10 +66,4 @@ proto::BidderModule spawn_bidder(caf::actor_system& sys, Environment env, Bidder
   return spawn_counted<Bidder>(sys, std::move(env), std::move(config));
 }
 
-double drive_cost_per_m(const planning::RobotModel& model) {
-  for (const auto& [name, spec] : model.atomic_tasks)
-    if (spec.action == planning::ActionKind::drive) return spec.cost_per_m;
-  return 0.0;
-}
-
 } // namespace hemuro::actors

@@ -68,7 +68,4 @@ proto::ExecutorModule spawn_executor(caf::actor_system& sys, Environment env, Ex
 proto::BatteryModule spawn_battery_manager(caf::actor_system& sys, Environment env, BatteryConfig config);
 proto::StatusReporterModule spawn_status_reporter(caf::actor_system& sys, Environment env, ReporterConfig config);
 
-// The motion cost factor of a ground model: the cost_per_m of its first drive task [%/m].
-double drive_cost_per_m(const planning::RobotModel& model);
-
 } // namespace hemuro::actors

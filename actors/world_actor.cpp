@@ -91,6 +91,11 @@ private:
     std::optional<caf::typed_response_promise<proto::MotionDone>> pending;
     double last_update = 0.0;
     double reported_odometer = 0.0; // [m] in the last MotionUpdate
+    // Ground motion, accumulated step by step (the battery drains by it).
+    double last_odometer = 0.0;     // [m] after the previous step
+    bool was_airborne = false;
+    double driving_distance = 0.0;  // [m]
+    double driving_time = 0.0;      // [s] steps in which the robot moved on the ground
   };
 
   std::optional<std::size_t> find(const std::string& name) const {
@@ -101,7 +106,7 @@ private:
   proto::MotionUpdate update_of(std::size_t i) const {
     const auto& s = config_.world->robot(i);
     return {config_.world->robot_name(i), pos(s.pose.position), s.pose.yaw, s.airborne, s.odometer, s.airborne_time,
-            now()};
+            robots_[i].driving_distance, robots_[i].driving_time, now()};
   }
 
   void push_update(std::size_t i) {
@@ -146,6 +151,13 @@ private:
     bool active = false;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       const auto& s = config_.world->robot(i);
+      Robot& r = robots_[i];
+      if (!s.airborne && !r.was_airborne) {
+        r.driving_distance += s.odometer - r.last_odometer;
+        if (s.odometer > r.last_odometer) r.driving_time += dt_;
+      }
+      r.last_odometer = s.odometer;
+      r.was_airborne = s.airborne;
       const bool pending = robots_[i].pending && !settle(i);
       const bool moved = s.odometer != robots_[i].reported_odometer;
       if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) continue;

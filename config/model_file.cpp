@@ -41,11 +41,13 @@ planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
 }
 
 planning::BatterySpec read_battery(const Entry& e) {
-  e.only_keys({"capacity", "charge_rate", "airborne_drain"});
+  e.only_keys({"capacity", "charge_rate", "airborne_drain", "drive_drain_per_m", "drive_drain_per_s"});
   planning::BatterySpec b;
   if (auto v = e.find("capacity")) b.capacity = v->positive();
   if (auto v = e.find("charge_rate")) b.charge_rate = v->positive();
   if (auto v = e.find("airborne_drain")) b.airborne_drain = v->non_negative();
+  if (auto v = e.find("drive_drain_per_m")) b.drive_drain_per_m = v->non_negative();
+  if (auto v = e.find("drive_drain_per_s")) b.drive_drain_per_s = v->non_negative();
   return b;
 }
 

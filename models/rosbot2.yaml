@@ -10,8 +10,13 @@ motion:
   max_accel: 1.0            # m/s^2
   max_yaw_rate: 1.5         # rad/s
   arrival_tolerance: 0.2    # m
+# The ROS battery simulator of the original drained 0.167 Wh/s of its 84 Wh
+# pack while the robot moved, whatever the distance; bids estimate 0.09921 %/m.
+# The estimates are wrong by design, as in the thesis: robots run low mid-mission.
 battery:
   capacity: 84              # Wh (ROS battery simulator)
+  drive_drain_per_m: 0      # %/m
+  drive_drain_per_s: 0.199  # %/s while driving (0.167 Wh/s of 84 Wh)
   charge_rate: 3.57         # %/s (3 Wh/s of 84 Wh: about 28 s from empty to full)
 atomic_tasks:
   moveBaseGoal:       {action: drive, cost_per_m: 0.09921, estimate_speed: 0.2}

@@ -24,6 +24,7 @@ set(HEMURO_PHYSICS_SIMULATION_SOURCES
   bullet_ground_motion.cpp
   bullet_scene.cpp
   bullet_world.cpp
+  bullet_yield.cpp
   contact_counter.cpp
   flight_planner.cpp
   grid_planner.cpp

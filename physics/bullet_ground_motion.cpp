@@ -1,8 +1,9 @@
 // Ground robots in the Bullet backend: a path on the robot's grid, followed by
 // the drive controller; traffic decides where it must stop for other robots;
-// a robot that waits in vain replans around the robots standing in its way, and
-// of two robots waiting for each other one steps aside. A guard never lets two
-// footprints overlap. See physics/traffic.hpp for who gives way.
+// a robot that waits in vain replans around the robots standing in its way or
+// asks a parked one to make way (bullet_yield.cpp), and of two robots waiting
+// for each other one steps aside. A guard never lets two footprints overlap.
+// See physics/traffic.hpp for who gives way.
 
 #include "physics/detail/bullet_convert.hpp"
 #include "physics/detail/bullet_world.hpp"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -38,6 +40,58 @@ constexpr double kEvadeHold = 4.0;          // [s] held on the spot before headi
 constexpr double kGeometryCheckRange = 0.1; // [m] beyond the footprint: closer to geometry, a move is checked for touching it
 
 } // namespace
+
+bool follows_path(const BulletRobot& robot) {
+  if (robot.follower.empty()) return false;
+  if (robot.evasion == BulletRobot::Evasion::yielding) return true;
+  return robot.activity == Activity::drive && motion_active(robot.state);
+}
+
+std::vector<Vec2> remaining_way(const BulletRobot& robot, const Vec2& position) {
+  std::vector<Vec2> way{position};
+  if (!robot.follower.empty()) {
+    const auto& points = robot.follower.points();
+    for (std::size_t i = robot.follower.segment() + 1; i < points.size(); ++i) way.push_back(points[i]);
+  }
+  return way;
+}
+
+double distance_to_way(const Vec2& point, const std::vector<Vec2>& way) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < way.size(); ++i) {
+    const Vec2 a = way[i];
+    const Vec2 b = i + 1 < way.size() ? way[i + 1] : way[i];
+    const Vec2 ab = b - a;
+    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((point - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - point).norm());
+  }
+  return best;
+}
+
+std::optional<Cell> nearest_spot(const GridPlanner& planner, const Vec2& from, double escape, double reach,
+                                 const std::function<bool(const Vec2&)>& accept) {
+  const OccupancyGrid& grid = planner.map().blocked;
+  const Cell start = grid.cell_of(from);
+  const int cells = static_cast<int>(reach / grid.resolution());
+  const int side = 2 * cells + 1;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(side) * side, 0);
+  std::vector<Cell> queue{start};
+  seen[static_cast<std::size_t>(cells) * side + cells] = 1;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Cell cell = queue[head];
+    if (head > 0 && !planner.blocked(cell) && accept(grid.centre(cell))) return cell;
+    for (const Cell& step : {Cell(1, 0), Cell(-1, 0), Cell(0, 1), Cell(0, -1)}) {
+      const Cell next = cell + step;
+      const Cell local = next - start + Cell(cells, cells);
+      if (local.x() < 0 || local.y() < 0 || local.x() >= side || local.y() >= side) continue;
+      std::uint8_t& mark = seen[static_cast<std::size_t>(local.y()) * side + local.x()];
+      if (mark || (planner.blocked(next) && (grid.centre(next) - from).norm() > escape)) continue;
+      mark = 1;
+      queue.push_back(next);
+    }
+  }
+  return std::nullopt;
+}
 
 void BulletWorld::ensure_map(BulletRobot& robot) {
   if (robot.has_map) return;
@@ -161,60 +215,22 @@ bool BulletWorld::evade(std::size_t index) {
   const std::size_t blocker_index = robot.blocker;
   const BulletRobot& other = *robots_[blocker_index];
   GridPlanner& planner = ground_.planner(robot.map);
-  const OccupancyGrid& grid = planner.map().blocked;
   const Vec2 here = agents_[index].position;
   const Vec2 there = agents_[blocker_index].position;
   const double keep_off = robot.footprint + other.footprint + kEvadeClearance;
-  // The other's way: from where it stands along its path.
-  std::vector<Vec2> way{there};
-  if (!other.follower.empty()) {
-    const auto& points = other.follower.points();
-    for (std::size_t i = other.follower.segment() + 1; i < points.size(); ++i) way.push_back(points[i]);
-  }
-  auto off_the_way = [&](const Vec2& p) {
-    for (std::size_t i = 0; i < way.size(); ++i) {
-      const Vec2 a = way[i];
-      const Vec2 b = i + 1 < way.size() ? way[i + 1] : way[i];
-      const Vec2 ab = b - a;
-      const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-      if ((a + t * ab - p).norm() < keep_off) return false;
-    }
-    return true;
-  };
-  // The nearest free spot off the way, by a breadth-first search over the grid with the other robot stamped in.
-  // The stamp may cover the start: the path then leaves it by the nearest free cell, away from the other robot.
+  const std::vector<Vec2> way = remaining_way(other, there);
+  // The other robot is stamped in; a path from a start inside its stamp leaves by the nearest free cell, away from it.
   planner.clear_stamps();
   planner.stamp_disc(there, robot.footprint + other.footprint + kTightStampMargin);
-  const double escape = planner.map().clearance + planner.map().snap_distance; // the search may cross this near the start
-  const Cell start = grid.cell_of(here);
-  const int reach = static_cast<int>(kEvadeReach / grid.resolution());
-  const int side = 2 * reach + 1;
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(side) * side, 0);
-  std::vector<Cell> queue{start};
-  seen[static_cast<std::size_t>(reach) * side + reach] = 1;
-  std::optional<Cell> spot;
-  for (std::size_t head = 0; head < queue.size() && !spot; ++head) {
-    const Cell cell = queue[head];
-    if (head > 0 && !planner.blocked(cell) && off_the_way(grid.centre(cell))) {
-      spot = cell;
-      break;
-    }
-    for (const Cell& step : {Cell(1, 0), Cell(-1, 0), Cell(0, 1), Cell(0, -1)}) {
-      const Cell next = cell + step;
-      const Cell local = next - start + Cell(reach, reach);
-      if (local.x() < 0 || local.y() < 0 || local.x() >= side || local.y() >= side) continue;
-      std::uint8_t& mark = seen[static_cast<std::size_t>(local.y()) * side + local.x()];
-      if (mark || (planner.blocked(next) && (grid.centre(next) - here).norm() > escape)) continue;
-      mark = 1;
-      queue.push_back(next);
-    }
-  }
+  const double escape = planner.map().clearance + planner.map().snap_distance;
+  const std::optional<Cell> spot = nearest_spot(planner, here, escape, kEvadeReach,
+                                                [&](const Vec2& p) { return distance_to_way(p, way) >= keep_off; });
   robot.last_replan = now_;
   if (!spot) {
     planner.clear_stamps();
     return false;
   }
-  const GridPath path = planner.plan(here, grid.centre(*spot));
+  const GridPath path = planner.plan(here, planner.map().blocked.centre(*spot));
   planner.clear_stamps();
   if (!path.found) return false;
   spdlog::debug("t={:.2f} {}: steps aside for {} to ({:.2f}, {:.2f})", now_, robot.name, other.name,
@@ -236,7 +252,9 @@ std::pair<double, std::size_t> BulletWorld::traffic_stop(std::size_t index) cons
   const BulletRobot& robot = *robots_[index];
   for (std::size_t j = 0; j < agents_.size(); ++j) {
     if (j == index || !agents_[j].on_ground) continue;
-    if (robot.evasion == BulletRobot::Evasion::moving && j == robot.evading) continue;
+    const bool stepping_aside =
+      robot.evasion == BulletRobot::Evasion::moving || robot.evasion == BulletRobot::Evasion::yielding;
+    if (stepping_aside && j == robot.evading) continue;
     const TrafficAgent& other = agents_[j];
     double arc = 0.0;
     if (other.driving) {
@@ -263,7 +281,11 @@ bool BulletWorld::maybe_replan(std::size_t index) {
   const bool parked = !agents_[robot.blocker].has_path;
   const double waited = now_ - robot.wait_since;
   if (!(yields_to_me || (parked && waited >= kParkedReplanWait) || waited >= kYieldReplanWait)) return false;
+  // A parked robot on the goal: no way around it arrives, it has to make way.
+  const bool goal_taken = parked_on_goal(index);
+  if (goal_taken && ask_to_yield(index)) return true;
   if (replan_around(index)) return true;
+  if (!goal_taken && is_parked(robot.blocker) && ask_to_yield(index)) return true;
   return should_evade(index) && evade(index);
 }
 
@@ -301,10 +323,26 @@ bool BulletWorld::advance_evasion(std::size_t index, double h) {
 void BulletWorld::advance_drive(std::size_t index, double h) {
   BulletRobot& robot = *robots_[index];
   const DriveLimits& limits = robot.body.limits;
-  const Vec2 here = robot.state.pose.position.head<2>();
-  if ((robot.goal - here).norm() < limits.arrival_tolerance) return succeed(robot);
+  if ((robot.goal - robot.state.pose.position.head<2>()).norm() < limits.arrival_tolerance) return succeed(robot);
   if (advance_evasion(index, h)) return;
 
+  follow_path(index, h, robot.command.speed_scale, true);
+  const Vec2 here = robot.state.pose.position.head<2>();
+  if ((robot.goal - here).norm() < limits.arrival_tolerance) return succeed(robot);
+  if (robot.follower.progress() > robot.best_progress + kProgressStep) {
+    robot.best_progress = robot.follower.progress();
+    robot.last_progress = now_;
+  } else if (now_ - robot.last_progress > options_.stuck_timeout) {
+    std::string reason = fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f})", options_.stuck_timeout,
+                                     here.x(), here.y());
+    if (robot.waiting && robot.blocker != kNoRobot) reason += ", waiting for " + robots_[robot.blocker]->name;
+    fail(robot, std::move(reason));
+  }
+}
+
+void BulletWorld::follow_path(std::size_t index, double h, double speed_scale, bool may_replan) {
+  BulletRobot& robot = *robots_[index];
+  const Vec2 here = robot.state.pose.position.head<2>();
   PathGuidance guidance = robot.follower.update(here, kLookahead);
   set_trail(agents_[index], robot.follower, traffic_lookahead(robot));
   auto [stop_arc, blocker] = traffic_stop(index);
@@ -312,7 +350,7 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
     if (!robot.waiting || robot.blocker != blocker) robot.wait_since = now_;
     robot.waiting = true;
     robot.blocker = blocker;
-    if (!agents_[blocker].driving && maybe_replan(index)) {
+    if (may_replan && !agents_[blocker].driving && maybe_replan(index)) {
       guidance = robot.follower.update(here, kLookahead);
       std::tie(stop_arc, blocker) = traffic_stop(index);
     }
@@ -323,7 +361,7 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
   }
   double distance_to_stop = guidance.distance_to_stop;
   if (blocker != kNoRobot) distance_to_stop = std::min(distance_to_stop, std::max(0.0, stop_arc - kStopShort));
-  robot.drive = drive_towards(robot.body.drive, limits, robot.command.speed_scale, robot.state.pose, robot.drive,
+  robot.drive = drive_towards(robot.body.drive, robot.body.limits, speed_scale, robot.state.pose, robot.drive,
                               {guidance.aim, distance_to_stop, true}, h);
 
   Pose next = robot.state.pose;
@@ -336,7 +374,7 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
     if (!robot.waiting || robot.blocker != guard) robot.wait_since = now_;
     robot.waiting = true;
     robot.blocker = guard;
-    if (!agents_[guard].driving) maybe_replan(index); // takes effect from the next step
+    if (may_replan && !agents_[guard].driving) maybe_replan(index); // takes effect from the next step
   }
   if (would_touch_geometry(robot, next)) {
     // Off the planned path into a wall (corner cut, replanned from a tight spot): turn only, or not at all.
@@ -347,17 +385,6 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
   }
   robot.state.pose = next;
   refresh_agent(index);
-
-  if ((robot.goal - next.position.head<2>()).norm() < limits.arrival_tolerance) return succeed(robot);
-  if (robot.follower.progress() > robot.best_progress + kProgressStep) {
-    robot.best_progress = robot.follower.progress();
-    robot.last_progress = now_;
-  } else if (now_ - robot.last_progress > options_.stuck_timeout) {
-    std::string reason = fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f})", options_.stuck_timeout,
-                                     next.position.x(), next.position.y());
-    if (robot.waiting && robot.blocker != kNoRobot) reason += ", waiting for " + robots_[robot.blocker]->name;
-    fail(robot, std::move(reason));
-  }
 }
 
 } // namespace hemuro::physics::detail

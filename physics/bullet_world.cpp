@@ -170,7 +170,7 @@ void BulletWorld::refresh_agent(std::size_t i) {
   agent.position = robot.state.pose.position.head<2>();
   agent.radius = robot.footprint;
   agent.on_ground = !robot.state.airborne;
-  agent.has_path = robot.activity == Activity::drive && motion_active(robot.state) && !robot.follower.empty();
+  agent.has_path = follows_path(robot);
   agent.driving = agent.has_path && !robot.waiting;
   if (agent.has_path) {
     set_trail(agent, robot.follower, traffic_lookahead(robot));
@@ -200,7 +200,9 @@ void BulletWorld::advance(std::size_t index, double h) {
   BulletRobot& robot = *robots_[index];
   const Vec3 previous = robot.state.pose.position;
   const bool was_airborne = robot.state.airborne;
-  if (motion_active(robot.state)) {
+  const bool commanded = motion_active(robot.state);
+  const double commanded_distance = robot.state.motion.distance;
+  if (commanded) {
     switch (robot.activity) {
     case Activity::drive:
       advance_drive(index, h);
@@ -221,8 +223,11 @@ void BulletWorld::advance(std::size_t index, double h) {
       succeed(robot);
       break;
     }
+  } else if (robot.evasion == BulletRobot::Evasion::yielding) {
+    advance_yield(index, h);
   }
   account_step(robot.state, previous, was_airborne, h);
+  if (!commanded) robot.state.motion.distance = commanded_distance; // moved out of the way, not under the last command
   if (enforce_timeout(robot.state, robot.command.timeout)) {
     robot.activity = Activity::none;
     robot.drive = {};

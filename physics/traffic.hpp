@@ -8,7 +8,7 @@
 // another's trail. Of two driving robots whose trails conflict, the one farther
 // from the conflict gives way (on a tie, the higher index); the other drives
 // on. A waiting or parked robot is just an obstacle in the way, which the
-// world replans around (see BulletWorld).
+// world replans around, or moves out of the way when it is parked (see BulletWorld).
 
 #include "physics/path_follower.hpp"
 

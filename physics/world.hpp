@@ -48,6 +48,7 @@ struct RobotState {
   bool airborne = false;
   double odometer = 0.0;        // [m] total distance travelled since spawn
   double airborne_time = 0.0;   // [s] total time spent airborne since spawn
+  std::uint32_t displacements = 0; // times the world moved this parked robot out of another's way
   MotionStatus motion;
 };
 

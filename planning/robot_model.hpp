@@ -24,10 +24,15 @@ struct MotionSpec {
   double cruise_altitude = 1.5;    // [m] quadrotor only
 };
 
+// What the battery really spends, which the bid estimates (the atomic tasks'
+// costs) need not match: the thesis's ROS battery simulator drained per second
+// of motion while the robots estimated per metre.
 struct BatterySpec {
   double capacity = 84.0;        // [Wh] informative; costs are in battery %
   double charge_rate = 3.57;     // [%/s] when docked at a spot that can supply it
   double airborne_drain = 0.0;   // [%/s] while airborne (UAV: 100 % / 300 s)
+  double drive_drain_per_m = -1.0; // [%/m] driven on the ground; < 0: the model's drive task cost_per_m
+  double drive_drain_per_s = 0.0;  // [%/s] while driving on the ground
 };
 
 // A decomposable task (thesis Definition 3.4.8): an ordered sequence of atomic
@@ -50,5 +55,12 @@ struct RobotModel {
 
   bool can_do(const std::string& task) const { return tasks.count(task) != 0; }
 };
+
+// The estimate's cost per metre of ground motion: cost_per_m of the model's drive task [%/m]; 0 without one.
+inline double drive_cost_per_m(const RobotModel& model) {
+  for (const auto& [name, spec] : model.atomic_tasks)
+    if (spec.action == ActionKind::drive) return spec.cost_per_m;
+  return 0.0;
+}
 
 } // namespace hemuro::planning

@@ -32,6 +32,8 @@ struct MotionUpdate {
   bool airborne = false;
   double odometer = 0.0;   // [m] driven or flown since spawn
   double airborne_time = 0.0; // [s] spent airborne since spawn
+  double driving_distance = 0.0; // [m] driven on the ground since spawn
+  double driving_time = 0.0;  // [s] spent moving on the ground since spawn
   double time = 0.0;       // [s] simulated
 };
 
@@ -97,7 +99,7 @@ using WorldService =
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, MotionUpdate& x) {
   return f(caf::meta::type_name("MotionUpdate"), x.robot_name, x.position, x.yaw, x.airborne, x.odometer,
-           x.airborne_time, x.time);
+           x.airborne_time, x.driving_distance, x.driving_time, x.time);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Attach& x) {

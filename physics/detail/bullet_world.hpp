@@ -1,7 +1,8 @@
 #pragma once
-// The Bullet backend's run state, shared by its three source files:
+// The Bullet backend's run state, shared by its four source files:
 //   bullet_world.cpp         scene, robots, commands, stepping, contacts, rays
 //   bullet_ground_motion.cpp ground robots: path following, traffic, replanning, stepping aside
+//   bullet_yield.cpp         parked ground robots moved out of the way of a navigating one
 //   bullet_flight.cpp        quadrotors: take-off, flight legs over geometry, landing
 // Internal: use make_bullet_world() from physics/world.hpp.
 
@@ -16,6 +17,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -65,7 +67,9 @@ struct BulletRobot {
   double last_replan = -1e9;    // [s]
   double best_progress = 0.0;   // [m] along the current path
   double last_progress = 0.0;   // [s] when it last progressed
-  enum class Evasion { none, moving, holding } evasion = Evasion::none; // stepping aside for another robot
+  // Stepping aside for another robot: moving to a spot and holding there under its own command, or
+  // yielding: parked (no active command), driven to a spot by the world, then parked again.
+  enum class Evasion { none, moving, holding, yielding } evasion = Evasion::none;
   double hold_until = 0.0;      // [s] holding: when to head for the goal again
   std::size_t evading = kNoRobot; // the robot it steps aside for (only the guard keeps them apart meanwhile)
 
@@ -77,6 +81,22 @@ struct BulletRobot {
   double sweep_radius = 0.0;         // [m] of the sphere swept for flight checks
   double sweep_offset = 0.0;         // [m] of its centre above the pose
 };
+
+// Whether a robot drives along its follower's path (a command's or a yield's), which others must keep off.
+bool follows_path(const BulletRobot& robot);
+
+// From the robot's position along the rest of its path.
+std::vector<Vec2> remaining_way(const BulletRobot& robot, const Vec2& position);
+
+// Least distance [m] from `point` to the polyline `way` (a single point when it has one).
+double distance_to_way(const Vec2& point, const std::vector<Vec2>& way);
+
+// The free cell nearest to `from` by a breadth-first search over `planner`'s grid (stamps included),
+// at most `reach` away on either axis, that `accept`s its centre; the start cell itself is never
+// taken. Blocked cells within `escape` of `from` may be crossed, so that a start covered by a stamp
+// can be left.
+std::optional<Cell> nearest_spot(const GridPlanner& planner, const Vec2& from, double escape, double reach,
+                                 const std::function<bool(const Vec2&)>& accept);
 
 // Sweeps of one robot's sphere against static geometry and the other robots.
 class RobotFlightSpace final : public FlightSpace {
@@ -132,6 +152,17 @@ private:
   bool should_evade(std::size_t index) const;
   bool evade(std::size_t index);
   bool advance_evasion(std::size_t index, double h);
+  // One step along the follower's path: steer at the look-ahead point, stop short of other robots'
+  // trails and the guard, keep off the geometry. With `may_replan`, waiting for a standing robot
+  // leads to replanning around it, asking it to make way or stepping aside (maybe_replan).
+  void follow_path(std::size_t index, double h, double speed_scale, bool may_replan);
+
+  // bullet_yield.cpp
+  bool is_parked(std::size_t index) const;
+  bool parked_on_goal(std::size_t index) const;
+  bool ask_to_yield(std::size_t index);
+  void advance_yield(std::size_t index, double h);
+  void end_yield(std::size_t index);
 
   // bullet_flight.cpp
   void start_fly_to(BulletRobot& robot, const Vec2& target);

@@ -46,10 +46,12 @@ struct BatteryTest : ::testing::Test {
     return run.keep(actors::spawn_battery_manager(run.sys(), run.env, c));
   }
 
-  static proto::MotionUpdate at(double odometer, double airborne_time) {
+  static proto::MotionUpdate at(double driven, double driving_time, double airborne_time = 0.0, double flown = 0.0) {
     proto::MotionUpdate u;
     u.robot_name = "R1";
-    u.odometer = odometer;
+    u.odometer = driven + flown;
+    u.driving_distance = driven;
+    u.driving_time = driving_time;
     u.airborne_time = airborne_time;
     return u;
   }
@@ -57,21 +59,30 @@ struct BatteryTest : ::testing::Test {
 
 } // namespace
 
-TEST_F(BatteryTest, GroundRobotDrainsByTheMetreOfItsDriveTask) {
-  auto b = battery("rosbot2.yaml", 60.0);
-  caf::anon_send(b, at(2.0, 0.0));  // baseline: whatever was driven before counts not
-  caf::anon_send(b, at(12.0, 0.0));
+TEST_F(BatteryTest, GenericRobotDrainsByTheMetreOfItsDriveTask) {
+  auto b = battery("generic_ugv.yaml", 60.0);
+  caf::anon_send(b, at(2.0, 2.0));  // baseline: whatever was driven before counts not
+  caf::anon_send(b, at(12.0, 12.0));
   caf::anon_send(b, proto::ConsumeEnergy{1.0, "pickUp"});
   run.run_until(1.0);
   ASSERT_GE(levels->size(), 2u);
-  EXPECT_NEAR((*levels)[0], 60.0 - 10.0 * 0.09921, 1e-9) << "10 m at the model's 0.09921 %/m";
-  EXPECT_NEAR(levels->back(), 60.0 - 10.0 * 0.09921 - 1.0, 1e-9);
+  EXPECT_NEAR((*levels)[0], 60.0 - 10.0 * 0.39683, 1e-9) << "10 m at the model's 0.39683 %/m";
+  EXPECT_NEAR(levels->back(), 60.0 - 10.0 * 0.39683 - 1.0, 1e-9);
+}
+
+TEST_F(BatteryTest, RosbotDrainsPerSecondOfDrivingAsTheRosBatterySimulatorDid) {
+  auto b = battery("rosbot2.yaml", 60.0);
+  caf::anon_send(b, at(0.0, 0.0));
+  caf::anon_send(b, at(10.0, 20.0));  // 10 m in 20 s
+  run.run_until(1.0);
+  ASSERT_FALSE(levels->empty());
+  EXPECT_NEAR(levels->back(), 60.0 - 20.0 * 0.199, 1e-9) << "not the 0.99 % its bids estimate for 10 m";
 }
 
 TEST_F(BatteryTest, UavDrainsPerSecondOfFlight) {
   auto b = battery("clover.yaml", 100.0);
   caf::anon_send(b, at(0.0, 0.0));
-  caf::anon_send(b, at(24.0, 30.0));
+  caf::anon_send(b, at(0.0, 0.0, 30.0, 24.0));
   run.run_until(1.0);
   ASSERT_FALSE(levels->empty());
   EXPECT_NEAR(levels->back(), 100.0 - 30.0 * 0.333, 1e-9) << "the Clover flies no drive task: only airborne time drains";
@@ -80,7 +91,7 @@ TEST_F(BatteryTest, UavDrainsPerSecondOfFlight) {
 TEST_F(BatteryTest, CrossingTheLowThresholdAsksForAChargingSpotAtOnce) {
   auto b = battery("generic_ugv.yaml", 31.0);
   caf::anon_send(b, at(0.0, 0.0));
-  caf::anon_send(b, at(3.0, 0.0));  // 1.19 %: down to 29.8 %
+  caf::anon_send(b, at(3.0, 3.0));  // 1.19 %: down to 29.8 %
   run.run_until(2.0);
   EXPECT_EQ(run.record->charging_requests, 1u) << "well before the periodic check";
 }

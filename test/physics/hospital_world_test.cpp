@@ -147,5 +147,51 @@ TEST_F(HospitalWorld, FourRobotsOnMissionRoutesAllArriveWithoutContacts) {
   EXPECT_EQ(world->contacts().robot_world, 0u);
 }
 
+// The thesis's unsolved case, a robot resting at the goal of another: Thor parked at Reception (just
+// placed there, or after a delivery there), Afrodite sent to Reception from the corridor. Thor makes
+// way once, Afrodite arrives, nothing touches, and Thor's status tells its owner nothing new.
+void parked_at_reception_makes_way(const std::shared_ptr<const StaticWorld>& hospital, const BodySpec& rosbot,
+                                   const BodySpec& p3dx, bool delivered_there) {
+  auto world = make_bullet_world(hospital);
+  const Vec3 reception = hospital->waypoints.at("Reception");
+  const RobotIndex thor = world->add_robot("Thor", rosbot, delivered_there ? pose_at(0, 3.5, -1.5708)
+                                                                          : pose_at(reception.x(), reception.y()));
+  const RobotIndex afrodite = world->add_robot("Afrodite", p3dx, pose_at(-2, 7, 0.0));
+  if (delivered_there) {
+    world->command(thor, make_command(MotionKind::navigate, reception));
+    run_until_done(*world, thor, 60.0);
+    ASSERT_EQ(world->robot(thor).motion.phase, MotionPhase::succeeded) << world->robot(thor).motion.failure;
+  }
+  const MotionStatus before = world->robot(thor).motion;
+  const double odometer_before = world->robot(thor).odometer;
+
+  world->command(afrodite, make_command(MotionKind::navigate, reception));
+  const Pass pass = run_robots(*world, {afrodite, thor}, {p3dx.radius, rosbot.radius}, world->time() + 120.0);
+  const RobotState& arrived = world->robot(afrodite);
+  ASSERT_EQ(arrived.motion.phase, MotionPhase::succeeded) << arrived.motion.failure;
+  EXPECT_LT((arrived.pose.position - reception).head<2>().norm(), p3dx.limits.arrival_tolerance);
+  EXPECT_GT(pass.min_gap, 0.0);
+
+  for (int i = 0; i < 200; ++i) world->step(0.05); // Thor has parked where it made way
+  const RobotState& parked = world->robot(thor);
+  EXPECT_GE((parked.pose.position - reception).head<2>().norm(), rosbot.radius + p3dx.radius);
+  EXPECT_EQ(parked.displacements, 1u);
+  EXPECT_GT(parked.odometer, odometer_before);
+  EXPECT_LT(parked.velocity.norm(), 1e-9);
+  EXPECT_EQ(parked.motion.phase, before.phase);
+  EXPECT_EQ(parked.motion.failure, before.failure);
+  EXPECT_DOUBLE_EQ(parked.motion.distance, before.distance); // none of it under its last command
+  EXPECT_EQ(world->contacts().robot_robot, 0u);
+  EXPECT_EQ(world->contacts().robot_world, 0u);
+}
+
+TEST_F(HospitalWorld, RobotParkedAtTheGoalMakesWayAndTheOtherArrives) {
+  parked_at_reception_makes_way(hospital_, rosbot_, p3dx_, false);
+}
+
+TEST_F(HospitalWorld, RobotThatDeliveredToTheGoalMakesWayAndTheOtherArrives) {
+  parked_at_reception_makes_way(hospital_, rosbot_, p3dx_, true);
+}
+
 } // namespace
 } // namespace hemuro::physics

@@ -136,6 +136,8 @@ TEST(Run, HospitalOnBulletCompletesWithoutContacts) {
   EXPECT_EQ(s.missions_lost, 0u);
   EXPECT_EQ(s.collisions_robot_world, 0u);
   EXPECT_EQ(s.collisions_robot_robot, 0u);
+  EXPECT_GE(s.charging_requests, 2u) << "thesis 5.3.2: both robots, starting at 60 %, charge at least once";
+  EXPECT_EQ(s.reallocations_by_reason.count("stuck"), 0u) << "a robot parked on a goal makes way";
   EXPECT_GT(s.robots.at("Thor").distance_m, 10.0);
   EXPECT_GT(s.robots.at("Afrodite").distance_m, 10.0);
 }
