@@ -67,6 +67,13 @@ struct AgentTest : ::testing::Test {
   void start(const proto::RobotPublic& r, const std::string& mission, std::uint32_t auction = 1) {
     caf::send_as(owner, r, proto::StartMission{mission, auction});
   }
+  // Awards `o` (auction 1) at the current time, expects the confirmation half a second later, starts it.
+  void award_and_start(const proto::RobotPublic& r, const proto::MissionOffer& o) {
+    accept(r, o);
+    run.run_until(run.now() + 0.5);
+    ASSERT_EQ(count(journal, "confirm " + o.mission + " #1"), 1);
+    start(r, o.mission);
+  }
   std::string first_starting(const std::string& prefix) {
     for (const auto& r : *journal)
       if (r.what.rfind(prefix, 0) == 0) return r.what;
@@ -117,9 +124,7 @@ TEST_F(AgentTest, ConfirmedReservationLapsesWithoutStart) {
 TEST_F(AgentTest, ExecutesAStartedMissionAndReportsDone) {
   auto r = agent();
   const auto m1 = offer("M1", "inspectPlace", {{"B", {10, 0, 0}}}, 50.0);
-  accept(r, m1);
-  run.run_until(0.5);
-  start(r, "M1");
+  award_and_start(r, m1);
   run.run_until(40);
   const double done = first_time(journal, "done M1 #1");
   // 10 m at about 1 m/s (seeded +-5 % speed) plus a 1 s picture (+-10 %).
@@ -140,10 +145,7 @@ TEST_F(AgentTest, RelativeDeadlinePassingDuringExecutionIsATimeout) {
   model->atomic_tasks.at("goTo").estimate_speed = 2.0;
   auto r = agent();
   const auto m1 = offer("M1", "inspectPlace", {{"B", {10, 0, 0}}}, 8.0);
-  accept(r, m1);
-  run.run_until(0.5);
-  ASSERT_EQ(count(journal, "confirm M1 #1"), 1);
-  start(r, "M1");
+  award_and_start(r, m1);
   run.run_until(20);
   EXPECT_DOUBLE_EQ(first_time(journal, "failure M1 #1 timeout"), 8.5);
   EXPECT_LT(run.world().robot(0).pose.position.x(), 9.0) << "stopped on the way";
@@ -158,10 +160,7 @@ TEST_F(AgentTest, GoingLowMidMissionRedirectsItAndCharges) {
   auto r = agent(33.0);
   // 40 m at 0.39683 %/m is 15.9 %: enough to bid from 33 %, not to stay above 30 %.
   const auto m1 = offer("M1", "inspectPlace", {{"Far", {40, 0, 0}}}, 100.0);
-  accept(r, m1);
-  run.run_until(0.5);
-  ASSERT_EQ(count(journal, "confirm M1 #1"), 1);
-  start(r, "M1");
+  award_and_start(r, m1);
   run.run_until(200);
   const std::string failure = first_starting("failure M1 #1");
   EXPECT_THAT(failure, HasSubstr("low_battery"));
@@ -181,9 +180,7 @@ TEST_F(AgentTest, DirectTaskIsAcceptedWhenAvailableAndReported) {
 TEST_F(AgentTest, EmergencyPreemptsTheRunningMission) {
   auto r = agent();
   const auto m1 = offer("M1", "inspectPlace", {{"Far", {30, 0, 0}}}, 100.0);
-  accept(r, m1);
-  run.run_until(0.5);
-  start(r, "M1");
+  award_and_start(r, m1);
   run.run_until(5.0);
   caf::anon_send(r, proto::AddEmergency{offer("E1", "measureTemperature", {{"Here", {0, 3, 0}}}, 60.0), 1, "Owner", owner});
   run.run_until(60);
@@ -195,9 +192,7 @@ TEST_F(AgentTest, EmergencyPreemptsTheRunningMission) {
 TEST_F(AgentTest, CrashedExecutorIsRestartedAndItsMissionReportedFailed) {
   auto r = agent();
   const auto m1 = offer("M1", "inspectPlace", {{"Far", {30, 0, 0}}}, 100.0);
-  accept(r, m1);
-  run.run_until(0.5);
-  start(r, "M1");
+  award_and_start(r, m1);
   run.run_until(5.0);
   caf::anon_send(r, proto::InjectFault{"executor", "test"});
   run.run_until(6.0);
@@ -205,9 +200,7 @@ TEST_F(AgentTest, CrashedExecutorIsRestartedAndItsMissionReportedFailed) {
   EXPECT_THAT(run.log(), HasSubstr("[R1] The executor crashed")) << run.log();
   // The new executor runs the next mission.
   const auto m2 = offer("M2", "inspectPlace", {{"B", {0, 4, 0}}}, 100.0);
-  accept(r, m2);
-  run.run_until(7.0);
-  start(r, "M2");
+  award_and_start(r, m2);
   run.run_until(60);
   EXPECT_GT(first_time(journal, "done M2 #1"), 7.0);
 }

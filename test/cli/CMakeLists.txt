@@ -34,3 +34,35 @@ hemuro_cli_test(negative_deadline FAILS ARGS check ${FIXTURES}/negative_deadline
 hemuro_cli_test(unknown_position FAILS ARGS run ${FIXTURES}/unknown_position.yaml
                 EXPECT "missions\\[1\\].goals\\[0\\]: unknown position 'Room99'")
 hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a factor > 0")
+
+# check-model / check-world, on the project's assets and on broken ones.
+set(PHYSICS_FIXTURES ${PROJECT_SOURCE_DIR}/test/physics/fixtures)
+hemuro_cli_test(check_model_rosbot ARGS check-model models/urdf/rosbot2.urdf EXPECT "links \\(")
+hemuro_cli_test(check_world_hospital ARGS check-world worlds/hospital/hospital.sdf EXPECT "Reception")
+hemuro_cli_test(check_world_warehouse ARGS check-world worlds/warehouse/warehouse.sdf EXPECT "UAVBase")
+hemuro_cli_test(check_hospital ARGS check scenarios/hospital.yaml EXPECT "hospital.yaml: ok")
+hemuro_cli_test(broken_urdf FAILS ARGS check-model ${PHYSICS_FIXTURES}/urdf/malformed.urdf
+                EXPECT "malformed.urdf: XML line [0-9]+, column [0-9]+: malformed XML")
+hemuro_cli_test(missing_mesh FAILS
+                ARGS check-model ${PHYSICS_FIXTURES}/urdf/missing_mesh.urdf --package-path ${PHYSICS_FIXTURES}/urdf/packages
+                EXPECT "missing_mesh.urdf: link 'base_link' / collision 1 'shell' / mesh: cannot resolve: no file")
+hemuro_cli_test(unknown_model_uri FAILS ARGS check-world ${PHYSICS_FIXTURES}/worlds/unknown_model.sdf
+                EXPECT "unknown_model.sdf: /sdf/world.*/include\\[1\\]/uri: line 9: unknown model 'no_such_model'")
+hemuro_cli_test(malformed_sdf FAILS ARGS check-world ${PHYSICS_FIXTURES}/worlds/malformed.sdf
+                EXPECT "malformed.sdf: XML line 6, <link>: malformed XML")
+
+# Real third-party assets, read in place: only where ../shared/realdata exists.
+set(REALDATA ${PROJECT_SOURCE_DIR}/../shared/realdata)
+if(EXISTS ${REALDATA}/p3dx_description/urdf/pioneer3dx.urdf)
+  hemuro_cli_test(check_model_real_pioneer
+                  ARGS check-model ${REALDATA}/p3dx_description/urdf/pioneer3dx.urdf --package-path ${REALDATA}
+                  EXPECT "links \\(14\\)")
+endif()
+if(EXISTS ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world)
+  hemuro_cli_test(check_world_aws_warehouse
+                  ARGS check-world ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world
+                       --model-path ${REALDATA}/small_warehouse/models
+                  EXPECT "shapes: 25")
+else()
+  message(STATUS "../shared/realdata not found: the real-asset CLI tests are left out")
+endif()
