@@ -16,9 +16,11 @@ namespace {
 using check_atom = caf::atom_constant<caf::atom("check")>;
 using offers_atom = caf::atom_constant<caf::atom("offers")>;
 using granted_atom = caf::atom_constant<caf::atom("granted")>;
+using lapse_atom = caf::atom_constant<caf::atom("lapse")>;
 
 using BatteryIface = proto::BatteryModule::extend<caf::reacts_to<check_atom>, caf::reacts_to<offers_atom, std::string>,
-                                                  caf::reacts_to<granted_atom, std::string, std::uint32_t>>;
+                                                  caf::reacts_to<granted_atom, std::string, std::uint32_t>,
+                                                  caf::reacts_to<lapse_atom, std::string, std::uint32_t>>;
 
 std::string fmt(double v) {
   char buf[32];
@@ -45,6 +47,9 @@ public:
       [this](const proto::Docked& d) {
         if (phase_ != Phase::reserved || d.request != request_) return;
         phase_ = Phase::docked;
+        // Bounded: twice the time to fill up at the model's rate, plus a minute.
+        const double rate = config_.robot.model->battery.charge_rate;
+        lapse_after(2.0 * (100.0 - level_) / rate + 60.0);
         event(proto::ChargingEventKind::arrived);
         send(reservation_.spot, proto::ChargeArrived{request_, agent(), config_.client, level_,
                                                      config_.robot.model->battery.charge_rate});
@@ -92,10 +97,26 @@ public:
         if (phase_ != Phase::awarding || a.request != request_) return;
         phase_ = Phase::reserved;
         reservation_ = a;
+        lapse_after(a.reserved_until - now());
         event(proto::ChargingEventKind::granted, a.spot_name);
         say("Charging spot " + a.spot_name + " reserved; heading there");
         send(config_.host, proto::ChargeNeeded{a, level_, reason_});
         report();
+      },
+      [this](lapse_atom, const std::string& request, std::uint32_t phase_id) {
+        if (request != request_ || phase_id != phase_id_) return;
+        if (phase_ == Phase::reserved) {
+          say("Never reached spot " + reservation_.spot_name + " in time; the reservation lapsed");
+          event(proto::ChargingEventKind::aborted, "reservation lapsed");
+        } else if (phase_ == Phase::docked) {
+          say("No end of charging from " + reservation_.spot_name + "; giving up the spot");
+          send(reservation_.spot, proto::ChargeAbort{request_, agent(), "charging took too long"});
+          event(proto::ChargingEventKind::aborted, "charging took too long");
+        } else {
+          return;
+        }
+        to_idle();
+        send(config_.host, proto::ChargeFinished{request, false, level_});
       },
       [this](const proto::ChargeDelivered& d) {
         if (d.request == request_) change(d.amount);
@@ -141,6 +162,11 @@ private:
     driving_distance_ = u.driving_distance;
     airborne_time_ = u.airborne_time;
     driving_time_ = u.driving_time;
+  }
+
+  // A reserved or docked phase that nothing ends lapses after `seconds`.
+  void lapse_after(double seconds) {
+    delayed_send(this, after(seconds), lapse_atom::value, request_, ++phase_id_);
   }
 
   void to_idle() {
@@ -258,6 +284,7 @@ private:
   std::vector<planning::SpotOffer> offers_;
   std::map<std::string, proto::ChargingStation> stations_by_name_;
   std::size_t offer_ = 0;
+  std::uint32_t phase_id_ = 0;  // tells a lapse timer of the current phase from an old one
   std::uint64_t arrivals_ = 0;
   proto::ChargeAccept reservation_;
 };

@@ -159,7 +159,10 @@ private:
 
   void on_request(const proto::ChargeRequest& r) {
     say("Received a charging request from " + r.robot_name);
-    requests_[r.request] = r;
+    // Requests never awarded (the robot chose another station) are forgotten after a while.
+    for (auto it = requests_.begin(); it != requests_.end();)
+      it = now() - it->second.time > kRequestMemory ? requests_.erase(it) : std::next(it);
+    requests_[r.request] = Request{r, now()};
     const Spot* spot = nearest_free(r);
     if (!spot) {
       send(r.robot, proto::ChargeRefusal{r.request, config_.name,
@@ -179,7 +182,7 @@ private:
       send(a.robot, proto::ChargeRefusal{a.request, config_.name, "unknown request"});
       return;
     }
-    const proto::ChargeRequest r = req->second;
+    const proto::ChargeRequest r = req->second.request;
     requests_.erase(req);
     auto it = spots_.find(a.spot_name);
     const Spot* spot = (it != spots_.end() && it->second.free) ? &it->second : nearest_free(r);
@@ -209,9 +212,15 @@ private:
         });
   }
 
+  struct Request {
+    proto::ChargeRequest request;
+    double time = 0.0;  // [s] when it came
+  };
+  static constexpr double kRequestMemory = 600.0;  // [s]
+
   StationConfig config_;
   std::map<std::string, Spot> spots_;
-  std::map<std::string, proto::ChargeRequest> requests_;
+  std::map<std::string, Request> requests_;
 };
 
 } // namespace

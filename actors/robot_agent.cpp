@@ -77,6 +77,9 @@ public:
       [this](const proto::ChargeNeeded& n) { on_charge_needed(n); },
       [this](const proto::ChargeFinished& f) {
         say(f.full ? "Battery full (" + fmt(f.battery) + " %)" : "Charging stopped at " + fmt(f.battery) + " %");
+        // A lapsed reservation or session ends the charging sequence too (a completed one ends it via the spot).
+        if (!f.full && running_ && running_->kind == JobKind::charging && running_->reservation.request == f.request)
+          send(executor_, proto::ChargingDone{f.request, false, "the charging spot was given up"});
       },
       [this](unlock_atom, const std::string& mission, std::uint32_t auction) {
         if (!reserved_ || reserved_->offer.mission != mission || reserved_->auction != auction) return;

@@ -13,7 +13,9 @@
 //                 charging client's messages; its check timer and charging-auction timers.
 //                 Owns the battery level; checks the battery rule every check period (the first one
 //                 at a seeded offset) and at once when the level crosses the low threshold; runs the
-//                 charging auction; reports BatteryLevel, ChargeNeeded, ChargeFinished to the agent.
+//                 charging auction; reports BatteryLevel, ChargeNeeded, ChargeFinished to the agent. A
+//                 reservation lapses when the robot has not docked by its end, a docked session when
+//                 it lasts twice the time to fill up plus a minute.
 // StatusReporter  receives RobotSnapshot; sends AgentStatus to the directory every status period.
 
 #include "actors/actor_base.hpp"

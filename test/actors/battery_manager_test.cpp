@@ -1,6 +1,7 @@
 // The battery manager's accounting: drain by odometer (UGV) and by airborne
 // time (UAV), fixed step costs, and the low-threshold crossing.
 
+#include "actors/charging_station.hpp"
 #include "actors/robot_modules.hpp"
 #include "config/model_file.hpp"
 
@@ -30,11 +31,30 @@ private:
   std::shared_ptr<std::vector<double>> levels_;
 };
 
+// Stands in for the agent between stations and the battery manager: forwards the charging client's messages.
+class ChargingRelay : public proto::ChargingClient::base {
+public:
+  ChargingRelay(caf::actor_config& cfg, std::shared_ptr<proto::BatteryModule> battery)
+    : proto::ChargingClient::base(cfg), battery_(std::move(battery)) {}
+  behavior_type make_behavior() override {
+    return {
+      [this](const proto::ChargeBid& m) { send(*battery_, m); },
+      [this](const proto::ChargeRefusal& m) { send(*battery_, m); },
+      [this](const proto::ChargeAccept& m) { send(*battery_, m); },
+      [this](const proto::ChargeDelivered& m) { send(*battery_, m); },
+      [this](const proto::ChargeComplete& m) { send(*battery_, m); },
+    };
+  }
+
+private:
+  std::shared_ptr<proto::BatteryModule> battery_;
+};
+
 struct BatteryTest : ::testing::Test {
   test_support::VirtualRun run;
   std::shared_ptr<std::vector<double>> levels = std::make_shared<std::vector<double>>();
 
-  proto::BatteryModule battery(const std::string& model_file, double level) {
+  proto::BatteryModule battery(const std::string& model_file, double level, double check_period = 1000.0) {
     auto model = std::make_shared<planning::RobotModel>(
       config::load_robot_model(std::string{HEMURO_SOURCE_DIR} + "/models/" + model_file));
     auto host = run.keep(run.sys().spawn<FakeHost>(levels));
@@ -42,8 +62,11 @@ struct BatteryTest : ::testing::Test {
     c.robot = actors::RobotIdentity{"R1", model, {0, 0, 0}};
     c.host = host;
     c.initial_level = level;
-    c.check_period = 1000.0;  // no periodic check inside these tests
-    return run.keep(actors::spawn_battery_manager(run.sys(), run.env, c));
+    c.check_period = check_period;  // by default no periodic check inside these tests
+    auto slot = std::make_shared<proto::BatteryModule>();
+    c.client = run.keep(run.sys().spawn<ChargingRelay>(slot));
+    *slot = run.keep(actors::spawn_battery_manager(run.sys(), run.env, c));
+    return *slot;
   }
 
   static proto::MotionUpdate at(double driven, double driving_time, double airborne_time = 0.0, double flown = 0.0) {
@@ -94,4 +117,20 @@ TEST_F(BatteryTest, CrossingTheLowThresholdAsksForAChargingSpotAtOnce) {
   caf::anon_send(b, at(3.0, 3.0));  // 1.19 %: down to 29.8 %
   run.run_until(2.0);
   EXPECT_EQ(run.record->charging_requests, 1u) << "well before the periodic check";
+}
+
+TEST_F(BatteryTest, AReservationNobodyUsesLapsesAndTheRobotAsksAgain) {
+  actors::StationConfig station;
+  station.name = "CS";
+  station.spots = {planning::SpotSpec{"Spot1", {0, 0, 0}, {planning::Category::ugv}, {}, 0}};
+  station.arrival_margin = 5.0;
+  run.keep(actors::spawn_charging_station(run.sys(), run.env, station));
+  run.run_until(0.1);
+  auto b = battery("generic_ugv.yaml", 31.0, 20.0);
+  caf::anon_send(b, at(0.0, 0.0));
+  caf::anon_send(b, at(3.0, 3.0));  // crosses 30 %: a request, a reservation, and then no one docks
+  run.run_until(400.0);
+  EXPECT_GE(run.record->charging_granted, 2u) << "a spot was reserved, and again after the lapse";
+  EXPECT_GE(run.record->charging_aborted, run.record->charging_granted - 1) << "every reservation but the last lapsed";
+  EXPECT_GE(run.record->charging_requests, 2u);
 }
