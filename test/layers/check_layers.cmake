@@ -1,0 +1,27 @@
+# Fails when a layer includes what it may not use (docs/design.md, "Layers").
+# Run as: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
+set(forbidden_planning  "caf/|physics/|config/|protocols/|actors/|runtime/|cli/|Eigen|bullet|yaml-cpp|spdlog")
+set(forbidden_physics   "caf/|config/|protocols/|actors/|runtime/|cli/")
+set(forbidden_config    "caf/|physics/|protocols/|actors/|runtime/|cli/")
+set(forbidden_protocols "physics/|config/|actors/|runtime/|cli/")
+set(forbidden_actors    "config/|runtime/|cli/")
+set(forbidden_runtime   "cli/")
+
+set(violations "")
+foreach(layer planning physics config protocols actors runtime)
+  file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
+  foreach(f ${files})
+    file(STRINGS ${f} includes REGEX "^#include")
+    foreach(line ${includes})
+      if(line MATCHES "#include [<\"](${forbidden_${layer}})")
+        file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+        string(APPEND violations "  ${rel}: ${line}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(violations)
+  message(FATAL_ERROR "layer boundaries crossed:\n${violations}")
+endif()
+message(STATUS "layer boundaries hold")
