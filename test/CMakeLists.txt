@@ -14,6 +14,7 @@ endif()
 
 add_subdirectory(planning)
 add_subdirectory(config)
+add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
 add_subdirectory(cli)
