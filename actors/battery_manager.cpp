@@ -47,8 +47,9 @@ public:
       [this](const proto::Docked& d) {
         if (phase_ != Phase::reserved || d.request != request_) return;
         phase_ = Phase::docked;
-        // Bounded: twice the time to fill up at the model's rate, plus a minute.
-        const double rate = config_.robot.model->battery.charge_rate;
+        // Bounded: twice the time to fill up at the rate this spot supplies, plus a minute.
+        const double model_rate = config_.robot.model->battery.charge_rate;
+        const double rate = reservation_.rate > 0 ? std::min(reservation_.rate, model_rate) : model_rate;
         lapse_after(2.0 * (100.0 - level_) / rate + 60.0);
         event(proto::ChargingEventKind::arrived);
         send(reservation_.spot, proto::ChargeArrived{request_, agent(), config_.client, level_,

@@ -11,15 +11,15 @@
 
 #include <caf/actor_system.hpp>
 #include <caf/actor_system_config.hpp>
-#include <caf/scheduler/test_coordinator.hpp>
 #include <caf/event_based_actor.hpp>
+#include <caf/scheduler/test_coordinator.hpp>
 #include <caf/send.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <set>
-#include <thread>
 
 namespace hemuro::runtime {
 
@@ -61,13 +61,15 @@ Services spawn_all(caf::actor_system& sys, const PreparedRun& run, std::shared_p
 using Statuses = std::vector<proto::AgentStatus>;
 
 // The directory's last word on every robot, asked just before the actors stop.
-std::shared_ptr<Statuses> ask_final_statuses(caf::actor_system& sys, const proto::Directory& directory) {
-  auto out = std::make_shared<Statuses>();
-  sys.spawn([directory, out](caf::event_based_actor* self) {
+std::future<Statuses> ask_final_statuses(caf::actor_system& sys, const proto::Directory& directory) {
+  auto promise = std::make_shared<std::promise<Statuses>>();
+  auto answer = promise->get_future();
+  sys.spawn([directory, promise](caf::event_based_actor* self) {
     self->request(directory, std::chrono::seconds(5), proto::DirectorySnapshot{})
-      .then([out](const Statuses& s) { *out = s; }, [](const caf::error&) {});
+      .then([promise](const Statuses& s) { promise->set_value(s); },
+            [promise](const caf::error&) { promise->set_value({}); });
   });
-  return out;
+  return answer;
 }
 
 void stop_all(const Services& s) {
@@ -226,14 +228,12 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     const std::string end_reason =
       virtual_time ? drive_virtual(sys, *record, run.scenario.max_time, context->origin, sim_end, options.on_progress)
                    : drive_realtime(*record, run.scenario.max_time, options.realtime, sim_end, options.on_progress);
-    auto statuses = ask_final_statuses(sys, services.directory);
-    if (virtual_time) {
-      dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()).run();
-    } else {
-      const auto asked = wall_clock::now();
-      while (statuses->empty() && wall_clock::now() - asked < std::chrono::seconds(2))
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    auto answer = ask_final_statuses(sys, services.directory);
+    if (virtual_time) dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()).run();
+    const Statuses statuses =
+      answer.wait_for(virtual_time ? std::chrono::seconds(0) : std::chrono::seconds(2)) == std::future_status::ready
+        ? answer.get()
+        : Statuses{};
     stop_all(services);
     if (virtual_time) dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()).run();
     else sys.await_all_actors_done();
@@ -244,7 +244,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     }
     std::lock_guard lock{record->mutex};
     summary = summarise(run, seed, options.realtime, *record, *context->counters, *world, lost_owners);
-    for (const auto& st : *statuses) {
+    for (const auto& st : statuses) {
       auto& r = summary.robots[st.name];
       r.battery_end = st.battery;
       r.status_end = std::string{proto::to_string(st.status)};
