@@ -1,6 +1,7 @@
 # Fails when a layer includes what it may not use (docs/design.md, "Layers").
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
 set(forbidden_planning  "caf/|physics/|config/|protocols/|actors/|runtime/|cli/|Eigen|bullet|yaml-cpp|spdlog")
+set(forbidden_history   "caf/|physics/|config/|protocols/|actors/|runtime/|cli/|Eigen|bullet|yaml-cpp|spdlog")
 set(forbidden_physics   "caf/|config/|protocols/|actors/|runtime/|cli/")
 set(forbidden_config    "caf/|physics/|protocols/|actors/|runtime/|cli/")
 set(forbidden_protocols "physics/|config/|actors/|runtime/|cli/")
@@ -8,7 +9,7 @@ set(forbidden_actors    "config/|runtime/|cli/")
 set(forbidden_runtime   "cli/")
 
 set(violations "")
-foreach(layer planning physics config protocols actors runtime)
+foreach(layer planning history physics config protocols actors runtime)
   file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
   foreach(f ${files})
     file(STRINGS ${f} includes REGEX "^#include")

@@ -1,0 +1,7 @@
+# history: what happened in a run, as plain records (history.jsonl), and the
+# checks over it. Standard C++, planning's value types and nlohmann-json only.
+hemuro_layer(hemuro_history
+  SOURCES
+    event.cpp
+    jsonl.cpp
+  DEPENDS nlohmann_json::nlohmann_json)

@@ -1,0 +1,83 @@
+#pragma once
+// A run's history: what happened, in order, as the run's recorder saw it.
+// Every actor reports the steps it takes (protocols/trace.hpp); the recorder
+// is instrumentation, outside the fault model, like a test harness's log.
+// The history is written to `history.jsonl` (one event per line, in order)
+// and is what the invariant checker, the reports and replays read.
+//
+// One flat record for every kind: the fields each kind uses are listed
+// beside it; the others keep their defaults.
+
+#include "planning/position.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hemuro::history {
+
+enum class Kind : std::uint8_t {
+  // -- run --
+  run_started,         // name = scenario, value = seed
+  run_ended,           // reason = all_missions_done | max_time | stalled | ...
+  // -- a mission, as its owner books it --
+  mission_submitted,   // mission, owner, name = task, value = relative deadline [s]
+  mission_offered,     // mission, owner, auction, value = number of robots called
+  mission_awarded,     // mission, owner, auction, robot, value = price
+  mission_started,     // mission, owner, auction, robot, value = the robot's estimate [s]
+  mission_reallocated, // mission, owner, auction, robot, reason (a FailureReason), detail
+  mission_completed,   // mission, owner, auction, robot, value = execution time [s]
+  mission_failed,      // mission, owner, reason (absolute_deadline | retry_limit | ...), detail
+  mission_cancelled,   // mission, owner, detail
+  mission_open,        // mission, owner, reason: still open when the run stopped, and why
+  // -- a robot's own view of its work --
+  execution_began,     // robot, mission, auction, owner
+  execution_step,      // robot, mission, auction, name = atomic task, reason = travel | task | charge,
+                       // detail = goal name
+  execution_ended,     // robot, mission, auction, owner, ok, reason, detail, value = time taken [s]
+  robot_status,        // robot, name = RobotStatus
+  robot_sample,        // robot, position, yaw, battery [%]: at every status period while it moves
+                       // and at every battery change
+  // -- charging --
+  charge_requested,    // robot, name = request, reason = low | cannot_finish, battery
+  spot_reserved,       // robot, name = request, station = "Station/Spot", value = expiry [s]
+  spot_occupied,       // robot, name = request, station = "Station/Spot", battery
+  spot_released,       // robot, name = request, station = "Station/Spot", reason
+  charge_ended,        // robot, name = request, ok = full, reason, battery
+  // -- supervision and faults --
+  actor_down,          // name = actor (e.g. "Thor", "Thor/executor", "CStation1/owner"), reason
+  actor_restarted,     // name = actor, detail
+  fault_injected,      // name = target, reason = fault kind, detail
+  // -- protocol steps with a bound: every one opened must be closed --
+  step_opened,         // name = step id, reason = protocol step, value = its bound [s]
+  step_closed,         // name = step id, reason = outcome (done | timeout | ...)
+};
+
+std::string_view to_string(Kind kind);
+std::optional<Kind> parse_kind(std::string_view text);
+
+struct Event {
+  double time = 0.0;             // [s] simulated
+  Kind kind = Kind::run_started;
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string owner;
+  std::string robot;
+  std::string station;
+  std::string name;
+  std::string reason;
+  std::string detail;
+  bool ok = false;
+  double value = 0.0;
+  planning::Position position;   // [m] world frame
+  double yaw = 0.0;              // [rad]
+  double battery = -1.0;         // [%]; -1 when not given
+
+  friend bool operator==(const Event&, const Event&) = default;
+};
+
+using History = std::vector<Event>;
+
+} // namespace hemuro::history

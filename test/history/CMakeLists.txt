@@ -1,0 +1,1 @@
+hemuro_test(history_test SOURCES jsonl_test.cpp LIBS hemuro)
