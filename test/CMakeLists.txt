@@ -21,3 +21,5 @@ add_subdirectory(runtime)
 add_subdirectory(cli)
 add_test(NAME layers.includes_respect_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+add_test(NAME layers.check_fails_on_forbidden_includes
+         COMMAND ${CMAKE_COMMAND} -DLAYERS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layers -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_selftest.cmake)

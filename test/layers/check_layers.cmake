@@ -1,28 +1,184 @@
-# Fails when a layer includes what it may not use (docs/design.md, "Layers").
-# Run as: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
-set(forbidden_planning  "caf/|physics/|config/|protocols/|actors/|runtime/|cli/|Eigen|bullet|yaml-cpp|spdlog")
-set(forbidden_history   "caf/|physics/|config/|protocols/|actors/|runtime/|cli/|Eigen|bullet|yaml-cpp|spdlog")
-set(forbidden_physics   "caf/|config/|protocols/|actors/|runtime/|cli/")
-set(forbidden_config    "caf/|physics/|protocols/|actors/|runtime/|cli/")
-set(forbidden_protocols "physics/|config/|actors/|runtime/|cli/")
-set(forbidden_actors    "config/|runtime/|cli/")
-set(forbidden_runtime   "cli/")
+# The layer test: what each layer may include, as an allowlist (docs/design.md, "Layers").
+#   cmake -DSOURCE_DIR=<repository> -P test/layers/check_layers.cmake
+#
+# Each #include in a layer's folder must name
+#   - a header of the C++ standard library,
+#   - a header of the layer's own folder,
+#   - a header of a layer that its line below lists, or
+#   - a header of a library that its line lists (the include prefixes of each library are below).
+# Anything else fails, naming the file, the line and the include. Headers in a `detail/` folder are
+# private to their layer. A top-level folder holding C++ files that is neither a layer nor one of
+# `not_layers` fails too.
+#
+# Adding a layer is one line under "Layers": `layer(NAME USES...)`, where USES are layers and
+# libraries. A sub-folder (physics/detail) follows its layer's line unless it has a line of its own,
+# for example `layer(physics/urdf eigen urdfdom tinyxml)`. One line per layer, so that branches that
+# add layers merge cleanly.
+
+cmake_minimum_required(VERSION 3.25)
+
+# -- Libraries: the include prefixes of each ("dir/" matches a folder, anything else one header) --
+set(library_caf      caf/)
+set(library_eigen    Eigen/)
+set(library_bullet   btBulletCollisionCommon.h btBulletDynamicsCommon.h LinearMath/ BulletCollision/ BulletDynamics/)
+set(library_urdfdom  urdf_parser/ urdf_model/ urdf_world/ urdf_sensor/ urdf_exception/ console_bridge/)
+set(library_tinyxml  tinyxml.h tinyxml2.h)
+set(library_assimp   assimp/)
+set(library_sdformat sdf/ gz/math/ ignition/math/)
+set(library_spdlog   spdlog/)
+set(library_fmt      fmt/)
+set(library_yaml     yaml-cpp/)
+set(library_json     nlohmann/)
+set(library_cli11    CLI/)
+set(library_posix    unistd.h fcntl.h poll.h signal.h sys/ netinet/ arpa/)
+
+# -- Layers, lowest first: what each may use besides its own folder and the standard library --
+macro(layer name)
+  list(APPEND layers ${name})
+  set(uses_${name} ${ARGN})
+endmacro()
+layer(planning)
+layer(history   planning json)
+layer(physics   eigen bullet urdfdom tinyxml assimp sdformat yaml spdlog fmt)
+layer(config    planning yaml)
+layer(protocols planning caf)
+layer(actors    planning physics protocols caf spdlog fmt)
+layer(runtime   planning history physics config protocols actors caf spdlog fmt json)
+layer(cli       planning history physics config runtime cli11 spdlog fmt posix)
+
+# Top-level folders of C++ that are not layers: they may include anything.
+set(not_layers bench test tools)
+
+set(standard_library
+  algorithm any array atomic barrier bit bitset cassert cctype cerrno cfenv cfloat charconv chrono cinttypes
+  climits clocale cmath codecvt compare complex concepts condition_variable coroutine csetjmp csignal cstdarg
+  cstddef cstdint cstdio cstdlib cstring ctime cuchar cwchar cwctype deque exception execution filesystem format
+  forward_list fstream functional future initializer_list iomanip ios iosfwd iostream istream iterator latch
+  limits list locale map memory memory_resource mutex new numbers numeric optional ostream queue random ranges
+  ratio regex scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
+  stop_token streambuf string string_view syncstream system_error thread tuple type_traits typeindex typeinfo
+  unordered_map unordered_set utility valarray variant vector version)
+set(cxx_globs *.hpp *.cpp *.h *.cc *.hh *.cxx *.ipp *.inl *.tpp)
+
+if(NOT SOURCE_DIR)
+  message(FATAL_ERROR "usage: cmake -DSOURCE_DIR=<repository> -P check_layers.cmake")
+endif()
+
+# The prefixes a layer may include: its top-level folder, its layers' folders, its libraries'.
+function(allowed_prefixes layer out)
+  string(REGEX REPLACE "/.*" "" top ${layer})
+  set(prefixes ${top}/)
+  foreach(use ${uses_${layer}})
+    if(use IN_LIST layers)
+      list(APPEND prefixes ${use}/)
+    elseif(DEFINED library_${use})
+      list(APPEND prefixes ${library_${use}})
+    else()
+      message(FATAL_ERROR "check_layers.cmake: layer(${layer} ...) uses '${use}', which is neither a layer nor a library")
+    endif()
+  endforeach()
+  set(${out} ${prefixes} PARENT_SCOPE)
+endfunction()
+
+function(is_allowed target prefixes out)
+  set(${out} FALSE PARENT_SCOPE)
+  if(target IN_LIST standard_library)
+    set(${out} TRUE PARENT_SCOPE)
+    return()
+  endif()
+  foreach(p ${prefixes})
+    string(LENGTH "${p}" n)
+    string(SUBSTRING "${target}" 0 ${n} head)
+    if((p MATCHES "/$" AND head STREQUAL p) OR target STREQUAL p)
+      set(${out} TRUE PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+endfunction()
+
+# The most specific layer line for a file's folder ("physics/detail" before "physics").
+function(layer_of rel out)
+  set(best "")
+  foreach(l ${layers})
+    string(LENGTH "${l}/" n)
+    string(SUBSTRING "${rel}" 0 ${n} head)
+    string(LENGTH "${best}" best_n)
+    if(head STREQUAL "${l}/" AND n GREATER best_n)
+      set(best ${l})
+    endif()
+  endforeach()
+  set(${out} ${best} PARENT_SCOPE)
+endfunction()
 
 set(violations "")
-foreach(layer planning history physics config protocols actors runtime)
-  file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
+
+# Every line of `file`, numbered: brackets, semicolons and backslashes would split CMake lists.
+function(check_file file layer)
+  file(RELATIVE_PATH rel ${SOURCE_DIR} ${file})
+  string(REGEX REPLACE "/.*" "" top ${layer})
+  allowed_prefixes(${layer} prefixes)
+  file(READ ${file} content)
+  foreach(c "\\" ";" "[" "]")
+    string(REPLACE "${c}" " " content "${content}")
+  endforeach()
+  string(REPLACE "\n" ";" lines "${content}")
+  set(number 0)
+  set(found "")
+  foreach(line IN LISTS lines)
+    math(EXPR number "${number} + 1")
+    if(NOT line MATCHES "^[ \t]*#[ \t]*include")
+      continue()
+    endif()
+    if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+      string(STRIP "${line}" line)
+      string(APPEND found "  ${rel}:${number}: ${line}: not a <header> or \"header\" the check can read\n")
+      continue()
+    endif()
+    set(target ${CMAKE_MATCH_2})
+    if(CMAKE_MATCH_1 STREQUAL "<")
+      set(shown "<${target}>")
+    else()
+      set(shown "\"${target}\"")
+    endif()
+    is_allowed("${target}" "${prefixes}" ok)
+    if(NOT ok)
+      set(listed ${top} ${uses_${layer}} "the standard library")
+      string(REPLACE ";" ", " listed "${listed}")
+      string(APPEND found "  ${rel}:${number}: #include ${shown}: not allowed in ${layer}/ (it may use ${listed})\n")
+    elseif(target MATCHES "^([^/]+)/(.*/)?detail/" AND NOT CMAKE_MATCH_1 STREQUAL top)
+      string(APPEND found "  ${rel}:${number}: #include ${shown}: the internals (detail/) of ${CMAKE_MATCH_1}/ are private to it\n")
+    endif()
+  endforeach()
+  set(violations "${violations}${found}" PARENT_SCOPE)
+endfunction()
+
+file(GLOB top_entries RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/*)
+list(SORT top_entries)
+foreach(top ${top_entries})
+  if(NOT IS_DIRECTORY ${SOURCE_DIR}/${top} OR top MATCHES "^\\." OR top IN_LIST not_layers
+     OR EXISTS ${SOURCE_DIR}/${top}/CMakeCache.txt)
+    continue()
+  endif()
+  set(globs "")
+  foreach(g ${cxx_globs})
+    list(APPEND globs ${SOURCE_DIR}/${top}/${g})
+  endforeach()
+  file(GLOB_RECURSE files ${globs})
+  list(SORT files)
+  if(NOT top IN_LIST layers)
+    if(files)
+      string(APPEND violations "  ${top}/: holds C++ files but is no layer: add a layer(${top} ...) line to test/layers/check_layers.cmake and a row to docs/design.md\n")
+    endif()
+    continue()
+  endif()
   foreach(f ${files})
-    file(STRINGS ${f} includes REGEX "^#include")
-    foreach(line ${includes})
-      if(line MATCHES "#include [<\"](${forbidden_${layer}})")
-        file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
-        string(APPEND violations "  ${rel}: ${line}\n")
-      endif()
-    endforeach()
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+    layer_of(${rel} layer)
+    check_file(${f} ${layer})
   endforeach()
 endforeach()
 
 if(violations)
-  message(FATAL_ERROR "layer boundaries crossed:\n${violations}")
+  message(FATAL_ERROR "layer boundaries crossed (test/layers/check_layers.cmake, docs/design.md \"Layers\"):\n${violations}")
 endif()
 message(STATUS "layer boundaries hold")
