@@ -20,6 +20,7 @@ include(HemuroWarnings)
 # Each folder is one layer, built as an object library with only the
 # dependencies that layer may use; `hemuro` is the one library they make up.
 #   planning  : pure C++ (tasks, decomposition, estimates, allocation, battery rules)
+#   input     : files that may be hostile, read within limits (YAML checked before it is built)
 #   physics   : Bullet, urdfdom, assimp, sdformat; never CAF
 #   config    : YAML -> validated scenario and model descriptions
 #   protocols : CAF message types and typed actor interfaces
@@ -27,6 +28,7 @@ include(HemuroWarnings)
 #   runtime   : assembles a run (actor system, clock, outputs)
 option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
 if(HEMURO_PHYSICS_ONLY)
+  add_subdirectory(input)
   add_subdirectory(physics)
   if(HEMURO_BUILD_BENCH)
     add_subdirectory(bench)
@@ -39,6 +41,7 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 add_subdirectory(planning)
+add_subdirectory(input)
 add_subdirectory(history)
 add_subdirectory(physics)
 add_subdirectory(config)
@@ -48,7 +51,7 @@ add_subdirectory(runtime)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_history hemuro_physics hemuro_config
+  hemuro_planning hemuro_input hemuro_history hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime)
 add_library(hemuro::hemuro ALIAS hemuro)
 

@@ -7,10 +7,16 @@ if(HEMURO_WERROR)
   target_compile_options(hemuro_warnings INTERFACE -Werror)
 endif()
 
-# hemuro_layer(NAME SOURCES... DEPENDS deps...) declares one folder's object library.
+# hemuro_layer(NAME [STATIC] SOURCES... DEPENDS deps...) declares one folder's object library, or a
+# static library for a layer that other layers' own tests link through them (an object library's
+# files are linked only where it is named directly).
 function(hemuro_layer name)
-  cmake_parse_arguments(L "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_library(${name} OBJECT ${L_SOURCES})
+  cmake_parse_arguments(L "STATIC" "" "SOURCES;DEPENDS" ${ARGN})
+  if(L_STATIC)
+    add_library(${name} STATIC ${L_SOURCES})
+  else()
+    add_library(${name} OBJECT ${L_SOURCES})
+  endif()
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${L_DEPENDS} PRIVATE hemuro_warnings)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -36,5 +36,5 @@ set(HEMURO_PHYSICS_SIMULATION_SOURCES
 
 hemuro_layer(hemuro_physics
   SOURCES ${HEMURO_PHYSICS_LOADER_SOURCES} ${HEMURO_PHYSICS_SIMULATION_SOURCES}
-  DEPENDS Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
+  DEPENDS hemuro_input Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
           sdformat12::sdformat12 yaml-cpp spdlog::spdlog)

@@ -1,5 +1,7 @@
 #include "physics/waypoints_file.hpp"
 
+#include "input/input_error.hpp"
+#include "input/yaml_file.hpp"
 #include "physics/load_error.hpp"
 
 #include <fmt/format.h>
@@ -45,12 +47,12 @@ std::map<std::string, Vec3> load_waypoints(const fs::path& file) {
   if (!fs::exists(file, ec)) throw LoadError(file.string(), "", "waypoints file does not exist");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw LoadError(file.string(), fmt::format("line {}, column {}", e.mark.line + 1, e.mark.column + 1),
-                    "not valid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw LoadError(file.string(), "", std::string("cannot read: ") + e.what());
+    root = input::load_yaml_file(file);
+  } catch (const input::InputError& e) {
+    std::string element;
+    for (const auto& part : e.path()) element += (element.empty() ? "" : "/") + part;
+    if (element.empty()) throw LoadError(file.string(), e.line() > 0 ? fmt::format("line {}", e.line()) : "", e.message());
+    throw LoadError(file.string(), element, e.line() > 0 ? fmt::format("{} (line {})", e.message(), e.line()) : e.message());
   }
   if (!root.IsMap() || !root["waypoints"])
     throw LoadError(file.string(), "waypoints", "no top-level 'waypoints:' map");

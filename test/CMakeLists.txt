@@ -13,6 +13,7 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 add_subdirectory(planning)
+add_subdirectory(input)
 add_subdirectory(history)
 add_subdirectory(config)
 add_subdirectory(protocols)
