@@ -1,5 +1,6 @@
 #include "config/model_file.hpp"
 
+#include "config/limits.hpp"
 #include "config/yaml_entry.hpp"
 #include "planning/decomposition.hpp"
 
@@ -27,27 +28,27 @@ planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
   } else if (category == planning::Category::uav) {
     m.drive = "quadrotor";
   }
-  if (auto v = e.find("max_speed")) m.max_speed = v->positive();
-  if (auto v = e.find("max_accel")) m.max_accel = v->positive();
-  if (auto v = e.find("max_yaw_rate")) m.max_yaw_rate = v->positive();
-  if (auto v = e.find("arrival_tolerance")) m.arrival_tolerance = v->positive();
+  if (auto v = e.find("max_speed")) m.max_speed = v->in_range(0.001, 100);
+  if (auto v = e.find("max_accel")) m.max_accel = v->in_range(0.001, 1000);
+  if (auto v = e.find("max_yaw_rate")) m.max_yaw_rate = v->in_range(0.001, 100);
+  if (auto v = e.find("arrival_tolerance")) m.arrival_tolerance = v->in_range(0.001, 100);
   m.radius = 0.0;  // 0: from the URDF's footprint, else the default
-  if (auto v = e.find("radius")) m.radius = v->positive();
+  if (auto v = e.find("radius")) m.radius = v->in_range(0.001, 100);
   m.height = 0.0;  // 0: from the URDF's extent, else the default
-  if (auto v = e.find("height")) m.height = v->positive();
-  if (auto v = e.find("climb_rate")) m.climb_rate = v->positive();
-  if (auto v = e.find("cruise_altitude")) m.cruise_altitude = v->positive();
+  if (auto v = e.find("height")) m.height = v->in_range(0.001, 100);
+  if (auto v = e.find("climb_rate")) m.climb_rate = v->in_range(0.001, 100);
+  if (auto v = e.find("cruise_altitude")) m.cruise_altitude = v->in_range(0.01, 1e4);
   return m;
 }
 
 planning::BatterySpec read_battery(const Entry& e) {
   e.only_keys({"capacity", "charge_rate", "airborne_drain", "drive_drain_per_m", "drive_drain_per_s"});
   planning::BatterySpec b;
-  if (auto v = e.find("capacity")) b.capacity = v->positive();
-  if (auto v = e.find("charge_rate")) b.charge_rate = v->positive();
-  if (auto v = e.find("airborne_drain")) b.airborne_drain = v->non_negative();
-  if (auto v = e.find("drive_drain_per_m")) b.drive_drain_per_m = v->non_negative();
-  if (auto v = e.find("drive_drain_per_s")) b.drive_drain_per_s = v->non_negative();
+  if (auto v = e.find("capacity")) b.capacity = v->in_range(0.001, 1e6);
+  if (auto v = e.find("charge_rate")) b.charge_rate = v->in_range(0.001, 100);
+  if (auto v = e.find("airborne_drain")) b.airborne_drain = v->in_range(0, 100);
+  if (auto v = e.find("drive_drain_per_m")) b.drive_drain_per_m = v->in_range(0, 100);
+  if (auto v = e.find("drive_drain_per_s")) b.drive_drain_per_s = v->in_range(0, 100);
   return b;
 }
 
@@ -61,28 +62,37 @@ planning::AtomicTaskSpec read_atomic(const std::string& name, const Entry& e) {
     action.fail("unknown action '" + action.as_string() +
                 "' (known: drive, drive_home, fly, fly_home, take_off, land, arm, disarm, timed, charge)");
   s.action = *kind;
-  if (auto v = e.find("cost")) s.cost = v->non_negative();
-  if (auto v = e.find("duration")) s.duration = v->non_negative();
-  if (auto v = e.find("cost_per_m")) s.cost_per_m = v->non_negative();
-  if (auto v = e.find("estimate_speed")) s.estimate_speed = v->positive();
-  if (auto v = e.find("altitude")) s.altitude = v->positive();
+  if (auto v = e.find("cost")) s.cost = v->in_range(0, 100);
+  if (auto v = e.find("duration")) s.duration = v->in_range(0, limits::max_seconds);
+  if (auto v = e.find("cost_per_m")) s.cost_per_m = v->in_range(0, 100);
+  if (auto v = e.find("estimate_speed")) s.estimate_speed = v->in_range(0.001, 100);
+  if (auto v = e.find("altitude")) s.altitude = v->in_range(0.01, 1e4);
   s.message = e.get("message", "");
   if (planning::is_travel(s.action) && s.estimate_speed <= 0)
     e.fail("a " + std::string{to_string(s.action)} + " task needs estimate_speed (m/s) for its time estimates");
   return s;
 }
 
+// Appends the steps of `list`, its repeats expanded, failing before `steps` would pass limits::max_steps.
 void append_steps(const Entry& list, std::vector<std::string>& steps) {
+  const auto too_many = [](const Entry& at, std::size_t n) {
+    at.fail("the task has " + std::to_string(n) + " steps with its repeats, more than the limit of " +
+            std::to_string(limits::max_steps));
+  };
   for (const Entry& item : list.items()) {
     if (item.is_scalar()) {
+      if (steps.size() + 1 > limits::max_steps) too_many(item, steps.size() + 1);
       steps.push_back(item.as_string());
       continue;
     }
     item.only_keys({"repeat", "steps"});
     const long long times = item.at("repeat").as_int();
-    if (times < 1 || times > 1000) item.at("repeat").fail("must be between 1 and 1000");
+    if (times < 1 || times > limits::max_repeat)
+      item.at("repeat").fail("must be between 1 and " + std::to_string(limits::max_repeat));
     std::vector<std::string> group;
     append_steps(item.at("steps"), group);
+    const std::size_t total = steps.size() + group.size() * static_cast<std::size_t>(times);
+    if (total > limits::max_steps) too_many(item, total);
     for (long long i = 0; i < times; ++i) steps.insert(steps.end(), group.begin(), group.end());
   }
 }
@@ -107,7 +117,7 @@ planning::RobotModel load_robot_model(const std::string& file) {
   root.only_keys({"model", "category", "description", "urdf", "motion", "battery", "atomic_tasks", "tasks"});
   planning::RobotModel model;
   model.source_file = file;
-  model.name = root.at("model").as_string();
+  model.name = root.at("model").name();
   const Entry cat = root.at("category");
   auto category = planning::parse_category(cat.as_string());
   if (!category) cat.fail("unknown category '" + cat.as_string() + "' (known: ugv, uav)");

@@ -1,13 +1,18 @@
 #include "config/scenario_file.hpp"
 
+#include "config/limits.hpp"
 #include "config/model_file.hpp"
+#include "config/scenario_name.hpp"
+#include "config/workload.hpp"
 #include "config/yaml_entry.hpp"
 #include "planning/allocation.hpp"
 #include "planning/decomposition.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <set>
 
 namespace hemuro::config {
@@ -30,17 +35,22 @@ std::string relative_to(const std::string& file, const std::string& path) {
 }
 
 void read_layers(const std::string& file, Sections& sections, std::set<std::string>& visiting) {
-  const std::string key = fs::weakly_canonical(fs::path(file)).string();
+  std::error_code ec;
+  const std::string key = fs::weakly_canonical(fs::path(file), ec).string();
+  if (ec) throw ConfigError(file, 0, "", "cannot be read: " + ec.message());
   if (!visiting.insert(key).second) throw ConfigError(file, 0, "extends", "extends itself (a cycle)");
   const Entry root = Entry::load_file(file);
   root.only_keys(top_level_keys);
   if (auto base = root.find("extends")) {
+    if (visiting.size() >= static_cast<std::size_t>(limits::max_extends_depth))
+      base->fail("more than " + std::to_string(limits::max_extends_depth) + " files extend each other; that is the limit");
     const std::string base_file = relative_to(file, base->as_string());
     try {
       read_layers(base_file, sections, visiting);
     } catch (const ConfigError& e) {
-      if (e.message() != "no such file") throw;
-      base->fail("no such file '" + base_file + "'");
+      // A problem of the base file as a whole (missing, a directory, a symlink loop) names this entry.
+      if (e.file() != base_file || e.line() != 0 || !e.entry().empty()) throw;
+      base->fail(e.message() == "no such file" ? "no such file '" + base_file + "'" : "'" + base_file + "' " + e.message());
     }
   }
   for (auto& [name, entry] : root.members())
@@ -57,6 +67,7 @@ PositionRef read_position(const Entry& e) {
   }
   const auto xyz = e.as_doubles();
   if (xyz.size() < 2 || xyz.size() > 3) e.fail("a position is a name or [x, y] or [x, y, z] in metres");
+  for (const Entry& c : e.items()) c.in_range(-limits::max_coordinate, limits::max_coordinate);
   ref.value = planning::Position{xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0};
   ref.resolved = true;
   return ref;
@@ -93,7 +104,10 @@ void read_world(const Entry& e, Scenario& s) {
 }
 
 void read_models(const Entry& e, Scenario& s) {
-  for (const Entry& item : e.items()) {
+  const auto items = e.items();
+  if (items.size() > limits::max_model_files)
+    e.fail("more than " + std::to_string(limits::max_model_files) + " model files; that is the limit");
+  for (const Entry& item : items) {
     const std::string file = relative_to(item.file(), item.as_string());
     planning::RobotModel model;
     try {
@@ -108,10 +122,12 @@ void read_models(const Entry& e, Scenario& s) {
 }
 
 void read_robots(const Entry& e, Scenario& s, std::set<std::string>& names) {
-  for (const Entry& item : e.items()) {
+  const auto items = e.items();
+  if (items.size() > limits::max_robots) e.fail("more than " + std::to_string(limits::max_robots) + " robots; that is the limit");
+  for (const Entry& item : items) {
     item.only_keys({"name", "model", "start", "yaw", "battery", "base"});
     RobotSpec r;
-    r.name = item.at("name").as_string();
+    r.name = item.at("name").name();
     if (!names.insert(r.name).second) item.at("name").fail("the name '" + r.name + "' is used twice");
     r.model = item.at("model").as_string();
     if (!s.models.count(r.model)) {
@@ -120,7 +136,7 @@ void read_robots(const Entry& e, Scenario& s, std::set<std::string>& names) {
       item.at("model").fail("unknown model '" + r.model + "' (models listed: " + (known.empty() ? "none" : known) + ")");
     }
     r.start = read_position(item.at("start"));
-    if (auto yaw = item.find("yaw")) r.yaw = yaw->as_double();
+    if (auto yaw = item.find("yaw")) r.yaw = yaw->in_range(-2 * std::numbers::pi, 2 * std::numbers::pi);
     if (auto b = item.find("battery")) r.battery = b->in_range(0, 100);
     if (auto base = item.find("base")) r.base = read_position(*base);
     s.robots.push_back(std::move(r));
@@ -137,30 +153,37 @@ std::vector<SpotDecl> default_spots() {
 }
 
 void read_stations(const Entry& e, Scenario& s, std::set<std::string>& names) {
-  for (const Entry& item : e.items()) {
+  const auto items = e.items();
+  if (items.size() > limits::max_stations)
+    e.fail("more than " + std::to_string(limits::max_stations) + " stations; that is the limit");
+  for (const Entry& item : items) {
     item.only_keys({"name", "position", "fixed_cost", "spots"});
     StationSpec st;
-    st.name = item.at("name").as_string();
+    st.name = item.at("name").name();
     if (!names.insert(st.name).second) item.at("name").fail("the name '" + st.name + "' is used twice");
     st.position = read_position(item.at("position"));
-    if (auto c = item.find("fixed_cost")) st.fixed_cost = c->non_negative();
+    if (auto c = item.find("fixed_cost")) st.fixed_cost = c->in_range(0, 1e6);
     if (auto spots = item.find("spots")) {
       std::set<std::string> spot_names;
-      for (const Entry& sp : spots->items()) {
+      const auto spot_items = spots->items();
+      if (spot_items.size() > limits::max_spots)
+        spots->fail("more than " + std::to_string(limits::max_spots) + " spots; that is the limit");
+      for (const Entry& sp : spot_items) {
         sp.only_keys({"name", "offset", "position", "categories", "models", "max_rate"});
         SpotDecl d;
-        d.spec.name = sp.at("name").as_string();
+        d.spec.name = sp.at("name").name();
         if (!spot_names.insert(d.spec.name).second) sp.at("name").fail("spot '" + d.spec.name + "' is declared twice");
         if (sp.has("offset") && sp.has("position")) sp.fail("give either offset or position, not both");
         if (auto off = sp.find("offset")) {
           const auto xyz = off->as_doubles();
           if (xyz.size() < 2 || xyz.size() > 3) off->fail("an offset is [dx, dy] or [dx, dy, dz] in metres");
+          for (const Entry& c : off->items()) c.in_range(-limits::max_coordinate, limits::max_coordinate);
           d.offset = {xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0};
         }
         if (auto at = sp.find("position")) d.at = read_position(*at);
         d.spec.categories = read_categories(sp.at("categories"));
         if (auto m = sp.find("models")) d.spec.models = m->as_strings();
-        if (auto r = sp.find("max_rate")) d.spec.max_rate = r->positive();
+        if (auto r = sp.find("max_rate")) d.spec.max_rate = r->in_range(0.001, 100);
         st.spots.push_back(std::move(d));
       }
       if (st.spots.empty()) spots->fail("a station needs at least one spot (or omit spots for the default three)");
@@ -210,6 +233,10 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
   const auto items = e.items();
   if (items.empty()) e.fail("a scenario needs at least one mission");
   const std::size_t total = items.size() * static_cast<std::size_t>(rounds);
+  if (total > limits::max_missions)
+    e.fail(std::to_string(items.size()) + " missions" +
+           (rounds > 1 ? " in " + std::to_string(rounds) + " rounds make " + std::to_string(total) : std::string{}) +
+           ", more than the limit of " + std::to_string(limits::max_missions) + " missions");
   std::set<std::string> ids;
   for (long long round = 0; round < rounds; ++round) {
     for (const Entry& item : items) {
@@ -221,8 +248,8 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
       m.task = item.at("task").as_string();
       if (auto g = item.find("goals"))
         for (const Entry& goal : (g->is_scalar() ? std::vector<Entry>{*g} : g->items())) m.goals.push_back(read_position(goal));
-      m.deadline = item.at("deadline").positive();
-      if (auto at = item.find("at")) m.offer_at = at->non_negative();
+      m.deadline = item.at("deadline").duration();
+      if (auto at = item.find("at")) m.offer_at = at->instant();
       m.owner = item.at("owner").as_string();
       if (!agents.count(m.owner)) item.at("owner").fail("no station or robot named '" + m.owner + "' to offer it");
       if (auto c = item.find("categories")) m.categories = read_categories(*c);
@@ -235,10 +262,10 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
       m.emergency = item.get_bool("emergency", false);
       if (m.emergency && m.assign.empty()) item.at("emergency").fail("an emergency names the robot it goes to (assign)");
       if (auto x = item.find("expires_at")) {
-        m.expires_at = x->positive();
+        m.expires_at = x->instant();
         if (m.expires_at <= m.offer_at) x->fail("must be later than the offer time 'at'");
       }
-      if (auto id = item.find("id")) m.id = rounds > 1 ? id->as_string() + "-" + std::to_string(round + 1) : id->as_string();
+      if (auto id = item.find("id")) m.id = rounds > 1 ? id->name() + "-" + std::to_string(round + 1) : id->name();
       else m.id = mission_id(s.missions.size(), total);
       if (!ids.insert(m.id).second) item.fail("mission id '" + m.id + "' is used twice");
       check_task_is_doable(item, m, s);
@@ -250,9 +277,9 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
                "watchdog_grace", "bid_latency", "battery_reserve", "aging"});
-  if (auto v = e.find("bid_window")) a.bid_window = v->positive();
-  if (auto v = e.find("award_window")) a.award_window = v->positive();
-  if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->positive();
+  if (auto v = e.find("bid_window")) a.bid_window = v->duration();
+  if (auto v = e.find("award_window")) a.award_window = v->duration();
+  if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->duration();
   if (auto v = e.find("alpha")) a.alpha = v->in_range(0, 1);
   if (auto v = e.find("allocator")) {
     a.allocator = v->as_string();
@@ -261,7 +288,7 @@ void read_auction(const Entry& e, AuctionParams& a) {
       v->fail("unknown allocator '" + a.allocator + "' (known: contract_net, joint)");
   }
   if (auto v = e.find("max_reallocations")) a.max_reallocations = static_cast<int>(v->in_range(0, 1000));
-  if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->non_negative();
+  if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->instant();
   if (auto v = e.find("bid_latency")) {
     const auto range = v->as_doubles();
     if (range.size() != 2 || range[0] < 0 || range[1] < range[0]) v->fail("expected [min, max] seconds with 0 <= min <= max");
@@ -270,18 +297,39 @@ void read_auction(const Entry& e, AuctionParams& a) {
     a.bid_latency_max = range[1];
   }
   if (auto v = e.find("battery_reserve")) a.battery_reserve = v->in_range(0, 100);
-  if (auto v = e.find("aging")) a.aging = v->non_negative();
+  if (auto v = e.find("aging")) a.aging = v->in_range(0, 1e3);
 }
 
 void read_battery(const Entry& e, BatteryParams& b) {
   e.only_keys({"check_period", "low_threshold", "charge_bid_window", "charge_award_window", "arrival_margin",
                "charge_tick"});
-  if (auto v = e.find("check_period")) b.check_period = v->positive();
+  if (auto v = e.find("check_period")) b.check_period = v->duration();
   if (auto v = e.find("low_threshold")) b.low_threshold = v->in_range(0, 100);
-  if (auto v = e.find("charge_bid_window")) b.charge_bid_window = v->positive();
-  if (auto v = e.find("charge_award_window")) b.charge_award_window = v->positive();
-  if (auto v = e.find("arrival_margin")) b.arrival_margin = v->non_negative();
-  if (auto v = e.find("charge_tick")) b.charge_tick = v->positive();
+  if (auto v = e.find("charge_bid_window")) b.charge_bid_window = v->duration();
+  if (auto v = e.find("charge_award_window")) b.charge_award_window = v->duration();
+  if (auto v = e.find("arrival_margin")) b.arrival_margin = v->instant();
+  if (auto v = e.find("charge_tick")) b.charge_tick = v->duration();
+}
+
+// A run must not schedule more than limits::max_timer_events timer events until max_time.
+void check_timer_load(const Scenario& s, const Sections& sections) {
+  const auto load = timer_load(s);
+  const double total = total_events(load);
+  if (total <= limits::max_timer_events) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "a run of %.15g s would schedule up to %.3g timer events (mostly %s: %.3g), more than the limit of %.3g; "
+                "shorten run.max_time (to at most %.0f s here) or lengthen %s",
+                s.max_time, total, load.front().what.c_str(), load.front().events, limits::max_timer_events,
+                std::floor(s.max_time * limits::max_timer_events / total), load.front().entry.c_str());
+  // The error names the parameter that dominates if the file sets it, else max_time.
+  for (const std::string& entry : {load.front().entry, std::string{"run.max_time"}}) {
+    const auto dot = entry.find('.');
+    auto section = sections.find(entry.substr(0, dot));
+    if (section == sections.end()) continue;
+    if (auto value = section->second.find(entry.substr(dot + 1))) value->fail(text);
+  }
+  throw ConfigError(s.file, 0, "run.max_time", text);
 }
 
 } // namespace
@@ -301,7 +349,12 @@ Scenario load_scenario(const std::string& file) {
 
   Scenario s;
   s.file = file;
-  s.name = section("name") ? section("name")->as_string() : fs::path(file).stem().string();
+  if (auto name = section("name")) {
+    s.name = name->as_string();
+    if (auto why = unsafe_scenario_name(s.name)) name->fail(*why);
+  } else {
+    s.name = scenario_name_from(file);
+  }
   if (auto seed = section("seed")) {
     const long long v = seed->as_int();
     if (v < 0) seed->fail("must be >= 0");
@@ -321,7 +374,8 @@ Scenario load_scenario(const std::string& file) {
   long long rounds = 1;
   if (auto r = section("mission_rounds")) {
     rounds = r->as_int();
-    if (rounds < 1 || rounds > 10000) r->fail("must be between 1 and 10000");
+    if (rounds < 1 || rounds > static_cast<long long>(limits::max_missions))
+      r->fail("must be between 1 and " + std::to_string(limits::max_missions));
   }
   read_missions(required("missions"), rounds, s, agents);
   if (auto a = section("auction")) read_auction(*a, s.auction);
@@ -333,7 +387,7 @@ Scenario load_scenario(const std::string& file) {
   }
   if (auto st = section("status")) {
     st->only_keys({"period"});
-    if (auto v = st->find("period")) s.status_period = v->positive();
+    if (auto v = st->find("period")) s.status_period = v->duration();
   }
   if (auto ph = section("physics")) {
     ph->only_keys({"rate_hz"});
@@ -341,8 +395,9 @@ Scenario load_scenario(const std::string& file) {
   }
   if (auto run = section("run")) {
     run->only_keys({"max_time"});
-    if (auto v = run->find("max_time")) s.max_time = v->positive();
+    if (auto v = run->find("max_time")) s.max_time = v->duration();
   }
+  check_timer_load(s, sections);
   return s;
 }
 

@@ -1,23 +1,28 @@
 #include "config/yaml_entry.hpp"
 
+#include "config/limits.hpp"
+
+#include "input/input_error.hpp"
+#include "input/text_file.hpp"
+#include "input/yaml_file.hpp"
+
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace hemuro::config {
 
-namespace {
-
-std::string show(double v) {
+std::string show_number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
 
+namespace {
+
+std::string show(double v) { return show_number(v); }
+
 std::string describe(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return "'" + input::printable(n.Scalar()) + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "nothing";
@@ -26,19 +31,14 @@ std::string describe(const YAML::Node& n) {
 } // namespace
 
 Entry Entry::load_file(const std::string& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw ConfigError(file, 0, "", "no such file");
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, 0, "", "cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::Load(text.str());
-    if (!root.IsMap()) throw ConfigError(file, 0, "", "expected a YAML map at the top level, found " + describe(root));
-    return Entry{root, file, ""};
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
+    root = input::load_yaml_file(file);
+  } catch (const input::InputError& e) {
+    throw ConfigError(e.file(), e.line(), e.entry(), e.message());
   }
+  if (!root.IsMap()) throw ConfigError(file, 0, "", "expected a YAML map at the top level, found " + describe(root));
+  return Entry{root, file, ""};
 }
 
 void Entry::fail(const std::string& message) const { throw ConfigError(file_, line(), path_, message); }
@@ -165,6 +165,23 @@ double Entry::non_negative() const {
   const double v = as_double();
   if (v < 0) fail("must be >= 0 (got " + show(v) + ")");
   return v;
+}
+
+double Entry::duration() const { return in_range(limits::min_duration, limits::max_seconds); }
+
+double Entry::instant() const { return in_range(0, limits::max_seconds); }
+
+std::string Entry::name() const {
+  const std::string text = as_string();
+  if (text.empty()) fail("a name must not be empty");
+  if (text.size() > limits::max_name_bytes)
+    fail("a name is at most " + std::to_string(limits::max_name_bytes) + " bytes (got " + std::to_string(text.size()) + ")");
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool c1 = c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0xA0;  // U+0080..U+009F
+    if (c < 0x20 || c == 0x7F || c1) fail("a name must be printable text (it holds a control character)");
+  }
+  return text;
 }
 
 } // namespace hemuro::config

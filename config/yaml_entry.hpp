@@ -14,6 +14,9 @@
 
 namespace hemuro::config {
 
+// A number as messages show it: 0.001, 36000, 1e-09.
+std::string show_number(double v);
+
 class Entry {
 public:
   Entry(YAML::Node node, std::string file, std::string path)
@@ -61,6 +64,11 @@ public:
   double in_range(double lo, double hi) const;
   double positive() const;
   double non_negative() const;
+  // Simulated seconds (limits.hpp): a duration in [min_duration, max_seconds], an instant in [0, max_seconds].
+  double duration() const;
+  double instant() const;
+  // A name of a robot, station, spot, model or mission: printable UTF-8 of at most max_name_bytes.
+  std::string name() const;
 
 private:
   YAML::Node node_;

@@ -63,7 +63,7 @@ TEST(ScenarioErrors, MalformedYamlNamesTheFileAndLine) {
   const ConfigError e = error_of("malformed.yaml");
   EXPECT_THAT(e.file(), HasSubstr("malformed.yaml"));
   EXPECT_GT(e.line(), 0);
-  EXPECT_THAT(e.message(), HasSubstr("malformed YAML"));
+  EXPECT_THAT(e.message(), HasSubstr("not valid YAML"));
 }
 
 TEST(ScenarioErrors, UnknownTaskNamesTheMissionEntry) {
@@ -84,7 +84,7 @@ TEST(ScenarioErrors, UnknownModelNamesTheRobotEntry) {
 TEST(ScenarioErrors, NegativeDeadlineIsRejected) {
   const ConfigError e = error_of("negative_deadline.yaml");
   EXPECT_EQ(e.entry(), "missions[0].deadline");
-  EXPECT_THAT(e.message(), HasSubstr("must be > 0 (got -5)"));
+  EXPECT_THAT(e.message(), HasSubstr("must be between 0.001 and 1000000 (got -5)"));
 }
 
 TEST(ScenarioErrors, UnknownPositionNamesTheGoal) {

@@ -1,0 +1,33 @@
+#pragma once
+// The limits of scenario and model files, on top of those of every YAML file (input/limits.hpp:
+// size, nesting, nodes). Stated in docs/scenario-format.md, "Limits".
+
+#include <cstddef>
+
+namespace hemuro::config::limits {
+
+// -- counts --
+inline constexpr int max_extends_depth = 8;            // scenario files extending each other
+inline constexpr std::size_t max_model_files = 64;
+inline constexpr std::size_t max_robots = 1000;
+inline constexpr std::size_t max_stations = 1000;
+inline constexpr std::size_t max_spots = 100;          // per station
+inline constexpr std::size_t max_missions = 10'000;    // after mission_rounds
+inline constexpr long long max_repeat = 1000;          // a model file's `repeat`
+inline constexpr std::size_t max_steps = 10'000;       // of one task, after its repeats
+
+// -- names: robots, stations, spots, models, missions (printable UTF-8) and the scenario (a folder name) --
+inline constexpr std::size_t max_name_bytes = 64;
+
+// -- numbers --
+inline constexpr double min_duration = 0.001;          // [s] every duration: deadlines, windows, periods, ticks
+inline constexpr double max_seconds = 1e6;             // [s] every time and duration (11.6 days; timers count
+                                                       //     nanoseconds in 64 bits and overflow near 9.2e9 s)
+inline constexpr double max_coordinate = 1e6;          // [m] every coordinate of a position
+
+// -- work --
+// Timer events a run may schedule until max_time: world steps, status reports, battery checks,
+// charge ticks and re-offers of missions, counted as if each ran all the time (config/workload.hpp).
+inline constexpr double max_timer_events = 1e7;
+
+} // namespace hemuro::config::limits
