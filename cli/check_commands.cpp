@@ -10,26 +10,37 @@
 
 namespace hemuro::cli {
 
+namespace {
+
+// "1 shape", "3 shapes".
+std::string count(std::size_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+} // namespace
+
 int check_scenario_command(const std::string& scenario) {
   const runtime::PreparedRun run = runtime::prepare_run(scenario);
   const auto& s = run.scenario;
   std::printf("%s: ok\n", scenario.c_str());
   std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));
-  std::printf("  world      %s (%s backend, %zu shapes, %zu triangles, %zu named positions)\n",
-              s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane", run.backend.c_str(), run.world->shapes.size(),
-              run.world->triangle_count(), run.world->waypoints.size() + s.positions.size());
+  std::printf("  world      %s (%s backend, %s, %s, %s)\n", s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane",
+              run.backend.c_str(), count(run.world->shapes.size(), "shape").c_str(),
+              count(run.world->triangle_count(), "triangle").c_str(),
+              count(run.world->waypoints.size() + s.positions.size(), "named position").c_str());
   for (const auto& [name, model] : run.models) {
     const auto& body = run.bodies.at(name);
-    std::printf("  model      %s (%s, %zu tasks, radius %.3f m%s)\n", name.c_str(),
-                std::string{planning::to_string(model->category)}.c_str(), model->tasks.size(), body.radius,
+    std::printf("  model      %s (%s, %s, radius %.3f m%s)\n", name.c_str(),
+                std::string{planning::to_string(model->category)}.c_str(), count(model->tasks.size(), "task").c_str(),
+                body.radius,
                 body.geometry ? (", URDF " + model->urdf).c_str() : "");
   }
   for (const auto& r : s.robots)
     std::printf("  robot      %s (%s) at (%.2f, %.2f), battery %.0f %%\n", r.name.c_str(), r.model.c_str(),
                 r.start.value.x, r.start.value.y, r.battery);
   for (const auto& st : s.stations)
-    std::printf("  station    %s at (%.2f, %.2f), %zu spots\n", st.name.c_str(), st.position.value.x, st.position.value.y,
-                st.spots.size());
+    std::printf("  station    %s at (%.2f, %.2f), %s\n", st.name.c_str(), st.position.value.x, st.position.value.y,
+                count(st.spots.size(), "spot").c_str());
   std::printf("  missions   %zu (allocator %s)\n", s.missions.size(), s.auction.allocator.c_str());
   for (const auto& w : run.world->warnings) std::printf("  warning    %s\n", w.c_str());
   for (const auto& [name, body] : run.bodies)

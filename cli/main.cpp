@@ -1,5 +1,6 @@
 // hemuro: the command-line entry point.
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,33 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+
+namespace {
+
+constexpr const char* exit_codes_help =
+  "Exit codes:\n"
+  "  0  success (run: every mission reached an end, completed or given up)\n"
+  "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
+  "  2  run only: some missions were still open or lost when the run stopped";
+
+// A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7F) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02X", u);
+      out += code;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
   using namespace hemuro::cli;
@@ -16,17 +44,22 @@ int main(int argc, char** argv) {
   CLI::App app{"hemuro: heterogeneous multi-robot missions, decomposed, auctioned and run in simulated time"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hemuro 0.1.0");
+  app.footer(exit_codes_help);
 
   RunArgs run;
-  std::string realtime;
+  std::string seed, realtime;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario and write events.log, missions.csv and summary.json");
+  run_cmd->footer(exit_codes_help);
   run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)")->required();
-  run_cmd->add_option("--seed", run.seed, "Random seed (default: the scenario's)");
+  auto* seed_opt = run_cmd->add_option("--seed", seed, "Random seed, 0 to 2^64-1 (default: the scenario's)");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
   auto* realtime_opt =
-    run_cmd->add_option("--realtime", realtime, "Run against the wall clock, F simulated seconds per second (default 1)")
+    run_cmd
+      ->add_option("--realtime", realtime,
+                   "Run against the wall clock, F simulated seconds per second (default 1; at most 100 with "
+                   "physics at 20 Hz)")
       ->expected(0, 1);
-  run_cmd->add_flag("--quiet", run.quiet, "Print only the summary, not the event lines");
+  run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
 
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
@@ -48,22 +81,23 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 1;  // --help and --version exit 0, every usage error 1
   }
 
   try {
     if (*run_cmd) {
-      if (realtime_opt->count() > 0) {
-        run.realtime = realtime.empty() ? 1.0 : std::stod(realtime);
-        if (!(run.realtime > 0)) throw std::invalid_argument("--realtime needs a factor > 0, got '" + realtime + "'");
-      }
+      if (seed_opt->count() > 0) run.seed = parse_seed(seed);
+      if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
       return run_command(run);
     }
     if (*check_cmd) return check_scenario_command(check_file);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hemuro: error: %s\n", e.what());
+    std::fprintf(stderr, "hemuro: error: %s\n", printable(e.what()).c_str());
     return 1;
   }
   return 1;

@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 
+#include "cli/arguments.hpp"
 #include "cli/terminal.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
@@ -8,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 namespace hemuro::cli {
 
@@ -36,12 +38,31 @@ void print_summary(const runtime::RunResult& result, const std::filesystem::path
   if (!out.empty()) std::printf("Outputs in %s: events.log, missions.csv, summary.json\n", out.string().c_str());
 }
 
+// The default output folder, out/<name>: config checks that the name is one safe folder name.
+std::filesystem::path default_out(const config::Scenario& s) {
+  const std::filesystem::path name = s.name;
+  if (name.empty() || name.has_parent_path() || name.is_absolute() || name == "." || name == "..")
+    throw std::runtime_error(s.file + ": name: '" + s.name + "' is not a single folder name");
+  return std::filesystem::path("out") / name;
+}
+
 } // namespace
 
 int run_command(const RunArgs& args) {
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario);
-  const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / run.scenario.name : std::filesystem::path(args.out);
-  auto terminal = std::make_shared<Terminal>(stdout, isatty(STDOUT_FILENO) != 0, !args.quiet);
+  if (args.realtime > max_realtime(run.scenario.control_rate)) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "--realtime: at most %g for this scenario (physics.rate_hz %g): the world is stepped every "
+                  "1 / (rate_hz x factor) wall seconds, and below 0.5 ms per step it falls behind the wall clock, "
+                  "so motions time out and missions fail",
+                  max_realtime(run.scenario.control_rate), run.scenario.control_rate);
+    throw UsageError(text);
+  }
+  const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
+  const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
+  auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
+  terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
   runtime::RunOptions options;
   options.seed = args.seed;
   options.out_dir = out;

@@ -22,7 +22,7 @@ hemuro_cli_test(check_empty ARGS check scenarios/empty.yaml EXPECT "empty.yaml: 
 hemuro_cli_test(run_empty ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_empty
                 EXPECT "4 offered, 4 completed, 0 failed, 0 lost")
 hemuro_cli_test(missing_scenario FAILS ARGS check no/such/scenario.yaml EXPECT "no/such/scenario.yaml: no such file")
-hemuro_cli_test(malformed_yaml FAILS ARGS check ${FIXTURES}/malformed.yaml EXPECT "malformed.yaml:[0-9]+: malformed YAML")
+hemuro_cli_test(malformed_yaml FAILS ARGS check ${FIXTURES}/malformed.yaml EXPECT "malformed.yaml:[0-9]+: not valid YAML")
 hemuro_cli_test(unknown_task FAILS ARGS check ${FIXTURES}/unknown_task.yaml
                 EXPECT "unknown_task.yaml:4: missions\\[1\\].task: no robot in this scenario can do task 'flyToTheMoon'")
 hemuro_cli_test(unknown_model FAILS ARGS run ${FIXTURES}/unknown_model.yaml
@@ -30,10 +30,10 @@ hemuro_cli_test(unknown_model FAILS ARGS run ${FIXTURES}/unknown_model.yaml
 hemuro_cli_test(bad_decomposition FAILS ARGS check ${FIXTURES}/bad_decomposition.yaml
                 EXPECT "bad_flight_model.yaml:[0-9]+: tasks.checkPosition: task 'checkPosition' step 2 'goTo' flies before takeOff")
 hemuro_cli_test(negative_deadline FAILS ARGS check ${FIXTURES}/negative_deadline.yaml
-                EXPECT "missions\\[0\\].deadline: must be > 0 \\(got -5\\)")
+                EXPECT "missions\\[0\\].deadline: must be between 0.001 and 1000000 \\(got -5\\)")
 hemuro_cli_test(unknown_position FAILS ARGS run ${FIXTURES}/unknown_position.yaml
                 EXPECT "missions\\[1\\].goals\\[0\\]: unknown position 'Room99'")
-hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a factor > 0")
+hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a finite factor > 0")
 
 # check-model / check-world, on the project's assets and on broken ones.
 set(PHYSICS_FIXTURES ${PROJECT_SOURCE_DIR}/test/physics/fixtures)
@@ -66,3 +66,9 @@ if(EXISTS ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world)
 else()
   message(STATUS "../shared/realdata not found: the real-asset CLI tests are left out")
 endif()
+
+# Issue 9 through the binary: hostile files, usage errors, the terminal, the default output folder.
+hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS util)
+target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(cli_hostile_test hemuro_cli)
