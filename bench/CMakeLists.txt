@@ -16,3 +16,10 @@ endif()
 
 # -- runtime --
 hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)
+
+# -- hostile input: `hemuro check` on issue 9's files, each in its own process --
+hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURCE_DIR}/test/cli/cli_process.cpp
+             LIBS util)
+target_include_directories(bench_hostile_input PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_hostile_input PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_hostile_input hemuro_cli)

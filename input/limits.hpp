@@ -7,10 +7,12 @@
 namespace hemuro::input {
 
 struct YamlLimits {
-  std::uintmax_t max_bytes = 2u << 20;     // the file's size [bytes]: yaml-cpp holds up to ~250 bytes of
-                                           // tokens per byte of nested lists before the first event
-  int max_depth = 32;                      // maps and lists nested in each other
-  std::uint64_t max_nodes = 250'000;       // keys, values and items; an alias counts as the nodes it repeats
+  std::uintmax_t max_bytes = 2u << 20;        // the file's size [bytes]
+  std::uintmax_t max_look_ahead = 64u << 10;  // [bytes] the parser may read past its last event: the
+                                              // longest value, or flow list or map opening another
+                                              // (yaml-cpp holds ~250 bytes of tokens per byte of it)
+  int max_depth = 32;                         // maps and lists nested in each other
+  std::uint64_t max_nodes = 250'000;          // keys, values and items; an alias counts as the nodes it repeats
 };
 
 } // namespace hemuro::input

@@ -1,8 +1,9 @@
 #pragma once
 // YAML files that may be hostile, checked event by event before any node is built: one document,
-// UTF-8 text, at most `limits.max_depth` levels, `limits.max_nodes` nodes (aliases counted as what
-// they repeat, so an alias bomb stops after a few events), no alias to a node it is part of, no
-// duplicate key, keys that are text. The checks take time and memory linear in the file's size.
+// printable UTF-8 text, at most `limits.max_depth` levels, `limits.max_nodes` nodes (aliases counted
+// as what they repeat, so an alias bomb stops after a few events), no alias to a node it is part of,
+// no duplicate key, keys that are text, and the parser never more than `limits.max_look_ahead` bytes
+// ahead of its last event. Time and memory stay linear in the file's size.
 
 #include "input/limits.hpp"
 

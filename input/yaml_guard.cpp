@@ -8,8 +8,11 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <algorithm>
+#include <functional>
+#include <istream>
 #include <optional>
-#include <sstream>
+#include <streambuf>
 #include <unordered_map>
 #include <vector>
 
@@ -19,11 +22,47 @@ namespace {
 
 int line_of(const YAML::Mark& mark) { return mark.is_null() || mark.line < 0 ? 0 : mark.line + 1; }
 
+// The text, handed to the parser in chunks, but never more than `max_ahead` bytes past the last
+// event: yaml-cpp scans a value, or a flow list opening another, whole before its first event, and
+// holds about 250 bytes of tokens per byte while it does. Past that it sees the end of the text.
+class Window : public std::streambuf {
+public:
+  // `on_overrun` runs once, when the parser asks for more than `max_ahead` bytes past the last event.
+  Window(const std::string& text, const int& last_event, std::uintmax_t max_ahead, std::function<void()> on_overrun)
+    : text_(text), last_event_(last_event), max_ahead_(max_ahead), on_overrun_(std::move(on_overrun)) {}
+
+  bool overrun() const { return overrun_; }
+
+protected:
+  int_type underflow() override {
+    if (handed_ >= text_.size()) return traits_type::eof();
+    if (handed_ > static_cast<std::size_t>(std::max(0, last_event_)) + max_ahead_) {
+      if (!overrun_) on_overrun_();
+      overrun_ = true;
+      return traits_type::eof();
+    }
+    const std::size_t n = std::min<std::size_t>(4096, text_.size() - handed_);
+    char* begin = const_cast<char*>(text_.data()) + handed_;
+    setg(begin, begin, begin + n);
+    handed_ += n;
+    return traits_type::to_int_type(*begin);
+  }
+
+private:
+  const std::string& text_;
+  const int& last_event_;
+  std::uintmax_t max_ahead_;
+  std::function<void()> on_overrun_;
+  std::size_t handed_ = 0;
+  bool overrun_ = false;
+};
+
 class Guard : public YAML::EventHandler {
 public:
   Guard(std::string file, const YamlLimits& limits) : file_(std::move(file)), limits_(limits) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
+    seen(mark);
     if (++documents_ > 1) fail(mark, "holds a second YAML document (a file holds one)");
   }
   void OnDocumentEnd() override {}
@@ -108,11 +147,31 @@ public:
     if (first_problem_) throw *first_problem_;
   }
 
+  const int& last_event() const { return last_event_.pos; }
+
+  // The parser read too far ahead: the problem, where the events stood then. What the parser makes of
+  // the cut text after it does not count.
+  void look_ahead_overrun() {
+    try {
+      fail(last_event_, "more than " + std::to_string(limits_.max_look_ahead) +
+                          " bytes follow without a complete value (a value that long, or a flow list or map "
+                          "opening another that long); that is the limit");
+    } catch (const InputError& e) {
+      look_ahead_problem_ = e;
+    }
+  }
+  [[noreturn]] void fail_look_ahead() const { throw *look_ahead_problem_; }
+
 private:
+  void seen(const YAML::Mark& mark) {
+    if (mark.pos > last_event_.pos) last_event_ = mark;
+  }
+
   bool is_key() const { return !frames_.empty() && frames_.back().is_map && frames_.back().expect_key; }
 
   // Counts a node (an alias counts as the nodes it repeats) and moves its map to key or value.
   void node(const YAML::Mark& mark, std::uint64_t count, const std::string& detail = "") {
+    seen(mark);
     if (!frames_.empty()) {
       Frame& parent = frames_.back();
       if (parent.is_map) parent.expect_key = !parent.expect_key;
@@ -161,19 +220,27 @@ private:
   std::unordered_map<YAML::anchor_t, std::string> anchor_names_;
   std::unordered_map<YAML::anchor_t, std::uint64_t> anchor_sizes_;  // only anchors whose node is complete
   std::optional<InputError> first_problem_;
+  std::optional<InputError> look_ahead_problem_;
+  YAML::Mark last_event_;  // the furthest event so far
 };
 
 } // namespace
 
 void check_yaml_events(const std::string& text, const std::string& file, const YamlLimits& limits) {
-  std::istringstream in(text);
   Guard guard(file, limits);
+  Window window(text, guard.last_event(), limits.max_look_ahead, [&guard] { guard.look_ahead_overrun(); });
+  std::istream in(&window);
   try {
     YAML::Parser parser(in);
     while (parser.HandleNextDocument(guard)) {}
   } catch (const YAML::Exception& e) {
+    if (window.overrun()) guard.fail_look_ahead();
     throw InputError(file, line_of(e.mark), "not valid YAML: " + e.msg);
+  } catch (const InputError&) {
+    if (window.overrun()) guard.fail_look_ahead();  // what the parser made of the cut text does not count
+    throw;
   }
+  if (window.overrun()) guard.fail_look_ahead();
   guard.finish();
 }
 

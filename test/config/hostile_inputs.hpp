@@ -138,7 +138,9 @@ inline std::vector<Case> cases() {
                    const fs::path file = write_file(dir / "scenario.yaml", text);
                    return Written{file, file, line_of(text, "l5:")};
                  }});
-  all.push_back({"nested_1e5_deep", "positions.A" + repeated("[0]", 30), "nested more than 32 levels deep",
+  all.push_back({"nested_100_deep", "positions.A" + repeated("[0]", 30), "nested more than 32 levels deep",
+                 scenario_case({{"positions", "\n  A: " + repeated("[", 100) + repeated("]", 100)}}, "  A:")});
+  all.push_back({"nested_1e5_deep", "positions.A", "more than 65536 bytes follow without a complete value",
                  scenario_case({{"positions", "\n  A: " + repeated("[", 100000) + repeated("]", 100000)}}, "  A:")});
   all.push_back({"duplicate_key", "seed", "duplicate key 'seed', at lines 2 and 15",
                  scenario_case({{"missions", "\n  - {task: inspectPlace, goals: [B], deadline: 50, owner: CS1}\nseed: 4"}},

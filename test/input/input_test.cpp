@@ -139,6 +139,24 @@ TEST(YamlGuard, ASyntaxErrorWinsOverAProblemSeenBeforeIt) {
   EXPECT_THAT(e.message(), HasSubstr("not valid YAML"));
 }
 
+TEST(YamlGuard, TheParserReadsAheadOnlySoFar) {
+  YamlLimits limits;
+  limits.max_look_ahead = 10000;
+  EXPECT_NO_THROW(load_yaml_text("a: \"" + std::string(9000, 'x') + "\"\n", "f.yaml", limits));
+  const auto string = yaml_error("a: 1\nb: \"" + std::string(20000, 'x') + "\"\n", limits);
+  EXPECT_EQ(string.entry(), "b");
+  EXPECT_EQ(string.line(), 2);
+  EXPECT_THAT(string.message(), HasSubstr("more than 10000 bytes follow without a complete value"));
+  std::string flat = "a: [[";
+  for (int i = 0; i < 5000; ++i) flat += "1, ";
+  const auto nested = yaml_error(flat + "1]]\n", limits);
+  EXPECT_EQ(nested.entry(), "a");
+  EXPECT_THAT(nested.message(), HasSubstr("a flow list or map opening another that long"));
+  std::string fine = "a: [";
+  for (int i = 0; i < 5000; ++i) fine += "[1], ";
+  EXPECT_NO_THROW(load_yaml_text(fine + "1]\n", "f.yaml", limits)) << "a long flat list of short lists";
+}
+
 TEST(YamlGuard, SizeIsCheckedBeforeParsing) {
   YamlLimits limits;
   limits.max_bytes = 10;
