@@ -16,6 +16,7 @@ option(HEMURO_WERROR "Treat warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HemuroDependencies)
 include(HemuroWarnings)
+include(HemuroSanitizers)
 
 # Each folder is one layer, built as an object library with only the
 # dependencies that layer may use; `hemuro` is the one library they make up.
@@ -26,6 +27,24 @@ include(HemuroWarnings)
 #   protocols : CAF message types and typed actor interfaces
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
+# The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
+option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
+if(HEMURO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEMURO_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(planning)
+  add_subdirectory(input)
+  add_subdirectory(physics)
+  add_subdirectory(config)
+  enable_testing()
+  add_subdirectory(test/fuzz)
+  return()
+endif()
+
 option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
 if(HEMURO_PHYSICS_ONLY)
   add_subdirectory(input)

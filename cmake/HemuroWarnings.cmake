@@ -2,7 +2,7 @@ add_library(hemuro_warnings INTERFACE)
 # -Wrestrict and -Wmaybe-uninitialized: GCC 12 false positives in std::string
 # concatenation (GCC PR 105329) and in CAF 0.17's deserialisation templates.
 target_compile_options(hemuro_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter
-                       -Wno-restrict -Wno-maybe-uninitialized)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
 if(HEMURO_WERROR)
   target_compile_options(hemuro_warnings INTERFACE -Werror)
 endif()

@@ -113,8 +113,9 @@ void read_models(const Entry& e, Scenario& s) {
     try {
       model = load_robot_model(file);
     } catch (const ConfigError& err) {
-      if (err.file() == file && err.message() == "no such file") item.fail("model file '" + file + "' does not exist");
-      throw;
+      // A problem of the model file as a whole (missing, a directory, too big) names this entry.
+      if (err.file() != file || err.line() != 0 || !err.entry().empty()) throw;
+      item.fail("model file '" + file + "' " + (err.message() == "no such file" ? "does not exist" : err.message()));
     }
     if (s.models.count(model.name)) item.fail("model '" + model.name + "' is listed twice");
     s.models.emplace(model.name, std::move(model));

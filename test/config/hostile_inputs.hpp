@@ -172,6 +172,13 @@ inline std::vector<Case> cases() {
                    const fs::path file = write_file(dir / "scenario.yaml", "extends: layer1.yaml\n");
                    return Written{file, dir / "layer7.yaml", 1};
                  }});
+  all.push_back({"model_file_is_a_directory", "models[0]", "folder.yaml' is a directory, not a file",
+                 [](const fs::path& dir) {
+                   fs::create_directories(dir / "folder.yaml");
+                   const std::string text = scenario({{"models", "\n  - folder.yaml"}});
+                   const fs::path file = write_file(dir / "scenario.yaml", text);
+                   return Written{file, file, line_of(text, "  - folder.yaml")};
+                 }});
   all.push_back({"robot_name_not_utf8", "robots[0].name", "the value is not UTF-8 text",
                  scenario_case({{"robots", "\n  - {name: R\xff" "1, model: generic_ugv, start: A}"}}, "  - {name: R")});
   all.push_back({"robot_name_terminal_escape", "robots[0].name", "a name must be printable text",

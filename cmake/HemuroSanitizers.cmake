@@ -1,0 +1,17 @@
+# -DHEMURO_SANITIZE=address,undefined (or thread): builds everything with those sanitizers, for a
+# separate build folder (scripts/sanitize runs the whole suite in it, with the options below).
+set(HEMURO_SANITIZE "" CACHE STRING "Sanitizers to build with: address, undefined, thread, or a comma-separated list")
+if(HEMURO_SANITIZE)
+  string(REPLACE "," ";" sanitizers "${HEMURO_SANITIZE}")
+  foreach(s ${sanitizers})
+    if(NOT s MATCHES "^(address|undefined|thread)$")
+      message(FATAL_ERROR "HEMURO_SANITIZE: unknown sanitizer '${s}' (known: address, undefined, thread)")
+    endif()
+  endforeach()
+  if("thread" IN_LIST sanitizers AND "address" IN_LIST sanitizers)
+    message(FATAL_ERROR "HEMURO_SANITIZE: thread and address cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=${HEMURO_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${HEMURO_SANITIZE})
+  message(STATUS "hemuro: building with -fsanitize=${HEMURO_SANITIZE}")
+endif()
