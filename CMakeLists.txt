@@ -40,6 +40,7 @@ endif()
 
 add_subdirectory(planning)
 add_subdirectory(history)
+add_subdirectory(storage)
 add_subdirectory(physics)
 add_subdirectory(config)
 add_subdirectory(protocols)
@@ -48,7 +49,7 @@ add_subdirectory(runtime)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_history hemuro_physics hemuro_config
+  hemuro_planning hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime)
 add_library(hemuro::hemuro ALIAS hemuro)
 

@@ -6,8 +6,13 @@ hemuro_layer(hemuro_planning
     allocation.cpp
     assignment.cpp
     atomic_task.cpp
+    battery_pack.cpp
     battery_rule.cpp
     bid_rules.cpp
+    book_fact.cpp
     charging.cpp
+    charging_session.cpp
     decomposition.cpp
-    estimate.cpp)
+    estimate.cpp
+    mission.cpp
+    mission_book.cpp)

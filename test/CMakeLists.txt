@@ -14,6 +14,7 @@ endif()
 
 add_subdirectory(planning)
 add_subdirectory(history)
+add_subdirectory(storage)
 add_subdirectory(config)
 add_subdirectory(protocols)
 add_subdirectory(actors)

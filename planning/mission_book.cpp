@@ -1,0 +1,589 @@
+#include "planning/mission_book.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace hemuro::planning {
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.2f") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string seconds(double v) { return fmt(v, "%g") + " s"; }
+
+std::string describe(const MissionOffer& o) {
+  std::string goals;
+  for (const auto& g : o.goals) goals += (goals.empty() ? "" : " -> ") + (g.name.empty() ? std::string{"(x,y)"} : g.name);
+  return o.task + (goals.empty() ? "" : ": " + goals) + ", deadline " + seconds(o.deadline);
+}
+
+constexpr double epsilon = 1e-9;
+
+bool expired(const MissionSpec& spec, double now) { return spec.expires_at > 0 && now + epsilon >= spec.expires_at; }
+
+} // namespace
+
+std::string_view to_string(Phase phase) {
+  switch (phase) {
+    case Phase::waiting: return "waiting";
+    case Phase::announced: return "announced";
+    case Phase::awarding: return "awarding";
+    case Phase::executing: return "executing";
+    case Phase::completed: return "completed";
+    case Phase::failed: return "failed";
+    case Phase::cancelled: return "cancelled";
+  }
+  return "?";
+}
+
+MissionBook::MissionBook(std::string owner, BookSettings settings, std::shared_ptr<const Allocator> allocator)
+  : owner_(std::move(owner)), settings_(settings), allocator_(std::move(allocator)) {}
+
+// -- helpers --
+
+MissionBook::Mission* MissionBook::find(const std::string& id, std::uint32_t auction, Phase phase) {
+  auto it = missions_.find(id);
+  if (it == missions_.end() || it->second.auction != auction || it->second.phase != phase) return nullptr;
+  return &it->second;
+}
+
+bool MissionBook::open(const Mission& m) const {
+  return m.phase != Phase::completed && m.phase != Phase::failed && m.phase != Phase::cancelled;
+}
+
+BookFact MissionBook::base_fact(BookFact::Kind kind, const Mission& m, double now) const {
+  BookFact f;
+  f.kind = kind;
+  f.time = now;
+  f.mission = m.spec.offer.mission;
+  f.auction = m.auction;
+  return f;
+}
+
+void MissionBook::fact(Actions& out, BookFact f) { out.emplace_back(Record{std::move(f)}); }
+
+void MissionBook::note(Actions& out, std::string text) const { out.emplace_back(Note{std::move(text)}); }
+
+void MissionBook::schedule_announce(Actions& out, double at, double now) {
+  const double t = std::max(at, now);
+  if (!scheduled_.insert(t).second) return;
+  out.emplace_back(Timer{TimerKind::announce, t, {}, 0, 0});
+}
+
+void MissionBook::arm_expiry(Actions& out, const Mission& m) {
+  if (m.spec.expires_at > 0) out.emplace_back(Timer{TimerKind::expiry, m.spec.expires_at, m.spec.offer.mission, 0, 0});
+}
+
+void MissionBook::wait_and_reoffer(Actions& out, Mission& m, double now, const std::string& why) {
+  note(out, why + "; offering it again in " + seconds(settings_.reoffer_interval));
+  m.phase = Phase::waiting;
+  m.due = now + settings_.reoffer_interval;
+  schedule_announce(out, m.due, now);
+}
+
+void MissionBook::release_executor(Actions& out, Mission& m) {
+  auto it = watched_.find(m.executor);
+  if (it == watched_.end()) return;
+  if (--it->second == 0) {
+    watched_.erase(it);
+    out.emplace_back(Unwatch{m.executor});
+  }
+}
+
+// -- submission and restore --
+
+std::variant<Actions, std::string> MissionBook::submit(const MissionSpec& spec, double now) {
+  const std::string& id = spec.offer.mission;
+  if (id.empty()) return std::string{"a mission needs an id"};
+  if (missions_.count(id)) return "mission '" + id + "' is already booked by " + owner_;
+  Actions out;
+  Mission& m = missions_[id];
+  m.spec = spec;
+  m.due = spec.offer_at;
+  BookFact f = base_fact(BookFact::Kind::submitted, m, now);
+  f.spec = spec;
+  fact(out, std::move(f));
+  arm_expiry(out, m);
+  schedule_announce(out, spec.offer_at, now);
+  return out;
+}
+
+void MissionBook::apply(const BookFact& f) {
+  using K = BookFact::Kind;
+  if (f.kind == K::submitted) {
+    if (!missions_.count(f.mission)) {
+      Mission& m = missions_[f.mission];
+      m.spec = f.spec;
+      m.due = f.spec.offer_at;
+    }
+    return;
+  }
+  auto it = missions_.find(f.mission);
+  if (it == missions_.end()) return;
+  Mission& m = it->second;
+  m.auction = std::max(m.auction, f.auction);
+  switch (f.kind) {
+    case K::submitted: break;
+    case K::offered:
+      if (m.first_offered < 0) m.first_offered = f.time;
+      m.phase = Phase::announced;
+      break;
+    case K::awarded: m.phase = Phase::awarding; break;
+    case K::started:
+      m.phase = Phase::executing;
+      m.executor = f.robot;
+      m.executors[f.auction] = f.robot;
+      m.started_at = f.time;
+      break;
+    case K::reallocated:
+      ++m.reallocations;
+      m.phase = Phase::waiting;
+      break;
+    case K::completed:
+      m.phase = Phase::completed;
+      m.executor = f.robot;
+      break;
+    case K::failed:
+      m.phase = Phase::failed;
+      m.end_reason = f.reason;
+      break;
+    case K::cancelled:
+      m.phase = Phase::cancelled;
+      m.end_reason = "cancelled";
+      break;
+  }
+}
+
+Actions MissionBook::restore(const std::vector<BookFact>& facts, double now) {
+  for (const auto& f : facts) apply(f);
+  Actions out;
+  std::size_t open_missions = 0, executing = 0;
+  for (auto& [id, m] : missions_) {
+    if (!open(m)) continue;
+    ++open_missions;
+    arm_expiry(out, m);
+    if (m.phase == Phase::executing) {
+      ++executing;
+      m.reconciling = true;
+      if (watched_[m.executor]++ == 0) out.emplace_back(Watch{m.executor});
+      out.emplace_back(SendQuery{id, m.auction, m.executor});
+      const double watchdog = m.started_at + m.spec.offer.deadline + settings_.watchdog_grace;
+      out.emplace_back(Timer{TimerKind::watchdog, std::max(now, watchdog), id, m.auction, 0});
+      continue;
+    }
+    // What was in flight is offered again at once, under a new auction number.
+    m.phase = Phase::waiting;
+    m.due = std::max(m.spec.offer_at, now);
+    schedule_announce(out, m.due, now);
+  }
+  note(out, "Restored " + std::to_string(missions_.size()) + " mission(s) from the journal: " +
+              std::to_string(open_missions) + " open, of which " + std::to_string(executing) + " executing");
+  return out;
+}
+
+// -- timers --
+
+Actions MissionBook::on_timer(const Timer& t, double now) {
+  Actions out;
+  switch (t.kind) {
+    case TimerKind::announce:
+      scheduled_.erase(scheduled_.begin(), scheduled_.upper_bound(now + epsilon));
+      announce_due(out, now);
+      break;
+    case TimerKind::close_round: close_round(out, t.token, now); break;
+    case TimerKind::award_window: {
+      Mission* m = find(t.mission, t.auction, Phase::awarding);
+      if (!m || m->direct || m->candidate != t.token) break;
+      note(out, t.mission + ": no confirmation from " + m->candidates[m->candidate].bidder + " within " +
+                  seconds(settings_.award_window));
+      ++m->candidate;
+      award_next(out, *m, now);
+      break;
+    }
+    case TimerKind::watchdog: {
+      Mission* m = find(t.mission, t.auction, Phase::executing);
+      if (!m) break;
+      note(out, t.mission + ": no report from " + m->executor + " past its deadline; withdrawing it");
+      out.emplace_back(SendCancel{t.mission, t.auction, m->executor, FailureReason::owner_timeout});
+      reallocate(out, *m, FailureReason::owner_timeout, "watchdog", now);
+      break;
+    }
+    case TimerKind::expiry: {
+      auto it = missions_.find(t.mission);
+      if (it == missions_.end() || !open(it->second)) break;
+      give_up(out, it->second, absolute_deadline, "past its absolute deadline at " + seconds(it->second.spec.expires_at),
+              now);
+      break;
+    }
+  }
+  return out;
+}
+
+void MissionBook::announce_due(Actions& out, double now) {
+  std::vector<Mission*> round;
+  for (auto& [id, m] : missions_) {
+    if (m.phase != Phase::waiting || m.due > now + epsilon) continue;
+    if (expired(m.spec, now)) {
+      give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
+      continue;
+    }
+    if (!m.spec.assign.empty() && !m.assign_tried) {
+      ++m.auction;
+      m.phase = Phase::awarding;
+      m.direct = true;
+      m.executor.clear();
+      BookFact f = base_fact(BookFact::Kind::offered, m, now);
+      f.robot = m.spec.assign;
+      fact(out, std::move(f));
+      note(out, (m.spec.emergency ? "Emergency " : "Assigning mission ") + id + " (" + describe(m.spec.offer) + ") to " +
+                  m.spec.assign);
+      out.emplace_back(SendAssign{id, m.auction, m.spec.assign, m.spec.emergency});
+      continue;
+    }
+    round.push_back(&m);
+  }
+  if (round.empty()) return;
+  const std::uint64_t round_id = ++rounds_;
+  for (Mission* m : round) {
+    ++m->auction;
+    if (m->first_offered < 0) m->first_offered = now;
+    m->phase = Phase::announced;
+    m->round = round_id;
+    m->direct = false;
+    m->bids.clear();
+    m->candidates.clear();
+    m->candidate = 0;
+    m->executor.clear();
+  }
+  out.emplace_back(FindCandidates{round_id});
+}
+
+Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now) {
+  Actions out;
+  bool any = false;
+  for (auto& [id, m] : missions_) {
+    if (m.phase != Phase::announced || m.round != round) continue;
+    any = true;
+    SendCall call{id, m.auction, {}};
+    for (const auto& r : robots)
+      if (offer_admits(m.spec.offer, r)) call.robots.push_back(r.name);
+    BookFact f = base_fact(BookFact::Kind::offered, m, now);
+    f.value = static_cast<double>(call.robots.size());
+    fact(out, std::move(f));
+    const std::size_t n = call.robots.size();
+    note(out, "Offering mission " + id + " (" + describe(m.spec.offer) + ") to " + std::to_string(n) + " robot" +
+                (n == 1 ? "" : "s") + (m.auction > 1 ? ", auction " + std::to_string(m.auction) : ""));
+    out.emplace_back(std::move(call));
+  }
+  if (any) out.emplace_back(Timer{TimerKind::close_round, now + settings_.bid_window, {}, 0, round});
+  return out;
+}
+
+Actions MissionBook::on_candidates_failed(std::uint64_t round, const std::string& why, double now) {
+  Actions out;
+  note(out, "The directory did not answer (" + why + ")");
+  for (auto& [id, m] : missions_)
+    if (m.phase == Phase::announced && m.round == round) wait_and_reoffer(out, m, now, "Mission " + id + " not offered");
+  return out;
+}
+
+// -- the auction --
+
+Actions MissionBook::on_proposal(const Proposal& p, double now) {
+  Actions out;
+  Mission* m = find(p.mission, p.auction, Phase::announced);
+  if (!m) {
+    out.emplace_back(SendReject{p.mission, p.auction, p.robot});
+    return out;
+  }
+  m->bids.push_back(Bid{p.mission, p.robot, p.price, p.energy, p.duration, arrivals_++});
+  return out;
+}
+
+void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) {
+  AuctionRound round;
+  std::vector<Mission*> members;
+  for (auto& [id, m] : missions_) {
+    if (m.phase != Phase::announced || m.round != round_id) continue;
+    if (expired(m.spec, now)) {
+      give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
+      continue;
+    }
+    members.push_back(&m);
+    round.missions.push_back(id);
+    round.waiting[id] = now - m.first_offered;
+    round.bids.insert(round.bids.end(), m.bids.begin(), m.bids.end());
+  }
+  if (members.empty()) return;
+  const Ranking ranking = allocator_->rank(round);
+  for (Mission* m : members) {
+    const std::string& id = m->spec.offer.mission;
+    m->candidates = ranking.at(id);
+    m->candidate = 0;
+    if (m->candidates.empty()) {
+      wait_and_reoffer(out, *m, now,
+                       m->bids.empty() ? "No bids for mission " + id
+                                       : "Mission " + id + ": its " + std::to_string(m->bids.size()) +
+                                           " bidder(s) were given other missions of the round");
+      continue;
+    }
+    m->phase = Phase::awarding;
+    award_next(out, *m, now);
+  }
+}
+
+void MissionBook::award_next(Actions& out, Mission& m, double now) {
+  const std::string& id = m.spec.offer.mission;
+  if (m.candidate >= m.candidates.size()) return wait_and_reoffer(out, m, now, "No bidder left for mission " + id);
+  const Bid& bid = m.candidates[m.candidate];
+  note(out, "Mission " + id + ": " + std::to_string(m.bids.size()) + " bid" + (m.bids.size() == 1 ? "" : "s") +
+              "; awarding " + bid.bidder + " (price " + fmt(bid.price, "%.4f") + ")");
+  BookFact f = base_fact(BookFact::Kind::awarded, m, now);
+  f.robot = bid.bidder;
+  f.value = bid.price;
+  fact(out, std::move(f));
+  out.emplace_back(SendAward{id, m.auction, bid.bidder});
+  out.emplace_back(Timer{TimerKind::award_window, now + settings_.award_window, id, m.auction, m.candidate});
+}
+
+Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                                const std::string& reason, double now) {
+  Actions out;
+  Mission* m = find(mission, auction, Phase::awarding);
+  if (!m || m->direct || m->candidates[m->candidate].bidder != robot) return out;
+  note(out, mission + ": " + robot + " declined the award (" + reason + ")");
+  ++m->candidate;
+  award_next(out, *m, now);
+  return out;
+}
+
+Actions MissionBook::on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                                double estimate, double now) {
+  Actions out;
+  Mission* m = find(mission, auction, Phase::awarding);
+  if (!m || m->direct || m->candidates[m->candidate].bidder != robot) {
+    out.emplace_back(SendCancel{mission, auction, robot, FailureReason::cancelled});
+    return out;
+  }
+  std::set<std::string> others;
+  for (const auto& bid : m->bids)
+    if (bid.bidder != robot) others.insert(bid.bidder);
+  for (const auto& other : others) out.emplace_back(SendReject{mission, auction, other});
+  start(out, *m, robot, estimate, now, false);
+  out.emplace_back(SendStart{mission, auction, robot});
+  return out;
+}
+
+void MissionBook::start(Actions& out, Mission& m, const std::string& robot, double estimate, double now,
+                        bool emergency) {
+  m.phase = Phase::executing;
+  m.executor = robot;
+  m.executors[m.auction] = robot;
+  m.started_at = now;
+  m.reconciling = false;
+  if (watched_[robot]++ == 0) out.emplace_back(Watch{robot});
+  BookFact f = base_fact(BookFact::Kind::started, m, now);
+  f.robot = robot;
+  f.value = estimate;
+  fact(out, std::move(f));
+  note(out, "Mission " + m.spec.offer.mission + (emergency ? " runs as an emergency on " : " starts on ") + robot +
+              (estimate > 0 ? " (estimated " + fmt(estimate, "%.1f") + " s)" : ""));
+  out.emplace_back(Timer{TimerKind::watchdog, now + m.spec.offer.deadline + settings_.watchdog_grace,
+                         m.spec.offer.mission, m.auction, 0});
+}
+
+// -- direct assignment --
+
+Actions MissionBook::on_assign_answer(const std::string& mission, std::uint32_t auction, bool accepted,
+                                      const std::string& reason, double now) {
+  Actions out;
+  Mission* m = find(mission, auction, Phase::awarding);
+  if (!m || !m->direct) return out;
+  if (accepted) {
+    start(out, *m, m->spec.assign, 0.0, now, m->spec.emergency);
+    return out;
+  }
+  note(out, mission + ": " + m->spec.assign + " cannot take it (" + reason + "); auctioning it instead");
+  m->assign_tried = true;
+  m->phase = Phase::waiting;
+  m->due = now;
+  schedule_announce(out, now, now);
+  return out;
+}
+
+// -- outcomes --
+
+void MissionBook::complete(Actions& out, Mission& m, std::uint32_t auction, const std::string& robot,
+                           double execution_time, double now) {
+  if (m.phase == Phase::executing) release_executor(out, m);
+  m.phase = Phase::completed;
+  m.executor = robot;
+  BookFact f = base_fact(BookFact::Kind::completed, m, now);
+  f.auction = auction;
+  f.robot = robot;
+  f.value = execution_time;
+  fact(out, std::move(f));
+  out.emplace_back(SendAck{m.spec.offer.mission, auction, robot});
+  note(out, "Mission " + m.spec.offer.mission + " completed by " + robot + " in " + fmt(execution_time, "%.1f") + " s");
+}
+
+Actions MissionBook::on_done(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                             double execution_time, double now) {
+  Actions out;
+  auto it = missions_.find(mission);
+  if (it == missions_.end()) {
+    note(out, robot + " reports mission " + mission + " done, which " + owner_ + " does not hold");
+    out.emplace_back(SendAck{mission, auction, robot});
+    return out;
+  }
+  Mission& m = it->second;
+  if (!open(m)) {
+    out.emplace_back(SendAck{mission, auction, robot});  // a repeated report
+    return out;
+  }
+  if (m.phase == Phase::executing && m.auction == auction && m.executor == robot) {
+    complete(out, m, auction, robot, execution_time, now);
+    return out;
+  }
+  auto earlier = m.executors.find(auction);
+  if (earlier != m.executors.end() && earlier->second == robot) {
+    // An executor that was given up on finished after all: the work is done.
+    if (m.phase == Phase::executing)
+      out.emplace_back(SendCancel{mission, m.auction, m.executor, FailureReason::cancelled});
+    else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size())
+      out.emplace_back(SendCancel{mission, m.auction, m.candidates[m.candidate].bidder, FailureReason::cancelled});
+    note(out, "Mission " + mission + ": " + robot + " finished it under auction " + std::to_string(auction));
+    complete(out, m, auction, robot, execution_time, now);
+    return out;
+  }
+  out.emplace_back(SendAck{mission, auction, robot});
+  return out;
+}
+
+Actions MissionBook::on_failure(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                                FailureReason reason, const std::string& detail, double now) {
+  Actions out;
+  out.emplace_back(SendAck{mission, auction, robot});
+  Mission* m = find(mission, auction, Phase::executing);
+  if (!m || m->executor != robot) return out;
+  note(out, "Mission " + mission + ": " + robot + " reports " + std::string{to_string(reason)} +
+              (detail.empty() ? "" : " (" + detail + ")"));
+  reallocate(out, *m, reason, detail, now);
+  return out;
+}
+
+Actions MissionBook::on_robot_down(const std::string& robot, const std::string& why, double now) {
+  Actions out;
+  for (auto& [id, m] : missions_) {
+    if (m.phase == Phase::executing && m.executor == robot) {
+      note(out, "Mission " + id + ": its executor " + robot + " went down");
+      reallocate(out, m, FailureReason::executor_lost, why, now);
+    } else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size() &&
+               m.candidates[m.candidate].bidder == robot) {
+      note(out, id + ": " + robot + " went down before confirming");
+      ++m.candidate;
+      award_next(out, m, now);
+    }
+  }
+  return out;
+}
+
+Actions MissionBook::on_query_answer(const QueryAnswer& a, double now) {
+  Actions out;
+  Mission* m = find(a.mission, a.auction, Phase::executing);
+  if (!m || m->executor != a.robot || !m->reconciling) return out;
+  m->reconciling = false;
+  switch (a.state) {
+    case ExecutorState::running: note(out, a.mission + ": " + a.robot + " is still running it"); break;
+    case ExecutorState::reserved:
+      note(out, a.mission + ": " + a.robot + " was never told to start; starting it");
+      out.emplace_back(SendStart{a.mission, a.auction, a.robot});
+      break;
+    case ExecutorState::succeeded: complete(out, *m, a.auction, a.robot, a.execution_time, now); break;
+    case ExecutorState::failed: reallocate(out, *m, a.reason, "reported when the owner asked after its restart", now); break;
+    case ExecutorState::unknown:
+      reallocate(out, *m, FailureReason::executor_lost, a.robot + " does not know the mission", now);
+      break;
+  }
+  return out;
+}
+
+void MissionBook::reallocate(Actions& out, Mission& m, FailureReason reason, const std::string& detail, double now) {
+  release_executor(out, m);
+  ++m.reallocations;
+  BookFact f = base_fact(BookFact::Kind::reallocated, m, now);
+  f.robot = m.executor;
+  f.reason = std::string{to_string(reason)};
+  f.detail = detail;
+  fact(out, std::move(f));
+  m.phase = Phase::waiting;  // before give_up: nobody runs it any more
+  if (m.reallocations > settings_.max_reallocations)
+    return give_up(out, m, retry_limit, "more than " + std::to_string(settings_.max_reallocations) + " reallocations",
+                   now);
+  if (expired(m.spec, now))
+    return give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
+  note(out, "Offering mission " + m.spec.offer.mission + " again (reallocation " + std::to_string(m.reallocations) + ")");
+  m.due = now;
+  schedule_announce(out, now, now);
+}
+
+void MissionBook::give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now) {
+  if (m.phase == Phase::executing) {
+    out.emplace_back(SendCancel{m.spec.offer.mission, m.auction, m.executor, FailureReason::cancelled});
+    release_executor(out, m);
+  }
+  m.phase = Phase::failed;
+  m.end_reason = std::string{reason};
+  BookFact f = base_fact(BookFact::Kind::failed, m, now);
+  f.reason = std::string{reason};
+  f.detail = detail;
+  fact(out, std::move(f));
+  note(out, "Mission " + m.spec.offer.mission + " failed: " + detail);
+}
+
+std::variant<Actions, std::string> MissionBook::cancel(const std::string& mission, const std::string& why, double now) {
+  Actions out;
+  auto it = missions_.find(mission);
+  if (it == missions_.end()) return owner_ + " holds no mission '" + mission + "'";
+  if (!open(it->second)) return "mission '" + mission + "' has already ended (" + std::string{to_string(it->second.phase)} + ")";
+  Mission& m = it->second;
+  if (m.phase == Phase::executing) {
+    out.emplace_back(SendCancel{mission, m.auction, m.executor, FailureReason::cancelled});
+    release_executor(out, m);
+  } else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size()) {
+    out.emplace_back(SendCancel{mission, m.auction, m.candidates[m.candidate].bidder, FailureReason::cancelled});
+  }
+  m.phase = Phase::cancelled;
+  m.end_reason = "cancelled";
+  BookFact f = base_fact(BookFact::Kind::cancelled, m, now);
+  f.detail = why;
+  fact(out, std::move(f));
+  note(out, "Mission " + mission + " cancelled (" + why + ")");
+  return out;
+}
+
+// -- queries --
+
+std::optional<MissionStatus> MissionBook::status(const std::string& mission) const {
+  auto it = missions_.find(mission);
+  if (it == missions_.end()) return std::nullopt;
+  const Mission& m = it->second;
+  return MissionStatus{m.spec, m.phase, m.auction, m.executor, m.reallocations, m.end_reason};
+}
+
+std::vector<MissionStatus> MissionBook::missions() const {
+  std::vector<MissionStatus> out;
+  for (const auto& [id, m] : missions_) out.push_back(*status(id));
+  return out;
+}
+
+std::size_t MissionBook::open_count() const {
+  return static_cast<std::size_t>(
+    std::count_if(missions_.begin(), missions_.end(), [this](const auto& kv) { return open(kv.second); }));
+}
+
+} // namespace hemuro::planning

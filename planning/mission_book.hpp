@@ -1,0 +1,194 @@
+#pragma once
+// A mission owner's book: the Contract-Net initiator's side of every mission
+// it owns, as a pure state machine (protocols/contract_net.hpp draws it).
+// Events come in (a call returns what to do), decisions and timers go out as
+// actions for the owner actor to carry out; the book never sends, sleeps or
+// reads a clock. Every transition is also a fact (planning/book_fact.hpp),
+// which the actor journals, so that a restarted owner rebuilds its book from
+// the journal and picks up every open mission where it stood.
+//
+// Per mission:
+//   waiting --due--> announced --round closes, bids--> awarding --Confirm--> executing --InformDone--> completed
+//   announced --no bid / no bidder left--> waiting (offered again after the re-offer interval)
+//   awarding --Refusal | award window passes--> next candidate; none left --> waiting
+//   executing --Failure | watchdog | executor down--> waiting (a reallocation)
+//   any open state --absolute deadline--> failed(absolute_deadline);
+//   a reallocation past the limit --> failed(retry_limit); cancel --> cancelled.
+// A restored book puts announced and awarding missions back to waiting (offered
+// again at once, under a new auction number) and asks each executor of an
+// executing mission how it stands.
+
+#include "planning/allocation.hpp"
+#include "planning/book_fact.hpp"
+#include "planning/mission.hpp"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace hemuro::planning {
+
+struct BookSettings {
+  double bid_window = 5.0;         // [s] proposals are collected this long
+  double award_window = 2.0;       // [s] for the winner to confirm
+  double reoffer_interval = 5.0;   // [s] before a mission without bids is offered again
+  int max_reallocations = 20;      // retry limit: then the mission fails
+  double watchdog_grace = 10.0;    // [s] past the relative deadline before the executor is given up
+};
+
+// -- actions: what the owner actor does for the book --
+
+enum class TimerKind : std::uint8_t { announce, close_round, award_window, watchdog, expiry };
+
+struct Timer {
+  TimerKind kind = TimerKind::announce;
+  double at = 0.0;                  // [s] simulated
+  std::string mission;              // award_window, watchdog, expiry
+  std::uint32_t auction = 0;        // award_window, watchdog
+  std::uint64_t token = 0;          // close_round: the round; award_window: the candidate index
+};
+
+struct FindCandidates { std::uint64_t round = 0; };  // ask who may bid; answer with on_candidates
+struct SendCall { std::string mission; std::uint32_t auction = 0; std::vector<std::string> robots; };
+struct SendAward { std::string mission; std::uint32_t auction = 0; std::string robot; };
+struct SendReject { std::string mission; std::uint32_t auction = 0; std::string robot; };
+struct SendStart { std::string mission; std::uint32_t auction = 0; std::string robot; };
+struct SendCancel { std::string mission; std::uint32_t auction = 0; std::string robot; FailureReason reason{}; };
+struct SendAck { std::string mission; std::uint32_t auction = 0; std::string robot; };   // the outcome was booked
+struct SendAssign { std::string mission; std::uint32_t auction = 0; std::string robot; bool emergency = false; };
+struct SendQuery { std::string mission; std::uint32_t auction = 0; std::string robot; };  // how does it stand?
+struct Watch { std::string robot; };      // tell me when it goes down
+struct Unwatch { std::string robot; };
+struct Record { BookFact fact; };         // journal it (synced first when fact.must_sync()), and trace it
+struct Note { std::string text; };        // a line for the event log
+
+using Action = std::variant<Timer, FindCandidates, SendCall, SendAward, SendReject, SendStart, SendCancel, SendAck,
+                            SendAssign, SendQuery, Watch, Unwatch, Record, Note>;
+using Actions = std::vector<Action>;
+
+// -- what comes in --
+
+struct Proposal {
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string robot;
+  double price = 0.0;
+  double energy = 0.0;    // [battery %]
+  double duration = 0.0;  // [s]
+};
+
+// A robot's answer to SendQuery.
+enum class ExecutorState : std::uint8_t { unknown, reserved, running, succeeded, failed };
+
+struct QueryAnswer {
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string robot;
+  ExecutorState state = ExecutorState::unknown;
+  FailureReason reason = FailureReason::failure;   // failed
+  double execution_time = 0.0;                     // succeeded
+};
+
+enum class Phase : std::uint8_t { waiting, announced, awarding, executing, completed, failed, cancelled };
+std::string_view to_string(Phase phase);
+
+// A mission as the book holds it, for reports and status queries.
+struct MissionStatus {
+  MissionSpec spec;
+  Phase phase = Phase::waiting;
+  std::uint32_t auction = 0;       // latest auction number (0: never offered)
+  std::string executor;            // current or last executor
+  int reallocations = 0;
+  std::string end_reason;          // failed / cancelled
+};
+
+class MissionBook {
+public:
+  MissionBook(std::string owner, BookSettings settings, std::shared_ptr<const Allocator> allocator);
+
+  const std::string& owner() const { return owner_; }
+
+  // A new mission (refused when its id is already booked: the reason).
+  std::variant<Actions, std::string> submit(const MissionSpec& spec, double now);
+
+  // After a restart: rebuild from the journal's facts, in order, then resume.
+  Actions restore(const std::vector<BookFact>& facts, double now);
+
+  Actions on_timer(const Timer& timer, double now);
+  Actions on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now);
+  Actions on_candidates_failed(std::uint64_t round, const std::string& why, double now);
+  Actions on_proposal(const Proposal& proposal, double now);
+  Actions on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                     const std::string& reason, double now);
+  Actions on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot, double estimate,
+                     double now);
+  Actions on_done(const std::string& mission, std::uint32_t auction, const std::string& robot, double execution_time,
+                  double now);
+  Actions on_failure(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                     FailureReason reason, const std::string& detail, double now);
+  Actions on_robot_down(const std::string& robot, const std::string& why, double now);
+  Actions on_assign_answer(const std::string& mission, std::uint32_t auction, bool accepted,
+                           const std::string& reason, double now);
+  Actions on_query_answer(const QueryAnswer& answer, double now);
+  // Withdraws an open mission (refused, with the reason, when it is unknown or has ended).
+  std::variant<Actions, std::string> cancel(const std::string& mission, const std::string& why, double now);
+
+  std::optional<MissionStatus> status(const std::string& mission) const;
+  std::vector<MissionStatus> missions() const;   // by id
+  std::size_t open_count() const;                // not completed, failed or cancelled
+
+private:
+  struct Mission {
+    MissionSpec spec;
+    Phase phase = Phase::waiting;
+    double due = 0.0;
+    std::uint32_t auction = 0;
+    double first_offered = -1.0;
+    double started_at = 0.0;
+    int reallocations = 0;
+    bool direct = false;              // the current attempt is addTask / addEmergency
+    bool assign_tried = false;        // the direct robot declined once: auction from now on
+    std::uint64_t round = 0;
+    std::vector<Bid> bids;
+    std::vector<Bid> candidates;
+    std::uint32_t candidate = 0;
+    std::string executor;
+    std::map<std::uint32_t, std::string> executors;  // auction -> who ran it: a late InformDone still counts
+    std::string end_reason;
+    bool reconciling = false;         // restored executing: waiting for the executor's answer
+  };
+
+  Mission* find(const std::string& id, std::uint32_t auction, Phase phase);
+  bool open(const Mission& m) const;
+  void fact(Actions& out, BookFact f);
+  BookFact base_fact(BookFact::Kind kind, const Mission& m, double now) const;
+  void note(Actions& out, std::string text) const;
+  void schedule_announce(Actions& out, double at, double now);
+  void wait_and_reoffer(Actions& out, Mission& m, double now, const std::string& why);
+  void announce_due(Actions& out, double now);
+  void close_round(Actions& out, std::uint64_t round, double now);
+  void award_next(Actions& out, Mission& m, double now);
+  void start(Actions& out, Mission& m, const std::string& robot, double estimate, double now, bool emergency);
+  void complete(Actions& out, Mission& m, std::uint32_t auction, const std::string& robot, double execution_time,
+                double now);
+  void reallocate(Actions& out, Mission& m, FailureReason reason, const std::string& detail, double now);
+  void give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now);
+  void release_executor(Actions& out, Mission& m);
+  void apply(const BookFact& f);
+  void arm_expiry(Actions& out, const Mission& m);
+
+  std::string owner_;
+  BookSettings settings_;
+  std::shared_ptr<const Allocator> allocator_;
+  std::map<std::string, Mission> missions_;
+  std::set<double> scheduled_;             // announce timers armed
+  std::map<std::string, int> watched_;     // robot -> executing missions it holds
+  std::uint64_t arrivals_ = 0;
+  std::uint64_t rounds_ = 0;
+};
+
+} // namespace hemuro::planning

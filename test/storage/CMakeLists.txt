@@ -1,0 +1,1 @@
+hemuro_test(storage_test SOURCES journal_test.cpp LIBS hemuro_storage)
