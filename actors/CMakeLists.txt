@@ -8,10 +8,14 @@ hemuro_layer(hemuro_actors
     directory.cpp
     environment.cpp
     executor.cpp
-    fleet_supervisor.cpp
+    fault_injector.cpp
     logger.cpp
     mission_owner.cpp
+    recorder.cpp
     robot_agent.cpp
+    scenario_tree.cpp
+    service_front.cpp
     status_reporter.cpp
+    supervisor.cpp
     world_actor.cpp
-  DEPENDS hemuro_protocols hemuro_planning hemuro_physics spdlog::spdlog)
+  DEPENDS hemuro_protocols hemuro_planning hemuro_physics hemuro_storage spdlog::spdlog)

@@ -1,7 +1,8 @@
 #pragma once
-// The base of every hemuro actor: simulated time, a seeded random stream,
-// the agent name it logs under, and message counting. Spawn actors through
-// spawn_counted so that what they receive is counted.
+// The base of every hemuro actor: simulated time, seeded random streams, the
+// agent name it logs under, tracing to the run's recorder, the seeded link
+// faults on messages between agents, and message counting. Spawn actors
+// through spawn_counted so that what they receive is counted.
 
 #include "actors/environment.hpp"
 #include "protocols/faults.hpp"
@@ -10,6 +11,7 @@
 #include <caf/mailbox_element.hpp>
 #include <caf/typed_event_based_actor.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <random>
@@ -17,7 +19,10 @@
 
 namespace hemuro::actors {
 
-std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind);
+std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind, std::uint64_t stream = 0);
+
+// The longest timer an actor sets [s]: far beyond any run, far below the clock's overflow.
+inline constexpr double max_timer_seconds = 1e9;
 
 template <class Interface>
 class ActorBase : public Interface::base {
@@ -26,7 +31,7 @@ public:
 
   ActorBase(caf::actor_config& cfg, Environment env, ActorKind kind, std::string agent)
     : super(cfg), env_(std::move(env)), kind_(kind), agent_(std::move(agent)),
-      rng_(stream_seed(env_.run->seed, agent_, kind)) {
+      rng_(stream_seed(env_.run->seed, agent_, kind)), link_rng_(stream_seed(env_.run->seed, agent_, kind, 1)) {
     // A handler that throws ends the actor with the exception's text as its exit reason.
     this->set_exception_handler([](caf::scheduled_actor*, std::exception_ptr& e) -> caf::error {
       try {
@@ -43,6 +48,7 @@ public:
   const std::string& agent() const { return agent_; }
   const Environment& env() const { return env_; }
   const Services& services() const { return env_.services; }
+  const RunContext& run_context() const { return *env_.run; }
 
   // Simulated seconds since the start of the run.
   double now() const {
@@ -51,7 +57,7 @@ public:
 
   // A simulated duration as the actor clock's timespan (for delayed_send and request timeouts).
   caf::timespan after(double seconds) const {
-    const double clock_seconds = std::max(0.0, seconds) / env_.run->time_scale;
+    const double clock_seconds = std::clamp(seconds, 0.0, max_timer_seconds) / env_.run->time_scale;
     return std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(clock_seconds));
   }
 
@@ -66,11 +72,53 @@ public:
   // A line for the event log, as `[agent] text`.
   void say(std::string text) { this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)}); }
 
+  // An event for the run's history, stamped now.
+  void trace(history::Event event) {
+    if (!env_.services.recorder) return;
+    event.time = now();
+    this->send(env_.services.recorder, proto::Trace{std::move(event)});
+  }
+
+  // A message to another agent, `latency` seconds from now, through the run's seeded link
+  // faults (drop, delay, duplicate, reorder).
+  template <class Handle, class Message>
+  void tell(const Handle& dest, Message msg, double latency = 0.0) {
+    const LinkFaults& faults = env_.run->link_faults;
+    if (!dest) return;
+    if (!faults.any()) {
+      if (latency > 0) this->delayed_send(dest, after(latency), std::move(msg));
+      else this->send(dest, std::move(msg));
+      return;
+    }
+    auto& counters = *env_.run->counters;
+    if (faults.drop > 0 && chance(faults.drop)) {
+      counters.dropped.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    double delay = faults.delay > 0 ? unit() * faults.delay : 0.0;
+    if (delay > 0) counters.delayed.fetch_add(1, std::memory_order_relaxed);
+    delay += latency;
+    if (faults.reorder > 0 && chance(faults.reorder)) {
+      counters.reordered.fetch_add(1, std::memory_order_relaxed);
+      delay += unit() * std::max(1.0, 2.0 * faults.delay);
+    }
+    if (faults.duplicate > 0 && chance(faults.duplicate)) {
+      counters.duplicated.fetch_add(1, std::memory_order_relaxed);
+      this->delayed_send(dest, after(delay + unit() * std::max(0.5, faults.delay)), msg);
+    }
+    if (delay > 0) this->delayed_send(dest, after(delay), std::move(msg));
+    else this->send(dest, std::move(msg));
+  }
+
 private:
+  double unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(link_rng_); }
+  bool chance(double p) { return unit() < p; }
+
   Environment env_;
   ActorKind kind_;
   std::string agent_;
   std::mt19937_64 rng_;
+  std::mt19937_64 link_rng_;  // apart, so that link faults do not change the run's other draws
 };
 
 // Counts every message the actor receives from another actor.

@@ -21,8 +21,10 @@ std::string fmt2(double v) {
   return buf;
 }
 
-using SpotIface = proto::ChargingSpot::extend<caf::reacts_to<expire_atom, std::string>,
-                                              caf::reacts_to<charge_atom, std::string>>;
+using refresh_atom = caf::atom_constant<caf::atom("refresh")>;
+
+using SpotIface = proto::ChargingSpot::extend_with<proto::FaultTarget>::extend<
+  caf::reacts_to<expire_atom, std::string>, caf::reacts_to<charge_atom, std::string>>;
 
 class SpotActor : public ActorBase<SpotIface> {
 public:
@@ -41,29 +43,33 @@ public:
         if (!reservation_.reserve(r.robot_name, r.request, r.expires_at))
           return {false, "spot " + spec_.name + " is taken by " + reservation_.robot()};
         holder_ = r.robot;
+        holder_name_ = r.robot_name;
         monitor(holder_);
         delayed_send(this, after(r.expires_at - now()), expire_atom::value, r.request);
         say("Reserved for " + r.robot_name + " until " + fmt2(r.expires_at) + " s");
+        trace_spot(history::Kind::spot_reserved, r.request, {}, r.expires_at);
         send(station_, proto::SpotChanged{spec_.name, false, r.robot_name});
         return {true, {}};
       },
       [this](const proto::ChargeArrived& a) {
         if (!reservation_.arrive(a.request)) {
-          send(a.robot, proto::ChargeComplete{a.request, spec_.name, false,
+          tell(a.robot, proto::ChargeComplete{a.request, spec_.name, false,
                                               "no reservation for request " + a.request + " (expired or taken)"});
           return;
         }
-        level_ = a.battery;
         rate_ = spec_.max_rate > 0 ? std::min(spec_.max_rate, a.rate) : a.rate;
-        say(a.robot_name + " docked at " + fmt2(a.battery) + " %; charging at " + fmt2(rate_) + " %/s");
+        say(a.robot_name + " docked; charging at " + fmt2(rate_) + " %/s");
+        trace_spot(history::Kind::spot_occupied, a.request, {}, 0.0);
         delayed_send(this, after(tick_), charge_atom::value, a.request);
       },
+      [this](const proto::InjectFault& f) { crash(f); },
       [this](const proto::ChargeAbort& a) {
         if (a.request == reservation_.request()) free_spot(a.robot_name + " aborted: " + a.reason);
       },
       [this](expire_atom, const std::string& request) {
         if (request == reservation_.request() && reservation_.expire(now())) {
           say("Reservation of " + request + " expired; the spot is free");
+          trace_spot(history::Kind::spot_released, request, "expired", 0.0);
           release_holder();
           send(station_, proto::SpotChanged{spec_.name, true, {}});
         }
@@ -71,28 +77,49 @@ public:
       [this](charge_atom, const std::string& request) {
         if (request != reservation_.request() || reservation_.state() != planning::SpotReservation::State::occupied)
           return;
-        const double amount = std::min(rate_ * tick_, 100.0 - level_);
-        level_ += amount;
-        send(holder_, proto::ChargeDelivered{request, amount});
-        if (level_ >= 100.0 - 1e-9) {
-          send(holder_, proto::ChargeComplete{request, spec_.name, true, {}});
-          free_spot("charging of " + reservation_.robot() + " complete");
-        } else {
-          delayed_send(this, after(tick_), charge_atom::value, request);
-        }
+        // Energy goes into the robot's battery, which the world holds.
+        this->request(services().world, after(tick_), proto::ChargeBattery{reservation_.robot(), rate_ * tick_})
+          .then(
+            [this, request](const proto::BatteryReading& reading) {
+              if (request != reservation_.request() ||
+                  reservation_.state() != planning::SpotReservation::State::occupied)
+                return;
+              if (reading.level >= 100.0 - 1e-9) {
+                tell(holder_, proto::ChargeComplete{request, spec_.name, true, {}});
+                if (run_context().sabotage.spot_never_frees) return;
+                free_spot("charging of " + reservation_.robot() + " complete");
+              } else {
+                delayed_send(this, after(tick_), charge_atom::value, request);
+              }
+            },
+            [this, request](const caf::error&) { delayed_send(this, after(tick_), charge_atom::value, request); });
       },
     };
   }
 
 private:
+  void trace_spot(history::Kind kind, const std::string& request, const std::string& reason, double value) {
+    history::Event e;
+    e.kind = kind;
+    e.robot = holder_name_;
+    e.name = request;
+    e.station = spec_.name;
+    e.reason = reason;
+    e.value = value;
+    trace(std::move(e));
+  }
+
   void release_holder() {
     if (holder_) demonitor(holder_.address());
     holder_ = nullptr;
+    holder_name_.clear();
   }
 
   void free_spot(const std::string& why) {
-    if (!reservation_.release(reservation_.request())) return;
+    const std::string request = reservation_.request();
+    if (!reservation_.release(request)) return;
     say("Free again: " + why);
+    trace_spot(history::Kind::spot_released, request, why, 0.0);
     release_holder();
     send(station_, proto::SpotChanged{spec_.name, true, {}});
   }
@@ -102,11 +129,12 @@ private:
   double tick_;
   planning::SpotReservation reservation_;
   proto::ChargingClient holder_;
-  double level_ = 0.0;
+  std::string holder_name_;
   double rate_ = 0.0;
 };
 
-using StationIface = proto::ChargingStation::extend_with<proto::SpotObserver>;
+using StationIface =
+  proto::ChargingStation::extend_with<proto::SpotObserver, proto::FaultTarget>::extend<caf::reacts_to<refresh_atom>>;
 
 class StationActor : public ActorBase<StationIface> {
 public:
@@ -122,11 +150,10 @@ public:
       link_to(handle);
       spots_.emplace(named.name, Spot{named, handle, true});
     }
-    const proto::StationEntry entry{config_.name, config_.position, caf::actor_cast<proto::ChargingStation>(this)};
-    request(services().directory, after(5.0), proto::RegisterStation{entry})
-      .then([this](bool ok) { if (!ok) say("The directory refused the name " + config_.name); },
-            [this](const caf::error&) { say("The directory did not answer the registration"); });
+    register_with_directory();
     return {
+      [this](refresh_atom) { register_with_directory(); },
+      [this](const proto::InjectFault& f) { inject(f); },
       [this](const proto::ChargeRequest& r) { on_request(r); },
       [this](const proto::ChargeAward& a) { on_award(a); },
       [this](const proto::SpotChanged& c) {
@@ -142,6 +169,27 @@ private:
     proto::ChargingSpot handle;
     bool free = true;
   };
+
+  // Soft state in the directory: registered again every refresh period, so a restarted directory learns it.
+  void register_with_directory() {
+    const proto::StationEntry entry{config_.name, config_.position, caf::actor_cast<proto::ChargingStation>(this)};
+    request(services().directory, after(5.0), proto::RegisterStation{entry})
+      .then([this](bool ok) { if (!ok) say("The directory refused the name " + config_.name); },
+            [this](const caf::error&) { say("The directory did not answer the registration"); });
+    delayed_send(this, after(config_.refresh_period), refresh_atom::value);
+  }
+
+  void inject(const proto::InjectFault& f) {
+    if (f.target == config_.name) {
+      say("Fault injected: crash");
+      crash(f);
+    }
+    auto it = spots_.find(f.target);
+    if (it == spots_.end()) return say("No spot named '" + f.target + "'");
+    say("Fault injected into " + f.target + ": " + std::string{proto::to_string(f.kind)});
+    if (f.kind == proto::FaultKind::kill) send_exit(it->second.handle, caf::exit_reason::kill);
+    else send(caf::actor_cast<proto::FaultTarget>(it->second.handle), f);
+  }
 
   const Spot* nearest_free(const proto::ChargeRequest& r, const std::string& except = {}) const {
     const Spot* best = nullptr;
@@ -165,13 +213,13 @@ private:
     requests_[r.request] = Request{r, now()};
     const Spot* spot = nearest_free(r);
     if (!spot) {
-      send(r.robot, proto::ChargeRefusal{r.request, config_.name,
+      tell(r.robot, proto::ChargeRefusal{r.request, config_.name,
                                          "no free spot for " + std::string{planning::to_string(r.category)} + "/" +
                                            r.model});
       return;
     }
     say("Available charging spot! Informing " + r.robot_name);
-    send(r.robot, proto::ChargeBid{r.request, config_.name, caf::actor_cast<proto::ChargingStation>(this),
+    tell(r.robot, proto::ChargeBid{r.request, config_.name, caf::actor_cast<proto::ChargingStation>(this),
                                    spot->spec.name, spot->spec.position,
                                    planning::spot_offer_cost(config_.fixed_cost, r.position, spot->spec.position)});
   }
@@ -179,7 +227,7 @@ private:
   void on_award(const proto::ChargeAward& a) {
     auto req = requests_.find(a.request);
     if (req == requests_.end()) {
-      send(a.robot, proto::ChargeRefusal{a.request, config_.name, "unknown request"});
+      tell(a.robot, proto::ChargeRefusal{a.request, config_.name, "unknown request"});
       return;
     }
     const proto::ChargeRequest r = req->second.request;
@@ -187,7 +235,7 @@ private:
     auto it = spots_.find(a.spot_name);
     const Spot* spot = (it != spots_.end() && it->second.free) ? &it->second : nearest_free(r);
     if (!spot) {
-      send(a.robot, proto::ChargeRefusal{a.request, config_.name, "spot taken meanwhile"});
+      tell(a.robot, proto::ChargeRefusal{a.request, config_.name, "spot taken meanwhile"});
       return;
     }
     reserve(spot->spec.name, r, a.eta);
@@ -201,14 +249,14 @@ private:
         [this, r, spot_name, expires](const proto::SpotReserved& res) {
           const Spot& s = spots_.at(spot_name);
           if (!res.reserved) {
-            send(r.robot, proto::ChargeRefusal{r.request, config_.name, res.reason});
+            tell(r.robot, proto::ChargeRefusal{r.request, config_.name, res.reason});
             return;
           }
-          send(r.robot, proto::ChargeAccept{r.request, config_.name, spot_name, s.handle, s.spec.position,
+          tell(r.robot, proto::ChargeAccept{r.request, config_.name, spot_name, s.handle, s.spec.position,
                                             s.spec.max_rate, expires});
         },
         [this, r](const caf::error&) {
-          send(r.robot, proto::ChargeRefusal{r.request, config_.name, "spot did not answer"});
+          tell(r.robot, proto::ChargeRefusal{r.request, config_.name, "spot did not answer"});
         });
   }
 

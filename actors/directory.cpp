@@ -15,24 +15,32 @@ public:
   behavior_type make_behavior() override {
     set_down_handler([this](const caf::down_msg& down) { on_down(down); });
     return {
-      [this](const proto::RegisterRobot& r) -> bool {
-        const auto& e = r.entry;
-        if (robots_.count(e.name) || stations_.count(e.name)) return false;
-        robots_[e.name] = Robot{e, proto::AgentStatus{e.name, proto::RobotStatus::available, {}, 0, 0, "", now()}};
-        departed_.erase(e.name);
-        monitor(e.robot);
-        return true;
-      },
+      [this](const proto::RegisterRobot& r) -> bool { return add_robot(r.entry); },
       [this](const proto::RegisterStation& r) -> bool {
         const auto& e = r.entry;
-        if (robots_.count(e.name) || stations_.count(e.name)) return false;
+        if (auto it = stations_.find(e.name); it != stations_.end()) {
+          if (it->second.station == e.station) return true;  // a refresh
+          if (it->second.station) return false;
+        }
+        if (robots_.count(e.name)) return false;
         stations_[e.name] = e;
         monitor(e.station);
         return true;
       },
+      [this](const proto::RegisterOwner& r) -> bool {
+        const auto& e = r.entry;
+        if (auto it = owners_.find(e.name); it != owners_.end()) {
+          if (it->second.owner == e.owner) return true;
+          demonitor(it->second.owner.address());  // a restarted owner takes over its name
+        }
+        owners_[e.name] = e;
+        monitor(e.owner);
+        return true;
+      },
       [this](const proto::AgentStatus& s) {
         auto it = robots_.find(s.name);
-        if (it != robots_.end()) it->second.status = s;
+        if (it == robots_.end() && s.entry.robot && add_robot(s.entry)) it = robots_.find(s.name);
+        if (it != robots_.end() && it->second.entry.robot == s.entry.robot) it->second.status = s;
       },
       [this](const proto::FindRobots& q) {
         std::vector<proto::RobotEntry> out;
@@ -48,6 +56,11 @@ public:
       [this](const proto::FindStations&) {
         std::vector<proto::StationEntry> out;
         for (const auto& [name, s] : stations_) out.push_back(s);
+        return out;
+      },
+      [this](const proto::FindOwner& q) {
+        std::vector<proto::OwnerEntry> out;
+        if (auto it = owners_.find(q.name); it != owners_.end()) out.push_back(it->second);
         return out;
       },
       [this](const proto::DirectorySnapshot&) {
@@ -70,6 +83,15 @@ private:
     proto::AgentStatus status;
   };
 
+  bool add_robot(const proto::RobotEntry& e) {
+    if (auto it = robots_.find(e.name); it != robots_.end()) return it->second.entry.robot == e.robot;
+    if (stations_.count(e.name)) return false;
+    robots_[e.name] = Robot{e, proto::AgentStatus{e.name, proto::RobotStatus::available, {}, 0, 0, "", now(), e}};
+    departed_.erase(e.name);
+    monitor(e.robot);
+    return true;
+  }
+
   void on_down(const caf::down_msg& down) {
     for (auto it = robots_.begin(); it != robots_.end(); ++it)
       if (it->second.entry.robot.address() == down.source) {
@@ -84,10 +106,16 @@ private:
         stations_.erase(it);
         return;
       }
+    for (auto it = owners_.begin(); it != owners_.end(); ++it)
+      if (it->second.owner.address() == down.source) {
+        owners_.erase(it);
+        return;
+      }
   }
 
   std::map<std::string, Robot> robots_;
   std::map<std::string, proto::StationEntry> stations_;
+  std::map<std::string, proto::OwnerEntry> owners_;
   std::map<std::string, proto::AgentStatus> departed_;  // last word of robots that went down
 };
 

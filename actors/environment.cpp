@@ -5,13 +5,14 @@ namespace hemuro::actors {
 std::string_view to_string(ActorKind kind) {
   static constexpr std::array<std::string_view, actor_kind_count> names{
     "agent", "bidder", "executor", "battery", "reporter", "owner", "station", "spot", "directory", "logger", "world",
-    "supervisor"};
+    "supervisor", "recorder"};
   return names[static_cast<std::size_t>(kind)];
 }
 
 std::uint64_t MessageCounters::total() const {
   std::uint64_t sum = 0;
-  for (const auto& c : received) sum += c.load(std::memory_order_relaxed);
+  for (std::size_t k = 0; k < actor_kind_count; ++k)
+    if (static_cast<ActorKind>(k) != ActorKind::recorder) sum += received[k].load(std::memory_order_relaxed);
   return sum;
 }
 
@@ -21,11 +22,12 @@ std::uint64_t MessageCounters::total() const {
 
 namespace hemuro::actors {
 
-std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind) {
+std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind, std::uint64_t stream) {
   // FNV-1a over the name and kind, mixed with the run seed (splitmix64 finaliser).
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
   h = (h ^ static_cast<std::uint64_t>(kind)) * 1099511628211ull;
+  if (stream) h = (h ^ stream) * 1099511628211ull;
   std::uint64_t z = h + run_seed * 0x9e3779b97f4a7c15ull;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;

@@ -1,9 +1,10 @@
 #pragma once
-// What every actor of a run is given at spawn: the run's clock conventions
-// and counters (process-local) and the handles of the shared services.
+// What every actor of a run is given at spawn: the run's clock conventions,
+// counters and storage (process-local), and the handles of the shared services.
 
 #include "protocols/directory.hpp"
 #include "protocols/logging.hpp"
+#include "protocols/trace.hpp"
 #include "protocols/world.hpp"
 
 #include <caf/actor_clock.hpp>
@@ -14,19 +15,44 @@
 #include <memory>
 #include <string_view>
 
+namespace hemuro::storage {
+class JournalStore;
+}
+
 namespace hemuro::actors {
 
 enum class ActorKind : std::uint8_t {
-  agent, bidder, executor, battery, reporter, owner, station, spot, directory, logger, world, supervisor
+  agent, bidder, executor, battery, reporter, owner, station, spot, directory, logger, world, supervisor, recorder
 };
-inline constexpr std::size_t actor_kind_count = 12;
+inline constexpr std::size_t actor_kind_count = 13;
 std::string_view to_string(ActorKind kind);
 
 // Messages received per kind of actor, counted at enqueue (a timer an actor
-// sets for itself is not counted).
+// sets for itself is not counted), and what the link faults did to messages.
 struct MessageCounters {
   std::array<std::atomic<std::uint64_t>, actor_kind_count> received{};
-  std::uint64_t total() const;
+  std::atomic<std::uint64_t> dropped{0};
+  std::atomic<std::uint64_t> delayed{0};
+  std::atomic<std::uint64_t> duplicated{0};
+  std::atomic<std::uint64_t> reordered{0};
+  std::uint64_t total() const;  // without the recorder's: instrumentation is not traffic
+};
+
+// Seeded faults on the messages between agents (owners, robots, stations, spots).
+struct LinkFaults {
+  double drop = 0.0;       // probability a message is lost
+  double delay = 0.0;      // [s] every message is delayed uniformly in [0, delay]
+  double duplicate = 0.0;  // probability a message arrives twice
+  double reorder = 0.0;    // probability a message is held back by up to a second more, behind later ones
+  bool any() const { return drop > 0 || delay > 0 || duplicate > 0 || reorder > 0; }
+};
+
+// Deliberate bugs, for the tests that show the invariant checker catches them.
+// Never set outside tests.
+struct Sabotage {
+  bool owner_forgets_missions = false;  // a restarted owner leaves its journal's open missions out
+  bool robot_completes_twice = false;   // a robot runs each mission it completed once more
+  bool spot_never_frees = false;        // a spot keeps its reservation after charging
 };
 
 struct RunContext {
@@ -34,12 +60,17 @@ struct RunContext {
   caf::actor_clock::time_point origin{};    // actor-clock reading at simulated time 0
   std::uint64_t seed = 1;                   // every actor's random stream derives from it
   std::shared_ptr<MessageCounters> counters = std::make_shared<MessageCounters>();
+  std::shared_ptr<storage::JournalStore> journals;  // durable actors' journals; null: none are kept
+  LinkFaults link_faults;
+  bool trace_samples = true;                // robot samples in the history (positions, batteries)
+  Sabotage sabotage;
 };
 
 struct Services {
   proto::Logger logger;
   proto::Directory directory;
   proto::WorldService world;
+  proto::Recorder recorder;
 };
 
 struct Environment {

@@ -61,7 +61,7 @@ public:
           return end(false, proto::FailureReason::timeout, "no end of charging within " + fmt(config_.charge_timeout, "%g") + " s");
         }
         const auto& spec = run_->plan.steps[step].spec;
-        if (spec.cost > 0) send(config_.host, proto::ConsumeEnergy{spec.cost, spec.name});
+        drain(spec.cost, spec.name);
         if (spec.action == ActionKind::arm) run_->armed = true;
         if (spec.action == ActionKind::disarm) run_->armed = false;
         next_step();
@@ -131,6 +131,26 @@ private:
         });
   }
 
+  // A step's fixed cost is spent from the battery the world holds.
+  void drain(double amount, const std::string& what) {
+    if (amount > 0) send(services().world, proto::DrainBattery{agent(), amount, what});
+  }
+
+  void trace_step(const planning::AtomicStep& step) {
+    history::Event e;
+    e.kind = history::Kind::execution_step;
+    e.robot = agent();
+    e.mission = run_->cmd.offer.mission;
+    e.auction = run_->cmd.auction;
+    e.name = step.spec.name;
+    const auto a = step.spec.action;
+    e.reason = a == ActionKind::charge ? "charge"
+               : planning::is_travel(a) || a == ActionKind::take_off || a == ActionKind::land ? "travel"
+                                                                                                : "task";
+    if (step.goal) e.detail = step.goal->name;
+    trace(std::move(e));
+  }
+
   void next_step() {
     ++run_->step;
     start_step();
@@ -149,6 +169,7 @@ private:
                                                 spec.name, run_->estimate.energy_from(i),
                                                 spec.action == ActionKind::charge});
     if (!spec.message.empty()) say(spec.message);
+    trace_step(step);
     switch (spec.action) {
       case ActionKind::drive:
       case ActionKind::drive_home:
@@ -197,14 +218,13 @@ private:
           const auto& spec = run_->plan.steps[i].spec;
           if (kind == proto::MoveKind::take_off) {
             run_->airborne = true;
-            send(config_.host, proto::ConsumeEnergy{spec.cost + std::abs(done.position.z - before.z) * spec.cost_per_m,
-                                                    spec.name});
+            drain(spec.cost + std::abs(done.position.z - before.z) * spec.cost_per_m, spec.name);
           } else if (kind == proto::MoveKind::land) {
             run_->airborne = false;
             run_->floor_z = done.position.z;
-            if (spec.cost > 0) send(config_.host, proto::ConsumeEnergy{spec.cost, spec.name});
-          } else if (spec.cost > 0) {
-            send(config_.host, proto::ConsumeEnergy{spec.cost, spec.name});
+            drain(spec.cost, spec.name);
+          } else {
+            drain(spec.cost, spec.name);
           }
           next_step();
         },

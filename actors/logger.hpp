@@ -1,12 +1,12 @@
 #pragma once
 // Logger actor (thesis 4.2.1).
-//   receives: LogLine, MissionEvent, ChargingEvent (protocols/logging.hpp)
+//   receives: LogLine (protocols/logging.hpp)
 //   replies:  nothing; nobody waits for it
-//   owns:     the event log sink (events.log), the terminal sink, the RunRecord
-//   supervised by: the runtime (it is a service, spawned first, stopped last)
+//   owns:     nothing but the sinks it writes to (events.log, the terminal), which outlive it: a
+//             restarted logger goes on writing the same files
+//   supervised by: the services supervisor, behind a stable front (actors/service_front.hpp)
 
 #include "actors/actor_base.hpp"
-#include "actors/run_record.hpp"
 
 #include <memory>
 
@@ -21,7 +21,6 @@ struct LoggerSinks {
   std::shared_ptr<spdlog::logger> terminal;  // `[Agent] text`; null: quiet
 };
 
-proto::Logger spawn_logger(caf::actor_system& sys, Environment env,
-                                                            LoggerSinks sinks, std::shared_ptr<RunRecord> record);
+proto::Logger spawn_logger(caf::actor_system& sys, Environment env, LoggerSinks sinks);
 
 } // namespace hemuro::actors

@@ -1,381 +1,314 @@
 #include "actors/mission_owner.hpp"
 
 #include "protocols/task_module.hpp"
+#include "storage/journal.hpp"
 
 #include <caf/atom.hpp>
 
-#include <algorithm>
-#include <cstdio>
 #include <map>
-#include <set>
 
 namespace hemuro::actors {
 
 namespace {
 
-using announce_atom = caf::atom_constant<caf::atom("announce")>;
-using close_atom = caf::atom_constant<caf::atom("close")>;
-using award_atom = caf::atom_constant<caf::atom("award")>;
-using watch_atom = caf::atom_constant<caf::atom("watch")>;
+using timer_atom = caf::atom_constant<caf::atom("booktimer")>;
+using refresh_atom = caf::atom_constant<caf::atom("refresh")>;
 
-using OwnerIface = proto::MissionInitiator::extend<
-  caf::reacts_to<announce_atom>, caf::reacts_to<close_atom, std::uint64_t>,
-  caf::reacts_to<award_atom, std::string, std::uint32_t, std::uint32_t>,
-  caf::reacts_to<watch_atom, std::string, std::uint32_t>>;
+using OwnerIface = proto::MissionOwner::extend_with<proto::FaultTarget>::extend<
+  caf::reacts_to<timer_atom, std::uint8_t, std::string, std::uint32_t, std::uint64_t, double>,
+  caf::reacts_to<refresh_atom>>;
 
-std::string fmt(double v, const char* f = "%.2f") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+using planning::BookFact;
+
+history::Event history_of(const BookFact& f, const std::string& owner) {
+  using K = BookFact::Kind;
+  history::Event e;
+  e.mission = f.mission;
+  e.auction = f.auction;
+  e.owner = owner;
+  e.robot = f.robot;
+  e.reason = f.reason;
+  e.detail = f.detail;
+  e.value = f.value;
+  switch (f.kind) {
+    case K::submitted:
+      e.kind = history::Kind::mission_submitted;
+      e.name = f.spec.offer.task;
+      e.value = f.spec.offer.deadline;
+      break;
+    case K::offered: e.kind = history::Kind::mission_offered; break;
+    case K::awarded: e.kind = history::Kind::mission_awarded; break;
+    case K::started: e.kind = history::Kind::mission_started; break;
+    case K::reallocated: e.kind = history::Kind::mission_reallocated; break;
+    case K::completed: e.kind = history::Kind::mission_completed; break;
+    case K::failed: e.kind = history::Kind::mission_failed; break;
+    case K::cancelled: e.kind = history::Kind::mission_cancelled; break;
+  }
+  return e;
 }
 
-std::string describe(const proto::MissionOffer& o) {
-  std::string goals;
-  for (const auto& g : o.goals) goals += (goals.empty() ? "" : " -> ") + (g.name.empty() ? std::string{"(x,y)"} : g.name);
-  return o.task + (goals.empty() ? "" : ": " + goals) + ", deadline " + fmt(o.deadline, "%g") + " s";
-}
-
-bool wants(const proto::MissionOffer& o, const proto::RobotEntry& r) {
-  if (!o.categories.empty() && std::find(o.categories.begin(), o.categories.end(), r.category) == o.categories.end())
-    return false;
-  return o.models.empty() || std::find(o.models.begin(), o.models.end(), r.model) != o.models.end();
+proto::MissionEntry entry_of(const planning::MissionStatus& s) {
+  return {s.spec, std::string{planning::to_string(s.phase)}, s.auction, s.executor, s.reallocations, s.end_reason};
 }
 
 class MissionOwner : public ActorBase<OwnerIface> {
 public:
   MissionOwner(caf::actor_config& cfg, Environment env, OwnerConfig config)
-    : ActorBase(cfg, std::move(env), ActorKind::owner, config.name), config_(std::move(config)) {}
+    : ActorBase(cfg, std::move(env), ActorKind::owner, config.name), config_(std::move(config)),
+      book_(config_.name, config_.auction, config_.allocator) {}
 
   behavior_type make_behavior() override {
     set_down_handler([this](const caf::down_msg& down) { on_down(down); });
-    for (const auto& spec : config_.missions) {
-      Mission m;
-      m.spec = spec;
-      m.due = spec.offer_at;
-      missions_.emplace(spec.offer.mission, std::move(m));
-      schedule_announce(spec.offer_at);
-    }
+    if (run_context().journals) journal_ = run_context().journals->open(owner_actor_name(agent()));
+    start_book();
+    register_with_directory();
     return {
-      [this](const proto::Proposal& p) { on_proposal(p); },
-      [this](const proto::Refusal& r) { on_refusal(r); },
-      [this](const proto::Confirm& c) { on_confirm(c); },
-      [this](const proto::InformDone& d) { on_done(d); },
-      [this](const proto::Failure& f) { on_failure(f); },
-      [this](announce_atom) {
-        scheduled_.erase(scheduled_.begin(), scheduled_.upper_bound(now() + 1e-9));
-        announce_due();
+      [this](const proto::Proposal& p) {
+        robots_[p.bidder_name] = caf::actor_cast<caf::actor>(p.bidder);
+        carry_out(book_.on_proposal({p.mission, p.auction, p.bidder_name, p.price, p.energy, p.duration}, now()));
       },
-      [this](close_atom, std::uint64_t round) { close_round(round); },
-      [this](award_atom, const std::string& id, std::uint32_t auction, std::uint32_t candidate) {
-        Mission* m = find(id, auction, Phase::awarding);
-        if (!m || m->direct || m->candidate != candidate) return;
-        say(id + ": no confirmation from " + m->candidates[candidate].bidder + " within " +
-            fmt(config_.auction.award_window, "%g") + " s");
-        ++m->candidate;
-        award_next(*m);
+      [this](const proto::Refusal& r) {
+        carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name, r.reason, now()));
       },
-      [this](watch_atom, const std::string& id, std::uint32_t auction) {
-        Mission* m = find(id, auction, Phase::executing);
-        if (!m) return;
-        say(id + ": no report from " + m->executor + " past its deadline; withdrawing it");
-        send(m->executor_handle, proto::CancelMission{id, auction, proto::FailureReason::owner_timeout});
-        reallocate(*m, proto::FailureReason::owner_timeout, "watchdog");
+      [this](const proto::Confirm& c) {
+        robots_[c.executor_name] = caf::actor_cast<caf::actor>(c.executor);
+        carry_out(book_.on_confirm(c.mission, c.auction, c.executor_name, c.duration, now()));
       },
+      [this](const proto::InformDone& d) {
+        carry_out(book_.on_done(d.mission, d.auction, d.executor_name, d.execution_time, now()));
+      },
+      [this](const proto::Failure& f) {
+        carry_out(book_.on_failure(f.mission, f.auction, f.executor_name, f.reason, f.detail, now()));
+      },
+      [this](const proto::MissionState& s) {
+        carry_out(book_.on_query_answer({s.mission, s.auction, s.robot_name,
+                                         static_cast<planning::ExecutorState>(s.state), s.reason, s.execution_time},
+                                        now()));
+      },
+      [this](const proto::SubmitMission& m) -> proto::IntakeAnswer {
+        auto r = book_.submit(m.spec, now());
+        if (auto* why = std::get_if<std::string>(&r)) return {m.spec.offer.mission, false, *why};
+        carry_out(std::get<planning::Actions>(r));
+        return {m.spec.offer.mission, true, {}};
+      },
+      [this](const proto::WithdrawMission& w) -> proto::IntakeAnswer {
+        auto r = book_.cancel(w.mission, w.reason.empty() ? "withdrawn" : w.reason, now());
+        if (auto* why = std::get_if<std::string>(&r)) return {w.mission, false, *why};
+        carry_out(std::get<planning::Actions>(r));
+        return {w.mission, true, {}};
+      },
+      [this](const proto::ListMissions&) {
+        std::vector<proto::MissionEntry> out;
+        for (const auto& s : book_.missions()) out.push_back(entry_of(s));
+        return out;
+      },
+      [](const proto::InjectFault& f) { crash(f); },
+      [this](timer_atom, std::uint8_t kind, const std::string& mission, std::uint32_t auction, std::uint64_t token,
+             double at) {
+        carry_out(book_.on_timer({static_cast<planning::TimerKind>(kind), at, mission, auction, token}, now()));
+      },
+      [this](refresh_atom) { register_with_directory(); },
     };
   }
 
 private:
-  enum class Phase { waiting, announced, awarding, executing, completed, failed };
+  proto::MissionOwner self_handle() { return caf::actor_cast<proto::MissionOwner>(this); }
+  proto::MissionInitiator initiator() { return caf::actor_cast<proto::MissionInitiator>(this); }
 
-  struct Mission {
-    OwnedMission spec;
-    Phase phase = Phase::waiting;
-    double due = 0.0;
-    std::uint32_t auction = 0;
-    double first_offered = -1.0;     // [s]
-    int reallocations = 0;
-    bool direct = false;             // the current attempt is addTask / addEmergency
-    bool assign_tried = false;       // the direct robot declined once: auction from now on
-    std::uint64_t round = 0;
-    std::vector<planning::Bid> bids;
-    std::map<std::string, proto::MissionParticipant> bidders;
-    std::vector<planning::Bid> candidates;
-    std::uint32_t candidate = 0;
-    std::string executor;
-    proto::MissionParticipant executor_handle;
-  };
-
-  proto::MissionInitiator self_handle() { return caf::actor_cast<proto::MissionInitiator>(this); }
-
-  Mission* find(const std::string& id, std::uint32_t auction, Phase phase) {
-    auto it = missions_.find(id);
-    if (it == missions_.end() || it->second.auction != auction || it->second.phase != phase) return nullptr;
-    return &it->second;
-  }
-
-  void event(const Mission& m, proto::MissionEventKind kind, proto::FailureReason reason = proto::FailureReason::failure,
-             std::string detail = {}, double estimated = 0.0, double execution_time = 0.0) {
-    send(services().logger,
-         proto::MissionEvent{m.spec.offer.mission, kind, m.auction, m.spec.offer.task, agent(), m.executor,
-                             m.spec.offer.deadline, estimated, execution_time, reason, std::move(detail)});
-  }
-
-  void schedule_announce(double at) {
-    const double t = std::max(at, now());
-    if (scheduled_.count(t)) return;
-    scheduled_.insert(t);
-    delayed_send(this, after(t - now()), announce_atom::value);
-  }
-
-  bool expired(const Mission& m) const { return m.spec.expires_at > 0 && now() >= m.spec.expires_at; }
-
-  void announce_due() {
-    std::vector<Mission*> round;
-    for (auto& [id, m] : missions_) {
-      if (m.phase != Phase::waiting || m.due > now() + 1e-9) continue;
-      if (expired(m)) {
-        give_up(m, proto::FailureReason::timeout, "past its expiry at " + fmt(m.spec.expires_at, "%g") + " s");
-        continue;
+  // A first start books the scenario's missions; a restart replays the journal first.
+  void start_book() {
+    std::vector<BookFact> facts;
+    if (journal_) {
+      for (const auto& line : journal_->read()) {
+        auto f = planning::decode(line);
+        if (auto* why = std::get_if<std::string>(&f)) say("Skipping a journal record I cannot read: " + *why);
+        else facts.push_back(std::get<BookFact>(std::move(f)));
       }
-      if (!m.spec.assign.empty() && !m.assign_tried) assign_directly(m);
-      else round.push_back(&m);
+      if (journal_->torn()) say("The journal's last record was torn; it was cut off");
     }
-    if (round.empty()) return;
-    const std::uint64_t round_id = ++rounds_;
-    std::vector<std::string> ids;
-    for (Mission* m : round) {
-      ++m->auction;
-      if (m->first_offered < 0) m->first_offered = now();
-      m->phase = Phase::announced;
-      m->round = round_id;
-      m->direct = false;
-      m->bids.clear();
-      m->bidders.clear();
-      m->candidates.clear();
-      m->candidate = 0;
-      m->executor.clear();
-      ids.push_back(m->spec.offer.mission);
+    if (!facts.empty()) {
+      if (run_context().sabotage.owner_forgets_missions) facts = forget_open(std::move(facts));
+      carry_out(book_.restore(facts, now()));
     }
+    for (const auto& spec : config_.missions) {
+      if (book_.status(spec.offer.mission)) continue;
+      if (!facts.empty() && run_context().sabotage.owner_forgets_missions) continue;
+      auto r = book_.submit(spec, now());
+      if (auto* actions = std::get_if<planning::Actions>(&r)) carry_out(*actions);
+    }
+  }
+
+  // Sabotage: keeps only the missions that had ended.
+  static std::vector<BookFact> forget_open(std::vector<BookFact> facts) {
+    std::set<std::string> ended;
+    for (const auto& f : facts)
+      if (f.kind == BookFact::Kind::completed || f.kind == BookFact::Kind::failed || f.kind == BookFact::Kind::cancelled)
+        ended.insert(f.mission);
+    std::erase_if(facts, [&](const BookFact& f) { return !ended.count(f.mission); });
+    return facts;
+  }
+
+  void register_with_directory() {
+    request(services().directory, after(config_.refresh_period), proto::RegisterOwner{{agent(), self_handle()}})
+      .then([](bool) {}, [](const caf::error&) {});
+    delayed_send(this, after(config_.refresh_period), refresh_atom::value);
+  }
+
+  // -- carrying out the book's decisions --
+
+  void carry_out(const planning::Actions& actions) {
+    for (const auto& action : actions) std::visit([this](const auto& a) { act(a); }, action);
+  }
+
+  void act(const planning::Timer& t) {
+    delayed_send(this, after(t.at - now()), timer_atom::value, static_cast<std::uint8_t>(t.kind), t.mission, t.auction,
+                 t.token, t.at);
+  }
+
+  void act(const planning::FindCandidates& f) {
+    const std::uint64_t round = f.round;
     request(services().directory, after(config_.auction.bid_window), proto::FindRobots{})
       .then(
-        [this, ids, round_id](const std::vector<proto::RobotEntry>& robots) {
-          for (const auto& id : ids) {
-            Mission& m = missions_.at(id);
-            if (m.phase != Phase::announced || m.round != round_id) continue;
-            event(m, proto::MissionEventKind::offered);
-            const proto::CallForProposals cfp{m.spec.offer, m.auction, agent(), self_handle(),
-                                              config_.auction.bid_window};
-            std::size_t n = 0;
-            for (const auto& r : robots)
-              if (wants(m.spec.offer, r)) {
-                send(r.robot, cfp);
-                ++n;
-              }
-            say("Offering mission " + id + " (" + describe(m.spec.offer) + ") to " + std::to_string(n) + " robot" +
-                (n == 1 ? "" : "s") + (m.auction > 1 ? ", auction " + std::to_string(m.auction) : ""));
+        [this, round](const std::vector<proto::RobotEntry>& robots) {
+          std::vector<planning::Candidate> candidates;
+          for (const auto& r : robots) {
+            robots_[r.name] = caf::actor_cast<caf::actor>(r.robot);
+            candidates.push_back({r.name, r.category, r.model});
           }
-          delayed_send(this, after(config_.auction.bid_window), close_atom::value, round_id);
+          carry_out(book_.on_candidates(round, candidates, now()));
         },
-        [this, ids, round_id](const caf::error& err) {
-          say("The directory did not answer (" + to_string(err) + "); offering again later");
-          for (const auto& id : ids) {
-            Mission& m = missions_.at(id);
-            if (m.phase == Phase::announced && m.round == round_id) wait_and_reoffer(m);
-          }
-        });
+        [this, round](const caf::error& err) { carry_out(book_.on_candidates_failed(round, to_string(err), now())); });
   }
 
-  void wait_and_reoffer(Mission& m) {
-    m.phase = Phase::waiting;
-    m.due = now() + config_.auction.reoffer_interval;
-    schedule_announce(m.due);
+  const proto::MissionOffer* offer(const std::string& mission) {
+    auto s = book_.status(mission);
+    if (!s) return nullptr;
+    offers_[mission] = s->spec.offer;
+    return &offers_[mission];
   }
 
-  void close_round(std::uint64_t round_id) {
-    planning::AuctionRound round;
-    std::vector<Mission*> members;
-    for (auto& [id, m] : missions_) {
-      if (m.phase != Phase::announced || m.round != round_id) continue;
-      members.push_back(&m);
-      round.missions.push_back(id);
-      round.waiting[id] = now() - m.first_offered;
-      round.bids.insert(round.bids.end(), m.bids.begin(), m.bids.end());
-    }
-    if (members.empty()) return;
-    const planning::Ranking ranking = config_.allocator->rank(round);
-    for (Mission* m : members) {
-      m->candidates = ranking.at(m->spec.offer.mission);
-      m->candidate = 0;
-      if (m->candidates.empty()) {
-        say("No bids for mission " + m->spec.offer.mission + "; offering it again in " +
-            fmt(config_.auction.reoffer_interval, "%g") + " s");
-        wait_and_reoffer(*m);
-        continue;
-      }
-      m->phase = Phase::awarding;
-      award_next(*m);
-    }
+  void act(const planning::SendCall& c) {
+    const auto* o = offer(c.mission);
+    if (!o) return;
+    const proto::CallForProposals cfp{*o, c.auction, agent(), initiator(), config_.auction.bid_window};
+    for (const auto& robot : c.robots) tell(robot_handle(robot), cfp);
   }
 
-  void award_next(Mission& m) {
-    if (m.candidate >= m.candidates.size()) {
-      say("No bidder left for mission " + m.spec.offer.mission + "; offering it again in " +
-          fmt(config_.auction.reoffer_interval, "%g") + " s");
-      wait_and_reoffer(m);
-      return;
-    }
-    const planning::Bid& bid = m.candidates[m.candidate];
-    say("Mission " + m.spec.offer.mission + ": " + std::to_string(m.bids.size()) + " bid" +
-        (m.bids.size() == 1 ? "" : "s") + "; awarding " + bid.bidder + " (price " + fmt(bid.price, "%.4f") + ")");
-    send(m.bidders.at(bid.bidder), proto::AcceptProposal{m.spec.offer, m.auction, agent(), self_handle()});
-    delayed_send(this, after(config_.auction.award_window), award_atom::value, m.spec.offer.mission, m.auction,
-                 m.candidate);
+  void act(const planning::SendAward& a) {
+    if (const auto* o = offer(a.mission))
+      tell(robot_handle(a.robot), proto::AcceptProposal{*o, a.auction, agent(), initiator()});
+  }
+  void act(const planning::SendReject& r) { tell(robot_handle(r.robot), proto::RejectProposal{r.mission, r.auction}); }
+  void act(const planning::SendStart& s) { tell(robot_handle(s.robot), proto::StartMission{s.mission, s.auction}); }
+  void act(const planning::SendCancel& c) {
+    with_robot(c.robot, [this, c](const proto::RobotPublic& r) { tell(r, proto::CancelMission{c.mission, c.auction, c.reason}); });
+  }
+  void act(const planning::SendAck& a) {
+    with_robot(a.robot, [this, a](const proto::RobotPublic& r) { tell(r, proto::OutcomeAck{a.mission, a.auction}); });
+  }
+  void act(const planning::SendQuery& q) {
+    with_robot(
+      q.robot,
+      [this, q](const proto::RobotPublic& r) { tell(r, proto::QueryMission{q.mission, q.auction, agent(), initiator()}); },
+      [this, q] { carry_out(book_.on_robot_down(q.robot, "not in the directory", now())); });
   }
 
-  void on_proposal(const proto::Proposal& p) {
-    Mission* m = find(p.mission, p.auction, Phase::announced);
-    if (!m) {
-      send(p.bidder, proto::RejectProposal{p.mission, p.auction});
-      return;
-    }
-    m->bids.push_back(planning::Bid{p.mission, p.bidder_name, p.price, p.energy, p.duration, arrivals_++});
-    m->bidders[p.bidder_name] = p.bidder;
-  }
-
-  void on_refusal(const proto::Refusal& r) {
-    Mission* m = find(r.mission, r.auction, Phase::awarding);
-    if (!m || m->direct || m->candidates[m->candidate].bidder != r.bidder_name) return;
-    say(r.mission + ": " + r.bidder_name + " declined the award (" + r.reason + ")");
-    ++m->candidate;
-    award_next(*m);
-  }
-
-  void on_confirm(const proto::Confirm& c) {
-    Mission* m = find(c.mission, c.auction, Phase::awarding);
-    if (!m || m->direct || m->candidates[m->candidate].bidder != c.executor_name) {
-      send(c.executor, proto::CancelMission{c.mission, c.auction, proto::FailureReason::cancelled});
-      return;
-    }
-    for (const auto& [name, handle] : m->bidders)
-      if (name != c.executor_name) send(handle, proto::RejectProposal{c.mission, c.auction});
-    start(*m, c.executor_name, c.executor, c.duration);
-    send(c.executor, proto::StartMission{c.mission, c.auction});
-  }
-
-  void start(Mission& m, const std::string& name, const proto::MissionParticipant& handle, double estimated) {
-    m.phase = Phase::executing;
-    m.executor = name;
-    m.executor_handle = handle;
-    monitor(handle);
-    event(m, proto::MissionEventKind::allocated, proto::FailureReason::failure, {}, estimated);
-    event(m, proto::MissionEventKind::started);
-    say("Mission " + m.spec.offer.mission + " starts on " + name +
-        (estimated > 0 ? " (estimated " + fmt(estimated, "%.1f") + " s)" : ""));
-    delayed_send(this, after(m.spec.offer.deadline + config_.auction.watchdog_grace), watch_atom::value,
-                 m.spec.offer.mission, m.auction);
-  }
-
-  void assign_directly(Mission& m) {
-    ++m.auction;
-    m.phase = Phase::awarding;
-    m.direct = true;
-    m.executor.clear();
-    event(m, proto::MissionEventKind::offered);
-    const std::string id = m.spec.offer.mission;
-    const std::uint32_t auction = m.auction;
-    auto fall_back = [this, id, auction](const std::string& why) {
-      Mission* mm = find(id, auction, Phase::awarding);
-      if (!mm) return;
-      say(id + ": " + mm->spec.assign + " cannot take it (" + why + "); auctioning it instead");
-      mm->assign_tried = true;
-      mm->phase = Phase::waiting;
-      mm->due = now();
-      schedule_announce(now());
+  void act(const planning::SendAssign& a) {
+    const auto* o = offer(a.mission);
+    if (!o) return;
+    const proto::MissionOffer mission_offer = *o;
+    auto refused = [this, a](const std::string& why) {
+      carry_out(book_.on_assign_answer(a.mission, a.auction, false, why, now()));
     };
+    with_robot(
+      a.robot,
+      [this, a, mission_offer, refused](const proto::RobotPublic& r) {
+        if (a.emergency) {
+          tell(r, proto::AddEmergency{mission_offer, a.auction, agent(), initiator()});
+          carry_out(book_.on_assign_answer(a.mission, a.auction, true, {}, now()));
+          return;
+        }
+        const proto::TaskModule tm = r;
+        request(tm, after(config_.auction.award_window), proto::AddTask{mission_offer, a.auction, agent(), initiator()})
+          .then(
+            [this, a](const proto::TaskAck& ack) {
+              carry_out(book_.on_assign_answer(a.mission, a.auction, ack.accepted, ack.reason, now()));
+            },
+            [refused](const caf::error& err) { refused(to_string(err)); });
+      },
+      [refused] { refused("not in the directory"); });
+  }
+
+  void act(const planning::Watch& w) {
+    with_robot(
+      w.robot, [this](const proto::RobotPublic& r) { monitor(r); },
+      [this, w] { carry_out(book_.on_robot_down(w.robot, "not in the directory", now())); });
+  }
+  void act(const planning::Unwatch& u) {
+    if (auto it = robots_.find(u.robot); it != robots_.end()) demonitor(it->second.address());
+  }
+
+  void act(const planning::Record& r) {
+    if (journal_) journal_->append(planning::encode(r.fact), r.fact.must_sync());
+    trace(history_of(r.fact, agent()));
+  }
+
+  void act(const planning::Step& s) {
+    history::Event e;
+    e.kind = s.opened ? history::Kind::step_opened : history::Kind::step_closed;
+    e.name = s.id;
+    e.reason = s.opened ? s.what : s.outcome;
+    e.mission = s.mission;
+    e.auction = s.auction;
+    e.owner = agent();
+    e.robot = s.robot;
+    e.value = s.bound;
+    trace(std::move(e));
+  }
+
+  void act(const planning::Note& n) { say(n.text); }
+
+  // -- robots by name --
+
+  proto::RobotPublic robot_handle(const std::string& name) const {
+    auto it = robots_.find(name);
+    return it == robots_.end() ? proto::RobotPublic{} : caf::actor_cast<proto::RobotPublic>(it->second);
+  }
+
+  // Calls `found` with the robot's handle, asking the directory when this owner does not know it.
+  template <class Found, class Missing = void (*)()>
+  void with_robot(const std::string& name, Found found, Missing missing = [] {}) {
+    if (auto h = robot_handle(name)) return found(h);
     request(services().directory, after(config_.auction.award_window), proto::FindRobots{})
       .then(
-        [this, id, auction, fall_back](const std::vector<proto::RobotEntry>& robots) {
-          Mission* mm = find(id, auction, Phase::awarding);
-          if (!mm) return;
-          auto r = std::find_if(robots.begin(), robots.end(),
-                                [&](const proto::RobotEntry& e) { return e.name == mm->spec.assign; });
-          if (r == robots.end()) return fall_back("not in the directory");
-          const proto::RobotEntry robot = *r;
-          if (mm->spec.emergency) {
-            say("Emergency " + id + " (" + describe(mm->spec.offer) + ") sent to " + robot.name);
-            send(robot.robot, proto::AddEmergency{mm->spec.offer, auction, agent(), self_handle()});
-            start(*mm, robot.name, robot.robot, 0.0);
-            return;
-          }
-          say("Assigning mission " + id + " (" + describe(mm->spec.offer) + ") to " + robot.name);
-          const proto::TaskModule tm = robot.robot;
-          request(tm, after(config_.auction.award_window), proto::AddTask{mm->spec.offer, auction, agent(), self_handle()})
-            .then(
-              [this, id, auction, robot, fall_back](const proto::TaskAck& ack) {
-                Mission* m3 = find(id, auction, Phase::awarding);
-                if (!m3) return;
-                if (!ack.accepted) return fall_back(ack.reason);
-                start(*m3, robot.name, robot.robot, 0.0);
-              },
-              [fall_back](const caf::error& err) { fall_back(to_string(err)); });
+        [this, name, found, missing](const std::vector<proto::RobotEntry>& robots) {
+          for (const auto& r : robots) robots_[r.name] = caf::actor_cast<caf::actor>(r.robot);
+          if (auto h = robot_handle(name)) found(h);
+          else missing();
         },
-        [fall_back](const caf::error& err) { fall_back("directory: " + to_string(err)); });
-  }
-
-  void on_done(const proto::InformDone& d) {
-    Mission* m = find(d.mission, d.auction, Phase::executing);
-    if (!m) return;
-    m->phase = Phase::completed;
-    demonitor(m->executor_handle.address());
-    event(*m, proto::MissionEventKind::completed, proto::FailureReason::failure, {}, 0.0, d.execution_time);
-    say("Mission " + d.mission + " completed by " + d.executor_name + " in " + fmt(d.execution_time, "%.1f") + " s");
-  }
-
-  void on_failure(const proto::Failure& f) {
-    Mission* m = find(f.mission, f.auction, Phase::executing);
-    if (!m) return;
-    say("Mission " + f.mission + ": " + f.executor_name + " reports " + std::string{proto::to_string(f.reason)} +
-        (f.detail.empty() ? "" : " (" + f.detail + ")"));
-    reallocate(*m, f.reason, f.detail);
+        [missing](const caf::error&) { missing(); });
   }
 
   void on_down(const caf::down_msg& down) {
-    for (auto& [id, m] : missions_) {
-      if (m.phase != Phase::executing || m.executor_handle.address() != down.source) continue;
-      say("Mission " + id + ": its executor " + m.executor + " went down");
-      reallocate(m, proto::FailureReason::executor_lost, to_string(down.reason));
+    for (auto it = robots_.begin(); it != robots_.end(); ++it) {
+      if (it->second.address() != down.source) continue;
+      const std::string name = it->first;
+      robots_.erase(it);
+      carry_out(book_.on_robot_down(name, to_string(down.reason), now()));
+      return;
     }
   }
 
-  void reallocate(Mission& m, proto::FailureReason reason, const std::string& detail) {
-    demonitor(m.executor_handle.address());
-    ++m.reallocations;
-    event(m, proto::MissionEventKind::reallocated, reason, detail);
-    if (m.reallocations > config_.auction.max_reallocations)
-      return give_up(m, reason, "more than " + std::to_string(config_.auction.max_reallocations) + " reallocations");
-    if (expired(m)) return give_up(m, reason, "past its expiry");
-    say("Offering mission " + m.spec.offer.mission + " again (reallocation " + std::to_string(m.reallocations) + ")");
-    m.phase = Phase::waiting;
-    m.due = now();
-    schedule_announce(now());
-  }
-
-  void give_up(Mission& m, proto::FailureReason reason, const std::string& why) {
-    m.phase = Phase::failed;
-    event(m, proto::MissionEventKind::failed, reason, why);
-    say("Mission " + m.spec.offer.mission + " failed: " + why);
-  }
-
   OwnerConfig config_;
-  std::map<std::string, Mission> missions_;
-  std::set<double> scheduled_;
-  std::uint64_t arrivals_ = 0;
-  std::uint64_t rounds_ = 0;
+  planning::MissionBook book_;
+  std::map<std::string, caf::actor> robots_;   // the latest handle of each robot, by name
+  std::map<std::string, proto::MissionOffer> offers_;
+  std::shared_ptr<storage::Journal> journal_;
 };
 
 } // namespace
 
-proto::MissionInitiator spawn_mission_owner(caf::actor_system& sys, Environment env, OwnerConfig config) {
+proto::MissionOwner spawn_mission_owner(caf::actor_system& sys, Environment env, OwnerConfig config) {
   return spawn_counted<MissionOwner>(sys, std::move(env), std::move(config));
 }
 

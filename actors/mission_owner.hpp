@@ -1,47 +1,39 @@
 #pragma once
-// Mission owner: offers missions and sees each through to completion
-// (Contract-Net initiator, protocols/contract_net.hpp; addTask/addEmergency,
-// protocols/task_module.hpp). Any agent may own missions; one owner actor
-// runs per owning agent, under that agent's name.
-//   receives: Proposal, Refusal, Confirm, InformDone, Failure; its timers (announce, round close,
-//             award window, watchdog); down messages of executors it monitors
-//   sends:    CallForProposals, AcceptProposal, RejectProposal, StartMission, CancelMission, AddTask,
-//             AddEmergency; MissionEvent and LogLine to the logger; FindRobots to the directory
-//   owns:     every mission it offered, from offer to completed or failed: no mission is dropped.
-//             Missions whose bidding windows close together form one round for the allocator.
-//   supervised by: the fleet supervisor
+// Mission owner: offers missions and sees each through to an end (Contract-Net
+// initiator, protocols/contract_net.hpp; addTask/addEmergency,
+// protocols/task_module.hpp; missions submitted while the run goes on,
+// protocols/intake.hpp). Any agent may own missions; one owner actor runs per
+// owning agent, named "<agent>/owner". The decisions are its book's
+// (planning::MissionBook); the actor carries messages and timers only.
+//   receives: Proposal, Refusal, Confirm, InformDone, Failure, MissionState; SubmitMission,
+//             WithdrawMission, ListMissions; its book's timers and its refresh timer; down messages of
+//             the executors it watches
+//   sends:    CallForProposals, AcceptProposal, RejectProposal, StartMission, CancelMission, OutcomeAck,
+//             QueryMission, AddTask, AddEmergency; FindRobots, RegisterOwner to the directory; LogLine to
+//             the logger; the book's facts as history to the recorder
+//   owns:     its book, journaled fact by fact (synced before a start and at every end): a restarted
+//             owner replays the journal and picks up every open mission where it stood
+//   supervised by: the owner supervisor
 
 #include "actors/actor_base.hpp"
-#include "planning/allocation.hpp"
+#include "planning/mission_book.hpp"
+#include "protocols/intake.hpp"
 
 #include <memory>
 #include <vector>
 
 namespace hemuro::actors {
 
-struct OwnedMission {
-  proto::MissionOffer offer;
-  double offer_at = 0.0;       // [s] first offer
-  std::string assign;          // "" = auction; else the robot it goes to directly
-  bool emergency = false;      // with assign: addEmergency
-  double expires_at = 0.0;     // [s] absolute; 0 = never
-};
-
-struct AuctionSettings {
-  double bid_window = 5.0;       // [s]
-  double award_window = 2.0;     // [s]
-  double reoffer_interval = 5.0; // [s]
-  int max_reallocations = 20;
-  double watchdog_grace = 10.0;  // [s] past the relative deadline
-};
-
 struct OwnerConfig {
   std::string name;                                  // the owning agent
-  std::vector<OwnedMission> missions;
-  AuctionSettings auction;
+  std::vector<planning::MissionSpec> missions;       // the scenario's
+  planning::BookSettings auction;
   std::shared_ptr<const planning::Allocator> allocator;
+  double refresh_period = 5.0;                       // [s] between registrations with the directory
 };
 
-proto::MissionInitiator spawn_mission_owner(caf::actor_system& sys, Environment env, OwnerConfig config);
+inline std::string owner_actor_name(const std::string& agent) { return agent + "/owner"; }
+
+proto::MissionOwner spawn_mission_owner(caf::actor_system& sys, Environment env, OwnerConfig config);
 
 } // namespace hemuro::actors

@@ -1,13 +1,17 @@
 #include "actors/robot_agent.hpp"
 
+#include "planning/work_log.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/task_module.hpp"
+#include "storage/journal.hpp"
 
 #include <caf/atom.hpp>
 #include <caf/typed_response_promise.hpp>
 
 #include <cstdio>
 #include <deque>
+#include <limits>
+#include <map>
 #include <optional>
 
 namespace hemuro::actors {
@@ -15,15 +19,18 @@ namespace hemuro::actors {
 namespace {
 
 using unlock_atom = caf::atom_constant<caf::atom("unlock")>;
+using report_atom = caf::atom_constant<caf::atom("report")>;
 
-using AgentIface =
-  proto::RobotPublic::extend_with<proto::ModuleHost>::extend<caf::reacts_to<unlock_atom, std::string, std::uint32_t>>;
+using AgentIface = proto::RobotPublic::extend_with<proto::ModuleHost>::extend<
+  caf::reacts_to<unlock_atom, std::string, std::uint32_t>, caf::reacts_to<report_atom, std::string, std::uint32_t>>;
 
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
 }
+
+constexpr double forever = std::numeric_limits<double>::infinity();
 
 class RobotAgent : public ActorBase<AgentIface> {
 public:
@@ -33,27 +40,63 @@ public:
 
   behavior_type make_behavior() override {
     set_exit_handler([this](caf::exit_msg& msg) { on_exit(msg); });
+    if (run_context().journals) journal_ = run_context().journals->open(agent() + ".robot");
     spawn_module(Module::bidder);
     spawn_module(Module::executor);
     spawn_module(Module::battery);
     spawn_module(Module::reporter);
     join();
+    recover();
     return {
       // -- Contract-Net participant --
-      [this](const proto::CallForProposals& c) { on_cfp(c); },
-      [this](const proto::AcceptProposal& a) { on_accept(a); },
+      [this](const proto::CallForProposals& c) {
+        if (muted()) return;
+        owners_[c.owner_name] = c.owner;
+        on_cfp(c);
+      },
+      [this](const proto::AcceptProposal& a) {
+        if (muted()) return;
+        owners_[a.owner_name] = a.owner;
+        on_accept(a);
+      },
       [](const proto::RejectProposal&) {},
-      [this](const proto::StartMission& s) { on_start(s); },
-      [this](const proto::CancelMission& c) { on_cancel(c); },
+      [this](const proto::StartMission& s) {
+        if (!muted()) on_start(s);
+      },
+      [this](const proto::CancelMission& c) {
+        if (!muted()) on_cancel(c);
+      },
+      [this](const proto::OutcomeAck& a) {
+        if (!muted()) on_ack(a);
+      },
+      [this](const proto::QueryMission& q) {
+        if (muted()) return;
+        owners_[q.owner_name] = q.owner;
+        on_query(q);
+      },
       // -- task module --
-      [this](const proto::AddTask& t) -> caf::result<proto::TaskAck> { return on_add_task(t); },
-      [this](const proto::AddEmergency& e) { on_emergency(e); },
+      [this](const proto::AddTask& t) -> caf::result<proto::TaskAck> {
+        if (muted()) return make_response_promise<proto::TaskAck>();  // never answered: the owner times out
+        owners_[t.owner_name] = t.owner;
+        return on_add_task(t);
+      },
+      [this](const proto::AddEmergency& e) {
+        if (muted()) return;
+        owners_[e.owner_name] = e.owner;
+        on_emergency(e);
+      },
       // -- charging client: the battery manager's conversation --
-      [this](const proto::ChargeBid& m) { send(battery_, m); },
-      [this](const proto::ChargeRefusal& m) { send(battery_, m); },
-      [this](const proto::ChargeAccept& m) { send(battery_, m); },
-      [this](const proto::ChargeDelivered& m) { send(battery_, m); },
+      [this](const proto::ChargeBid& m) {
+        if (!muted()) send(battery_, m);
+      },
+      [this](const proto::ChargeRefusal& m) {
+        if (!muted()) send(battery_, m);
+      },
+      [this](const proto::ChargeAccept& m) {
+        if (!muted()) send(battery_, m);
+      },
       [this](const proto::ChargeComplete& m) {
+        if (muted()) return;
         send(battery_, m);
         if (running_ && running_->kind == JobKind::charging && running_->reservation.request == m.request)
           send(executor_, proto::ChargingDone{m.request, m.full, m.reason});
@@ -72,7 +115,6 @@ public:
       // -- modules --
       [this](const proto::ExecutionProgress& p) { on_progress(p); },
       [this](const proto::ExecutionEnded& e) { on_ended(e); },
-      [this](const proto::ConsumeEnergy& c) { send(battery_, c); },
       [this](const proto::BatteryLevel& b) { on_battery(b); },
       [this](const proto::ChargeNeeded& n) { on_charge_needed(n); },
       [this](const proto::ChargeFinished& f) {
@@ -81,12 +123,14 @@ public:
         if (!f.full && running_ && running_->kind == JobKind::charging && running_->reservation.request == f.request)
           send(executor_, proto::ChargingDone{f.request, false, "the charging spot was given up"});
       },
+      // -- timers --
       [this](unlock_atom, const std::string& mission, std::uint32_t auction) {
         if (!reserved_ || reserved_->offer.mission != mission || reserved_->auction != auction) return;
         say("No start for " + mission + " in time; available again");
         reserved_.reset();
         set_status(proto::RobotStatus::available);
       },
+      [this](report_atom, const std::string& mission, std::uint32_t auction) { report_again(mission, auction); },
     };
   }
 
@@ -99,15 +143,27 @@ private:
     proto::MissionOffer offer;
     std::uint32_t auction = 0;
     std::string owner_name;
-    proto::MissionInitiator owner;   // null for the robot's own jobs
     proto::ChargeAccept reservation; // charging only
     bool cancelled_by_owner = false;
+    bool repeat = false;             // sabotage: the second run of a completed mission
   };
+
+  struct Outcome {
+    planning::WorkRecord record;     // kind ended
+    int reports = 0;
+  };
+
+  using Key = std::pair<std::string, std::uint32_t>;
 
   proto::RobotPublic self_handle() { return caf::actor_cast<proto::RobotPublic>(this); }
   proto::ModuleHost host_handle() { return caf::actor_cast<proto::ModuleHost>(this); }
+  proto::RobotEntry entry() { return {agent(), snap_.category, snap_.model, self_handle()}; }
+
+  bool muted() const { return now() < muted_until_; }
 
   // -- modules and their supervision --
+
+  static constexpr const char* module_names[] = {"bidder", "executor", "battery", "reporter"};
 
   void spawn_module(Module m) {
     const Environment& e = env();
@@ -126,37 +182,54 @@ private:
                                           config_.battery_check_period, config_.charge_bid_window,
                                           config_.charge_award_window});
         link_to(battery_);
-        if (last_motion_) send(battery_, *last_motion_);  // its odometer baseline
+        if (last_motion_) send(battery_, *last_motion_);
         break;
       case Module::reporter:
-        reporter_ = spawn_status_reporter(system(), e, {snap_, config_.status_period});
+        reporter_ = spawn_status_reporter(system(), e, {snap_, entry(), config_.status_period});
         link_to(reporter_);
         break;
     }
   }
 
+  caf::actor module_handle(Module m) const {
+    switch (m) {
+      case Module::bidder: return caf::actor_cast<caf::actor>(bidder_);
+      case Module::executor: return caf::actor_cast<caf::actor>(executor_);
+      case Module::battery: return caf::actor_cast<caf::actor>(battery_);
+      case Module::reporter: return caf::actor_cast<caf::actor>(reporter_);
+    }
+    return {};
+  }
+
   std::optional<Module> module_of(const caf::actor_addr& who) const {
-    if (who == bidder_.address()) return Module::bidder;
-    if (who == executor_.address()) return Module::executor;
-    if (who == battery_.address()) return Module::battery;
-    if (who == reporter_.address()) return Module::reporter;
+    for (Module m : {Module::bidder, Module::executor, Module::battery, Module::reporter})
+      if (who == module_handle(m).address()) return m;
+    return std::nullopt;
+  }
+
+  std::optional<Module> module_named(std::string_view name) const {
+    for (int m = 0; m < 4; ++m)
+      if (name == module_names[m]) return static_cast<Module>(m);
     return std::nullopt;
   }
 
   void on_exit(caf::exit_msg& msg) {
     auto m = module_of(msg.source);
     if (!m) return quit(msg.reason);  // our supervisor (or the runtime) ends us
+    const std::string name = agent() + "/" + module_names[static_cast<int>(*m)];
+    trace_actor(history::Kind::actor_down, name, to_string(msg.reason));
     auto& times = restarts_[static_cast<std::size_t>(*m)];
     times.push_back(now());
     while (!times.empty() && times.front() < now() - config_.restart_window) times.pop_front();
-    const char* names[] = {"bidder", "executor", "battery manager", "status reporter"};
     if (static_cast<int>(times.size()) > config_.max_restarts) {
-      say(std::string{"The "} + names[static_cast<int>(*m)] + " crashed too often; giving up");
+      say("The " + std::string{module_names[static_cast<int>(*m)]} + " crashed too often; giving up");
       set_status(proto::RobotStatus::failure);
       return quit(msg.reason);
     }
-    say(std::string{"The "} + names[static_cast<int>(*m)] + " crashed (" + to_string(msg.reason) + "); restarting it");
+    say("The " + std::string{module_names[static_cast<int>(*m)]} + " crashed (" + to_string(msg.reason) +
+        "); restarting it");
     spawn_module(*m);
+    trace_actor(history::Kind::actor_restarted, name, {});
     if (*m == Module::executor && running_) {
       on_ended(proto::ExecutionEnded{running_->offer.mission, running_->auction, false, proto::FailureReason::failure,
                                      "executor crashed: " + to_string(msg.reason), 0.0});
@@ -166,22 +239,38 @@ private:
     }
   }
 
-  // The target crashes by throwing, as a real fault would: its supervisor sees an abnormal exit.
-  void inject(const proto::InjectFault& f) {
-    say("Fault injected into " + f.target + (f.reason.empty() ? "" : " (" + f.reason + ")"));
-    if (f.target == "agent") crash(f);
-    if (f.target == "executor") return send(executor_, f);
-    if (f.target == "bidder") return send(bidder_, f);
-    if (f.target == "battery") return send(battery_, f);
-    if (f.target == "reporter") return send(reporter_, f);
-    say("No module named '" + f.target + "' (executor, bidder, battery, reporter, agent)");
+  void trace_actor(history::Kind kind, const std::string& name, const std::string& reason) {
+    history::Event e;
+    e.kind = kind;
+    e.name = name;
+    e.reason = reason;
+    trace(std::move(e));
   }
 
-  // -- registration --
+  // Crash and mute are ours to carry out; kill is our supervisor's (or, for a module, ours).
+  void inject(const proto::InjectFault& f) {
+    if (f.target == agent()) {
+      if (f.kind == proto::FaultKind::mute) {
+        muted_until_ = f.duration > 0 ? now() + f.duration : forever;
+        say("Fault injected: I stop answering" + (f.duration > 0 ? " for " + fmt(f.duration) + " s" : std::string{}));
+        return;
+      }
+      say("Fault injected: crash" + (f.reason.empty() ? "" : " (" + f.reason + ")"));
+      crash(f);
+    }
+    const std::string prefix = agent() + "/";
+    const auto m = f.target.rfind(prefix, 0) == 0 ? module_named(f.target.substr(prefix.size())) : std::nullopt;
+    if (!m) return say("No module named '" + f.target + "' (executor, bidder, battery, reporter)");
+    say("Fault injected into the " + std::string{module_names[static_cast<int>(*m)]} + ": " +
+        std::string{proto::to_string(f.kind)});
+    if (f.kind == proto::FaultKind::kill) send_exit(module_handle(*m), caf::exit_reason::kill);
+    else send(caf::actor_cast<proto::FaultTarget>(module_handle(*m)), f);
+  }
+
+  // -- registration and recovery --
 
   void join() {
-    request(services().directory, after(5.0),
-            proto::RegisterRobot{{agent(), snap_.category, snap_.model, self_handle()}})
+    request(services().directory, after(5.0), proto::RegisterRobot{entry()})
       .then([this](bool ok) { if (!ok) say("The directory refused the name " + agent()); },
             [this](const caf::error& err) { say("The directory did not answer the registration: " + to_string(err)); });
     request(services().world, after(5.0), proto::Attach{agent(), caf::actor_cast<proto::MotionSubscriber>(this)})
@@ -191,11 +280,42 @@ private:
           snap_.position = ack.state.position;
           snap_.yaw = ack.state.yaw;
           snap_.airborne = ack.state.airborne;
+          snap_.battery = ack.state.battery;
           last_motion_ = ack.state;
           send(battery_, ack.state);
           publish();
         },
         [this](const caf::error& err) { say("The world did not answer: " + to_string(err)); });
+  }
+
+  void journal(const planning::WorkRecord& r) {
+    if (journal_) journal_->append(planning::encode(r), r.must_sync());
+  }
+
+  // A restarted agent: what it was running is lost (reported as failed), what it reported and
+  // was not acknowledged is reported again.
+  void recover() {
+    if (!journal_) return;
+    std::vector<planning::WorkRecord> records;
+    for (const auto& line : journal_->read()) {
+      auto r = planning::decode_work(line);
+      if (auto* why = std::get_if<std::string>(&r)) say("Skipping a journal record I cannot read: " + *why);
+      else records.push_back(std::get<planning::WorkRecord>(r));
+    }
+    if (records.empty()) return;
+    const auto state = planning::replay(records);
+    for (const auto& r : state.unacknowledged) keep_outcome(r);
+    for (const auto& r : state.interrupted) {
+      say("I was running " + r.mission + " when I stopped; reporting it failed");
+      planning::WorkRecord ended = r;
+      ended.kind = planning::WorkRecord::Kind::ended;
+      ended.ok = false;
+      ended.reason = proto::FailureReason::restarted;
+      ended.detail = "the robot's agent restarted while running it";
+      journal(ended);
+      keep_outcome(ended);
+    }
+    for (const auto& [key, outcome] : unacked_) resolve_owner_and_report(key);
   }
 
   // -- the blackboard --
@@ -207,9 +327,17 @@ private:
 
   void set_status(proto::RobotStatus s) {
     if (snap_.status == proto::RobotStatus::failure) return;
+    const bool changed = snap_.status != s;
     snap_.status = s;
     snap_.mission = running_ ? running_->offer.mission : reserved_ ? reserved_->offer.mission : std::string{};
     publish();
+    if (!changed) return;
+    history::Event e;
+    e.kind = history::Kind::robot_status;
+    e.robot = agent();
+    e.name = std::string{proto::to_string(s)};
+    e.mission = snap_.mission;
+    trace(std::move(e));
   }
 
   bool can_take_work() const {
@@ -221,55 +349,66 @@ private:
     return "busy: " + std::string{proto::to_string(snap_.status)} + (snap_.mission.empty() ? "" : " " + snap_.mission);
   }
 
-  void refuse(const proto::MissionInitiator& owner, const std::string& mission, std::uint32_t auction, std::string why,
+  proto::MissionInitiator owner(const std::string& name) const {
+    auto it = owners_.find(name);
+    return it == owners_.end() ? proto::MissionInitiator{} : it->second;
+  }
+
+  void refuse(const std::string& owner_name, const std::string& mission, std::uint32_t auction, std::string why,
               double delay = 0.0) {
-    delayed_send(owner, after(delay), proto::Refusal{mission, auction, agent(), self_handle(), std::move(why)});
+    tell(owner(owner_name), proto::Refusal{mission, auction, agent(), self_handle(), std::move(why)}, delay);
   }
 
   // -- Contract-Net --
 
   void on_cfp(const proto::CallForProposals& c) {
     const double latency = uniform(config_.bid_latency_min, config_.bid_latency_max);
-    if (!can_take_work()) return refuse(c.owner, c.offer.mission, c.auction, busy_reason(), latency);
+    if (!can_take_work()) return refuse(c.owner_name, c.offer.mission, c.auction, busy_reason(), latency);
     request(bidder_, after(0.5 * c.bid_window), proto::EstimateOffer{c.offer, snap_})
       .then(
         [this, c, latency](const proto::BidEstimate& est) {
-          if (!est.propose) return refuse(c.owner, c.offer.mission, c.auction, est.refusal, latency);
+          if (!est.propose) return refuse(c.owner_name, c.offer.mission, c.auction, est.refusal, latency);
           say("Bidding " + fmt(est.price) + " for " + c.offer.mission + " (" + fmt(est.energy) + " %, " +
               fmt(est.duration) + " s)");
-          delayed_send(c.owner, after(latency),
-                       proto::Proposal{c.offer.mission, c.auction, agent(), self_handle(), est.price, est.energy,
-                                       est.duration});
+          tell(c.owner,
+               proto::Proposal{c.offer.mission, c.auction, agent(), self_handle(), est.price, est.energy, est.duration},
+               latency);
         },
         [this, c, latency](const caf::error& err) {
-          refuse(c.owner, c.offer.mission, c.auction, "bidder unavailable: " + to_string(err), latency);
+          refuse(c.owner_name, c.offer.mission, c.auction, "bidder unavailable: " + to_string(err), latency);
         });
   }
 
   void on_accept(const proto::AcceptProposal& a) {
-    if (!can_take_work()) return refuse(a.owner, a.offer.mission, a.auction, busy_reason());
+    if (reserved_ && reserved_->offer.mission == a.offer.mission && reserved_->auction == a.auction) {
+      // The award came twice: confirm again, nothing changes.
+      tell(a.owner, proto::Confirm{a.offer.mission, a.auction, agent(), self_handle(), 0.0, 0.0});
+      return;
+    }
+    if (!can_take_work()) return refuse(a.owner_name, a.offer.mission, a.auction, busy_reason());
     request(bidder_, after(0.5 * config_.award_window), proto::EstimateOffer{a.offer, snap_})
       .then(
         [this, a](const proto::BidEstimate& est) {
-          if (!can_take_work()) return refuse(a.owner, a.offer.mission, a.auction, busy_reason());
-          if (!est.propose) return refuse(a.owner, a.offer.mission, a.auction, est.refusal);
-          reserved_ = Job{JobKind::auctioned, a.offer, a.auction, a.owner_name, a.owner, {}, false};
+          if (!can_take_work()) return refuse(a.owner_name, a.offer.mission, a.auction, busy_reason());
+          if (!est.propose) return refuse(a.owner_name, a.offer.mission, a.auction, est.refusal);
+          reserved_ = Job{JobKind::auctioned, a.offer, a.auction, a.owner_name, {}, false, false};
           set_status(proto::RobotStatus::reserved);
           say("I won " + a.offer.mission + "; confirming");
           delayed_send(this, after(2.0 * config_.award_window), unlock_atom::value, a.offer.mission, a.auction);
-          send(a.owner, proto::Confirm{a.offer.mission, a.auction, agent(), self_handle(), est.energy, est.duration});
+          tell(a.owner, proto::Confirm{a.offer.mission, a.auction, agent(), self_handle(), est.energy, est.duration});
         },
         [this, a](const caf::error& err) {
-          refuse(a.owner, a.offer.mission, a.auction, "bidder unavailable: " + to_string(err));
+          refuse(a.owner_name, a.offer.mission, a.auction, "bidder unavailable: " + to_string(err));
         });
   }
 
   void on_start(const proto::StartMission& s) {
+    if (running_ && running_->offer.mission == s.mission && running_->auction == s.auction) return;  // repeated
+    if (unacked_.count({s.mission, s.auction})) return;  // already done: the outcome is on its way
     if (!reserved_ || reserved_->offer.mission != s.mission || reserved_->auction != s.auction) {
-      auto owner = caf::actor_cast<proto::MissionInitiator>(current_sender());
-      if (owner)
-        send(owner, proto::Failure{s.mission, s.auction, agent(), proto::FailureReason::cancelled,
-                                   "not reserved for it (the reservation lapsed or was dropped)"});
+      auto to = caf::actor_cast<proto::MissionInitiator>(current_sender());
+      tell(to, proto::Failure{s.mission, s.auction, agent(), proto::FailureReason::cancelled,
+                              "not reserved for it (the reservation lapsed or was dropped)"});
       return;
     }
     Job job = std::move(*reserved_);
@@ -289,6 +428,31 @@ private:
     }
   }
 
+  void on_ack(const proto::OutcomeAck& a) {
+    auto it = unacked_.find({a.mission, a.auction});
+    if (it == unacked_.end()) return;
+    planning::WorkRecord r = it->second.record;
+    r.kind = planning::WorkRecord::Kind::acknowledged;
+    journal(r);
+    unacked_.erase(it);
+  }
+
+  void on_query(const proto::QueryMission& q) {
+    proto::MissionState answer{q.mission, q.auction, agent(), proto::ExecutionState::unknown, {}, 0.0};
+    auto done = unacked_.find({q.mission, q.auction});
+    if (running_ && running_->offer.mission == q.mission && running_->auction == q.auction)
+      answer.state = proto::ExecutionState::running;
+    else if (reserved_ && reserved_->offer.mission == q.mission && reserved_->auction == q.auction)
+      answer.state = proto::ExecutionState::reserved;
+    else if (done != unacked_.end()) {
+      const auto& r = done->second.record;
+      answer.state = r.ok ? proto::ExecutionState::succeeded : proto::ExecutionState::failed;
+      answer.reason = r.reason;
+      answer.execution_time = r.execution_time;
+    }
+    tell(q.owner, answer);
+  }
+
   // -- task module --
 
   caf::result<proto::TaskAck> on_add_task(const proto::AddTask& t) {
@@ -302,7 +466,7 @@ private:
             return;
           }
           rp.deliver(proto::TaskAck{t.offer.mission, true, {}});
-          run(Job{JobKind::direct, t.offer, t.auction, t.owner_name, t.owner, {}, false});
+          run(Job{JobKind::direct, t.offer, t.auction, t.owner_name, {}, false, false});
         },
         [t, rp](const caf::error& err) mutable {
           rp.deliver(proto::TaskAck{t.offer.mission, false, "bidder unavailable: " + to_string(err)});
@@ -312,7 +476,7 @@ private:
 
   void on_emergency(const proto::AddEmergency& e) {
     say("Emergency " + e.offer.mission + " (" + e.offer.task + ") from " + e.owner_name);
-    queue_first(Job{JobKind::emergency, e.offer, e.auction, e.owner_name, e.owner, {}, false},
+    queue_first(Job{JobKind::emergency, e.offer, e.auction, e.owner_name, {}, false, false},
                 proto::FailureReason::preempted, "pre-empted by emergency " + e.offer.mission);
   }
 
@@ -323,8 +487,8 @@ private:
       reserved_.reset();
     }
     if (running_) {
-      if (next_ && next_->kind != JobKind::charging && next_->owner)
-        send(next_->owner, proto::Failure{next_->offer.mission, next_->auction, agent(), reason, why});
+      if (next_ && next_->kind != JobKind::charging && !next_->owner_name.empty())
+        report(*next_, false, reason, why, 0.0);
       next_ = std::move(job);
       send(executor_, proto::AbortExecution{running_->offer.mission, reason, why});
       return;
@@ -332,11 +496,76 @@ private:
     run(std::move(job));
   }
 
+  bool has_owner(const Job& job) const { return job.kind != JobKind::charging && !job.owner_name.empty(); }
+
   void run(Job job) {
     running_ = std::move(job);
     const bool charging = running_->kind == JobKind::charging;
     set_status(charging ? proto::RobotStatus::charging : proto::RobotStatus::executing);
+    if (has_owner(*running_) && !running_->repeat)
+      journal({planning::WorkRecord::Kind::running, running_->offer.mission, running_->auction, running_->owner_name});
+    history::Event e;
+    e.kind = history::Kind::execution_began;
+    e.robot = agent();
+    e.mission = running_->offer.mission;
+    e.auction = running_->auction;
+    e.owner = has_owner(*running_) ? running_->owner_name : std::string{};
+    e.name = running_->offer.task;
+    trace(std::move(e));
     send(executor_, proto::ExecuteMission{running_->offer, running_->auction, snap_, charging, running_->reservation});
+  }
+
+  // -- outcomes: kept until the owner acknowledges them --
+
+  void keep_outcome(const planning::WorkRecord& r) { unacked_[{r.mission, r.auction}] = Outcome{r, 0}; }
+
+  void report(const Job& job, bool ok, proto::FailureReason reason, const std::string& detail, double took) {
+    planning::WorkRecord r{planning::WorkRecord::Kind::ended, job.offer.mission, job.auction, job.owner_name,
+                           ok, reason, detail, took};
+    if (!job.repeat) journal(r);
+    keep_outcome(r);
+    send_outcome({r.mission, r.auction}, owner(job.owner_name));
+  }
+
+  void send_outcome(const Key& key, const proto::MissionInitiator& to) {
+    auto it = unacked_.find(key);
+    if (it == unacked_.end()) return;
+    Outcome& o = it->second;
+    const auto& r = o.record;
+    if (to) {
+      if (r.ok) tell(to, proto::InformDone{r.mission, r.auction, agent(), r.execution_time});
+      else tell(to, proto::Failure{r.mission, r.auction, agent(), r.reason, r.detail});
+    }
+    delayed_send(this, after(config_.report_period), report_atom::value, r.mission, r.auction);
+  }
+
+  // Every other repetition asks the directory where the owner is now (it may have restarted).
+  void report_again(const std::string& mission, std::uint32_t auction) {
+    auto it = unacked_.find({mission, auction});
+    if (it == unacked_.end() || muted()) {
+      if (it != unacked_.end()) delayed_send(this, after(config_.report_period), report_atom::value, mission, auction);
+      return;
+    }
+    if (++it->second.reports > config_.max_reports) {
+      say("No owner acknowledged " + mission + " after " + std::to_string(config_.max_reports) + " reports; giving up");
+      unacked_.erase(it);
+      return;
+    }
+    if (it->second.reports % 2 == 0) return resolve_owner_and_report({mission, auction});
+    send_outcome({mission, auction}, owner(it->second.record.owner));
+  }
+
+  void resolve_owner_and_report(const Key& key) {
+    auto it = unacked_.find(key);
+    if (it == unacked_.end()) return;
+    const std::string name = it->second.record.owner;
+    request(services().directory, after(1.0), proto::FindOwner{name})
+      .then(
+        [this, key, name](const std::vector<proto::OwnerEntry>& found) {
+          if (!found.empty()) owners_[name] = found.front().owner;
+          send_outcome(key, owner(name));
+        },
+        [this, key, name](const caf::error&) { send_outcome(key, owner(name)); });
   }
 
   // -- module reports --
@@ -354,13 +583,26 @@ private:
     if (!running_ || running_->offer.mission != e.mission) return;
     Job job = std::move(*running_);
     running_.reset();
+    history::Event ended;
+    ended.kind = history::Kind::execution_ended;
+    ended.robot = agent();
+    ended.mission = job.offer.mission;
+    ended.auction = job.auction;
+    ended.owner = has_owner(job) ? job.owner_name : std::string{};
+    ended.ok = e.ok;
+    ended.reason = e.ok ? std::string{} : std::string{proto::to_string(e.reason)};
+    ended.detail = e.detail;
+    ended.value = e.execution_time;
+    trace(std::move(ended));
     if (job.kind == JobKind::charging) {
       if (!e.ok) send(battery_, proto::CancelCharge{job.reservation.request, e.detail});
     } else {
       send(battery_, proto::MissionEnergy{0.0});
-      if (job.owner && !job.cancelled_by_owner) {
-        if (e.ok) send(job.owner, proto::InformDone{job.offer.mission, job.auction, agent(), e.execution_time});
-        else send(job.owner, proto::Failure{job.offer.mission, job.auction, agent(), e.reason, e.detail});
+      if (has_owner(job) && !job.cancelled_by_owner) report(job, e.ok, e.reason, e.detail, e.execution_time);
+      if (e.ok && !job.repeat && run_context().sabotage.robot_completes_twice && !next_) {
+        Job again = job;
+        again.repeat = true;
+        next_ = std::move(again);
       }
     }
     set_status(proto::RobotStatus::available);
@@ -404,13 +646,13 @@ private:
     set_status(proto::RobotStatus::failure);
     if (snap_.airborne && config_.robot.model->can_do("emergencyLanding"))
       next_ = Job{JobKind::emergency, proto::MissionOffer{agent() + ":emergencyLanding", "emergencyLanding", {}, 600.0, {}, {}},
-                  0, agent(), {}, {}, false};
+                  0, {}, {}, false, false};
   }
 
   void on_charge_needed(const proto::ChargeNeeded& n) {
     proto::MissionOffer offer{n.reservation.request, "lowBattery", {{n.reservation.spot_name, n.reservation.spot_position}},
                               3600.0, {}, {}};
-    Job job{JobKind::charging, std::move(offer), 0, agent(), {}, n.reservation, false};
+    Job job{JobKind::charging, std::move(offer), 0, {}, n.reservation, false, false};
     queue_first(std::move(job), proto::FailureReason::low_battery,
                 "battery " + fmt(n.battery) + " % (" + n.reason + "): going to charge");
   }
@@ -426,6 +668,10 @@ private:
   std::optional<Job> running_;
   std::optional<Job> next_;
   std::optional<proto::MotionUpdate> last_motion_;
+  std::map<std::string, proto::MissionInitiator> owners_;  // latest handle of each owner, by name
+  std::map<Key, Outcome> unacked_;
+  std::shared_ptr<storage::Journal> journal_;
+  double muted_until_ = -1.0;
 };
 
 } // namespace

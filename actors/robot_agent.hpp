@@ -1,16 +1,22 @@
 #pragma once
 // Robot agent: one per robot. Its handle (proto::RobotPublic) is the robot's
 // public face for every conversation (Contract-Net participant, task module,
-// charging client, motion subscriber); behind it run the modules it supervises.
-//   receives: CallForProposals, AcceptProposal, RejectProposal, StartMission, CancelMission, AddTask,
-//             AddEmergency, Charge* (from stations and spots), MotionUpdate (from the world);
-//             ExecutionProgress, ExecutionEnded, ConsumeEnergy, BatteryLevel, ChargeNeeded,
-//             ChargeFinished (from its modules); its reservation timer; InjectFault (protocols/faults.hpp)
-//   sends:    Proposal, Refusal, Confirm, InformDone, Failure (to owners); work to its modules
-//   owns:     the robot's snapshot (status, pose, battery) and its jobs: the reserved mission, the
-//             running job (a mission or its charging sequence) and the one queued behind it
-//   supervises: bidder, executor, battery manager, status reporter (linked; restarted when they crash,
-//             at most `max_restarts` per module within `restart_window`, then the agent fails)
+// charging client, motion subscriber, fault target); behind it run the modules
+// it supervises.
+//   receives: CallForProposals, AcceptProposal, RejectProposal, StartMission, CancelMission, OutcomeAck,
+//             QueryMission, AddTask, AddEmergency, Charge* (from stations and spots), MotionUpdate (from
+//             the world); ExecutionProgress, ExecutionEnded, BatteryLevel, ChargeNeeded, ChargeFinished
+//             (from its modules); its reservation and report timers; InjectFault (protocols/faults.hpp)
+//   sends:    Proposal, Refusal, Confirm, InformDone, Failure, MissionState (to owners); work to its
+//             modules; traces of its work to the recorder
+//   owns:     the robot's snapshot (status, pose, battery as the world reports it) and its jobs: the
+//             reserved mission, the running job (a mission or its charging sequence), the one queued
+//             behind it, and every outcome its owner has not acknowledged yet (reported again every
+//             report period, to the owner's latest handle, until it is). What it runs and what it
+//             reports is journaled: a restarted agent reports a mission it lost as failed(restarted) and
+//             repeats the outcomes still unacknowledged.
+//   supervises: bidder, executor, battery manager, status reporter (linked, one for one: restarted when
+//             they crash, at most `max_restarts` each within `restart_window`, then the agent fails)
 //   supervised by: the fleet supervisor
 
 #include "actors/robot_modules.hpp"
@@ -35,6 +41,8 @@ struct RobotAgentConfig {
   double duration_noise = 0.0;
   int max_restarts = 5;              // per module within restart_window
   double restart_window = 60.0;      // [s]
+  double report_period = 3.0;        // [s] between reports of an unacknowledged outcome
+  int max_reports = 200;             // then the outcome is given up (the owner's watchdog decides)
 };
 
 proto::RobotPublic spawn_robot_agent(caf::actor_system& sys, Environment env, RobotAgentConfig config);

@@ -8,20 +8,22 @@
 // Executor        receives ExecuteMission, AbortExecution, ChargingDone; its step and deadline timers.
 //                 Runs the atomic steps one by one (motion through the world, timed steps on its
 //                 timers, the charge step by waiting for ChargingDone), enforces the relative deadline,
-//                 reports ExecutionProgress, ConsumeEnergy and ExecutionEnded to the agent.
-// BatteryManager  receives MotionUpdate, ConsumeEnergy, MissionEnergy, Docked, CancelCharge and the
-//                 charging client's messages; its check timer and charging-auction timers.
-//                 Owns the battery level; checks the battery rule every check period (the first one
-//                 at a seeded offset) and at once when the level crosses the low threshold; runs the
-//                 charging auction; reports BatteryLevel, ChargeNeeded, ChargeFinished to the agent. A
-//                 reservation lapses when the robot has not docked by its end, a docked session when
-//                 it lasts twice the time to fill up plus a minute.
+//                 reports ExecutionProgress and ExecutionEnded to the agent, and each step's fixed
+//                 cost to the world (DrainBattery); traces each step.
+// BatteryManager  receives MotionUpdate (the level, as the world holds it), MissionEnergy, Docked,
+//                 CancelCharge and the charging client's messages; its check timer and charging timers.
+//                 Checks the battery rule every check period (the first one at a seeded offset) and at
+//                 once when the level crosses the low threshold; runs the charging auction
+//                 (planning::ChargingSession); reports BatteryLevel, ChargeNeeded, ChargeFinished to the
+//                 agent. A reservation lapses when the robot has not docked by its end, a docked session
+//                 when it lasts twice the time to fill up plus a minute.
 // StatusReporter  receives RobotSnapshot; sends AgentStatus to the directory every status period.
 
 #include "actors/actor_base.hpp"
 #include "planning/bid_rules.hpp"
 #include "planning/battery_rule.hpp"
 #include "planning/robot_model.hpp"
+#include "protocols/directory.hpp"
 #include "protocols/robot_modules.hpp"
 
 #include <memory>
@@ -62,6 +64,7 @@ struct BatteryConfig {
 
 struct ReporterConfig {
   proto::RobotSnapshot initial;
+  proto::RobotEntry entry;       // the agent, as the directory lists it
   double period = 1.0;           // [s]
 };
 

@@ -22,7 +22,8 @@ public:
       [](const proto::InjectFault& f) { crash(f); },
       [this](report_atom) {
         send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position,
-                                                      snapshot_.yaw, snapshot_.battery, snapshot_.mission, now()});
+                                                      snapshot_.yaw, snapshot_.battery, snapshot_.mission, now(),
+                                                      config_.entry});
         delayed_send(this, after(config_.period), report_atom::value);
       },
     };

@@ -1,10 +1,12 @@
 #include "actors/world_actor.hpp"
 
 #include "physics/world.hpp"
+#include "planning/battery_pack.hpp"
 
 #include <caf/atom.hpp>
 #include <caf/typed_response_promise.hpp>
 
+#include <cstdio>
 #include <optional>
 
 namespace hemuro::actors {
@@ -12,7 +14,9 @@ namespace hemuro::actors {
 namespace {
 
 using step_atom = caf::atom_constant<caf::atom("step")>;
-using WorldActorIface = proto::WorldService::extend<caf::reacts_to<step_atom>>;
+using unstall_atom = caf::atom_constant<caf::atom("unstall")>;
+using WorldActorIface =
+  proto::WorldService::extend<caf::reacts_to<step_atom>, caf::reacts_to<unstall_atom, std::size_t, std::uint32_t>>;
 
 physics::Vec3 vec(const proto::Position& p) { return {p.x, p.y, p.z}; }
 proto::Position pos(const physics::Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -27,6 +31,12 @@ physics::MotionKind motion_kind(proto::MoveKind k) {
   return physics::MotionKind::hold;
 }
 
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
 class WorldActor : public ActorBase<WorldActorIface> {
 public:
   WorldActor(caf::actor_config& cfg, Environment env, WorldActorConfig config)
@@ -35,14 +45,21 @@ public:
     const std::size_t n = config_.world->robot_count();
     for (std::size_t i = 0; i < n; ++i) index_[config_.world->robot_name(i)] = i;
     robots_.resize(n);
+    for (std::size_t i = 0; i < n && i < config_.batteries.size(); ++i)
+      if (config_.batteries[i].model) robots_[i].battery.emplace(*config_.batteries[i].model, config_.batteries[i].level);
   }
 
   behavior_type make_behavior() override {
+    set_down_handler([this](const caf::down_msg& d) { on_subscriber_down(d); });
+    for (std::size_t i = 0; i < robots_.size(); ++i) sample(i);
     return {
       [this](const proto::Attach& a) -> proto::AttachAck {
         auto i = find(a.robot_name);
         if (!i) return {false, "no robot named '" + a.robot_name + "' in this world", {}};
-        robots_[*i].subscriber = a.subscriber;
+        Robot& r = robots_[*i];
+        if (r.subscriber) demonitor(r.subscriber.address());
+        r.subscriber = a.subscriber;
+        monitor(r.subscriber);
         return {true, {}, update_of(*i)};
       },
       [this](const proto::PlanLegs& q) -> proto::LegPlans {
@@ -68,10 +85,17 @@ public:
         pc.target = vec(cmd.target);
         pc.speed_scale = cmd.speed_scale;
         pc.timeout = cmd.timeout;
-        config_.world->command(*i, pc);
+        r.command = pc;
+        r.commanded_at = now();
         auto promise = make_response_promise<proto::MotionDone>();
         r.pending = promise;
         r.last_update = now();
+        if (r.stalled) {
+          config_.world->command(*i, physics::MotionCommand{});
+          keep_stepping();
+          return promise;
+        }
+        config_.world->command(*i, pc);
         if (!settle(*i)) keep_stepping();
         return promise;
       },
@@ -81,6 +105,41 @@ public:
         config_.world->command(*i, physics::MotionCommand{});
         finish(*i, false, "stopped");
       },
+      [this](const proto::DrainBattery& d) {
+        auto i = find(d.robot_name);
+        if (!i || !robots_[*i].battery) return;
+        if (robots_[*i].battery->drain(d.amount) > 0) battery_changed(*i);
+      },
+      [this](const proto::ChargeBattery& c) -> proto::BatteryReading {
+        auto i = find(c.robot_name);
+        if (!i) return {c.robot_name, 0.0, 0.0};
+        Robot& r = robots_[*i];
+        if (!r.battery) return {c.robot_name, 100.0, 0.0};
+        const double added = r.battery->charge(c.amount);
+        if (added > 0) battery_changed(*i);
+        return {c.robot_name, r.battery->level(), added};
+      },
+      [this](const proto::StallRobot& s) {
+        auto i = find(s.robot_name);
+        if (!i) return;
+        Robot& r = robots_[*i];
+        say(s.robot_name + " is stuck for " + fmt(s.duration) + " s");
+        r.stalled = true;
+        config_.world->command(*i, physics::MotionCommand{});
+        delayed_send(this, after(s.duration), unstall_atom::value, *i, ++r.stalls);
+        keep_stepping();
+      },
+      [this](unstall_atom, std::size_t i, std::uint32_t stall) {
+        Robot& r = robots_[i];
+        if (!r.stalled || stall != r.stalls) return;
+        r.stalled = false;
+        say(config_.world->robot_name(i) + " can move again");
+        if (!r.pending) return;
+        physics::MotionCommand resumed = r.command;
+        resumed.timeout = std::max(1.0, r.command.timeout - (now() - r.commanded_at));
+        config_.world->command(i, resumed);
+        if (!settle(i)) keep_stepping();
+      },
       [this](step_atom) { on_step(); },
     };
   }
@@ -89,6 +148,10 @@ private:
   struct Robot {
     proto::MotionSubscriber subscriber;
     std::optional<caf::typed_response_promise<proto::MotionDone>> pending;
+    physics::MotionCommand command;  // the pending one, resumed after a stall
+    double commanded_at = 0.0;
+    bool stalled = false;
+    std::uint32_t stalls = 0;
     double last_update = 0.0;
     double reported_odometer = 0.0; // [m] in the last MotionUpdate
     // Ground motion, accumulated step by step (the battery drains by it).
@@ -96,6 +159,7 @@ private:
     bool was_airborne = false;
     double driving_distance = 0.0;  // [m]
     double driving_time = 0.0;      // [s] steps in which the robot moved on the ground
+    std::optional<planning::BatteryPack> battery;
   };
 
   std::optional<std::size_t> find(const std::string& name) const {
@@ -103,10 +167,24 @@ private:
     return it == index_.end() ? std::nullopt : std::optional<std::size_t>{it->second};
   }
 
+  double level(std::size_t i) const { return robots_[i].battery ? robots_[i].battery->level() : 100.0; }
+
   proto::MotionUpdate update_of(std::size_t i) const {
     const auto& s = config_.world->robot(i);
-    return {config_.world->robot_name(i), pos(s.pose.position), s.pose.yaw, s.airborne, s.odometer, s.airborne_time,
-            robots_[i].driving_distance, robots_[i].driving_time, now()};
+    return {config_.world->robot_name(i), pos(s.pose.position), s.pose.yaw,     s.airborne, s.odometer,
+            s.airborne_time,              robots_[i].driving_distance, robots_[i].driving_time, level(i), now()};
+  }
+
+  void sample(std::size_t i) {
+    if (!run_context().trace_samples) return;
+    const auto& s = config_.world->robot(i);
+    history::Event e;
+    e.kind = history::Kind::robot_sample;
+    e.robot = config_.world->robot_name(i);
+    e.position = pos(s.pose.position);
+    e.yaw = s.pose.yaw;
+    e.battery = level(i);
+    trace(std::move(e));
   }
 
   void push_update(std::size_t i) {
@@ -114,6 +192,19 @@ private:
     r.last_update = now();
     r.reported_odometer = config_.world->robot(i).odometer;
     if (r.subscriber) send(r.subscriber, update_of(i));
+    sample(i);
+  }
+
+  void battery_changed(std::size_t i) { push_update(i); }
+
+  void on_subscriber_down(const caf::down_msg& d) {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
+      if (!r.subscriber || r.subscriber.address() != d.source) continue;
+      r.subscriber = nullptr;
+      config_.world->command(i, physics::MotionCommand{});
+      finish(i, false, "stopped: its agent went down");
+    }
   }
 
   // Delivers the pending MotionDone of robot i, after a last MotionUpdate.
@@ -129,6 +220,7 @@ private:
 
   // Finishes robot i's motion if physics says it ended; returns whether it did.
   bool settle(std::size_t i) {
+    if (robots_[i].stalled) return false;
     const auto& m = config_.world->robot(i).motion;
     if (m.phase == physics::MotionPhase::succeeded) finish(i, true, {});
     else if (m.phase == physics::MotionPhase::failed) finish(i, false, m.failure);
@@ -158,12 +250,17 @@ private:
       }
       r.last_odometer = s.odometer;
       r.was_airborne = s.airborne;
-      const bool pending = robots_[i].pending && !settle(i);
-      const bool moved = s.odometer != robots_[i].reported_odometer;
-      if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) continue;
+      bool drained = false;
+      if (r.battery) drained = r.battery->follow({r.driving_distance, r.driving_time, s.airborne_time}) > 0;
+      const bool pending = r.pending && !settle(i);
+      const bool moved = s.odometer != r.reported_odometer;
+      if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) {
+        if (drained) push_update(i);
+        continue;
+      }
       active = true;
       const bool came_to_rest = !pending && moved && s.velocity.squaredNorm() == 0.0;
-      if (now() - robots_[i].last_update >= config_.status_period - 1e-9 || came_to_rest) push_update(i);
+      if (now() - r.last_update >= config_.status_period - 1e-9 || came_to_rest) push_update(i);
     }
     if (active) keep_stepping();
   }

@@ -3,6 +3,7 @@
 // the world, named positions, robot models and instances, charging stations,
 // missions and the protocol parameters. All times are simulated seconds.
 
+#include "config/fault_schedule.hpp"
 #include "planning/charging.hpp"
 #include "planning/robot_model.hpp"
 
@@ -79,6 +80,7 @@ struct AuctionParams {
   double aging = 0.1;                     // joint: price units per second a mission has waited
   int max_reallocations = 20;             // then the mission is failed
   double watchdog_grace = 10.0;           // [s] past the relative deadline before the owner gives up on an executor
+  double expires_after = 0.0;             // [s] absolute deadline of every mission, from its offer time; 0 = none
   double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
   double bid_latency_max = 0.05;
   double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
@@ -98,6 +100,26 @@ struct NoiseParams {
   double duration = 0.1;                  // timed tasks last duration * uniform[1 - d, 1 + d]
 };
 
+// Restart intensities of the supervision tree (actors/scenario_tree.hpp).
+struct SupervisionParams {
+  struct Intensity {
+    int restarts = 5;
+    double period = 60.0;                 // [s]
+  };
+  Intensity scenario{3, 60.0};
+  Intensity services{5, 60.0};
+  Intensity stations{5, 60.0};
+  Intensity fleet{10, 60.0};
+  Intensity owners{5, 60.0};
+  double restart_delay = 1.0;             // [s]
+};
+
+// Where a fault of the schedule was declared, for errors.
+struct FaultEntry {
+  std::string entry;
+  int line = 0;
+};
+
 struct Scenario {
   std::string name;
   std::string file;                       // the scenario file
@@ -111,6 +133,9 @@ struct Scenario {
   AuctionParams auction;
   BatteryParams battery;
   NoiseParams noise;
+  SupervisionParams supervision;
+  FaultSchedule faults;                   // injected during the run (and by the CLI's --fault)
+  std::vector<FaultEntry> fault_entries;  // one per faults.faults entry declared in the file
   double status_period = 1.0;             // [s] robots report to the directory
   double control_rate = 20.0;             // [Hz] physics stepping
   double max_time = 36000.0;              // [s] simulated; the run stops there

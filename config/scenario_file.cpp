@@ -1,6 +1,7 @@
 #include "config/scenario_file.hpp"
 
 #include "config/model_file.hpp"
+#include "config/scenario_faults.hpp"
 #include "config/yaml_entry.hpp"
 #include "planning/allocation.hpp"
 #include "planning/decomposition.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 constexpr std::initializer_list<const char*> top_level_keys = {
   "name", "extends", "seed", "world", "positions", "models", "robots", "stations", "missions", "mission_rounds",
-  "auction", "battery", "noise", "status", "physics", "run"};
+  "auction", "battery", "noise", "status", "physics", "run", "faults", "supervision"};
 
 // Top-level sections, each from the file that set it last (`extends:` layering).
 using Sections = std::map<std::string, Entry>;
@@ -249,7 +250,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
-               "watchdog_grace", "bid_latency", "battery_reserve", "aging"});
+               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "expires_after"});
   if (auto v = e.find("bid_window")) a.bid_window = v->positive();
   if (auto v = e.find("award_window")) a.award_window = v->positive();
   if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->positive();
@@ -271,6 +272,7 @@ void read_auction(const Entry& e, AuctionParams& a) {
   }
   if (auto v = e.find("battery_reserve")) a.battery_reserve = v->in_range(0, 100);
   if (auto v = e.find("aging")) a.aging = v->non_negative();
+  if (auto v = e.find("expires_after")) a.expires_after = v->positive();
 }
 
 void read_battery(const Entry& e, BatteryParams& b) {
@@ -339,6 +341,9 @@ Scenario load_scenario(const std::string& file) {
     ph->only_keys({"rate_hz"});
     if (auto v = ph->find("rate_hz")) s.control_rate = v->in_range(20, 1000);
   }
+  if (auto f = section("faults")) read_faults(*f, s);
+  if (auto sv = section("supervision")) read_supervision(*sv, s);
+  check_fault_targets(s);
   if (auto run = section("run")) {
     run->only_keys({"max_time"});
     if (auto v = run->find("max_time")) s.max_time = v->positive();

@@ -3,5 +3,7 @@
 hemuro_layer(hemuro_history
   SOURCES
     event.cpp
+    invariants.cpp
     jsonl.cpp
+    missions.cpp
   DEPENDS nlohmann_json::nlohmann_json)

@@ -50,9 +50,9 @@ enum class Kind : std::uint8_t {
   actor_down,          // name = actor (e.g. "Thor", "Thor/executor", "CStation1/owner"), reason
   actor_restarted,     // name = actor, detail
   fault_injected,      // name = target, reason = fault kind, detail
-  // -- protocol steps with a bound: every one opened must be closed --
-  step_opened,         // name = step id, reason = protocol step, value = its bound [s]
-  step_closed,         // name = step id, reason = outcome (done | timeout | ...)
+  // -- the owner's bounded waits (bid windows, award windows): every one opened must be closed --
+  step_opened,         // name = step id, owner, mission, auction, robot, reason = bids | award, value = bound [s]
+  step_closed,         // name = step id, owner, mission, auction, robot, reason = outcome
 };
 
 std::string_view to_string(Kind kind);

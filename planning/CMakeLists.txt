@@ -15,4 +15,5 @@ hemuro_layer(hemuro_planning
     decomposition.cpp
     estimate.cpp
     mission.cpp
-    mission_book.cpp)
+    mission_book.cpp
+    work_log.cpp)

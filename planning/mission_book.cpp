@@ -23,6 +23,10 @@ std::string describe(const MissionOffer& o) {
 
 constexpr double epsilon = 1e-9;
 
+std::string step_id(const std::string& mission, std::uint32_t auction, const std::string& what) {
+  return mission + "#" + std::to_string(auction) + "/" + what;
+}
+
 bool expired(const MissionSpec& spec, double now) { return spec.expires_at > 0 && now + epsilon >= spec.expires_at; }
 
 } // namespace
@@ -83,6 +87,18 @@ void MissionBook::wait_and_reoffer(Actions& out, Mission& m, double now, const s
   m.phase = Phase::waiting;
   m.due = now + settings_.reoffer_interval;
   schedule_announce(out, m.due, now);
+}
+
+void MissionBook::open_award(Actions& out, const Mission& m) {
+  const std::string& robot = m.candidates[m.candidate].bidder;
+  out.emplace_back(Step{true, step_id(m.spec.offer.mission, m.auction, "award/" + std::to_string(m.candidate)), "award",
+                        m.spec.offer.mission, m.auction, robot, settings_.award_window, {}});
+}
+
+void MissionBook::close_award(Actions& out, const Mission& m, const std::string& outcome) {
+  if (m.phase != Phase::awarding || m.direct || m.candidate >= m.candidates.size()) return;
+  out.emplace_back(Step{false, step_id(m.spec.offer.mission, m.auction, "award/" + std::to_string(m.candidate)),
+                        "award", m.spec.offer.mission, m.auction, m.candidates[m.candidate].bidder, 0.0, outcome});
 }
 
 void MissionBook::release_executor(Actions& out, Mission& m) {
@@ -200,6 +216,7 @@ Actions MissionBook::on_timer(const Timer& t, double now) {
       if (!m || m->direct || m->candidate != t.token) break;
       note(out, t.mission + ": no confirmation from " + m->candidates[m->candidate].bidder + " within " +
                   seconds(settings_.award_window));
+      close_award(out, *m, "timeout");
       ++m->candidate;
       award_next(out, *m, now);
       break;
@@ -278,6 +295,7 @@ Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<Candid
     note(out, "Offering mission " + id + " (" + describe(m.spec.offer) + ") to " + std::to_string(n) + " robot" +
                 (n == 1 ? "" : "s") + (m.auction > 1 ? ", auction " + std::to_string(m.auction) : ""));
     out.emplace_back(std::move(call));
+    out.emplace_back(Step{true, step_id(id, m.auction, "bids"), "bids", id, m.auction, {}, settings_.bid_window, {}});
   }
   if (any) out.emplace_back(Timer{TimerKind::close_round, now + settings_.bid_window, {}, 0, round});
   return out;
@@ -309,6 +327,7 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
   std::vector<Mission*> members;
   for (auto& [id, m] : missions_) {
     if (m.phase != Phase::announced || m.round != round_id) continue;
+    out.emplace_back(Step{false, step_id(id, m.auction, "bids"), "bids", id, m.auction, {}, 0.0, "closed"});
     if (expired(m.spec, now)) {
       give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
       continue;
@@ -347,6 +366,7 @@ void MissionBook::award_next(Actions& out, Mission& m, double now) {
   f.value = bid.price;
   fact(out, std::move(f));
   out.emplace_back(SendAward{id, m.auction, bid.bidder});
+  open_award(out, m);
   out.emplace_back(Timer{TimerKind::award_window, now + settings_.award_window, id, m.auction, m.candidate});
 }
 
@@ -356,6 +376,7 @@ Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auctio
   Mission* m = find(mission, auction, Phase::awarding);
   if (!m || m->direct || m->candidates[m->candidate].bidder != robot) return out;
   note(out, mission + ": " + robot + " declined the award (" + reason + ")");
+  close_award(out, *m, "refused");
   ++m->candidate;
   award_next(out, *m, now);
   return out;
@@ -369,6 +390,7 @@ Actions MissionBook::on_confirm(const std::string& mission, std::uint32_t auctio
     out.emplace_back(SendCancel{mission, auction, robot, FailureReason::cancelled});
     return out;
   }
+  close_award(out, *m, "confirmed");
   std::set<std::string> others;
   for (const auto& bid : m->bids)
     if (bid.bidder != robot) others.insert(bid.bidder);
@@ -454,8 +476,10 @@ Actions MissionBook::on_done(const std::string& mission, std::uint32_t auction, 
     // An executor that was given up on finished after all: the work is done.
     if (m.phase == Phase::executing)
       out.emplace_back(SendCancel{mission, m.auction, m.executor, FailureReason::cancelled});
-    else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size())
+    else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size()) {
       out.emplace_back(SendCancel{mission, m.auction, m.candidates[m.candidate].bidder, FailureReason::cancelled});
+      close_award(out, m, "ended");
+    }
     note(out, "Mission " + mission + ": " + robot + " finished it under auction " + std::to_string(auction));
     complete(out, m, auction, robot, execution_time, now);
     return out;
@@ -485,6 +509,7 @@ Actions MissionBook::on_robot_down(const std::string& robot, const std::string& 
     } else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size() &&
                m.candidates[m.candidate].bidder == robot) {
       note(out, id + ": " + robot + " went down before confirming");
+      close_award(out, m, "down");
       ++m.candidate;
       award_next(out, m, now);
     }
@@ -532,6 +557,7 @@ void MissionBook::reallocate(Actions& out, Mission& m, FailureReason reason, con
 }
 
 void MissionBook::give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now) {
+  close_award(out, m, "ended");
   if (m.phase == Phase::executing) {
     out.emplace_back(SendCancel{m.spec.offer.mission, m.auction, m.executor, FailureReason::cancelled});
     release_executor(out, m);
@@ -556,6 +582,7 @@ std::variant<Actions, std::string> MissionBook::cancel(const std::string& missio
     release_executor(out, m);
   } else if (m.phase == Phase::awarding && !m.direct && m.candidate < m.candidates.size()) {
     out.emplace_back(SendCancel{mission, m.auction, m.candidates[m.candidate].bidder, FailureReason::cancelled});
+    close_award(out, m, "ended");
   }
   m.phase = Phase::cancelled;
   m.end_reason = "cancelled";

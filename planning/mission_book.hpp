@@ -64,10 +64,21 @@ struct SendQuery { std::string mission; std::uint32_t auction = 0; std::string r
 struct Watch { std::string robot; };      // tell me when it goes down
 struct Unwatch { std::string robot; };
 struct Record { BookFact fact; };         // journal it (synced first when fact.must_sync()), and trace it
+// A bounded wait of the protocol begins or ends (traced, so that a checker can tell none is left open).
+struct Step {
+  bool opened = true;
+  std::string id;                         // "<mission>#<auction>/<what>[/<candidate>]"
+  std::string what;                       // bids | award
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string robot;                      // award: the candidate
+  double bound = 0.0;                     // [s] opened: how long it may last
+  std::string outcome;                    // closed: confirmed | refused | timeout | closed | down | ended
+};
 struct Note { std::string text; };        // a line for the event log
 
 using Action = std::variant<Timer, FindCandidates, SendCall, SendAward, SendReject, SendStart, SendCancel, SendAck,
-                            SendAssign, SendQuery, Watch, Unwatch, Record, Note>;
+                            SendAssign, SendQuery, Watch, Unwatch, Record, Step, Note>;
 using Actions = std::vector<Action>;
 
 // -- what comes in --
@@ -178,6 +189,8 @@ private:
   void reallocate(Actions& out, Mission& m, FailureReason reason, const std::string& detail, double now);
   void give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now);
   void release_executor(Actions& out, Mission& m);
+  void open_award(Actions& out, const Mission& m);
+  void close_award(Actions& out, const Mission& m, const std::string& outcome);
   void apply(const BookFact& f);
   void arm_expiry(Actions& out, const Mission& m);
 

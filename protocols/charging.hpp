@@ -10,7 +10,7 @@
 //     |<-- ChargeAccept(spot, position) -----|<-- SpotReserved | refusal -|   reserved until ETA + margin
 //     |        the robot drives there (its lowBattery sequence)           |
 //     |--- ChargeArrived ------------------------------------------------>|   expired reservation: refused
-//     |<-- ChargeDelivered(amount) ----------------------------------------|   every charge tick
+//     |        the spot charges the robot's battery in the world every tick (ChargeBattery)
 //     |<-- ChargeComplete --------------------------------------------------|   full: the spot is free again
 //     |--- ChargeAbort ---------------------------------------------------->|   the robot gives up: the spot is free
 //                                            |<-- SpotChanged(free) -----|   every change, to the station's view
@@ -30,7 +30,6 @@ struct ChargeRefusal;
 struct ChargeAward;
 struct ChargeAccept;
 struct ChargeArrived;
-struct ChargeDelivered;
 struct ChargeComplete;
 struct ChargeAbort;
 struct ReserveSpot;
@@ -39,8 +38,7 @@ struct SpotChanged;
 
 // The robot's side (its battery manager).
 using ChargingClient = caf::typed_actor<caf::reacts_to<ChargeBid>, caf::reacts_to<ChargeRefusal>,
-                                        caf::reacts_to<ChargeAccept>, caf::reacts_to<ChargeDelivered>,
-                                        caf::reacts_to<ChargeComplete>>;
+                                        caf::reacts_to<ChargeAccept>, caf::reacts_to<ChargeComplete>>;
 
 using ChargingSpot = caf::typed_actor<caf::replies_to<ReserveSpot>::with<SpotReserved>, caf::reacts_to<ChargeArrived>,
                                       caf::reacts_to<ChargeAbort>>;
@@ -96,13 +94,7 @@ struct ChargeArrived {
   std::string request;
   std::string robot_name;
   ChargingClient robot;
-  double battery = 0.0;      // [%] on arrival
   double rate = 0.0;         // [%/s] the robot model's charge rate
-};
-
-struct ChargeDelivered {
-  std::string request;
-  double amount = 0.0;       // [battery %] since the previous delivery
 };
 
 struct ChargeComplete {
@@ -161,11 +153,7 @@ typename Inspector::result_type inspect(Inspector& f, ChargeAccept& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ChargeArrived& x) {
-  return f(caf::meta::type_name("ChargeArrived"), x.request, x.robot_name, x.robot, x.battery, x.rate);
-}
-template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, ChargeDelivered& x) {
-  return f(caf::meta::type_name("ChargeDelivered"), x.request, x.amount);
+  return f(caf::meta::type_name("ChargeArrived"), x.request, x.robot_name, x.robot, x.rate);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ChargeComplete& x) {

@@ -9,19 +9,24 @@
 //     |--- AcceptProposal ------------------------>|   award window (2 s), owner's timer
 //     |<-- Confirm --------------------------------|   re-checked and locked; or Refusal
 //     |--- RejectProposal ------------------------>|   every other bidder of the auction
-//     |--- StartMission --------------------------->|   owner's watchdog: deadline + grace
-//     |<-- InformDone | Failure(reason) ------------|
+//     |--- StartMission --------------------------->|   journaled (synced) first; owner's watchdog:
+//     |                                              |   deadline + grace
+//     |<-- InformDone | Failure(reason) ------------|   repeated by the robot until acknowledged
+//     |--- OutcomeAck ------------------------------>|   once the outcome is journaled
 //     |--- CancelMission --------------------------->|   the owner withdraws
+//     |--- QueryMission ---------------------------->|   a restarted owner asks how a started mission stands
+//     |<-- MissionState -----------------------------|
 //
-// Owner, per mission:
-//   waiting --offer time--> announced --window closes--> awarding --Confirm--> executing --InformDone--> completed
-//   announced --no bid--> waiting (offered again after the re-offer interval)
-//   awarding --Refusal or award window passes--> next candidate; none left --> waiting
-//   executing --Failure | watchdog | executor down--> waiting (a reallocation; failed past the limit)
-// Robot: available --AcceptProposal, re-check ok--> reserved --StartMission--> executing --> available;
-//   reserved --no StartMission within the award window--> available.
+// The owner's side is planning::MissionBook (planning/mission_book.hpp, with
+// its state diagram); the robot's, the robot agent:
+//   available --AcceptProposal, re-check ok--> reserved --StartMission--> executing --> available
+//   reserved --no StartMission within twice the award window--> available
+//   executing stops at the mission's relative deadline on its own clock: the owner's watchdog,
+//   deadline + grace after the start, never gives the mission to another robot while it runs.
 // Every message names the mission and its auction number: a message of an
-// earlier auction is recognised as stale and ignored (a stale Confirm is cancelled).
+// earlier auction is recognised as stale and ignored (a stale Confirm is
+// cancelled), repeated messages change nothing, and outcomes are kept by the
+// robot until the owner acknowledges them, so a restarted owner still gets them.
 
 #include "protocols/types.hpp"
 
@@ -39,17 +44,21 @@ struct Confirm;
 struct StartMission;
 struct InformDone;
 struct Failure;
+struct OutcomeAck;
 struct CancelMission;
+struct QueryMission;
+struct MissionState;
 
 // The owner's side.
 using MissionInitiator =
   caf::typed_actor<caf::reacts_to<Proposal>, caf::reacts_to<Refusal>, caf::reacts_to<Confirm>,
-                   caf::reacts_to<InformDone>, caf::reacts_to<Failure>>;
+                   caf::reacts_to<InformDone>, caf::reacts_to<Failure>, caf::reacts_to<MissionState>>;
 
 // The robot's side.
 using MissionParticipant =
   caf::typed_actor<caf::reacts_to<CallForProposals>, caf::reacts_to<AcceptProposal>, caf::reacts_to<RejectProposal>,
-                   caf::reacts_to<StartMission>, caf::reacts_to<CancelMission>>;
+                   caf::reacts_to<StartMission>, caf::reacts_to<CancelMission>, caf::reacts_to<OutcomeAck>,
+                   caf::reacts_to<QueryMission>>;
 
 struct CallForProposals {
   MissionOffer offer;
@@ -119,10 +128,34 @@ struct Failure {
   std::string detail;
 };
 
+// The owner booked the outcome: the robot stops repeating it.
+struct OutcomeAck {
+  std::string mission;
+  std::uint32_t auction = 0;
+};
+
 struct CancelMission {
   std::string mission;
   std::uint32_t auction = 0;
   FailureReason reason = FailureReason::cancelled;
+};
+
+struct QueryMission {
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string owner_name;
+  MissionInitiator owner;      // the (restarted) owner: the robot reports here from now on
+};
+
+enum class ExecutionState : std::uint8_t { unknown, reserved, running, succeeded, failed };
+
+struct MissionState {
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string robot_name;
+  ExecutionState state = ExecutionState::unknown;
+  FailureReason reason = FailureReason::failure;  // failed
+  double execution_time = 0.0;                    // [s] succeeded
 };
 
 template <class Inspector>
@@ -163,8 +196,21 @@ typename Inspector::result_type inspect(Inspector& f, Failure& x) {
   return f(caf::meta::type_name("Failure"), x.mission, x.auction, x.executor_name, x.reason, x.detail);
 }
 template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, OutcomeAck& x) {
+  return f(caf::meta::type_name("OutcomeAck"), x.mission, x.auction);
+}
+template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, CancelMission& x) {
   return f(caf::meta::type_name("CancelMission"), x.mission, x.auction, x.reason);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, QueryMission& x) {
+  return f(caf::meta::type_name("QueryMission"), x.mission, x.auction, x.owner_name, x.owner);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, MissionState& x) {
+  return f(caf::meta::type_name("MissionState"), x.mission, x.auction, x.robot_name, x.state, x.reason,
+           x.execution_time);
 }
 
 } // namespace hemuro::proto

@@ -2,18 +2,25 @@
 // The directory replaces the original's UDP broadcast: who is there, what
 // they are, where they are and how they are doing.
 //
-//   robot   --RegisterRobot------> directory   reply true, or false when the name is taken by a live agent
-//   station --RegisterStation----> directory   reply true / false
-//   robot   --AgentStatus--------> directory   every status period (1 s): status, pose, battery, mission
+//   robot   --RegisterRobot------> directory   reply true, or false when the name is taken by another live agent
+//   station --RegisterStation----> directory   reply true / false; repeated every refresh period
+//   owner   --RegisterOwner------> directory   reply true / false; repeated every refresh period
+//   robot   --AgentStatus--------> directory   every status period (1 s): status, pose, battery, mission,
+//                                               and its entry, so that a restarted directory learns it again
 //   owner   --FindRobots---------> directory   reply RobotEntries: alive and not in failure, by category
 //   robot   --FindStations-------> directory   reply StationEntries
+//   robot   --FindOwner----------> directory   reply the owner of that name (empty when unknown): where a
+//                                               robot reports an outcome once its owner has restarted
 //   anyone  --DirectorySnapshot--> directory   reply the latest status of every robot (dashboard, reports)
 //   supervisor --LastStatus-------> directory   reply the last status of a robot, also of one that went down
 //                                               (empty when never seen): a restarted agent resumes from it
 // The directory monitors everything registered and drops what goes down.
+// What it knows is soft state, refreshed by statuses and re-registrations:
+// a restarted directory is whole again within a refresh period.
 // Requesters bound every request with a timeout.
 
 #include "protocols/charging.hpp"
+#include "protocols/intake.hpp"
 #include "protocols/robot.hpp"
 
 namespace hemuro::proto {
@@ -31,12 +38,21 @@ struct StationEntry {
   ChargingStation station;
 };
 
+struct OwnerEntry {
+  std::string name;
+  MissionOwner owner;
+};
+
 struct RegisterRobot {
   RobotEntry entry;
 };
 
 struct RegisterStation {
   StationEntry entry;
+};
+
+struct RegisterOwner {
+  OwnerEntry entry;
 };
 
 struct AgentStatus {
@@ -47,6 +63,7 @@ struct AgentStatus {
   double battery = 0.0;     // [%]
   std::string mission;      // "" when none
   double time = 0.0;        // [s] simulated, when the robot reported it
+  RobotEntry entry;         // who reports: registers it again after a restart of the directory
 };
 
 struct FindRobots {
@@ -61,8 +78,13 @@ struct LastStatus {
   std::string name;
 };
 
+struct FindOwner {
+  std::string name;
+};
+
 using Directory = caf::typed_actor<
   caf::replies_to<RegisterRobot>::with<bool>, caf::replies_to<RegisterStation>::with<bool>,
+  caf::replies_to<RegisterOwner>::with<bool>, caf::replies_to<FindOwner>::with<std::vector<OwnerEntry>>,
   caf::reacts_to<AgentStatus>, caf::replies_to<FindRobots>::with<std::vector<RobotEntry>>,
   caf::replies_to<FindStations>::with<std::vector<StationEntry>>,
   caf::replies_to<DirectorySnapshot>::with<std::vector<AgentStatus>>,
@@ -77,6 +99,18 @@ typename Inspector::result_type inspect(Inspector& f, StationEntry& x) {
   return f(caf::meta::type_name("StationEntry"), x.name, x.position, x.station);
 }
 template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, OwnerEntry& x) {
+  return f(caf::meta::type_name("OwnerEntry"), x.name, x.owner);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, RegisterOwner& x) {
+  return f(caf::meta::type_name("RegisterOwner"), x.entry);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, FindOwner& x) {
+  return f(caf::meta::type_name("FindOwner"), x.name);
+}
+template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, RegisterRobot& x) {
   return f(caf::meta::type_name("RegisterRobot"), x.entry);
 }
@@ -86,7 +120,8 @@ typename Inspector::result_type inspect(Inspector& f, RegisterStation& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AgentStatus& x) {
-  return f(caf::meta::type_name("AgentStatus"), x.name, x.status, x.position, x.yaw, x.battery, x.mission, x.time);
+  return f(caf::meta::type_name("AgentStatus"), x.name, x.status, x.position, x.yaw, x.battery, x.mission, x.time,
+           x.entry);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, FindRobots& x) {

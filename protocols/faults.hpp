@@ -1,11 +1,19 @@
 #pragma once
-// Fault injection: makes an agent's module (or the agent itself) crash, as a
-// real fault would, so that supervision can be exercised on purpose.
+// Fault injection: faults as real ones would happen, on purpose and
+// deterministically under the run's seed, so that supervision and the
+// protocols' recovery can be exercised (runtime/faults.hpp reads schedules).
 //
-//   tester --InjectFault(target)--> robot agent --InjectFault--> module (which throws)
-//     target "executor" | "bidder" | "battery" | "reporter": that module crashes; the agent
-//       restarts it (a running mission is reported to its owner as Failure(failure) and re-auctioned)
-//     target "agent": the agent itself crashes; the fleet supervisor restarts it
+//   injector --InjectFault(target, crash | kill | mute)--> scenario supervisor
+//       routed down the supervision tree by name to the target, which then
+//       crash:  throws, as a bug would (its supervisor sees an abnormal exit and restarts it)
+//       kill:   is killed outright (exit reason kill: nothing of its mailbox is processed)
+//       mute:   a robot agent that stops answering anyone for `duration` seconds (0: for good)
+//   injector --StallRobot, DrainBattery--> world     (protocols/world.hpp): a stuck body, a sudden loss
+// Targets are the names of the history: "Thor" (its agent), "Thor/executor" | "/bidder" |
+// "/battery" | "/reporter" (its modules), "CStation1" (a station), "CStation1/Spot1" (a spot),
+// "CStation1/owner" (a mission owner), "directory", "logger".
+// Messages between agents can also be dropped, delayed, duplicated and reordered
+// (actors/actor_base.hpp, `tell`), by the run's seeded link faults.
 
 #include "protocols/types.hpp"
 
@@ -14,8 +22,14 @@
 
 namespace hemuro::proto {
 
+enum class FaultKind : std::uint8_t { crash, kill, mute };
+
+std::string_view to_string(FaultKind kind);
+
 struct InjectFault {
-  std::string target;   // executor | bidder | battery | reporter | agent
+  std::string target;   // see above
+  FaultKind kind = FaultKind::crash;
+  double duration = 0.0; // [s] mute only; 0: for good
   std::string reason;   // what the crash says
 };
 
@@ -23,7 +37,7 @@ using FaultTarget = caf::typed_actor<caf::reacts_to<InjectFault>>;
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, InjectFault& x) {
-  return f(caf::meta::type_name("InjectFault"), x.target, x.reason);
+  return f(caf::meta::type_name("InjectFault"), x.target, x.kind, x.duration, x.reason);
 }
 
 } // namespace hemuro::proto

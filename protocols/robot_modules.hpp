@@ -5,7 +5,7 @@
 //   agent    --EstimateOffer(offer, snapshot)--> bidder     reply BidEstimate (bounded request)
 //   agent    --ExecuteMission------------------> executor
 //   executor --ExecutionProgress---------------> agent      at each step: remaining energy estimate
-//   executor --ConsumeEnergy-------------------> agent ---> battery   fixed cost of a step
+//   executor --DrainBattery--------------------> world      fixed cost of a step (protocols/world.hpp)
 //   executor --ExecutionEnded------------------> agent      ok, or failure with a reason
 //   agent    --AbortExecution------------------> executor   stops motion; ExecutionEnded follows
 //   agent    --ChargingDone--------------------> executor   the spot reported the end of charging
@@ -96,11 +96,6 @@ struct ChargingDone {
   std::string reason;
 };
 
-struct ConsumeEnergy {
-  double amount = 0.0;         // [battery %]
-  std::string what;            // the step, for the log
-};
-
 struct MissionEnergy {
   double remaining = 0.0;      // [battery %]
 };
@@ -138,14 +133,14 @@ using ExecutorModule = caf::typed_actor<caf::reacts_to<ExecuteMission>, caf::rea
                                         caf::reacts_to<ChargingDone>>::extend_with<FaultTarget>;
 
 using BatteryModule =
-  caf::typed_actor<caf::reacts_to<MotionUpdate>, caf::reacts_to<ConsumeEnergy>, caf::reacts_to<MissionEnergy>,
+  caf::typed_actor<caf::reacts_to<MotionUpdate>, caf::reacts_to<MissionEnergy>,
                    caf::reacts_to<Docked>, caf::reacts_to<CancelCharge>>::extend_with<ChargingClient, FaultTarget>;
 
 using StatusReporterModule = caf::typed_actor<caf::reacts_to<RobotSnapshot>>::extend_with<FaultTarget>;
 
 // The agent as its modules see it.
 using ModuleHost =
-  caf::typed_actor<caf::reacts_to<ExecutionProgress>, caf::reacts_to<ExecutionEnded>, caf::reacts_to<ConsumeEnergy>,
+  caf::typed_actor<caf::reacts_to<ExecutionProgress>, caf::reacts_to<ExecutionEnded>,
                    caf::reacts_to<BatteryLevel>, caf::reacts_to<ChargeNeeded>, caf::reacts_to<ChargeFinished>>;
 
 template <class Inspector>
@@ -181,10 +176,6 @@ typename Inspector::result_type inspect(Inspector& f, AbortExecution& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ChargingDone& x) {
   return f(caf::meta::type_name("ChargingDone"), x.request, x.full, x.reason);
-}
-template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, ConsumeEnergy& x) {
-  return f(caf::meta::type_name("ConsumeEnergy"), x.amount, x.what);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, MissionEnergy& x) {

@@ -1,22 +1,8 @@
 #include "protocols/types.hpp"
 
-namespace hemuro::proto {
+#include "protocols/faults.hpp"
 
-std::string_view to_string(FailureReason r) {
-  switch (r) {
-    case FailureReason::low_battery: return "low_battery";
-    case FailureReason::timeout: return "timeout";
-    case FailureReason::failure: return "failure";
-    case FailureReason::unreachable: return "unreachable";
-    case FailureReason::stuck: return "stuck";
-    case FailureReason::preempted: return "preempted";
-    case FailureReason::cancelled: return "cancelled";
-    case FailureReason::executor_lost: return "executor_lost";
-    case FailureReason::battery_depleted: return "battery_depleted";
-    case FailureReason::owner_timeout: return "owner_timeout";
-  }
-  return "?";
-}
+namespace hemuro::proto {
 
 std::string_view to_string(RobotStatus s) {
   switch (s) {
@@ -25,6 +11,15 @@ std::string_view to_string(RobotStatus s) {
     case RobotStatus::executing: return "executing";
     case RobotStatus::charging: return "charging";
     case RobotStatus::failure: return "failure";
+  }
+  return "?";
+}
+
+std::string_view to_string(FaultKind k) {
+  switch (k) {
+    case FaultKind::crash: return "crash";
+    case FaultKind::kill: return "kill";
+    case FaultKind::mute: return "mute";
   }
   return "?";
 }

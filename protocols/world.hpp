@@ -8,6 +8,12 @@
 //   module   --PlanLegs(robot, legs)-------> world    reply LegPlans: planned path lengths
 //   executor --MoveCommand-----------------> world    reply MotionDone when the motion ends (ok | failure)
 //   executor --StopMotion------------------> world    the pending MoveCommand ends with "stopped"
+//   executor --DrainBattery----------------> world    a step's fixed cost (and fault injection: a sudden loss)
+//   spot     --ChargeBattery---------------> world    reply BatteryReading: energy delivered at a charging spot
+//   faults   --StallRobot------------------> world    the robot's body cannot move for a while
+// The world holds each robot's battery, as it holds its pose: the physical
+// truth that a restarted agent reads back (AttachAck), and that drains by the
+// robot model's battery spec while the robot moves.
 // The requester bounds every request with a timeout (a MoveCommand's own
 // timeout plus a margin), so a lost world never blocks a robot forever.
 
@@ -34,6 +40,7 @@ struct MotionUpdate {
   double airborne_time = 0.0; // [s] spent airborne since spawn
   double driving_distance = 0.0; // [m] driven on the ground since spawn
   double driving_time = 0.0;  // [s] spent moving on the ground since spawn
+  double battery = 100.0;  // [%]
   double time = 0.0;       // [s] simulated
 };
 
@@ -92,14 +99,38 @@ struct StopMotion {
   std::string robot_name;
 };
 
+struct DrainBattery {
+  std::string robot_name;
+  double amount = 0.0;        // [battery %]
+  std::string what;           // the step or fault, for the log
+};
+
+struct ChargeBattery {
+  std::string robot_name;
+  double amount = 0.0;        // [battery %] offered
+};
+
+struct BatteryReading {
+  std::string robot_name;
+  double level = 0.0;         // [%] after the charge
+  double added = 0.0;         // [%] what fitted
+};
+
+struct StallRobot {
+  std::string robot_name;
+  double duration = 0.0;      // [s]
+};
+
 using WorldService =
   caf::typed_actor<caf::replies_to<Attach>::with<AttachAck>, caf::replies_to<PlanLegs>::with<LegPlans>,
-                   caf::replies_to<MoveCommand>::with<MotionDone>, caf::reacts_to<StopMotion>>;
+                   caf::replies_to<MoveCommand>::with<MotionDone>, caf::reacts_to<StopMotion>,
+                   caf::reacts_to<DrainBattery>, caf::replies_to<ChargeBattery>::with<BatteryReading>,
+                   caf::reacts_to<StallRobot>>;
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, MotionUpdate& x) {
   return f(caf::meta::type_name("MotionUpdate"), x.robot_name, x.position, x.yaw, x.airborne, x.odometer,
-           x.airborne_time, x.driving_distance, x.driving_time, x.time);
+           x.airborne_time, x.driving_distance, x.driving_time, x.battery, x.time);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Attach& x) {
@@ -136,6 +167,22 @@ typename Inspector::result_type inspect(Inspector& f, MotionDone& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, StopMotion& x) {
   return f(caf::meta::type_name("StopMotion"), x.robot_name);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, DrainBattery& x) {
+  return f(caf::meta::type_name("DrainBattery"), x.robot_name, x.amount, x.what);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, ChargeBattery& x) {
+  return f(caf::meta::type_name("ChargeBattery"), x.robot_name, x.amount);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, BatteryReading& x) {
+  return f(caf::meta::type_name("BatteryReading"), x.robot_name, x.level, x.added);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, StallRobot& x) {
+  return f(caf::meta::type_name("StallRobot"), x.robot_name, x.duration);
 }
 
 } // namespace hemuro::proto

@@ -2,5 +2,5 @@
 # simulated or real time, writes the outputs.
 hemuro_layer(hemuro_runtime
   SOURCES fleet_setup.cpp outputs.cpp parallel.cpp prepared_run.cpp run.cpp
-  DEPENDS hemuro_actors hemuro_config hemuro_physics hemuro_protocols CAF::core nlohmann_json::nlohmann_json
+  DEPENDS hemuro_actors hemuro_config hemuro_history hemuro_physics hemuro_protocols hemuro_storage CAF::core nlohmann_json::nlohmann_json
           spdlog::spdlog)

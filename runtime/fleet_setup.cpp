@@ -8,8 +8,8 @@ namespace hemuro::runtime {
 
 namespace {
 
-proto::MissionOffer offer_of(const config::MissionSpec& m) {
-  proto::MissionOffer o;
+planning::MissionOffer offer_of(const config::MissionSpec& m) {
+  planning::MissionOffer o;
   o.mission = m.id;
   o.task = m.task;
   for (const auto& g : m.goals) o.goals.push_back({g.name, g.value});
@@ -19,11 +19,19 @@ proto::MissionOffer offer_of(const config::MissionSpec& m) {
   return o;
 }
 
+planning::MissionSpec spec_of(const config::MissionSpec& m, double expires_after) {
+  double expires = m.expires_at;
+  if (expires <= 0 && expires_after > 0) expires = m.offer_at + expires_after;
+  return planning::MissionSpec{offer_of(m), m.offer_at, m.assign, m.emergency, expires};
+}
+
+actors::Intensity intensity(const config::SupervisionParams::Intensity& i) { return {i.restarts, i.period}; }
+
 } // namespace
 
-actors::FleetConfig make_fleet_config(const PreparedRun& run) {
+actors::ScenarioTree make_scenario_tree(const PreparedRun& run) {
   const config::Scenario& s = run.scenario;
-  actors::FleetConfig fleet;
+  actors::ScenarioTree fleet;
   for (const auto& st : s.stations) {
     actors::StationConfig c;
     c.name = st.name;
@@ -65,12 +73,21 @@ actors::FleetConfig make_fleet_config(const PreparedRun& run) {
     auto& o = owners[m.owner];
     o.name = m.owner;
     o.allocator = allocator;
-    o.auction = actors::AuctionSettings{s.auction.bid_window, s.auction.award_window, s.auction.reoffer_interval,
-                                        s.auction.max_reallocations, s.auction.watchdog_grace};
-    o.missions.push_back(actors::OwnedMission{offer_of(m), m.offer_at, m.assign, m.emergency, m.expires_at});
+    o.auction = planning::BookSettings{s.auction.bid_window, s.auction.award_window, s.auction.reoffer_interval,
+                                       s.auction.max_reallocations, s.auction.watchdog_grace};
+    o.missions.push_back(spec_of(m, s.auction.expires_after));
   }
   for (auto& [name, o] : owners) fleet.owners.push_back(std::move(o));
+  const auto& sv = s.supervision;
+  fleet.supervision = {intensity(sv.scenario), intensity(sv.services), intensity(sv.stations),
+                       intensity(sv.fleet),    intensity(sv.owners),   sv.restart_delay};
   return fleet;
+}
+
+std::vector<actors::RobotBattery> robot_batteries(const PreparedRun& run) {
+  std::vector<actors::RobotBattery> out;
+  for (const auto& r : run.scenario.robots) out.push_back({run.models.at(r.model), r.battery});
+  return out;
 }
 
 std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run) {

@@ -1,16 +1,21 @@
 #pragma once
 // Scenario -> actor configurations: the stations, robot agents and mission
-// owners that the fleet supervisor spawns.
+// owners of the supervision tree, and the physics world they move in.
 
-#include "actors/fleet_supervisor.hpp"
+#include "actors/scenario_tree.hpp"
+#include "actors/world_actor.hpp"
 #include "physics/world.hpp"
 #include "runtime/prepared_run.hpp"
 
 namespace hemuro::runtime {
 
-actors::FleetConfig make_fleet_config(const PreparedRun& run);
+// The tree's agents and its restart intensities (the services' fronts and sinks are the run's to add).
+actors::ScenarioTree make_scenario_tree(const PreparedRun& run);
 
 // The physics world of a run, its robots at their start poses.
 std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run);
+
+// Every robot's battery as the world holds it, at its start level, in the world's robot order.
+std::vector<actors::RobotBattery> robot_batteries(const PreparedRun& run);
 
 } // namespace hemuro::runtime

@@ -53,7 +53,7 @@ std::shared_ptr<spdlog::logger> open_event_log(const std::filesystem::path& file
   return logger;
 }
 
-void write_missions_csv(const std::filesystem::path& file, const std::vector<actors::MissionRow>& missions) {
+void write_missions_csv(const std::filesystem::path& file, const std::vector<history::MissionRow>& missions) {
   auto out = open_out(file);
   out << "mission,task,owner,executor,offered_s,allocated_s,started_s,finished_s,deadline_s,estimated_s,actual_s,"
          "status,auctions,reallocations,reallocation_reasons\n";
@@ -81,6 +81,7 @@ std::string summary_json(const RunSummary& s) {
   j["missions_offered"] = s.missions_offered;
   j["missions_completed"] = s.missions_completed;
   j["missions_failed"] = s.missions_failed;
+  j["missions_cancelled"] = s.missions_cancelled;
   j["missions_lost"] = s.missions_lost;
   j["missions_unfinished"] = s.missions_unfinished;
   nlohmann::ordered_json realloc;
@@ -104,7 +105,22 @@ std::string summary_json(const RunSummary& s) {
     robots[name] = {{"missions_completed", r.missions_completed}, {"distance_m", r.distance_m}, {"airborne_s", r.airborne_s},
                     {"battery_end", r.battery_end}, {"status_end", r.status_end}};
   j["robots"] = robots;
-  return j.dump(2) + "\n";
+  j["faults_injected"] = s.faults_injected;
+  j["link_faults"] = s.link_faults;
+  j["restarts"] = s.restarts;
+  j["service_messages_lost"] = s.service_messages_lost;
+  nlohmann::ordered_json verdict;
+  verdict["ok"] = s.verdict.ok();
+  verdict["invariants"] = history::invariant_names();
+  verdict["missions_checked"] = s.verdict.missions;
+  verdict["events_checked"] = s.verdict.events;
+  nlohmann::ordered_json violations = nlohmann::ordered_json::array();
+  for (const auto& v : s.verdict.violations)
+    violations.push_back({{"invariant", v.invariant}, {"time_s", v.time}, {"detail", v.detail}});
+  verdict["violations"] = violations;
+  j["verdict"] = verdict;
+  // A name that is not UTF-8 is replaced, never thrown at the end of a run.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 void write_summary_json(const std::filesystem::path& file, const RunSummary& summary) {

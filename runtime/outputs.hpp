@@ -1,7 +1,7 @@
 #pragma once
 // The files a run writes into its output folder.
 
-#include "actors/run_record.hpp"
+#include "history/missions.hpp"
 #include "runtime/run_summary.hpp"
 
 #include <filesystem>
@@ -20,7 +20,7 @@ namespace hemuro::runtime {
 std::shared_ptr<spdlog::logger> open_event_log(const std::filesystem::path& file);
 
 // missions.csv: one row per mission.
-void write_missions_csv(const std::filesystem::path& file, const std::vector<actors::MissionRow>& missions);
+void write_missions_csv(const std::filesystem::path& file, const std::vector<history::MissionRow>& missions);
 
 // summary.json.
 void write_summary_json(const std::filesystem::path& file, const RunSummary& summary);

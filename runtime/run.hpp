@@ -1,6 +1,7 @@
 #pragma once
 // Runs a prepared scenario: builds the actor system, spawns the services and
-// the fleet, drives simulated time and collects the outcome.
+// the supervision tree, injects the faults of its schedule, drives simulated
+// time, and collects the outcome from the run's history.
 //
 // Virtual time (the default): CAF's testing scheduler on one thread; the
 // clock jumps from one timer to the next, so a run is as fast as the CPU
@@ -9,8 +10,15 @@
 // `realtime` simulated seconds per wall second; the same actors, the same
 // protocol, no replay guarantee (this is what distributed runs and a live
 // dashboard use).
+//
+// Outputs (when out_dir is set): events.log, missions.csv, summary.json (with
+// the invariant checker's verdict), history.jsonl, and journal/ (the durable
+// actors' journals, fresh for every run).
 
-#include "actors/run_record.hpp"
+#include "actors/environment.hpp"
+#include "config/fault_schedule.hpp"
+#include "history/invariants.hpp"
+#include "history/missions.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run_summary.hpp"
 
@@ -35,17 +43,26 @@ struct Progress {
 
 struct RunOptions {
   std::optional<std::uint64_t> seed;            // overrides the scenario's seed
-  std::filesystem::path out_dir;                // events.log, missions.csv, summary.json; empty: no files
+  std::filesystem::path out_dir;                // the outputs; empty: no files
   double realtime = 0.0;                        // 0: virtual time; F > 0: F simulated seconds per wall second
   std::shared_ptr<spdlog::logger> terminal;     // `[Agent] text` lines; null: none
   std::function<void(const Progress&)> on_progress; // called now and then from the driving thread
+  config::FaultSchedule faults;                 // added to the scenario's (link faults: these win when set)
+  bool journal_sync = true;                     // wait for the disk at the journals' sync points
+  bool trace_samples = true;                    // robot positions and batteries in the history
+  actors::Sabotage sabotage;                    // tests only: deliberate bugs
 };
 
 struct RunResult {
   RunSummary summary;
-  std::vector<actors::MissionRow> missions;     // by mission id
+  std::vector<history::MissionRow> missions;    // by mission id
+  history::History history;
+  config::FaultSchedule faults;                 // what was injected (the scenario's and the options')
 };
 
 RunResult run_scenario(const PreparedRun& run, const RunOptions& options);
+
+// The invariant checker's bounds for a scenario's protocol timings.
+history::Bounds check_bounds(const config::Scenario& scenario, double link_delay = 0.0);
 
 } // namespace hemuro::runtime

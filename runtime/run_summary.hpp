@@ -1,9 +1,12 @@
 #pragma once
 // The figures of one run, as written to summary.json.
 
+#include "history/invariants.hpp"
+
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace hemuro::runtime {
 
@@ -11,8 +14,8 @@ struct RobotFigures {
   std::size_t missions_completed = 0;
   double distance_m = 0.0;        // driven or flown
   double airborne_s = 0.0;
-  double battery_end = -1.0;      // [%] last level the directory heard of; -1 when unknown
-  std::string status_end;         // last status the directory heard of
+  double battery_end = -1.0;      // [%] as the world holds it at the end; -1 when unknown
+  std::string status_end;         // last status the directory heard of ("down" when it is not up)
 };
 
 struct RunSummary {
@@ -21,14 +24,15 @@ struct RunSummary {
   std::string allocator;
   std::string backend;
   double realtime_requested = 0.0;  // 0: virtual time
-  std::string end_reason;           // all_missions_done | max_time | stalled
+  std::string end_reason;           // all_missions_done | max_time | stalled | supervision_gave_up
 
   std::size_t missions_declared = 0;
   std::size_t missions_offered = 0;
   std::size_t missions_completed = 0;
   std::size_t missions_failed = 0;
-  std::size_t missions_lost = 0;        // never finished and no owner holds them any more
-  std::size_t missions_unfinished = 0;  // still held by a live owner when the run stopped
+  std::size_t missions_cancelled = 0;
+  std::size_t missions_lost = 0;        // never ended and no owner held them when the run stopped
+  std::size_t missions_unfinished = 0;  // still held, open, by a live owner when the run stopped
   std::uint64_t reallocations = 0;
   std::map<std::string, std::uint64_t> reallocations_by_reason;
 
@@ -38,16 +42,23 @@ struct RunSummary {
   std::uint64_t charging_aborted = 0;
   std::uint64_t charging_no_offer = 0;
 
-  double makespan_s = 0.0;        // simulated: when the last mission completed or failed
+  double makespan_s = 0.0;        // simulated: when the last mission ended
   double sim_end_s = 0.0;         // simulated: when the run stopped
   double wall_s = 0.0;
   double realtime_factor = 0.0;   // sim_end_s / wall_s
 
-  std::uint64_t messages = 0;     // between actors (an actor's own timers are not counted)
+  std::uint64_t messages = 0;     // between actors (an actor's own timers and traces are not counted)
   std::map<std::string, std::uint64_t> messages_by_receiver;
   std::uint64_t collisions_robot_world = 0;
   std::uint64_t collisions_robot_robot = 0;
   std::map<std::string, RobotFigures> robots;
+
+  // Faults and recovery.
+  std::map<std::string, std::uint64_t> faults_injected;   // by kind: crash, kill, mute, stall, drain
+  std::map<std::string, std::uint64_t> link_faults;       // dropped, delayed, duplicated, reordered messages
+  std::uint64_t restarts = 0;                             // actors restarted by their supervisors
+  std::uint64_t service_messages_lost = 0;                // sent to a service while it was down
+  history::Verdict verdict;                               // the invariant checker's
 };
 
 } // namespace hemuro::runtime

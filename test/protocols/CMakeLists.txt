@@ -1,1 +1,1 @@
-hemuro_test(protocols_test SOURCES serialization_test.cpp LIBS hemuro)
+hemuro_test(protocols_test SOURCES interfaces_test.cpp LIBS hemuro)

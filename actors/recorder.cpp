@@ -1,0 +1,48 @@
+#include "actors/recorder.hpp"
+
+#include <set>
+
+namespace hemuro::actors {
+
+namespace {
+
+bool is_end(history::Kind k) {
+  return k == history::Kind::mission_completed || k == history::Kind::mission_failed ||
+         k == history::Kind::mission_cancelled;
+}
+
+class RecorderActor : public ActorBase<proto::Recorder> {
+public:
+  RecorderActor(caf::actor_config& cfg, Environment env, std::shared_ptr<RunProgress> progress)
+    : ActorBase(cfg, std::move(env), ActorKind::recorder, "Recorder"), progress_(std::move(progress)) {}
+
+  behavior_type make_behavior() override {
+    return {
+      [this](proto::Trace& t) {
+        const auto& e = t.event;
+        if (e.kind == history::Kind::mission_submitted && booked_.insert(e.mission).second)
+          progress_->booked.store(booked_.size(), std::memory_order_release);
+        if (is_end(e.kind) && ended_.insert(e.mission).second)
+          progress_->ended.store(ended_.size(), std::memory_order_release);
+        progress_->sim_time.store(e.time, std::memory_order_relaxed);
+        if (e.kind == history::Kind::actor_down && e.name == "scenario") progress_->gave_up.store(true);
+        history_.push_back(std::move(t.event));
+      },
+      [this](const proto::GetHistory&) { return history_; },
+    };
+  }
+
+private:
+  std::shared_ptr<RunProgress> progress_;
+  history::History history_;
+  std::set<std::string> booked_;
+  std::set<std::string> ended_;
+};
+
+} // namespace
+
+proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress) {
+  return spawn_counted<RecorderActor>(sys, std::move(env), std::move(progress));
+}
+
+} // namespace hemuro::actors

@@ -1,0 +1,26 @@
+#pragma once
+// Recorder: the run's history (protocols/trace.hpp), kept with the run's driver.
+//   receives: Trace from every actor; GetHistory
+//   replies:  the history so far, in the order it arrived
+//   owns:     the history; publishes the run's progress (missions booked and ended) to the driver,
+//             the one place where the actors' world meets the thread that drives the run
+//   supervised by: the runtime; outside the fault model (instrumentation, like a test harness's log)
+
+#include "actors/actor_base.hpp"
+
+#include <atomic>
+#include <memory>
+
+namespace hemuro::actors {
+
+// Read by the driving thread while the run goes on.
+struct RunProgress {
+  std::atomic<std::size_t> booked{0};  // missions submitted to an owner
+  std::atomic<std::size_t> ended{0};   // missions completed, failed or cancelled (each counted once)
+  std::atomic<double> sim_time{0.0};   // [s] of the latest event
+  std::atomic<bool> gave_up{false};    // the scenario supervisor gave up: the run cannot go on
+};
+
+proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress);
+
+} // namespace hemuro::actors

@@ -1,0 +1,78 @@
+#include "actors/scenario_tree.hpp"
+
+#include "actors/directory.hpp"
+#include "actors/service_front.hpp"
+
+#include <caf/send.hpp>
+
+namespace hemuro::actors {
+
+namespace {
+
+SupervisorSpec spec(std::string name, const Intensity& intensity, double delay) {
+  SupervisorSpec s;
+  s.name = std::move(name);
+  s.intensity = intensity.restarts;
+  s.period = intensity.period;
+  s.restart_delay = delay;
+  return s;
+}
+
+ChildSpec supervisor_child(Environment env, SupervisorSpec s) {
+  const std::string name = s.name;
+  return {name, Restart::permanent, true, [env, s](caf::actor_system& sys, std::uint32_t) {
+            return caf::actor_cast<caf::actor>(spawn_supervisor(sys, env, s));
+          }};
+}
+
+} // namespace
+
+Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, ScenarioTree tree) {
+  const double delay = tree.supervision.restart_delay;
+
+  SupervisorSpec services = spec("services", tree.supervision.services, delay);
+  services.children.push_back({"directory", Restart::permanent, false,
+                               [env, front = tree.directory_front](caf::actor_system& s, std::uint32_t) {
+                                 auto h = caf::actor_cast<caf::actor>(spawn_directory(s, env));
+                                 caf::anon_send(front, backend_atom::value, h);
+                                 return h;
+                               }});
+  services.children.push_back({"logger", Restart::permanent, false,
+                               [env, front = tree.logger_front, sinks = tree.sinks](caf::actor_system& s,
+                                                                                    std::uint32_t incarnation) {
+                                 auto h = caf::actor_cast<caf::actor>(spawn_logger(s, env, sinks));
+                                 caf::anon_send(front, backend_atom::value, h);
+                                 if (incarnation > 0)
+                                   caf::anon_send(caf::actor_cast<proto::Logger>(h),
+                                                  proto::LogLine{"Logger", "Restarted; lines sent while it was down are lost"});
+                                 return h;
+                               }});
+
+  SupervisorSpec stations = spec("stations", tree.supervision.stations, delay);
+  for (const auto& st : tree.stations)
+    stations.children.push_back({st.name, Restart::permanent, false, [env, st](caf::actor_system& s, std::uint32_t) {
+                                   return caf::actor_cast<caf::actor>(spawn_charging_station(s, env, st));
+                                 }});
+
+  SupervisorSpec fleet = spec("fleet", tree.supervision.fleet, delay);
+  for (const auto& r : tree.robots)
+    fleet.children.push_back({r.robot.name, Restart::permanent, false, [env, r](caf::actor_system& s, std::uint32_t) {
+                                return caf::actor_cast<caf::actor>(spawn_robot_agent(s, env, r));
+                              }});
+
+  SupervisorSpec owners = spec("owners", tree.supervision.owners, delay);
+  for (const auto& o : tree.owners)
+    owners.children.push_back({owner_actor_name(o.name), Restart::permanent, false,
+                               [env, o](caf::actor_system& s, std::uint32_t) {
+                                 return caf::actor_cast<caf::actor>(spawn_mission_owner(s, env, o));
+                               }});
+
+  SupervisorSpec root = spec("scenario", tree.supervision.scenario, delay);
+  root.children.push_back(supervisor_child(env, services));
+  root.children.push_back(supervisor_child(env, stations));
+  root.children.push_back(supervisor_child(env, fleet));
+  root.children.push_back(supervisor_child(env, owners));
+  return spawn_supervisor(sys, env, root);
+}
+
+} // namespace hemuro::actors

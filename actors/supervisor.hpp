@@ -1,0 +1,51 @@
+#pragma once
+// Supervisor (Erlang/OTP's, on CAF links): starts its children, restarts them
+// when they end abnormally, and gives up when they crash too often.
+//   receives: exit messages of its children (linked, trapped); InjectFault, routed by name to the
+//             child it names, or down to the child supervisors; its restart timer
+//   sends:    InjectFault or a kill to the child a fault targets; traces of downs and restarts
+//   strategy: one_for_one restarts the child that ended; all_for_one ends the others too and
+//             restarts all of them (for children that share state)
+//   intensity: more than `intensity` restarts within `period` seconds and the supervisor ends itself
+//             abnormally, so that its own supervisor decides (OTP's default is 1 restart in 5 s; a
+//             robot's bad day lasts longer, so ours are scenario-sized)
+//   ends:     every child, when it is told to end (they are linked)
+
+#include "actors/actor_base.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hemuro::actors {
+
+enum class Strategy : std::uint8_t { one_for_one, all_for_one };
+
+// permanent: restarted after any exit but a shutdown; temporary: never restarted.
+enum class Restart : std::uint8_t { permanent, temporary };
+
+struct ChildSpec {
+  std::string name;                       // as the history names it: "Thor", "CStation1/owner", "directory"
+  Restart restart = Restart::permanent;
+  bool supervisor = false;                // faults are routed through it to its own children
+  // Spawns the child; `incarnation` counts its starts (0 = first). It is linked by the supervisor.
+  std::function<caf::actor(caf::actor_system& sys, std::uint32_t incarnation)> start;
+};
+
+struct SupervisorSpec {
+  std::string name;                       // e.g. "fleet"
+  Strategy strategy = Strategy::one_for_one;
+  int intensity = 3;                      // restarts allowed ...
+  double period = 60.0;                   // ... within this many seconds
+  double restart_delay = 1.0;             // [s] before a child is started again
+  std::vector<ChildSpec> children;
+};
+
+using Supervisor = caf::typed_actor<caf::reacts_to<proto::InjectFault>>;
+
+Supervisor spawn_supervisor(caf::actor_system& sys, Environment env, SupervisorSpec spec);
+
+// The exit reason of a supervisor that gave up.
+inline constexpr std::string_view gave_up = "supervisor gave up";
+
+} // namespace hemuro::actors

@@ -1,0 +1,309 @@
+#include "history/invariants.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace hemuro::history {
+
+namespace {
+
+constexpr double never = std::numeric_limits<double>::infinity();
+constexpr double epsilon = 1e-6;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+bool is_end(Kind k) { return k == Kind::mission_completed || k == Kind::mission_failed || k == Kind::mission_cancelled; }
+
+// One robot's run of one job, from execution_began to execution_ended (or its agent going down).
+struct Execution {
+  std::string robot;
+  std::string mission;
+  std::uint32_t auction = 0;
+  std::string owner;          // "" for the robot's own charging sequence
+  double begin = 0.0;
+  double end = never;
+  bool ok = false;
+  bool ended_by_down = false;
+};
+
+class Checker {
+public:
+  Checker(const History& h, const Bounds& b) : h_(h), b_(b) {
+    end_ = h.empty() ? 0.0 : h.back().time;
+    for (const auto& e : h) end_ = std::max(end_, e.time);
+  }
+
+  Verdict run() {
+    index();
+    mission_ends_once();
+    single_executor();
+    completed_by_live_robot();
+    spots_released();
+    steps_bounded();
+    battery_in_range();
+    terminated();
+    verdict_.events = h_.size();
+    verdict_.missions = submitted_.size();
+    return verdict_;
+  }
+
+private:
+  void fail(std::string_view invariant, double time, std::string detail) {
+    verdict_.violations.push_back({std::string{invariant}, time, std::move(detail)});
+  }
+
+  // A step that started at `t` with bound `bound` may still be running when the run stopped.
+  bool may_be_running(double t, double bound) const { return t + bound + b_.slack >= end_; }
+
+  void index() {
+    for (const auto& e : h_) {
+      switch (e.kind) {
+        case Kind::mission_submitted: submitted_.emplace(e.mission, e); break;
+        case Kind::mission_open: open_.insert(e.mission); break;
+        case Kind::run_ended: ended_ = &e; break;
+        case Kind::execution_began: executions_.push_back({e.robot, e.mission, e.auction, e.owner, e.time}); break;
+        case Kind::execution_ended:
+          for (auto it = executions_.rbegin(); it != executions_.rend(); ++it)
+            if (it->robot == e.robot && it->mission == e.mission && it->auction == e.auction && it->end == never) {
+              it->end = e.time;
+              it->ok = e.ok;
+              break;
+            }
+          break;
+        case Kind::actor_down:
+          down_.push_back(e);
+          for (auto& x : executions_)
+            if (x.robot == e.name && x.end == never) {
+              x.end = e.time;
+              x.ended_by_down = true;
+            }
+          break;
+        case Kind::actor_restarted: restarted_.push_back(e); break;
+        default: break;
+      }
+      if (!e.mission.empty() && e.kind != Kind::execution_began && e.kind != Kind::execution_ended &&
+          e.kind != Kind::execution_step && e.kind != Kind::robot_status)
+        lifecycle_[e.mission].push_back(&e);
+    }
+  }
+
+  void mission_ends_once() {
+    std::map<std::string, std::vector<const Event*>> ends;
+    for (const auto& e : h_)
+      if (is_end(e.kind)) ends[e.mission].push_back(&e);
+    for (const auto& [id, e] : submitted_) {
+      const auto& ended = ends[id];
+      if (ended.size() > 1) {
+        std::string kinds;
+        for (const auto* x : ended) kinds += (kinds.empty() ? "" : ", ") + std::string{to_string(x->kind)} + " at " + fmt(x->time);
+        fail("mission_ends_once", ended[1]->time, id + " ended " + std::to_string(ended.size()) + " times: " + kinds);
+      } else if (ended.empty() && !open_.count(id)) {
+        fail("mission_ends_once", end_, id + " never ended, and no owner held it when the run stopped");
+      }
+    }
+    for (const auto& [id, ended] : ends)
+      if (!submitted_.count(id)) fail("mission_ends_once", ended.front()->time, id + " ended without being booked");
+  }
+
+  void single_executor() {
+    std::map<std::pair<std::string, std::uint32_t>, int> runs;
+    std::map<std::string, std::vector<const Execution*>> by_mission;
+    for (const auto& x : executions_) {
+      if (x.owner.empty()) continue;
+      if (++runs[{x.mission, x.auction}] == 2)
+        fail("single_executor", x.begin,
+             x.mission + " auction " + std::to_string(x.auction) + " was executed twice (again by " + x.robot + ")");
+      by_mission[x.mission].push_back(&x);
+    }
+    for (const auto& [id, xs] : by_mission)
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        for (std::size_t j = i + 1; j < xs.size(); ++j) {
+          const auto& a = *xs[i];
+          const auto& b = *xs[j];
+          if (a.robot == b.robot) continue;
+          if (a.begin < b.end - epsilon && b.begin < a.end - epsilon)
+            fail("single_executor", std::max(a.begin, b.begin),
+                 id + " ran on " + a.robot + " (from " + fmt(a.begin) + ") and " + b.robot + " (from " + fmt(b.begin) +
+                   ") at once");
+        }
+  }
+
+  void completed_by_live_robot() {
+    for (const auto& e : h_) {
+      if (e.kind != Kind::mission_completed) continue;
+      const bool ran = std::any_of(executions_.begin(), executions_.end(), [&](const Execution& x) {
+        return x.robot == e.robot && x.mission == e.mission && x.auction == e.auction && x.ok && !x.ended_by_down &&
+               x.end <= e.time + epsilon;
+      });
+      if (!ran)
+        fail("completed_by_live_robot", e.time,
+             e.mission + " was booked completed by " + e.robot + ", which did not run auction " +
+               std::to_string(e.auction) + " to its end");
+    }
+  }
+
+  bool down_at_end(const std::string& robot) const {
+    double down = -1, up = -1;
+    for (const auto& e : down_)
+      if (e.name == robot) down = std::max(down, e.time);
+    for (const auto& e : restarted_)
+      if (e.name == robot) up = std::max(up, e.time);
+    return down >= 0 && down >= up;
+  }
+
+  void spots_released() {
+    struct Hold {
+      const Event* reserved = nullptr;
+      bool occupied = false;
+    };
+    std::map<std::string, Hold> held;  // by spot
+    for (const auto& e : h_) {
+      if (e.kind == Kind::spot_reserved) held[e.station] = Hold{&e, false};
+      else if (e.kind == Kind::spot_occupied && held.count(e.station)) held[e.station].occupied = true;
+      else if (e.kind == Kind::spot_released) held.erase(e.station);
+      else if (e.kind == Kind::actor_down && e.name.find('/') == std::string::npos) {
+        // A station that went down took its spots with it.
+        for (auto it = held.begin(); it != held.end();)
+          it = it->first.rfind(e.name + "/", 0) == 0 ? held.erase(it) : std::next(it);
+      }
+    }
+    for (const auto& [spot, hold] : held) {
+      const Event& r = *hold.reserved;
+      if (r.time + b_.slack >= end_) continue;  // reserved just before the stop: the robot is on its way
+      if (down_at_end(r.robot)) {
+        fail("spots_released", end_, spot + " is still held for " + r.robot + ", which is down");
+        continue;
+      }
+      const bool charging = std::any_of(executions_.begin(), executions_.end(), [&](const Execution& x) {
+        return x.robot == r.robot && x.mission == r.name && x.end == never;
+      });
+      if (!charging)
+        fail("spots_released", end_,
+             spot + " is still " + (hold.occupied ? "occupied" : "reserved") + " for " + r.robot + " (request " +
+               r.name + "), which is neither on its way there nor charging");
+      else if (!hold.occupied && r.value + b_.slack < end_)
+        fail("spots_released", end_, spot + ": the reservation for " + r.robot + " expired at " + fmt(r.value) +
+                                       " and was never released");
+    }
+  }
+
+  void steps_bounded() {
+    // The owner's bid and award windows.
+    std::map<std::string, const Event*> open_steps;
+    for (const auto& e : h_) {
+      if (e.kind == Kind::step_opened) open_steps[e.name] = &e;
+      else if (e.kind == Kind::step_closed) {
+        auto it = open_steps.find(e.name);
+        if (it == open_steps.end()) continue;
+        if (e.time > it->second->time + it->second->value + b_.slack)
+          fail("steps_bounded", e.time,
+               "step " + e.name + " (" + it->second->reason + ") lasted " + fmt(e.time - it->second->time) +
+                 " s, bound " + fmt(it->second->value) + " s");
+        open_steps.erase(it);
+      } else if ((e.kind == Kind::actor_down || e.kind == Kind::actor_restarted) && e.name.size() > 6 &&
+                 e.name.compare(e.name.size() - 6, 6, "/owner") == 0) {
+        const std::string owner = e.name.substr(0, e.name.size() - 6);
+        for (auto it = open_steps.begin(); it != open_steps.end();)
+          it = it->second->owner == owner ? open_steps.erase(it) : std::next(it);
+      }
+    }
+    for (const auto& [id, e] : open_steps)
+      if (!may_be_running(e->time, e->value))
+        fail("steps_bounded", e->time, "step " + id + " (" + e->reason + ") was never closed");
+
+    // An execution ends by the mission's relative deadline (the executor's own timer).
+    for (const auto& x : executions_) {
+      if (x.owner.empty()) continue;
+      auto s = submitted_.find(x.mission);
+      if (s == submitted_.end()) continue;
+      const double bound = s->second.value;
+      const double end = x.end == never ? end_ : x.end;
+      if (end - x.begin > bound + b_.slack && !(x.end == never && may_be_running(x.begin, bound)))
+        fail("steps_bounded", x.begin,
+             x.robot + " ran " + x.mission + " for " + fmt(end - x.begin) + " s, past its " + fmt(bound) + " s deadline");
+    }
+    // A started mission hears from its executor, or is withdrawn, by deadline + grace.
+    for (const auto& [id, events] : lifecycle_) {
+      auto s = submitted_.find(id);
+      if (s == submitted_.end()) continue;
+      const double bound = s->second.value + b_.watchdog_grace;
+      for (std::size_t i = 0; i < events.size(); ++i) {
+        if (events[i]->kind != Kind::mission_started) continue;
+        const Event* next = nullptr;
+        for (std::size_t j = i + 1; j < events.size() && !next; ++j)
+          if (events[j]->kind == Kind::mission_reallocated || is_end(events[j]->kind)) next = events[j];
+        const double t = events[i]->time;
+        if (next ? next->time > t + bound + b_.slack : !may_be_running(t, bound))
+          fail("steps_bounded", t,
+               id + " started on " + events[i]->robot + " at " + fmt(t) + " and was neither reported nor withdrawn within " +
+                 fmt(bound) + " s");
+      }
+    }
+    // A charging auction ends in a reservation or without one; a reservation in arrival or release.
+    const double auction_bound = b_.charge_bid_window + 10 * b_.charge_award_window + 2.0;
+    std::map<std::string, const Event*> requests, reservations;
+    for (const auto& e : h_) {
+      if (e.kind == Kind::charge_requested) requests[e.name] = &e;
+      else if (e.kind == Kind::spot_reserved) {
+        requests.erase(e.name);
+        reservations[e.name] = &e;
+      } else if (e.kind == Kind::charge_ended) requests.erase(e.name);
+      else if (e.kind == Kind::spot_occupied || e.kind == Kind::spot_released) reservations.erase(e.name);
+      else if (e.kind == Kind::actor_down)
+        for (auto it = requests.begin(); it != requests.end();)
+          it = it->second->robot == e.name ? requests.erase(it) : std::next(it);
+    }
+    for (const auto& [id, e] : requests)
+      if (!may_be_running(e->time, auction_bound))
+        fail("steps_bounded", e->time, "charging request " + id + " of " + e->robot + " never ended");
+    for (const auto& [id, e] : reservations)
+      if (e->value + b_.slack < end_)
+        fail("steps_bounded", e->time, "spot reservation " + id + " at " + e->station + " outlived its expiry at " +
+                                         fmt(e->value));
+  }
+
+  void battery_in_range() {
+    for (const auto& e : h_)
+      if (e.battery != -1.0 && !(e.battery >= 0.0 && e.battery <= 100.0 + epsilon)) {
+        fail("battery_in_range", e.time, e.robot + "'s battery at " + fmt(e.battery) + " %");
+        return;
+      }
+  }
+
+  void terminated() {
+    if (!ended_) return fail("terminated", end_, "the history has no end of run");
+    if (ended_->reason != "all_missions_done")
+      fail("terminated", ended_->time, "the run ended by " + ended_->reason + " with missions open");
+  }
+
+  const History& h_;
+  Bounds b_;
+  double end_ = 0.0;
+  Verdict verdict_;
+  std::map<std::string, Event> submitted_;
+  std::set<std::string> open_;
+  const Event* ended_ = nullptr;
+  std::vector<Execution> executions_;
+  std::vector<Event> down_;
+  std::vector<Event> restarted_;
+  std::map<std::string, std::vector<const Event*>> lifecycle_;
+};
+
+} // namespace
+
+Verdict check(const History& history, const Bounds& bounds) { return Checker{history, bounds}.run(); }
+
+std::vector<std::string_view> invariant_names() {
+  return {"mission_ends_once", "single_executor", "completed_by_live_robot", "spots_released",
+          "steps_bounded",     "battery_in_range", "terminated"};
+}
+
+} // namespace hemuro::history
