@@ -10,15 +10,37 @@
 
 namespace hemuro::cli {
 
+// Faults to inject, from the command line (added to the scenario's own).
+struct FaultArgs {
+  std::vector<std::string> faults;   // 'crash Thor at 120', ... (config/fault_schedule.hpp)
+  double drop = 0.0;
+  double delay = 0.0;
+  double duplicate = 0.0;
+  double reorder = 0.0;
+};
+
 struct RunArgs {
   std::string scenario;
   std::optional<std::uint64_t> seed;
   std::string out;            // "" = out/<scenario name>
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
+  FaultArgs faults;
 };
 
 int run_command(const RunArgs& args);
+
+struct ChaosArgs {
+  std::string scenario;
+  std::size_t runs = 100;
+  unsigned jobs = 0;          // 0 = the number of cores
+  std::uint64_t seed = 1;
+  int max_faults = 4;
+  std::string out;            // where failing runs are kept; "" = out/chaos-<scenario name>
+};
+
+// 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).
+int chaos_command(const ChaosArgs& args);
 int check_scenario_command(const std::string& scenario);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,

@@ -27,6 +27,28 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--realtime", realtime, "Run against the wall clock, F simulated seconds per second (default 1)")
       ->expected(0, 1);
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary, not the event lines");
+  run_cmd->add_option("--fault", run.faults.faults,
+                      "Inject a fault (repeatable): 'crash|kill TARGET at T', 'crash-owner|kill-owner AGENT at T', "
+                      "'mute ROBOT at T [for D]', 'stall ROBOT at T for D', 'drain ROBOT at T by P'");
+  run_cmd->add_option("--drop", run.faults.drop, "Probability that a message between agents is lost")
+    ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--delay", run.faults.delay, "Delay every message between agents by up to this many seconds")
+    ->check(CLI::Range(0.0, 60.0));
+  run_cmd->add_option("--duplicate", run.faults.duplicate, "Probability that a message between agents arrives twice")
+    ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--reorder", run.faults.reorder,
+                      "Probability that a message between agents is held back behind later ones")
+    ->check(CLI::Range(0.0, 1.0));
+
+  ChaosArgs chaos;
+  auto* chaos_cmd = app.add_subcommand("chaos", "Run a scenario under many random fault schedules and check every run");
+  chaos_cmd->add_option("SCENARIO", chaos.scenario, "Scenario file (YAML)")->required();
+  chaos_cmd->add_option("--runs", chaos.runs, "Number of random fault schedules (default 100)")->check(CLI::Range(1, 10000000));
+  chaos_cmd->add_option("--jobs", chaos.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(0, 1024));
+  chaos_cmd->add_option("--seed", chaos.seed, "The campaign's seed (default 1)");
+  chaos_cmd->add_option("--max-faults", chaos.max_faults, "At most this many faults per schedule (default 4)")
+    ->check(CLI::Range(1, 100));
+  chaos_cmd->add_option("--out", chaos.out, "Where failing runs are kept (default: out/chaos-<scenario name>)");
 
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
@@ -59,6 +81,7 @@ int main(int argc, char** argv) {
       }
       return run_command(run);
     }
+    if (*chaos_cmd) return chaos_command(chaos);
     if (*check_cmd) return check_scenario_command(check_file);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints);

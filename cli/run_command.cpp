@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/terminal.hpp"
+#include "config/scenario_faults.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 
@@ -28,18 +29,42 @@ void print_summary(const runtime::RunResult& result, const std::filesystem::path
               static_cast<unsigned long long>(s.charging_completed));
   std::printf("  makespan        %.2f s simulated; wall %.3f s; %.0fx real time\n", s.makespan_s, s.wall_s,
               s.realtime_factor);
+  if (!s.faults_injected.empty() || s.restarts > 0) {
+    std::printf("  faults          ");
+    for (const auto& [kind, n] : s.faults_injected) std::printf("%s %llu  ", kind.c_str(), static_cast<unsigned long long>(n));
+    std::printf("restarts %llu\n", static_cast<unsigned long long>(s.restarts));
+  }
+  std::printf("  invariants      %s", s.verdict.ok() ? "all hold" : "VIOLATED");
+  for (const auto& v : s.verdict.violations) std::printf("\n    %s at %.2f s: %s", v.invariant.c_str(), v.time, v.detail.c_str());
+  std::printf("\n");
   std::printf("  messages        %llu   collisions %llu robot-world, %llu robot-robot\n",
               static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.collisions_robot_world),
               static_cast<unsigned long long>(s.collisions_robot_robot));
   std::printf("  %-12s %10s %12s\n", "robot", "completed", "distance_m");
   for (const auto& [name, r] : s.robots) std::printf("  %-12s %10zu %12.1f\n", name.c_str(), r.missions_completed, r.distance_m);
-  if (!out.empty()) std::printf("Outputs in %s: events.log, missions.csv, summary.json\n", out.string().c_str());
+  if (!out.empty())
+    std::printf("Outputs in %s: events.log, missions.csv, summary.json, history.jsonl\n", out.string().c_str());
 }
 
 } // namespace
 
+config::FaultSchedule fault_schedule(const FaultArgs& args, const config::Scenario& scenario) {
+  config::FaultSchedule s;
+  const auto targets = config::fault_targets(scenario);
+  for (const auto& text : args.faults) {
+    auto parsed = config::parse_fault(text);
+    if (auto* why = std::get_if<std::string>(&parsed)) throw std::invalid_argument("--fault: " + *why);
+    const auto& f = std::get<config::FaultSpec>(parsed);
+    if (auto why = config::check_target(f, targets)) throw std::invalid_argument("--fault '" + text + "': " + *why);
+    s.faults.push_back(f);
+  }
+  s.link = {args.drop, args.delay, args.duplicate, args.reorder};
+  return s;
+}
+
 int run_command(const RunArgs& args) {
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario);
+  const config::FaultSchedule faults = fault_schedule(args.faults, run.scenario);
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / run.scenario.name : std::filesystem::path(args.out);
   auto terminal = std::make_shared<Terminal>(stdout, isatty(STDOUT_FILENO) != 0, !args.quiet);
   runtime::RunOptions options;
@@ -48,11 +73,13 @@ int run_command(const RunArgs& args) {
   options.realtime = args.realtime;
   options.terminal = make_terminal_logger(terminal);
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
+  options.faults = faults;
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
   print_summary(result, out);
   const auto& s = result.summary;
-  return s.missions_lost + s.missions_unfinished > 0 ? 2 : 0;
+  if (s.missions_lost + s.missions_unfinished > 0) return 2;
+  return s.verdict.ok() ? 0 : 3;
 }
 
 } // namespace hemuro::cli

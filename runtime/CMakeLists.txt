@@ -1,6 +1,6 @@
 # runtime: assembles a run from a scenario (world, bodies, actors), drives
 # simulated or real time, writes the outputs.
 hemuro_layer(hemuro_runtime
-  SOURCES fleet_setup.cpp outputs.cpp parallel.cpp prepared_run.cpp run.cpp
+  SOURCES chaos.cpp fleet_setup.cpp outputs.cpp parallel.cpp prepared_run.cpp run.cpp
   DEPENDS hemuro_actors hemuro_config hemuro_history hemuro_physics hemuro_protocols hemuro_storage CAF::core nlohmann_json::nlohmann_json
           spdlog::spdlog)

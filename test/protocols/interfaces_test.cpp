@@ -92,7 +92,11 @@ protected:
     } else {
       if (!coverage_.checked.insert(typeid(T)).second) return;
       const std::string& name = sys_->types().portable_name(caf::make_rtti_pair<T>());
-      EXPECT_FALSE(name.empty()) << typeid(T).name() << " (in " << interface << ") is not registered";
+      // CAF answers "???" for a type it was never told about, and makes no value of it
+      // (its built-in types, such as bool, it knows by number).
+      const bool builtin = caf::type_nr<T>::value != 0;
+      EXPECT_TRUE(builtin || (!name.empty() && name != "???" && sys_->types().make_value(typeid(T))))
+        << typeid(T).name() << " (in " << interface << ") is not registered";
       T value{};
       Filler fill;
       fill(value);

@@ -1,0 +1,59 @@
+#pragma once
+// Chaos campaigns: a scenario run under many random fault schedules, in
+// parallel, each run checked by the invariant checker. A schedule is drawn
+// from (campaign seed, run index) alone, so any run can be replayed.
+
+#include "config/fault_schedule.hpp"
+#include "runtime/run.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hemuro::runtime {
+
+struct ChaosOptions {
+  std::size_t runs = 100;
+  unsigned jobs = 0;                     // 0: the number of cores
+  std::uint64_t seed = 1;                // the campaign's
+  config::ChaosOptions schedules;        // how faults are drawn
+  std::filesystem::path keep_dir;        // where failing runs are kept; empty: nowhere
+  std::function<void(std::size_t done, std::size_t total)> on_progress;  // from any thread
+};
+
+struct ChaosFailure {
+  std::size_t run = 0;
+  std::uint64_t seed = 0;                // the run's seed
+  config::FaultSchedule schedule;
+  std::vector<history::Violation> violations;
+  std::filesystem::path kept;            // its outputs, when kept
+  std::string replay;                    // the command line arguments that replay it
+};
+
+struct ChaosReport {
+  std::size_t runs = 0;
+  std::map<std::string, std::uint64_t> faults_by_kind;       // crash, kill, mute, stall, drain; link faults
+  std::map<std::string, std::uint64_t> violations_by_invariant;
+  std::size_t violations = 0;
+  std::size_t missions = 0;
+  std::size_t missions_completed = 0;
+  std::size_t missions_failed = 0;
+  std::uint64_t restarts = 0;
+  double wall_s = 0.0;
+  std::vector<ChaosFailure> failures;    // by run index
+};
+
+// The run's seed and schedule for run `index` of a campaign.
+std::uint64_t chaos_run_seed(std::uint64_t campaign_seed, std::size_t index);
+config::FaultSchedule chaos_schedule(const PreparedRun& run, std::uint64_t campaign_seed, std::size_t index,
+                                     const config::ChaosOptions& options);
+
+// The `hemuro run` arguments (after the scenario) that replay a run.
+std::string replay_arguments(std::uint64_t seed, const config::FaultSchedule& schedule);
+
+ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options);
+
+} // namespace hemuro::runtime
