@@ -148,8 +148,16 @@ public:
       auto handle = spawn_counted<SpotActor>(*this, env(), named, caf::actor_cast<proto::SpotObserver>(this),
                                              config_.charge_tick);
       link_to(handle);
+      monitor(handle);
       spots_.emplace(named.name, Spot{named, handle, true});
     }
+    // All for one: a spot that went down takes the station down with it, and the station's
+    // supervisor starts it afresh with all its spots (they share the station's view of what is free).
+    set_down_handler([this](const caf::down_msg& d) {
+      for (const auto& [name, spot] : spots_)
+        if (spot.handle.address() == d.source)
+          quit(caf::make_error(caf::sec::runtime_error, "spot " + name + " went down: " + to_string(d.reason)));
+    });
     register_with_directory();
     return {
       [this](refresh_atom) { register_with_directory(); },

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 namespace hemuro::actors {
 
@@ -39,7 +40,13 @@ public:
       snap_(config_.initial) {}
 
   behavior_type make_behavior() override {
-    set_exit_handler([this](caf::exit_msg& msg) { on_exit(msg); });
+    // Modules are linked (they end with the agent) and monitored: a module killed by an exit
+    // message does not report back through the link, but a down message always comes.
+    set_exit_handler([this](caf::exit_msg& msg) {
+      if (module_of(msg.source) || departed_.erase(msg.source)) return;  // a module: its down message does the work
+      quit(msg.reason);  // our supervisor (or the runtime) ends us
+    });
+    set_down_handler([this](caf::down_msg& msg) { on_module_down(msg.source, msg.reason); });
     if (run_context().journals) journal_ = run_context().journals->open(agent() + ".robot");
     spawn_module(Module::bidder);
     spawn_module(Module::executor);
@@ -171,10 +178,12 @@ private:
       case Module::bidder:
         bidder_ = spawn_bidder(system(), e, {config_.robot, config_.bid, 0.5 * config_.bid_window});
         link_to(bidder_);
+        monitor(bidder_);
         break;
       case Module::executor:
         executor_ = spawn_executor(system(), e, {config_.robot, host_handle(), config_.speed_noise, config_.duration_noise, 600.0});
         link_to(executor_);
+        monitor(executor_);
         break;
       case Module::battery:
         battery_ = spawn_battery_manager(system(), e,
@@ -182,11 +191,13 @@ private:
                                           config_.battery_check_period, config_.charge_bid_window,
                                           config_.charge_award_window});
         link_to(battery_);
+        monitor(battery_);
         if (last_motion_) send(battery_, *last_motion_);
         break;
       case Module::reporter:
         reporter_ = spawn_status_reporter(system(), e, {snap_, entry(), config_.status_period});
         link_to(reporter_);
+        monitor(reporter_);
         break;
     }
   }
@@ -213,9 +224,11 @@ private:
     return std::nullopt;
   }
 
-  void on_exit(caf::exit_msg& msg) {
-    auto m = module_of(msg.source);
-    if (!m) return quit(msg.reason);  // our supervisor (or the runtime) ends us
+  void on_module_down(const caf::actor_addr& source, const caf::error& reason) {
+    auto m = module_of(source);
+    if (!m) return;
+    departed_.insert(source);
+    const caf::exit_msg msg{source, reason};
     const std::string name = agent() + "/" + module_names[static_cast<int>(*m)];
     trace_actor(history::Kind::actor_down, name, to_string(msg.reason));
     auto& times = restarts_[static_cast<std::size_t>(*m)];
@@ -672,6 +685,7 @@ private:
   std::map<Key, Outcome> unacked_;
   std::shared_ptr<storage::Journal> journal_;
   double muted_until_ = -1.0;
+  std::set<caf::actor_addr> departed_;  // modules whose down message came before their exit message
 };
 
 } // namespace

@@ -24,7 +24,10 @@ public:
       children_(spec_.children.size()) {}
 
   behavior_type make_behavior() override {
+    // Children are linked (they end with us) and monitored: a child killed by an exit message
+    // does not report back through the link, but a down message always comes.
     set_exit_handler([this](caf::exit_msg& msg) { on_exit(msg); });
+    set_down_handler([this](caf::down_msg& msg) { on_down(msg); });
     for (std::size_t i = 0; i < children_.size(); ++i) start(i);
     return {
       [this](const proto::InjectFault& f) { route(f); },
@@ -44,7 +47,10 @@ private:
   void start(std::size_t i) {
     Child& c = children_[i];
     c.handle = spec_.children[i].start(system(), c.incarnation);
-    if (c.handle) link_to(c.handle);
+    if (c.handle) {
+      link_to(c.handle);
+      monitor(c.handle);
+    }
     if (c.incarnation > 0) trace_actor(history::Kind::actor_restarted, spec_.children[i].name, {});
     ++c.incarnation;
   }
@@ -58,11 +64,22 @@ private:
   }
 
   void on_exit(caf::exit_msg& msg) {
+    for (const auto& c : children_)
+      if (c.handle && c.handle.address() == msg.source) return;  // its down message does the work
+    if (stopped_.count(msg.source) || departed_.erase(msg.source)) return;
+    // Not a child: our own supervisor (or the run) ends us, and with us our children.
+    for (auto& c : children_)
+      if (c.handle) send_exit(c.handle, msg.reason);
+    quit(msg.reason);
+  }
+
+  void on_down(caf::down_msg& msg) {
     if (stopped_.erase(msg.source)) return;  // all_for_one: ended by us, its restart is already arranged
     for (std::size_t i = 0; i < children_.size(); ++i) {
       Child& c = children_[i];
       if (!c.handle || c.handle.address() != msg.source) continue;
       c.handle = nullptr;
+      departed_.insert(msg.source);  // its exit message, if it comes later, is no news
       const ChildSpec& spec = spec_.children[i];
       if (!spec.supervisor) trace_actor(history::Kind::actor_down, spec.name, to_string(msg.reason));
       if (is_shutdown(msg.reason) || spec.restart == Restart::temporary) return;
@@ -85,10 +102,6 @@ private:
       }
       return;
     }
-    // Not a child: our own supervisor (or the run) ends us, and with us our children.
-    for (auto& c : children_)
-      if (c.handle) send_exit(c.handle, msg.reason);
-    quit(msg.reason);
   }
 
   void schedule(std::size_t i) {
@@ -136,6 +149,7 @@ private:
   std::vector<Child> children_;
   std::deque<double> restarts_;
   std::set<caf::actor_addr> stopped_;
+  std::set<caf::actor_addr> departed_;
 };
 
 } // namespace

@@ -1,6 +1,7 @@
 // Charging stations and spots: offers, reservation, expiry, release, charging.
 
 #include "actors/charging_station.hpp"
+#include "config/model_file.hpp"
 
 #include "fakes.hpp"
 #include "virtual_run.hpp"
@@ -14,8 +15,21 @@ using ::testing::HasSubstr;
 
 namespace {
 
+// A world with robot r1 at 75 % battery, for the spot to charge.
+std::shared_ptr<physics::World> world_with_r1() {
+  auto world = physics::make_kinematic_world(physics::make_empty_world({}));
+  world->add_robot("r1", physics::BodySpec{}, physics::Pose{});
+  return world;
+}
+
+std::vector<actors::RobotBattery> r1_battery() {
+  auto model = std::make_shared<planning::RobotModel>(
+    config::load_robot_model(std::string{HEMURO_SOURCE_DIR} + "/models/generic_ugv.yaml"));
+  return {{model, 75.0}};
+}
+
 struct StationTest : ::testing::Test {
-  VirtualRun run;
+  VirtualRun run{1, world_with_r1(), r1_battery()};
   Journal journal = std::make_shared<std::vector<Received>>();
   std::shared_ptr<proto::ChargeAccept> accepted = std::make_shared<proto::ChargeAccept>();
   proto::ChargingStation station;
@@ -89,7 +103,7 @@ TEST_F(StationTest, ReservationExpiresWhenTheRobotNeverArrives) {
   ask(a, "r3");
   run.run_until(15.3);
   EXPECT_TRUE(has("bid r3 CS/Spot1")) << "free again after the expiry";
-  caf::anon_send(accepted->spot, proto::ChargeArrived{"r1", "late", a, 50.0, 10.0});
+  caf::anon_send(accepted->spot, proto::ChargeArrived{"r1", "late", a, 10.0});
   run.run_until(15.4);
   EXPECT_TRUE(has("ended r1")) << "a late robot is told its reservation is gone";
 }
@@ -115,12 +129,13 @@ TEST_F(StationTest, ChargesAtTheRateUntilFullThenFreesTheSpot) {
   run.run_until(0.1);
   award(a, "r1", "CS/Spot1", 5.0);
   run.run_until(0.2);
-  caf::anon_send(accepted->spot, proto::ChargeArrived{"r1", "r1", a, 75.0, 10.0});
+  caf::anon_send(accepted->spot, proto::ChargeArrived{"r1", "r1", a, 10.0});
   run.run_until(10.0);
-  int deliveries = 0;
-  for (const auto& r : *journal) deliveries += r.what.rfind("delivered r1", 0) == 0;
-  EXPECT_EQ(deliveries, 3) << "10 %/s for 2 s, then the last 5 %";
-  EXPECT_DOUBLE_EQ(first_time(journal, "complete r1"), 3.2);
+  EXPECT_DOUBLE_EQ(first_time(journal, "complete r1"), 3.2) << "10 %/s from 75 %: full after the third tick";
+  double battery = -1;
+  for (const auto& e : run.history())
+    if (e.kind == history::Kind::robot_sample && e.robot == "r1") battery = e.battery;
+  EXPECT_DOUBLE_EQ(battery, 100.0) << "the energy went into the robot's battery in the world";
   ask(a, "r2");
   run.run_until(10.1);
   EXPECT_TRUE(has("bid r2 CS/Spot1"));

@@ -57,6 +57,8 @@ public:
                        proto::Failure{s.mission, s.auction, script_.name, script_.failure, "scripted failure"});
       },
       [this](const proto::CancelMission& c) { note(tag("cancel", c.mission, c.auction)); },
+      [this](const proto::OutcomeAck& a) { note(tag("ack", a.mission, a.auction)); },
+      [this](const proto::QueryMission& q) { note(tag("query", q.mission, q.auction)); },
       [this](const proto::AddTask& t) -> proto::TaskAck {
         note(tag("addtask", t.offer.mission, t.auction));
         return {t.offer.mission, false, "fake robots take no direct tasks"};
@@ -65,7 +67,6 @@ public:
       [](const proto::ChargeBid&) {},
       [](const proto::ChargeRefusal&) {},
       [](const proto::ChargeAccept&) {},
-      [](const proto::ChargeDelivered&) {},
       [](const proto::ChargeComplete&) {},
       [](const proto::MotionUpdate&) {},
       [](const proto::InjectFault&) {},
@@ -96,6 +97,7 @@ public:
       [this](const proto::Failure& f) {
         note(tag("failure", f.mission, f.auction) + " " + std::string{proto::to_string(f.reason)});
       },
+      [this](const proto::MissionState& m) { note(tag("state", m.mission, m.auction)); },
     };
   }
 
@@ -119,7 +121,6 @@ public:
         note("accept " + a.request + " " + a.spot_name);
         *last_accept_ = a;
       },
-      [this](const proto::ChargeDelivered& d) { note("delivered " + d.request + " " + std::to_string(d.amount)); },
       [this](const proto::ChargeComplete& c) { note(std::string{c.full ? "complete " : "ended "} + c.request); },
     };
   }

@@ -14,8 +14,8 @@ using Script = FakeRobotScript;
 
 namespace {
 
-actors::OwnedMission mission(std::string id, double deadline = 50.0, double at = 0.0) {
-  actors::OwnedMission m;
+planning::MissionSpec mission(std::string id, double deadline = 50.0, double at = 0.0) {
+  planning::MissionSpec m;
   m.offer.mission = std::move(id);
   m.offer.task = "inspectPlace";
   m.offer.goals = {{"B", {10, 0, 0}}};
@@ -32,7 +32,7 @@ struct OwnerTest : ::testing::Test {
     return run.keep(spawn_fake_robot(run.sys(), std::move(s), run.env.services.directory, run.origin(), journal));
   }
 
-  void owner(std::vector<actors::OwnedMission> missions, std::string allocator = "contract_net", int max_realloc = 20) {
+  void owner(std::vector<planning::MissionSpec> missions, std::string allocator = "contract_net", int max_realloc = 20) {
     actors::OwnerConfig cfg;
     cfg.name = "Owner";
     cfg.missions = std::move(missions);
@@ -41,7 +41,7 @@ struct OwnerTest : ::testing::Test {
     run.keep(actors::spawn_mission_owner(run.sys(), run.env, cfg));
   }
 
-  const actors::MissionRow& row(const std::string& id) { return run.record->missions.at(id); }
+  history::MissionRow row(const std::string& id) { return run.row(id); }
 };
 
 } // namespace
@@ -126,9 +126,9 @@ TEST_F(OwnerTest, ReportedFailureIsReauctionedUntilTheLimitThenFailed) {
   const auto& r = row("M1");
   EXPECT_EQ(r.status, "Failed");
   EXPECT_EQ(r.reallocations, 3);
-  EXPECT_EQ(r.reasons, (std::vector<std::string>{"low_battery", "low_battery", "low_battery", "gave_up:low_battery"}));
-  EXPECT_EQ(run.record->reallocations_by_reason.at("low_battery"), 3u);
-  EXPECT_EQ(run.record->failed, 1u);
+  EXPECT_EQ(r.reasons, (std::vector<std::string>{"low_battery", "low_battery", "low_battery", "gave_up:retry_limit"}));
+  EXPECT_EQ(history::count(run.history()).reallocations_by_reason.at("low_battery"), 3u);
+  EXPECT_EQ(history::count(run.history()).failed, 1u);
 }
 
 TEST_F(OwnerTest, ExecutorThatGoesDownIsReplaced) {
@@ -153,5 +153,5 @@ TEST_F(OwnerTest, MissionsOfferedTogetherShareOneRound) {
   EXPECT_DOUBLE_EQ(first_time(journal, "cfp M2 #1"), 0.0);
   EXPECT_DOUBLE_EQ(first_time(journal, "cfp M3 #1"), 3.0) << "offered at its own time";
   run.run_until(60);
-  EXPECT_EQ(run.record->completed, 3u) << "one robot does all three, one after the other";
+  EXPECT_EQ(history::count(run.history()).completed, 3u) << "one robot does all three, one after the other";
 }

@@ -39,11 +39,13 @@ proto::MissionOffer offer(std::string id, std::string task, std::vector<proto::G
 
 struct AgentTest : ::testing::Test {
   std::shared_ptr<planning::RobotModel> model = generic_model();
-  VirtualRun run{1, world_with("R1", {0, 0, 0})};
+  VirtualRun run{1, world_with("R1", {0, 0, 0}), {{model, 100.0}}};
   Journal journal = std::make_shared<std::vector<Received>>();
   proto::MissionInitiator owner = run.keep(spawn_fake_owner(run.sys(), run.origin(), journal));
 
   proto::RobotPublic agent(double battery = 100.0) {
+    caf::anon_send(run.env.services.world, proto::DrainBattery{"R1", 100.0 - battery, "the test's start level"});
+    run.run_until(0.0);
     actors::RobotAgentConfig c;
     c.robot = actors::RobotIdentity{"R1", model, {0, 0, 0}};
     c.initial.name = "R1";
@@ -165,8 +167,10 @@ TEST_F(AgentTest, GoingLowMidMissionRedirectsItAndCharges) {
   const std::string failure = first_starting("failure M1 #1");
   EXPECT_THAT(failure, HasSubstr("low_battery"));
   EXPECT_EQ(count(journal, "done M1 #1"), 0);
-  EXPECT_EQ(run.record->charging_requests, 1u);
-  EXPECT_EQ(run.record->charging_completed, 1u);
+  EXPECT_EQ(run.count(history::Kind::charge_requested), 1u);
+  std::size_t full = 0;
+  for (const auto& e : run.history()) full += e.kind == history::Kind::charge_ended && e.ok;
+  EXPECT_EQ(full, 1u);
   EXPECT_NEAR(run.world().robot(0).pose.position.y(), 2.0, 0.15) << "it drove to the spot";
 }
 
@@ -194,7 +198,7 @@ TEST_F(AgentTest, CrashedExecutorIsRestartedAndItsMissionReportedFailed) {
   const auto m1 = offer("M1", "inspectPlace", {{"Far", {30, 0, 0}}}, 100.0);
   award_and_start(r, m1);
   run.run_until(5.0);
-  caf::anon_send(r, proto::InjectFault{"executor", "test"});
+  caf::anon_send(r, proto::InjectFault{"R1/executor", proto::FaultKind::crash, 0.0, "test"});
   run.run_until(6.0);
   EXPECT_THAT(first_starting("failure M1 #1"), HasSubstr("failure"));
   EXPECT_THAT(run.log(), HasSubstr("[R1] The executor crashed")) << run.log();
@@ -210,7 +214,7 @@ TEST_F(AgentTest, RestartedBatteryManagerKeepsTheLevel) {
   cfp(r, offer("M1", "inspectPlace", {{"B", {5, 0, 0}}}, 50.0));
   run.run_until(1.0);
   EXPECT_THAT(first_starting("refusal M1 #1"), HasSubstr("battery 20.00 %"));
-  caf::anon_send(r, proto::InjectFault{"battery", "test"});
+  caf::anon_send(r, proto::InjectFault{"R1/battery", proto::FaultKind::crash, 0.0, "test"});
   run.run_until(2.0);
   cfp(r, offer("M1", "inspectPlace", {{"B", {5, 0, 0}}}, 50.0), 2);
   run.run_until(3.0);
@@ -220,7 +224,7 @@ TEST_F(AgentTest, RestartedBatteryManagerKeepsTheLevel) {
 TEST_F(AgentTest, ModuleCrashingTooOftenTakesTheAgentDown) {
   auto r = agent();
   for (int i = 0; i < 6; ++i) {
-    caf::anon_send(r, proto::InjectFault{"bidder", "test"});
+    caf::anon_send(r, proto::InjectFault{"R1/bidder", proto::FaultKind::crash, 0.0, "test"});
     run.run_until(1.0 + i);
   }
   EXPECT_THAT(run.log(), HasSubstr("[R1] The bidder crashed too often; giving up"));

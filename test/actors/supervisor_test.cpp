@@ -1,0 +1,134 @@
+// Supervisors: one for one and all for one restarts, restart intensity and
+// escalation, and faults routed down the tree by name.
+
+#include "actors/supervisor.hpp"
+
+#include "virtual_run.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+
+using namespace hemuro;
+using ::testing::HasSubstr;
+
+namespace {
+
+using Starts = std::shared_ptr<std::map<std::string, int>>;
+
+// A child that counts its starts and crashes (or hangs up) when a fault reaches it.
+class Worker : public actors::ActorBase<proto::FaultTarget> {
+public:
+  Worker(caf::actor_config& cfg, actors::Environment env, std::string name, Starts starts)
+    : ActorBase(cfg, std::move(env), actors::ActorKind::agent, name), starts_(std::move(starts)) {
+    ++(*starts_)[name];
+  }
+  behavior_type make_behavior() override {
+    return {[](const proto::InjectFault& f) { crash(f); }};
+  }
+
+private:
+  Starts starts_;
+};
+
+actors::ChildSpec worker(const actors::Environment& env, std::string name, Starts starts) {
+  return {name, actors::Restart::permanent, false, [env, name, starts](caf::actor_system& sys, std::uint32_t) {
+            return caf::actor_cast<caf::actor>(actors::spawn_counted<Worker>(sys, env, name, starts));
+          }};
+}
+
+actors::SupervisorSpec spec(std::string name, actors::Strategy strategy, int intensity = 3) {
+  actors::SupervisorSpec s;
+  s.name = std::move(name);
+  s.strategy = strategy;
+  s.intensity = intensity;
+  s.period = 60.0;
+  s.restart_delay = 1.0;
+  return s;
+}
+
+proto::InjectFault crash(std::string target) { return {std::move(target), proto::FaultKind::crash, 0.0, "test"}; }
+proto::InjectFault kill(std::string target) { return {std::move(target), proto::FaultKind::kill, 0.0, "test"}; }
+
+struct SupervisorTest : ::testing::Test {
+  test_support::VirtualRun run;
+  Starts starts = std::make_shared<std::map<std::string, int>>();
+};
+
+} // namespace
+
+TEST_F(SupervisorTest, OneForOneRestartsOnlyTheChildThatCrashed) {
+  auto s = spec("pair", actors::Strategy::one_for_one);
+  s.children = {worker(run.env, "A", starts), worker(run.env, "B", starts)};
+  auto sup = run.keep(actors::spawn_supervisor(run.sys(), run.env, s));
+  run.run_until(1.0);
+  caf::anon_send(sup, crash("A"));
+  run.run_until(1.5);
+  EXPECT_EQ((*starts)["A"], 1) << "not before the restart delay";
+  run.run_until(3.0);
+  EXPECT_EQ((*starts)["A"], 2);
+  EXPECT_EQ((*starts)["B"], 1);
+  EXPECT_EQ(run.count(history::Kind::actor_down), 1u);
+  EXPECT_EQ(run.count(history::Kind::actor_restarted), 1u);
+}
+
+TEST_F(SupervisorTest, AllForOneRestartsEveryChild) {
+  auto s = spec("station", actors::Strategy::all_for_one);
+  s.children = {worker(run.env, "A", starts), worker(run.env, "B", starts), worker(run.env, "C", starts)};
+  auto sup = run.keep(actors::spawn_supervisor(run.sys(), run.env, s));
+  run.run_until(1.0);
+  caf::anon_send(sup, kill("B"));
+  run.run_until(3.0);
+  EXPECT_EQ((*starts)["A"], 2);
+  EXPECT_EQ((*starts)["B"], 2);
+  EXPECT_EQ((*starts)["C"], 2);
+  caf::anon_send(sup, crash("C"));
+  run.run_until(5.0);
+  EXPECT_EQ((*starts)["A"], 3) << "and again: the supervisor still knows all of them";
+}
+
+TEST_F(SupervisorTest, TooManyRestartsEscalateToTheParentWhichRestartsTheSubtree) {
+  auto inner = spec("inner", actors::Strategy::one_for_one, 2);
+  inner.children = {worker(run.env, "A", starts)};
+  auto outer = spec("outer", actors::Strategy::one_for_one, 5);
+  outer.children = {{"inner", actors::Restart::permanent, true, [env = run.env, inner](caf::actor_system& sys, std::uint32_t) {
+                       return caf::actor_cast<caf::actor>(actors::spawn_supervisor(sys, env, inner));
+                     }}};
+  auto sup = run.keep(actors::spawn_supervisor(run.sys(), run.env, outer));
+  run.run_until(1.0);
+  for (int i = 0; i < 3; ++i) {
+    caf::anon_send(sup, crash("A"));  // routed through "inner"
+    run.run_until(run.now() + 2.0);
+  }
+  // Two restarts were allowed; the third crash made "inner" give up, and "outer" started it afresh.
+  EXPECT_THAT(run.log(), HasSubstr("[inner] A went down too often"));
+  EXPECT_THAT(run.log(), HasSubstr("[outer] inner went down"));
+  EXPECT_EQ((*starts)["A"], 4) << "the first start, two restarts, and the fresh subtree";
+  caf::anon_send(sup, crash("A"));
+  run.run_until(run.now() + 2.0);
+  EXPECT_EQ((*starts)["A"], 5) << "the fresh subtree restarts its child again";
+}
+
+TEST_F(SupervisorTest, FaultsFindTheirTargetByNameThroughNestedSupervisors) {
+  auto fleet = spec("fleet", actors::Strategy::one_for_one);
+  fleet.children = {worker(run.env, "Thor", starts)};
+  auto owners = spec("owners", actors::Strategy::one_for_one);
+  owners.children = {worker(run.env, "Thor/owner", starts)};
+  auto root = spec("scenario", actors::Strategy::one_for_one);
+  auto nested = [env = run.env](actors::SupervisorSpec s) {
+    return actors::ChildSpec{s.name, actors::Restart::permanent, true, [env, s](caf::actor_system& sys, std::uint32_t) {
+                               return caf::actor_cast<caf::actor>(actors::spawn_supervisor(sys, env, s));
+                             }};
+  };
+  root.children = {nested(fleet), nested(owners)};
+  auto sup = run.keep(actors::spawn_supervisor(run.sys(), run.env, root));
+  run.run_until(1.0);
+  caf::anon_send(sup, crash("Thor/owner"));
+  run.run_until(3.0);
+  EXPECT_EQ((*starts)["Thor/owner"], 2) << "the owner of Thor, not a part of the robot Thor";
+  EXPECT_EQ((*starts)["Thor"], 1);
+  caf::anon_send(sup, kill("Thor"));
+  run.run_until(5.0);
+  EXPECT_EQ((*starts)["Thor"], 2);
+}
