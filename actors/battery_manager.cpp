@@ -64,6 +64,12 @@ public:
         carry_out(session_.on_refusal(r.request, r.station_name, r.reason, position_, travel_speed(), now()));
       },
       [this](const proto::ChargeAccept& a) {
+        const bool wanted = a.request == session_.request() && session_.phase() == Session::Phase::awarding;
+        if (!wanted) {
+          // A reservation that came too late (the robot moved on): free the spot now, not at its expiry.
+          tell(a.spot, proto::ChargeAbort{a.request, agent(), "no longer wanted"});
+          return;
+        }
         spot_ = a.spot;
         accepted_ = a;
         carry_out(session_.on_accept({a.request, a.station_name, a.spot_name, a.spot_position, a.rate,
@@ -211,6 +217,7 @@ private:
 
   void decide(double reach) {
     checking_ = false;
+    if (level_ <= 0.0) return;  // an empty robot cannot reach a spot: it is out of service
     const auto verdict = planning::check_battery(level_, reach, remaining_, config_.rule);
     if (verdict == planning::BatteryVerdict::ok) return;
     reason_ = std::string{planning::to_string(verdict)};

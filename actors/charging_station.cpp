@@ -39,7 +39,7 @@ public:
     });
     return {
       [this](const proto::ReserveSpot& r) -> proto::SpotReserved {
-        reservation_.expire(now());
+        reservation_.expire(now() + 1e-6);
         if (!reservation_.reserve(r.robot_name, r.request, r.expires_at))
           return {false, "spot " + spec_.name + " is taken by " + reservation_.robot()};
         holder_ = r.robot;
@@ -67,7 +67,7 @@ public:
         if (a.request == reservation_.request()) free_spot(a.robot_name + " aborted: " + a.reason);
       },
       [this](expire_atom, const std::string& request) {
-        if (request == reservation_.request() && reservation_.expire(now())) {
+        if (request == reservation_.request() && reservation_.expire(now() + 1e-6)) {
           say("Reservation of " + request + " expired; the spot is free");
           trace_spot(history::Kind::spot_released, request, "expired", 0.0);
           release_holder();

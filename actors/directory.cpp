@@ -7,7 +7,9 @@ namespace hemuro::actors {
 
 namespace {
 
-class DirectoryActor : public ActorBase<proto::Directory> {
+using DirectoryIface = proto::Directory::extend_with<proto::FaultTarget>;
+
+class DirectoryActor : public ActorBase<DirectoryIface> {
 public:
   DirectoryActor(caf::actor_config& cfg, Environment env)
     : ActorBase(cfg, std::move(env), ActorKind::directory, "Directory") {}
@@ -15,6 +17,7 @@ public:
   behavior_type make_behavior() override {
     set_down_handler([this](const caf::down_msg& down) { on_down(down); });
     return {
+      [](const proto::InjectFault& f) { crash(f); },
       [this](const proto::RegisterRobot& r) -> bool { return add_robot(r.entry); },
       [this](const proto::RegisterStation& r) -> bool {
         const auto& e = r.entry;
@@ -122,7 +125,7 @@ private:
 } // namespace
 
 proto::Directory spawn_directory(caf::actor_system& sys, Environment env) {
-  return spawn_counted<DirectoryActor>(sys, std::move(env));
+  return caf::actor_cast<proto::Directory>(spawn_counted<DirectoryActor>(sys, std::move(env)));
 }
 
 } // namespace hemuro::actors

@@ -6,13 +6,16 @@ namespace hemuro::actors {
 
 namespace {
 
-class LoggerActor : public ActorBase<proto::Logger> {
+using LoggerIface = proto::Logger::extend_with<proto::FaultTarget>;
+
+class LoggerActor : public ActorBase<LoggerIface> {
 public:
   LoggerActor(caf::actor_config& cfg, Environment env, LoggerSinks sinks)
     : ActorBase(cfg, std::move(env), ActorKind::logger, "Logger"), sinks_(std::move(sinks)) {}
 
   behavior_type make_behavior() override {
     return {
+      [](const proto::InjectFault& f) { crash(f); },
       [this](const proto::LogLine& line) { write(line.agent, line.text); },
     };
   }
@@ -30,7 +33,7 @@ private:
 } // namespace
 
 proto::Logger spawn_logger(caf::actor_system& sys, Environment env, LoggerSinks sinks) {
-  return spawn_counted<LoggerActor>(sys, std::move(env), std::move(sinks));
+  return caf::actor_cast<proto::Logger>(spawn_counted<LoggerActor>(sys, std::move(env), std::move(sinks)));
 }
 
 } // namespace hemuro::actors

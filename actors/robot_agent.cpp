@@ -663,6 +663,10 @@ private:
   }
 
   void on_charge_needed(const proto::ChargeNeeded& n) {
+    if (snap_.status == proto::RobotStatus::failure) {
+      send(battery_, proto::CancelCharge{n.reservation.request, "the robot is out of service"});
+      return;
+    }
     proto::MissionOffer offer{n.reservation.request, "lowBattery", {{n.reservation.spot_name, n.reservation.spot_position}},
                               3600.0, {}, {}};
     Job job{JobKind::charging, std::move(offer), 0, {}, n.reservation, false, false};

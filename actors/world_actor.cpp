@@ -87,6 +87,9 @@ public:
         pc.timeout = cmd.timeout;
         r.command = pc;
         r.commanded_at = now();
+        if (r.battery && r.battery->level() <= 0.0)
+          return proto::MotionDone{cmd.robot_name, false, "battery depleted: the robot cannot move", 0, 0,
+                                   pos(config_.world->robot(*i).pose.position)};
         auto promise = make_response_promise<proto::MotionDone>();
         r.pending = promise;
         r.last_update = now();
@@ -252,6 +255,11 @@ private:
       r.was_airborne = s.airborne;
       bool drained = false;
       if (r.battery) drained = r.battery->follow({r.driving_distance, r.driving_time, s.airborne_time}) > 0;
+      if (drained && r.battery->level() <= 0.0 && r.pending) {
+        // An empty battery stops the robot where it is (a UAV falls to the floor below).
+        config_.world->command(i, physics::MotionCommand{s.airborne ? physics::MotionKind::land : physics::MotionKind::hold});
+        finish(i, false, "battery depleted on the way");
+      }
       const bool pending = r.pending && !settle(i);
       const bool moved = s.odometer != r.reported_odometer;
       if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) {

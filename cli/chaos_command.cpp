@@ -17,10 +17,10 @@ int chaos_command(const ChaosArgs& args) {
   options.jobs = args.jobs;
   options.seed = args.seed;
   options.schedules.max_faults = args.max_faults;
-  // Faults fall within the time the scenario's missions would take undisturbed, roughly.
-  double horizon = 60.0;
-  for (const auto& m : run.scenario.missions) horizon = std::max(horizon, m.offer_at + m.deadline);
-  options.schedules.horizon = std::min(run.scenario.max_time, 2.0 * horizon);
+  // Faults fall within the time the scenario's missions take undisturbed.
+  const double makespan = runtime::undisturbed_makespan(run);
+  options.schedules.horizon = std::max(10.0, makespan);
+  options.expires_after = args.expires_after > 0 ? args.expires_after : 3.0 * makespan + 300.0;
   options.keep_dir = args.out.empty() ? std::filesystem::path("out") / ("chaos-" + run.scenario.name)
                                       : std::filesystem::path(args.out);
   const bool tty = isatty(STDOUT_FILENO) != 0;

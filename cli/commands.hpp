@@ -26,6 +26,7 @@ struct RunArgs {
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
   FaultArgs faults;
+  double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
 };
 
 int run_command(const RunArgs& args);
@@ -37,6 +38,7 @@ struct ChaosArgs {
   std::uint64_t seed = 1;
   int max_faults = 4;
   std::string out;            // where failing runs are kept; "" = out/chaos-<scenario name>
+  double expires_after = 0.0; // [s] absolute deadline of missions without one; 0 = 3 x the undisturbed makespan + 300 s
 };
 
 // 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).

@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--reorder", run.faults.reorder,
                       "Probability that a message between agents is held back behind later ones")
     ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--expires-after", run.expires_after,
+                      "Absolute deadline [s], from its offer, of every mission the scenario leaves without one")
+    ->check(CLI::Range(1.0, 1e9));
 
   ChaosArgs chaos;
   auto* chaos_cmd = app.add_subcommand("chaos", "Run a scenario under many random fault schedules and check every run");
@@ -49,6 +52,10 @@ int main(int argc, char** argv) {
   chaos_cmd->add_option("--max-faults", chaos.max_faults, "At most this many faults per schedule (default 4)")
     ->check(CLI::Range(1, 100));
   chaos_cmd->add_option("--out", chaos.out, "Where failing runs are kept (default: out/chaos-<scenario name>)");
+  chaos_cmd->add_option("--expires-after", chaos.expires_after,
+                        "Absolute deadline [s] of missions the scenario leaves without one "
+                        "(default: 3 x the undisturbed makespan + 300)")
+    ->check(CLI::Range(1.0, 1e9));
 
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");

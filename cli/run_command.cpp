@@ -74,6 +74,7 @@ int run_command(const RunArgs& args) {
   options.terminal = make_terminal_logger(terminal);
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
   options.faults = faults;
+  options.expires_after = args.expires_after;
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
   print_summary(result, out);

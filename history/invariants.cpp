@@ -254,12 +254,16 @@ private:
       if (e.kind == Kind::charge_requested) requests[e.name] = &e;
       else if (e.kind == Kind::spot_reserved) {
         requests.erase(e.name);
-        reservations[e.name] = &e;
+        reservations[e.station + " " + e.name] = &e;
       } else if (e.kind == Kind::charge_ended) requests.erase(e.name);
-      else if (e.kind == Kind::spot_occupied || e.kind == Kind::spot_released) reservations.erase(e.name);
-      else if (e.kind == Kind::actor_down)
+      else if (e.kind == Kind::spot_occupied || e.kind == Kind::spot_released) reservations.erase(e.station + " " + e.name);
+      else if (e.kind == Kind::actor_down) {
         for (auto it = requests.begin(); it != requests.end();)
           it = it->second->robot == e.name ? requests.erase(it) : std::next(it);
+        // A station that went down took its spots, and their reservations, with it.
+        for (auto it = reservations.begin(); it != reservations.end();)
+          it = it->second->station.rfind(e.name + "/", 0) == 0 ? reservations.erase(it) : std::next(it);
+      }
     }
     for (const auto& [id, e] : requests)
       if (!may_be_running(e->time, auction_bound))

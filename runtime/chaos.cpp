@@ -34,14 +34,22 @@ config::FaultSchedule chaos_schedule(const PreparedRun& run, std::uint64_t campa
   return config::random_schedule(chaos_run_seed(campaign_seed, index), config::fault_targets(run.scenario), options);
 }
 
-std::string replay_arguments(std::uint64_t seed, const config::FaultSchedule& s) {
+std::string replay_arguments(std::uint64_t seed, const config::FaultSchedule& s, double expires_after) {
   std::string out = "--seed " + std::to_string(seed);
+  if (expires_after > 0) out += " --expires-after " + number(expires_after);
   for (const auto& f : s.faults) out += " --fault '" + config::describe(f) + "'";
   if (s.link.drop > 0) out += " --drop " + number(s.link.drop);
   if (s.link.delay > 0) out += " --delay " + number(s.link.delay);
   if (s.link.duplicate > 0) out += " --duplicate " + number(s.link.duplicate);
   if (s.link.reorder > 0) out += " --reorder " + number(s.link.reorder);
   return out;
+}
+
+double undisturbed_makespan(const PreparedRun& run) {
+  RunOptions o;
+  o.journal_sync = false;
+  o.trace_samples = false;
+  return run_scenario(run, o).summary.makespan_s;
 }
 
 ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
@@ -56,6 +64,7 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
     o.faults = chaos_schedule(run, options.seed, i, options.schedules);
     o.journal_sync = false;  // an actor's crash needs the journal in the OS, not on the disk
     o.trace_samples = false;
+    o.expires_after = options.expires_after;
     const RunResult result = run_scenario(run, o);
     ChaosFailure failure;
     const bool failed = !result.summary.verdict.ok();
@@ -68,7 +77,7 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
       run_scenario(run, keep);
     }
     std::lock_guard lock{mutex};
-    for (const auto& f : result.faults.faults) ++report.faults_by_kind[std::string{config::to_string(f.kind)}];
+    for (const auto& [kind, n] : result.summary.faults_injected) report.faults_by_kind[kind] += n;
     for (const auto& [kind, n] : result.summary.link_faults) report.faults_by_kind["link_" + kind] += n;
     for (const auto& v : result.summary.verdict.violations) ++report.violations_by_invariant[v.invariant];
     report.missions += result.summary.missions_declared;
@@ -81,7 +90,7 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
       failure.seed = *o.seed;
       failure.schedule = result.faults;
       failure.violations = result.summary.verdict.violations;
-      failure.replay = replay_arguments(*o.seed, result.faults);
+      failure.replay = replay_arguments(*o.seed, result.faults, options.expires_after);
       report.failures.push_back(std::move(failure));
     }
     ++done;

@@ -21,6 +21,8 @@ struct ChaosOptions {
   std::uint64_t seed = 1;                // the campaign's
   config::ChaosOptions schedules;        // how faults are drawn
   std::filesystem::path keep_dir;        // where failing runs are kept; empty: nowhere
+  double expires_after = 0.0;            // [s] absolute deadline for missions the scenario leaves without one:
+                                         // a fault may leave a mission nobody can do, and it must still end
   std::function<void(std::size_t done, std::size_t total)> on_progress;  // from any thread
 };
 
@@ -35,7 +37,7 @@ struct ChaosFailure {
 
 struct ChaosReport {
   std::size_t runs = 0;
-  std::map<std::string, std::uint64_t> faults_by_kind;       // crash, kill, mute, stall, drain; link faults
+  std::map<std::string, std::uint64_t> faults_by_kind;       // injected: crash, kill, mute, stall, drain; link_*
   std::map<std::string, std::uint64_t> violations_by_invariant;
   std::size_t violations = 0;
   std::size_t missions = 0;
@@ -52,8 +54,11 @@ config::FaultSchedule chaos_schedule(const PreparedRun& run, std::uint64_t campa
                                      const config::ChaosOptions& options);
 
 // The `hemuro run` arguments (after the scenario) that replay a run.
-std::string replay_arguments(std::uint64_t seed, const config::FaultSchedule& schedule);
+std::string replay_arguments(std::uint64_t seed, const config::FaultSchedule& schedule, double expires_after = 0.0);
 
 ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options);
+
+// How long the scenario takes undisturbed [s]: where a campaign's faults should fall.
+double undisturbed_makespan(const PreparedRun& run);
 
 } // namespace hemuro::runtime

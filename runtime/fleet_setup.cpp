@@ -29,7 +29,7 @@ actors::Intensity intensity(const config::SupervisionParams::Intensity& i) { ret
 
 } // namespace
 
-actors::ScenarioTree make_scenario_tree(const PreparedRun& run) {
+actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_after) {
   const config::Scenario& s = run.scenario;
   actors::ScenarioTree fleet;
   for (const auto& st : s.stations) {
@@ -75,7 +75,7 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run) {
     o.allocator = allocator;
     o.auction = planning::BookSettings{s.auction.bid_window, s.auction.award_window, s.auction.reoffer_interval,
                                        s.auction.max_reallocations, s.auction.watchdog_grace};
-    o.missions.push_back(spec_of(m, s.auction.expires_after));
+    o.missions.push_back(spec_of(m, s.auction.expires_after > 0 ? s.auction.expires_after : expires_after));
   }
   for (auto& [name, o] : owners) fleet.owners.push_back(std::move(o));
   const auto& sv = s.supervision;

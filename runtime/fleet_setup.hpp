@@ -10,7 +10,8 @@
 namespace hemuro::runtime {
 
 // The tree's agents and its restart intensities (the services' fronts and sinks are the run's to add).
-actors::ScenarioTree make_scenario_tree(const PreparedRun& run);
+// `expires_after` [s], when > 0, is the absolute deadline of missions the scenario leaves without one.
+actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_after = 0.0);
 
 // The physics world of a run, its robots at their start poses.
 std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run);

@@ -299,7 +299,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     started.name = run.scenario.name;
     started.value = static_cast<double>(seed);
     caf::anon_send(env.services.recorder, proto::Trace{started});
-    actors::ScenarioTree tree = make_scenario_tree(run);
+    actors::ScenarioTree tree = make_scenario_tree(run, options.expires_after);
     tree.directory_front = h.directory_front;
     tree.logger_front = h.logger_front;
     tree.sinks = sinks;
