@@ -35,6 +35,12 @@ public:
       level_(config_.initial_level), session_(config_.robot.name, config_.bid_window, config_.award_window) {}
 
   behavior_type make_behavior() override {
+    // A spot that goes down (its station crashed) ends the session at once.
+    set_down_handler([this](const caf::down_msg& d) {
+      if (!spot_ || d.source != spot_.address()) return;
+      spot_ = nullptr;
+      carry_out(session_.on_complete(session_.request(), false, "the charging spot went down"));
+    });
     // Robots check out of step with each other: the first check comes after a seeded fraction of the period.
     delayed_send(this, after(uniform(0.0, config_.check_period)), check_atom::value);
     return {
@@ -71,6 +77,7 @@ public:
           return;
         }
         spot_ = a.spot;
+        monitor(spot_);
         accepted_ = a;
         carry_out(session_.on_accept({a.request, a.station_name, a.spot_name, a.spot_position, a.rate,
                                       a.reserved_until},
@@ -117,10 +124,13 @@ private:
                                          config_.robot.model->battery.charge_rate});
       } else if (auto* abort = std::get_if<charge::SendAbort>(&action)) {
         tell(spot_, proto::ChargeAbort{abort->request, agent(), abort->reason});
+        if (spot_) demonitor(spot_.address());
+        spot_ = nullptr;
       } else if (std::get_if<charge::Granted>(&action)) {
         send(config_.host, proto::ChargeNeeded{accepted_, level_, reason_});
         report();
       } else if (auto* f = std::get_if<charge::Finished>(&action)) {
+        if (spot_) demonitor(spot_.address());
         spot_ = nullptr;
         report();
         send(config_.host, proto::ChargeFinished{f->request, f->full, level_});

@@ -126,13 +126,11 @@ private:
       }
       if (journal_->torn()) say("The journal's last record was torn; it was cut off");
     }
-    if (!facts.empty()) {
-      if (run_context().sabotage.owner_forgets_missions) facts = forget_open(std::move(facts));
-      carry_out(book_.restore(facts, now()));
-    }
+    const bool restarted = !facts.empty();
+    const bool forgets = restarted && run_context().sabotage.owner_forgets_missions;
+    if (restarted) carry_out(book_.restore(forgets ? forget_open(std::move(facts)) : facts, now()));
     for (const auto& spec : config_.missions) {
-      if (book_.status(spec.offer.mission)) continue;
-      if (!facts.empty() && run_context().sabotage.owner_forgets_missions) continue;
+      if (book_.status(spec.offer.mission) || forgets) continue;
       auto r = book_.submit(spec, now());
       if (auto* actions = std::get_if<planning::Actions>(&r)) carry_out(*actions);
     }

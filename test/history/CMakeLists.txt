@@ -1,1 +1,1 @@
-hemuro_test(history_test SOURCES jsonl_test.cpp LIBS hemuro)
+hemuro_test(history_test SOURCES invariants_test.cpp jsonl_test.cpp LIBS hemuro)

@@ -1,0 +1,193 @@
+// The invariant checker on small histories written by hand: each invariant
+// holds on a good history and fails, by name, on the bad one next to it.
+
+#include "history/invariants.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+using namespace hemuro::history;
+using ::testing::HasSubstr;
+
+namespace {
+
+Event ev(double t, Kind k) {
+  Event e;
+  e.time = t;
+  e.kind = k;
+  return e;
+}
+
+Event mission(double t, Kind k, std::string id, std::string robot = {}, std::uint32_t auction = 1) {
+  Event e = ev(t, k);
+  e.mission = std::move(id);
+  e.owner = "CS";
+  e.robot = std::move(robot);
+  e.auction = auction;
+  if (k == Kind::mission_submitted) e.value = 50.0;  // its relative deadline
+  return e;
+}
+
+Event exec(double t, Kind k, std::string robot, std::string id, std::uint32_t auction = 1, bool ok = true) {
+  Event e = ev(t, k);
+  e.robot = std::move(robot);
+  e.mission = std::move(id);
+  e.auction = auction;
+  e.owner = "CS";
+  e.ok = ok;
+  return e;
+}
+
+Event named(double t, Kind k, std::string name, std::string reason = {}) {
+  Event e = ev(t, k);
+  e.name = std::move(name);
+  e.reason = std::move(reason);
+  return e;
+}
+
+Event spot(double t, Kind k, std::string robot, std::string request, std::string where, double expiry = 0) {
+  Event e = ev(t, k);
+  e.robot = std::move(robot);
+  e.name = std::move(request);
+  e.station = std::move(where);
+  e.value = expiry;
+  return e;
+}
+
+Event ended(double t, std::string reason = "all_missions_done") { return named(t, Kind::run_ended, {}, std::move(reason)); }
+
+// M1 done by A, cleanly.
+History good() {
+  return {mission(0, Kind::mission_submitted, "M1"),
+          mission(0, Kind::mission_offered, "M1"),
+          mission(5, Kind::mission_awarded, "M1", "A"),
+          mission(5, Kind::mission_started, "M1", "A"),
+          exec(5, Kind::execution_began, "A", "M1"),
+          exec(20, Kind::execution_ended, "A", "M1"),
+          mission(20, Kind::mission_completed, "M1", "A"),
+          ended(20)};
+}
+
+std::vector<std::string> broken(const History& h) {
+  std::vector<std::string> out;
+  for (const auto& v : check(h, Bounds{}).violations) out.push_back(v.invariant + ": " + v.detail);
+  return out;
+}
+
+std::string joined(const History& h) {
+  std::string s;
+  for (const auto& v : broken(h)) s += v + "\n";
+  return s;
+}
+
+} // namespace
+
+TEST(Invariants, ACleanRunHoldsThemAll) {
+  const auto v = check(good(), Bounds{});
+  EXPECT_TRUE(v.ok()) << joined(good());
+  EXPECT_EQ(v.missions, 1u);
+  EXPECT_EQ(invariant_names().size(), 7u);
+}
+
+TEST(Invariants, AMissionThatEndsTwiceOrNeverIsCaught) {
+  auto twice = good();
+  twice.insert(twice.end() - 1, mission(21, Kind::mission_failed, "M1"));
+  EXPECT_THAT(joined(twice), HasSubstr("mission_ends_once: M1 ended 2 times"));
+
+  History lost = {mission(0, Kind::mission_submitted, "M1"), mission(0, Kind::mission_offered, "M1"), ended(30, "max_time")};
+  EXPECT_THAT(joined(lost), HasSubstr("mission_ends_once: M1 never ended, and no owner held it"));
+  lost.insert(lost.end() - 1, mission(30, Kind::mission_open, "M1"));
+  EXPECT_THAT(joined(lost), ::testing::Not(HasSubstr("mission_ends_once"))) << "reported open by its owner";
+  EXPECT_THAT(joined(lost), HasSubstr("terminated: the run ended by max_time"));
+}
+
+TEST(Invariants, TwoRobotsRunningOneMissionAtOnceAreCaught) {
+  auto h = good();
+  h.insert(h.begin() + 5, exec(10, Kind::execution_began, "B", "M1", 2));
+  h.insert(h.begin() + 7, exec(25, Kind::execution_ended, "B", "M1", 2, false));
+  EXPECT_THAT(joined(h), HasSubstr("single_executor: M1 ran on A (from 5.000) and B (from 10.000) at once"));
+
+  auto after = good();  // B starts once A has stopped: fine
+  after.insert(after.end() - 2, exec(20, Kind::execution_began, "B", "M1", 2));
+  after.insert(after.end() - 2, exec(22, Kind::execution_ended, "B", "M1", 2, false));
+  EXPECT_THAT(joined(after), ::testing::Not(HasSubstr("single_executor")));
+
+  auto again = good();  // the same award run twice
+  again.insert(again.end() - 1, exec(21, Kind::execution_began, "A", "M1"));
+  again.insert(again.end() - 1, exec(30, Kind::execution_ended, "A", "M1"));
+  EXPECT_THAT(joined(again), HasSubstr("auction 1 was executed twice"));
+}
+
+TEST(Invariants, ACompletionByARobotThatWentDownIsCaught) {
+  auto h = good();
+  h.insert(h.begin() + 5, named(12, Kind::actor_down, "A", "kill"));
+  EXPECT_THAT(joined(h), HasSubstr("completed_by_live_robot: M1 was booked completed by A"));
+}
+
+TEST(Invariants, ASpotLeftHeldForARobotThatLeftOrWentDownIsCaught) {
+  auto h = good();
+  h.insert(h.end() - 1, spot(1, Kind::spot_reserved, "A", "A#1", "CS/Spot1", 100));
+  h.insert(h.end() - 1, exec(1, Kind::execution_began, "A", "A#1"));
+  h.back().owner.clear();
+  h.insert(h.end() - 1, spot(2, Kind::spot_occupied, "A", "A#1", "CS/Spot1"));
+  auto charging = h;
+  charging.back().time = 30;
+  EXPECT_THAT(joined(charging), ::testing::Not(HasSubstr("spots_released"))) << "still charging when the run ended";
+  auto left = h;
+  Event done = exec(10, Kind::execution_ended, "A", "A#1");
+  done.owner.clear();
+  left.insert(left.end() - 1, done);
+  left.back().time = 30;
+  EXPECT_THAT(joined(left), HasSubstr("spots_released: CS/Spot1 is still occupied for A"));
+  auto down = h;
+  down.insert(down.end() - 1, named(10, Kind::actor_down, "A", "kill"));
+  down.back().time = 30;
+  EXPECT_THAT(joined(down), HasSubstr("spots_released: CS/Spot1 is still held for A, which is down"));
+  auto released = left;
+  released.insert(released.end() - 1, spot(10, Kind::spot_released, "A", "A#1", "CS/Spot1"));
+  EXPECT_THAT(joined(released), ::testing::Not(HasSubstr("spots_released")));
+}
+
+TEST(Invariants, ABoundedStepLeftOpenIsCaught) {
+  auto h = good();
+  Event opened = named(1, Kind::step_opened, "M1#1/award/0", "award");
+  opened.owner = "CS";
+  opened.value = 2.0;
+  h.insert(h.end() - 1, opened);
+  EXPECT_THAT(joined(h), HasSubstr("steps_bounded: step M1#1/award/0 (award) was never closed"));
+  Event closed = named(3, Kind::step_closed, "M1#1/award/0", "confirmed");
+  auto ok = h;
+  ok.insert(ok.end() - 1, closed);
+  EXPECT_THAT(joined(ok), ::testing::Not(HasSubstr("steps_bounded")));
+  auto late = h;
+  closed.time = 40;
+  late.insert(late.end() - 1, closed);
+  EXPECT_THAT(joined(late), HasSubstr("lasted 39.000 s, bound 2.000 s"));
+  auto owner_restarted = h;
+  owner_restarted.insert(owner_restarted.end() - 1, named(2, Kind::actor_down, "CS/owner", "kill"));
+  EXPECT_THAT(joined(owner_restarted), ::testing::Not(HasSubstr("steps_bounded"))) << "the owner's steps ended with it";
+}
+
+TEST(Invariants, AnExecutionPastItsDeadlineAndAStartNobodyEndsAreCaught) {
+  auto h = good();
+  h[5].time = 80;  // A ran from 5 to 80 against a 50 s deadline
+  h[6].time = 80;
+  h.back().time = 80;
+  EXPECT_THAT(joined(h), HasSubstr("steps_bounded: A ran M1 for 75.000 s, past its 50.000 s deadline"));
+  EXPECT_THAT(joined(h), HasSubstr("was neither reported nor withdrawn within 60.000 s"));
+}
+
+TEST(Invariants, ABatteryOutsideZeroToHundredIsCaught) {
+  auto h = good();
+  Event s = ev(3, Kind::robot_sample);
+  s.robot = "A";
+  s.battery = -0.5;
+  h.insert(h.begin() + 2, s);
+  EXPECT_THAT(joined(h), HasSubstr("battery_in_range: A's battery at -0.500 %"));
+}
+
+TEST(Invariants, AHistoryWithoutAnEndIsCaught) {
+  auto h = good();
+  h.pop_back();
+  EXPECT_THAT(joined(h), HasSubstr("terminated: the history has no end of run"));
+}
