@@ -119,6 +119,9 @@ private:
         auto it = stations_.find(a->station);
         if (it != stations_.end())
           tell(it->second, proto::ChargeAward{a->request, agent(), config_.client, a->spot, a->eta});
+      } else if (auto* w = std::get_if<charge::SendWithdraw>(&action)) {
+        auto it = stations_.find(w->station);
+        if (it != stations_.end()) tell(it->second, proto::ChargeAbort{w->request, agent(), "no answer to the award"});
       } else if (auto* arrived = std::get_if<charge::SendArrived>(&action)) {
         tell(spot_, proto::ChargeArrived{arrived->request, agent(), config_.client,
                                          config_.robot.model->battery.charge_rate});

@@ -84,6 +84,10 @@ public:
               if (request != reservation_.request() ||
                   reservation_.state() != planning::SpotReservation::State::occupied)
                 return;
+              if (planning::distance_2d(reading.position, spec_.position) > kPresence) {
+                free_spot(reservation_.robot() + " is no longer at the spot");
+                return;
+              }
               if (reading.level >= 100.0 - 1e-9) {
                 tell(holder_, proto::ChargeComplete{request, spec_.name, true, {}});
                 if (run_context().sabotage.spot_never_frees) return;
@@ -128,6 +132,8 @@ private:
   proto::SpotObserver station_;
   double tick_;
   planning::SpotReservation reservation_;
+  static constexpr double kPresence = 1.0;  // [m] a robot farther than this from the spot is not on it
+
   proto::ChargingClient holder_;
   std::string holder_name_;
   double rate_ = 0.0;
@@ -164,9 +170,18 @@ public:
       [this](const proto::InjectFault& f) { inject(f); },
       [this](const proto::ChargeRequest& r) { on_request(r); },
       [this](const proto::ChargeAward& a) { on_award(a); },
+      [this](const proto::ChargeAbort& a) {
+        // The robot withdraws an award it never heard back on: free what was reserved for it.
+        auto it = reserved_.find(a.request);
+        if (it == reserved_.end()) return;
+        auto spot = spots_.find(it->second);
+        if (spot != spots_.end()) send(spot->second.handle, a);
+        reserved_.erase(it);
+      },
       [this](const proto::SpotChanged& c) {
         auto it = spots_.find(c.spot_name);
         if (it != spots_.end()) it->second.free = c.free;
+        if (c.free) std::erase_if(reserved_, [&](const auto& kv) { return kv.second == c.spot_name; });
       },
     };
   }
@@ -260,6 +275,7 @@ private:
             tell(r.robot, proto::ChargeRefusal{r.request, config_.name, res.reason});
             return;
           }
+          reserved_[r.request] = spot_name;
           tell(r.robot, proto::ChargeAccept{r.request, config_.name, spot_name, s.handle, s.spec.position,
                                             s.spec.max_rate, expires});
         },
@@ -277,6 +293,7 @@ private:
   StationConfig config_;
   std::map<std::string, Spot> spots_;
   std::map<std::string, Request> requests_;
+  std::map<std::string, std::string> reserved_;  // request -> the spot reserved for it
 };
 
 } // namespace

@@ -115,12 +115,13 @@ public:
       },
       [this](const proto::ChargeBattery& c) -> proto::BatteryReading {
         auto i = find(c.robot_name);
-        if (!i) return {c.robot_name, 0.0, 0.0};
+        if (!i) return {c.robot_name, 0.0, 0.0, {}};
         Robot& r = robots_[*i];
-        if (!r.battery) return {c.robot_name, 100.0, 0.0};
+        const auto where = pos(config_.world->robot(*i).pose.position);
+        if (!r.battery) return {c.robot_name, 100.0, 0.0, where};
         const double added = r.battery->charge(c.amount);
         if (added > 0) battery_changed(*i);
-        return {c.robot_name, r.battery->level(), added};
+        return {c.robot_name, r.battery->level(), added, where};
       },
       [this](const proto::StallRobot& s) {
         auto i = find(s.robot_name);

@@ -185,13 +185,14 @@ private:
       const bool charging = std::any_of(executions_.begin(), executions_.end(), [&](const Execution& x) {
         return x.robot == r.robot && x.mission == r.name && x.end == never;
       });
-      if (!charging)
-        fail("spots_released", end_,
-             spot + " is still " + (hold.occupied ? "occupied" : "reserved") + " for " + r.robot + " (request " +
-               r.name + "), which is neither on its way there nor charging");
-      else if (!hold.occupied && r.value + b_.slack < end_)
+      // A reservation whose answer was lost is released by its expiry: held for a robot that moved on,
+      // it is bounded, not leaked. A spot occupied by a robot that left, or held past its expiry, is leaked.
+      if (!hold.occupied && r.value + b_.slack < end_)
         fail("spots_released", end_, spot + ": the reservation for " + r.robot + " expired at " + fmt(r.value) +
                                        " and was never released");
+      else if (!charging && hold.occupied)
+        fail("spots_released", end_,
+             spot + " is still occupied for " + r.robot + " (request " + r.name + "), which is no longer charging there");
     }
   }
 

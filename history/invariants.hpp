@@ -10,8 +10,9 @@
 //                            twice
 //   completed_by_live_robot  a completed mission was completed by a robot that ran it to the end
 //                            without going down
-//   spots_released           at the end, no charging spot is held for a robot that is down, or that
-//                            is no longer on its way there or charging
+//   spots_released           at the end, no charging spot is held for a robot that is down, occupied
+//                            by a robot that left it, or reserved past its expiry (a reservation whose
+//                            answer was lost is bounded by its expiry: it is not leaked)
 //   steps_bounded            every bounded protocol step (offer, award, execution, charging auction,
 //                            spot reservation) ended within its bound, or the run stopped first
 //   battery_in_range         battery levels stay within [0, 100] %

@@ -89,6 +89,7 @@ charge::Actions ChargingSession::award_window_passed(const std::string& request,
   if (phase_ != Phase::awarding || request != request_ || award != awards_) return {};
   charge::Actions out;
   out.emplace_back(charge::Note{"No answer from " + awarded_.station + " within the award window"});
+  out.emplace_back(charge::SendWithdraw{request_, awarded_.station});
   auto next = award_best(robot, speed, now);
   out.insert(out.end(), next.begin(), next.end());
   return out;

@@ -6,6 +6,7 @@
 //   idle --begin--> bidding --window closes, offers--> awarding --accept--> reserved --docked--> docked --complete--> idle
 //   bidding --window closes, no offer--> idle (no_offer: asked again at the next check)
 //   awarding --refusal | award window passes--> the cheapest offer left (choose_spot); none left --> idle (no_offer)
+//     (a station that did not answer in time is told to free what it may have reserved: its answer may be lost)
 //   reserved --lapse: never arrived--> idle;  docked --lapse: charging never ended--> idle
 //   reserved | docked --cancel--> idle (the spot is told, so it is free again)
 
@@ -35,13 +36,14 @@ struct SendRequests { std::string request; };                                   
 struct SendAward { std::string request; std::string station; std::string spot; double eta = 0.0; };
 struct SendArrived { std::string request; };                                    // to the reserved spot
 struct SendAbort { std::string request; std::string reason; };                  // to the reserved spot
+struct SendWithdraw { std::string request; std::string station; };              // to a station that did not answer
 struct Granted { SpotReservationInfo reservation; };                            // the robot goes there
 struct Finished { std::string request; bool full = false; };                    // charging is over
 enum class Milestone : std::uint8_t { requested, no_offer, granted, arrived, completed, aborted };
 struct Log { Milestone milestone{}; std::string detail; };
 struct Note { std::string text; };
 
-using Action = std::variant<Timer, SendRequests, SendAward, SendArrived, SendAbort, Granted, Finished, Log, Note>;
+using Action = std::variant<Timer, SendRequests, SendAward, SendArrived, SendAbort, SendWithdraw, Granted, Finished, Log, Note>;
 using Actions = std::vector<Action>;
 
 } // namespace charge

@@ -7,6 +7,8 @@
 //     |<-- ChargeBid(spot, cost) | ChargeRefusal                          |
 //     |        window closes: the robot takes the cheapest bid (nearest spot)
 //     |--- ChargeAward --------------------->|--- ReserveSpot ---------->|   award window (2 s), robot's timer
+//     |--- ChargeAbort (withdraw) ---------->|--- ChargeAbort ---------->|   no answer in the award window: whatever
+//     |                                      |                            |   the station reserved for it is freed
 //     |<-- ChargeAccept(spot, position) -----|<-- SpotReserved | refusal -|   reserved until ETA + margin
 //     |        the robot drives there (its lowBattery sequence)           |
 //     |--- ChargeArrived ------------------------------------------------>|   expired reservation: refused
@@ -14,8 +16,9 @@
 //     |<-- ChargeComplete --------------------------------------------------|   full: the spot is free again
 //     |--- ChargeAbort ---------------------------------------------------->|   the robot gives up: the spot is free
 //                                            |<-- SpotChanged(free) -----|   every change, to the station's view
-// The spot also frees itself when its reservation expires or when the robot's
-// actor goes down, so a failing robot never leaks a spot.
+// The spot also frees itself when its reservation expires, when the robot's
+// actor goes down, or when the robot is no longer at the spot while it
+// charges, so neither a failing robot nor a lost message leaks a spot.
 
 #include "protocols/types.hpp"
 
@@ -43,7 +46,8 @@ using ChargingClient = caf::typed_actor<caf::reacts_to<ChargeBid>, caf::reacts_t
 using ChargingSpot = caf::typed_actor<caf::replies_to<ReserveSpot>::with<SpotReserved>, caf::reacts_to<ChargeArrived>,
                                       caf::reacts_to<ChargeAbort>>;
 
-using ChargingStation = caf::typed_actor<caf::reacts_to<ChargeRequest>, caf::reacts_to<ChargeAward>>;
+using ChargingStation =
+  caf::typed_actor<caf::reacts_to<ChargeRequest>, caf::reacts_to<ChargeAward>, caf::reacts_to<ChargeAbort>>;
 
 // Within a station: each spot tells its station when it becomes free or taken.
 using SpotObserver = caf::typed_actor<caf::reacts_to<SpotChanged>>;

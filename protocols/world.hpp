@@ -114,6 +114,7 @@ struct BatteryReading {
   std::string robot_name;
   double level = 0.0;         // [%] after the charge
   double added = 0.0;         // [%] what fitted
+  Position position;          // where the robot is (a spot charges only what stands on it)
 };
 
 struct StallRobot {
@@ -178,7 +179,7 @@ typename Inspector::result_type inspect(Inspector& f, ChargeBattery& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BatteryReading& x) {
-  return f(caf::meta::type_name("BatteryReading"), x.robot_name, x.level, x.added);
+  return f(caf::meta::type_name("BatteryReading"), x.robot_name, x.level, x.added, x.position);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, StallRobot& x) {

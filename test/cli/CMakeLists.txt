@@ -66,3 +66,19 @@ if(EXISTS ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world)
 else()
   message(STATUS "../shared/realdata not found: the real-asset CLI tests are left out")
 endif()
+
+# Faults from the command line, and chaos campaigns: every random schedule must keep every invariant.
+hemuro_cli_test(run_with_faults ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_faults
+                --fault "crash Robo0 at 8" --fault "kill-owner CStation1 at 12" --drop 0.02 --delay 0.2
+                EXPECT "4 offered, 4 completed, 0 failed, 0 lost.*invariants      all hold")
+hemuro_cli_test(unknown_fault_target FAILS ARGS run scenarios/empty.yaml --fault "crash Zeus at 3"
+                EXPECT "--fault 'crash Zeus at 3': nothing named 'Zeus'")
+hemuro_cli_test(malformed_fault FAILS ARGS run scenarios/empty.yaml --fault "explode Robo0 at 3"
+                EXPECT "unknown fault 'explode'")
+hemuro_cli_test(chaos_empty_300 ARGS chaos scenarios/empty.yaml --runs 300 --jobs 2 --seed 1
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_empty EXPECT "\nviolations 0\n")
+hemuro_cli_test(chaos_empty_32 ARGS chaos scenarios/empty_32.yaml --runs 60 --jobs 2 --seed 2
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_empty_32 EXPECT "\nviolations 0\n")
+hemuro_cli_test(chaos_hospital ARGS chaos scenarios/hospital.yaml --runs 30 --jobs 2 --seed 3
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_hospital EXPECT "\nviolations 0\n")
+set_tests_properties(cli.chaos_empty_300 cli.chaos_empty_32 cli.chaos_hospital PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -138,7 +138,7 @@ TEST(Invariants, ASpotLeftHeldForARobotThatLeftOrWentDownIsCaught) {
   done.owner.clear();
   left.insert(left.end() - 1, done);
   left.back().time = 30;
-  EXPECT_THAT(joined(left), HasSubstr("spots_released: CS/Spot1 is still occupied for A"));
+  EXPECT_THAT(joined(left), HasSubstr("spots_released: CS/Spot1 is still occupied for A (request A#1), which is no longer charging there"));
   auto down = h;
   down.insert(down.end() - 1, named(10, Kind::actor_down, "A", "kill"));
   down.back().time = 30;

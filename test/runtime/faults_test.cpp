@@ -238,5 +238,5 @@ TEST(BrokenVariants, AStationThatNeverFreesASpotIsCaught) {
   const auto r = run(hospital(), {}, {}, s);
   ASSERT_FALSE(r.summary.verdict.ok());
   EXPECT_THAT(verdict(r), HasSubstr("spots_released: CStation"));
-  EXPECT_THAT(verdict(r), HasSubstr("neither on its way there nor charging"));
+  EXPECT_THAT(verdict(r), HasSubstr("which is no longer charging there"));
 }
