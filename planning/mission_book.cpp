@@ -101,6 +101,12 @@ void MissionBook::close_award(Actions& out, const Mission& m, const std::string&
                         "award", m.spec.offer.mission, m.auction, m.candidates[m.candidate].bidder, 0.0, outcome});
 }
 
+void MissionBook::close_bids(Actions& out, const Mission& m, const std::string& outcome) {
+  if (m.phase != Phase::announced) return;
+  out.emplace_back(Step{false, step_id(m.spec.offer.mission, m.auction, "bids"), "bids", m.spec.offer.mission,
+                        m.auction, {}, 0.0, outcome});
+}
+
 void MissionBook::release_executor(Actions& out, Mission& m) {
   auto it = watched_.find(m.executor);
   if (it == watched_.end()) return;
@@ -327,11 +333,11 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
   std::vector<Mission*> members;
   for (auto& [id, m] : missions_) {
     if (m.phase != Phase::announced || m.round != round_id) continue;
-    out.emplace_back(Step{false, step_id(id, m.auction, "bids"), "bids", id, m.auction, {}, 0.0, "closed"});
     if (expired(m.spec, now)) {
       give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
       continue;
     }
+    close_bids(out, m, "closed");
     members.push_back(&m);
     round.missions.push_back(id);
     round.waiting[id] = now - m.first_offered;
@@ -442,6 +448,7 @@ Actions MissionBook::on_assign_answer(const std::string& mission, std::uint32_t 
 void MissionBook::complete(Actions& out, Mission& m, std::uint32_t auction, const std::string& robot,
                            double execution_time, double now) {
   if (m.phase == Phase::executing) release_executor(out, m);
+  close_bids(out, m, "ended");
   m.phase = Phase::completed;
   m.executor = robot;
   BookFact f = base_fact(BookFact::Kind::completed, m, now);
@@ -558,6 +565,7 @@ void MissionBook::reallocate(Actions& out, Mission& m, FailureReason reason, con
 
 void MissionBook::give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now) {
   close_award(out, m, "ended");
+  close_bids(out, m, "ended");
   if (m.phase == Phase::executing) {
     out.emplace_back(SendCancel{m.spec.offer.mission, m.auction, m.executor, FailureReason::cancelled});
     release_executor(out, m);
@@ -584,6 +592,7 @@ std::variant<Actions, std::string> MissionBook::cancel(const std::string& missio
     out.emplace_back(SendCancel{mission, m.auction, m.candidates[m.candidate].bidder, FailureReason::cancelled});
     close_award(out, m, "ended");
   }
+  close_bids(out, m, "ended");
   m.phase = Phase::cancelled;
   m.end_reason = "cancelled";
   BookFact f = base_fact(BookFact::Kind::cancelled, m, now);

@@ -191,6 +191,7 @@ private:
   void release_executor(Actions& out, Mission& m);
   void open_award(Actions& out, const Mission& m);
   void close_award(Actions& out, const Mission& m, const std::string& outcome);
+  void close_bids(Actions& out, const Mission& m, const std::string& outcome);
   void apply(const BookFact& f);
   void arm_expiry(Actions& out, const Mission& m);
 

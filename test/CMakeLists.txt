@@ -1,10 +1,10 @@
-# hemuro_test(NAME SOURCES... [LIBS libs...]) adds one GoogleTest executable.
+# hemuro_test(NAME SOURCES... [LIBS libs...] [LABELS labels...]) adds one GoogleTest executable.
 function(hemuro_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock hemuro_warnings)
   target_compile_definitions(${name} PRIVATE HEMURO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(physics)
