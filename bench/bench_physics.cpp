@@ -12,8 +12,8 @@
 //   peak_rss                 VmHWM of /proc/self/status (most of it is loading the SDF world)
 // SPDLOG_LEVEL=debug shows replans, stepping aside and contacts as they happen.
 
-#include "physics/ground_planner.hpp"
-#include "physics/occupancy_grid.hpp"
+#include "physics/navigation/ground_planner.hpp"
+#include "physics/navigation/occupancy_grid.hpp"
 #include "physics/urdf_loader.hpp"
 #include "physics/world.hpp"
 #include "physics/world_loader.hpp"

@@ -1,40 +1,46 @@
 # physics: the world model, its loaders and the two simulation backends.
 # It never includes CAF or anything from actors/, protocols/ or runtime/.
+# Public headers (what other layers include) sit in this folder; the
+# implementation is in sub-folders by concern.
 
-set(HEMURO_PHYSICS_LOADER_SOURCES
-  # -- loaders and inspection (assets: URDF, meshes, SDF worlds) --
-  inertia_check.cpp
-  inspect.cpp
-  library_output.cpp
-  mesh_loader.cpp
-  shape_bounds.cpp
-  static_world.cpp
-  uri_resolver.cpp
-  urdf_loader.cpp
-  waypoints_file.cpp
-  world_loader.cpp
+set(HEMURO_PHYSICS_ASSET_SOURCES
+  # -- assets: URDF, meshes, SDF worlds, named positions, inspection --
+  assets/inertia_check.cpp
+  assets/inspect.cpp
+  assets/library_output.cpp
+  assets/mesh_loader.cpp
+  assets/shape_bounds.cpp
+  assets/static_world.cpp
+  assets/uri_resolver.cpp
+  assets/urdf_loader.cpp
+  assets/waypoints_file.cpp
+  assets/world_loader.cpp
 )
 
-set(HEMURO_PHYSICS_SIMULATION_SOURCES
-  # -- simulation backends, planning grid, controllers --
-  drive_controller.cpp
-  flight_follower.cpp
-  kinematic_world.cpp
-  bullet_flight.cpp
-  bullet_ground_motion.cpp
-  bullet_scene.cpp
-  bullet_world.cpp
-  bullet_yield.cpp
-  contact_counter.cpp
-  flight_planner.cpp
-  grid_planner.cpp
-  ground_planner.cpp
-  occupancy_grid.cpp
-  path_follower.cpp
-  traffic.cpp
+set(HEMURO_PHYSICS_NAVIGATION_SOURCES
+  # -- navigation: occupancy grids, planners, path and flight following, traffic --
+  navigation/drive_controller.cpp
+  navigation/flight_follower.cpp
+  navigation/flight_planner.cpp
+  navigation/grid_planner.cpp
+  navigation/ground_planner.cpp
+  navigation/occupancy_grid.cpp
+  navigation/path_follower.cpp
+  navigation/traffic.cpp
+)
+
+set(HEMURO_PHYSICS_BACKEND_SOURCES
+  # -- the two backends behind World --
+  kinematic/kinematic_world.cpp
+  bullet/bullet_flight.cpp
+  bullet/bullet_ground_motion.cpp
+  bullet/bullet_scene.cpp
+  bullet/bullet_world.cpp
+  bullet/bullet_yield.cpp
+  bullet/contact_counter.cpp
 )
 
 hemuro_layer(hemuro_physics
-  SOURCES ${HEMURO_PHYSICS_LOADER_SOURCES} ${HEMURO_PHYSICS_SIMULATION_SOURCES}
+  SOURCES ${HEMURO_PHYSICS_ASSET_SOURCES} ${HEMURO_PHYSICS_NAVIGATION_SOURCES} ${HEMURO_PHYSICS_BACKEND_SOURCES}
   DEPENDS Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
           sdformat12::sdformat12 yaml-cpp spdlog::spdlog)

@@ -1,5 +1,5 @@
-#include "physics/grid_planner.hpp"
-#include "physics/ground_planner.hpp"
+#include "physics/navigation/grid_planner.hpp"
+#include "physics/navigation/ground_planner.hpp"
 #include "test/physics/test_worlds.hpp"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
 // Unit tests of the pieces the Bullet backend moves robots with: the drive
 // controller, the path follower, traffic conflicts, the flight planner.
 
-#include "physics/drive_controller.hpp"
-#include "physics/flight_planner.hpp"
-#include "physics/path_follower.hpp"
-#include "physics/traffic.hpp"
+#include "physics/navigation/drive_controller.hpp"
+#include "physics/navigation/flight_planner.hpp"
+#include "physics/navigation/path_follower.hpp"
+#include "physics/navigation/traffic.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "physics/inspect.hpp"
 
-#include "physics/shape_bounds.hpp"
+#include "physics/assets/shape_bounds.hpp"
 
 #include <fmt/format.h>
 

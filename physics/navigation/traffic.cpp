@@ -1,4 +1,4 @@
-#include "physics/traffic.hpp"
+#include "physics/navigation/traffic.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // per (world, slab) in the process and shared), an A* planner per size, and
 // the path-length cache behind estimate_path (goal distance fields).
 
-#include "physics/grid_planner.hpp"
+#include "physics/navigation/grid_planner.hpp"
 #include "physics/world.hpp"
 
 #include <map>

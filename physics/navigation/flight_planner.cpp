@@ -1,6 +1,6 @@
-#include "physics/flight_planner.hpp"
+#include "physics/navigation/flight_planner.hpp"
 
-#include "physics/flight_follower.hpp"
+#include "physics/navigation/flight_follower.hpp"
 
 #include <fmt/format.h>
 

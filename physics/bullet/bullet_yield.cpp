@@ -7,8 +7,8 @@
 // status stays as it was: there is no command to report on. Without such a
 // spot nothing moves, and the asker fails as stuck in time.
 
-#include "physics/detail/bullet_world.hpp"
-#include "physics/motion_accounting.hpp"
+#include "physics/bullet/bullet_world.hpp"
+#include "physics/navigation/motion_accounting.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,9 +1,9 @@
 #include "physics/world_loader.hpp"
 
-#include "physics/library_output.hpp"
+#include "physics/assets/library_output.hpp"
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
-#include "physics/shape_bounds.hpp"
+#include "physics/assets/shape_bounds.hpp"
 #include "physics/uri_resolver.hpp"
 #include "physics/waypoints_file.hpp"
 

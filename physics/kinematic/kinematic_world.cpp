@@ -1,9 +1,9 @@
 // The kinematic backend: no collisions, straight-line paths, a unicycle
 // controller for ground robots and straight legs for a quadrotor.
 
-#include "physics/drive_controller.hpp"
-#include "physics/flight_follower.hpp"
-#include "physics/motion_accounting.hpp"
+#include "physics/navigation/drive_controller.hpp"
+#include "physics/navigation/flight_follower.hpp"
+#include "physics/navigation/motion_accounting.hpp"
 #include "physics/world.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "physics/library_output.hpp"
+#include "physics/assets/library_output.hpp"
 
 #include <console_bridge/console.h>
 #include <sdf/Console.hh>

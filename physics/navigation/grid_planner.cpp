@@ -1,4 +1,4 @@
-#include "physics/grid_planner.hpp"
+#include "physics/navigation/grid_planner.hpp"
 
 #include <fmt/format.h>
 

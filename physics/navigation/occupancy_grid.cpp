@@ -1,4 +1,4 @@
-#include "physics/occupancy_grid.hpp"
+#include "physics/navigation/occupancy_grid.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,4 +1,4 @@
-#include "physics/path_follower.hpp"
+#include "physics/navigation/path_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

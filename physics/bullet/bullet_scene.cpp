@@ -1,6 +1,6 @@
-#include "physics/bullet_scene.hpp"
+#include "physics/bullet/bullet_scene.hpp"
 
-#include "physics/detail/bullet_convert.hpp"
+#include "physics/bullet/bullet_convert.hpp"
 
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/CollisionShapes/btShapeHull.h>

@@ -1,10 +1,10 @@
 #include "physics/urdf_loader.hpp"
 
-#include "physics/inertia_check.hpp"
-#include "physics/library_output.hpp"
+#include "physics/assets/inertia_check.hpp"
+#include "physics/assets/library_output.hpp"
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
-#include "physics/shape_bounds.hpp"
+#include "physics/assets/shape_bounds.hpp"
 #include "physics/uri_resolver.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "physics/drive_controller.hpp"
+#include "physics/navigation/drive_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 // for each other one steps aside. A guard never lets two footprints overlap.
 // See physics/traffic.hpp for who gives way.
 
-#include "physics/detail/bullet_convert.hpp"
-#include "physics/detail/bullet_world.hpp"
-#include "physics/motion_accounting.hpp"
+#include "physics/bullet/bullet_convert.hpp"
+#include "physics/bullet/bullet_world.hpp"
+#include "physics/navigation/motion_accounting.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>

@@ -1,4 +1,4 @@
-#include "physics/ground_planner.hpp"
+#include "physics/navigation/ground_planner.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>

@@ -1,4 +1,4 @@
-#include "physics/contact_counter.hpp"
+#include "physics/bullet/contact_counter.hpp"
 
 #include <algorithm>
 

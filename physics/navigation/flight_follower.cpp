@@ -1,4 +1,4 @@
-#include "physics/flight_follower.hpp"
+#include "physics/navigation/flight_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 // on. A waiting or parked robot is just an obstacle in the way, which the
 // world replans around, or moves out of the way when it is parked (see BulletWorld).
 
-#include "physics/path_follower.hpp"
+#include "physics/navigation/path_follower.hpp"
 
 #include <array>
 #include <limits>

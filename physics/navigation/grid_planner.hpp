@@ -5,7 +5,7 @@
 // anywhere. Step costs are integers (29 straight, 41 diagonal) so that both
 // searches run on bucket queues; smoothing makes the paths any-angle anyway.
 
-#include "physics/occupancy_grid.hpp"
+#include "physics/navigation/occupancy_grid.hpp"
 
 #include <cstdint>
 #include <memory>

@@ -6,13 +6,13 @@
 //   bullet_flight.cpp        quadrotors: take-off, flight legs over geometry, landing
 // Internal: use make_bullet_world() from physics/world.hpp.
 
-#include "physics/bullet_scene.hpp"
-#include "physics/contact_counter.hpp"
-#include "physics/flight_follower.hpp"
-#include "physics/flight_planner.hpp"
-#include "physics/ground_planner.hpp"
-#include "physics/path_follower.hpp"
-#include "physics/traffic.hpp"
+#include "physics/bullet/bullet_scene.hpp"
+#include "physics/bullet/contact_counter.hpp"
+#include "physics/navigation/flight_follower.hpp"
+#include "physics/navigation/flight_planner.hpp"
+#include "physics/navigation/ground_planner.hpp"
+#include "physics/navigation/path_follower.hpp"
+#include "physics/navigation/traffic.hpp"
 #include "physics/world.hpp"
 
 #include <btBulletCollisionCommon.h>

@@ -2,9 +2,9 @@
 // fly_to along legs planned with sweeps of the body (climbing over what is in
 // the way, re-checked in flight), landing on the surface found by a ray.
 
-#include "physics/detail/bullet_convert.hpp"
-#include "physics/detail/bullet_world.hpp"
-#include "physics/motion_accounting.hpp"
+#include "physics/bullet/bullet_convert.hpp"
+#include "physics/bullet/bullet_world.hpp"
+#include "physics/navigation/motion_accounting.hpp"
 
 #include <fmt/format.h>
 

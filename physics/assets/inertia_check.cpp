@@ -1,4 +1,4 @@
-#include "physics/inertia_check.hpp"
+#include "physics/assets/inertia_check.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>

@@ -4,10 +4,10 @@
 // Each sub-step: every robot's controller in index order, then collision
 // detection, then contact events.
 
-#include "physics/detail/bullet_world.hpp"
+#include "physics/bullet/bullet_world.hpp"
 
-#include "physics/detail/bullet_convert.hpp"
-#include "physics/motion_accounting.hpp"
+#include "physics/bullet/bullet_convert.hpp"
+#include "physics/navigation/motion_accounting.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -4,7 +4,7 @@
 // sharp vertex the look-ahead does not pass the vertex: the robot slows to a
 // stop there and turns in place, so it does not cut the corner.
 
-#include "physics/drive_controller.hpp"
+#include "physics/navigation/drive_controller.hpp"
 
 #include <vector>
 

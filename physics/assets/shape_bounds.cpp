@@ -1,4 +1,4 @@
-#include "physics/shape_bounds.hpp"
+#include "physics/assets/shape_bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
