@@ -8,6 +8,9 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/inertia_check.cpp
   assets/inspect.cpp
   assets/library_output.cpp
+  assets/binary_stl.cpp
+  assets/collada_fix.cpp
+  assets/file_guard.cpp
   assets/mesh_loader.cpp
   assets/shape_bounds.cpp
   assets/static_world.cpp

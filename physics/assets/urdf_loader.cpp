@@ -1,6 +1,7 @@
 #include "physics/urdf_loader.hpp"
 
 #include "physics/assets/inertia_check.hpp"
+#include "physics/assets/file_guard.hpp"
 #include "physics/assets/library_output.hpp"
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
@@ -12,44 +13,37 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
+#include <cmath>
 #include <map>
-#include <sstream>
 
 namespace hemuro::physics {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw LoadError(file.string(), "", "file does not exist");
-  if (!fs::is_regular_file(file, ec)) throw LoadError(file.string(), "", "not a regular file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError(file.string(), "", "file cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw LoadError(file.string(), "", "file cannot be read");
-  return text.str();
-}
-
-// Names of the <robot>'s direct children called `tag`, in file order.
-std::vector<std::string> child_names(const TiXmlElement& robot, const char* tag) {
-  std::vector<std::string> names;
-  for (const TiXmlElement* e = robot.FirstChildElement(tag); e != nullptr; e = e->NextSiblingElement(tag)) {
-    const char* name = e->Attribute("name");
-    names.emplace_back(name ? name : "");
-  }
-  return names;
-}
+struct JointOutline {
+  std::string name, parent, child;
+  int line = 0;
+};
 
 struct UrdfOutline {
   std::string robot_name;
-  std::vector<std::string> links;  // file order
-  std::vector<std::string> joints; // file order
+  std::vector<std::string> links;              // file order
+  std::vector<JointOutline> joints;            // file order
+  std::map<std::string, std::size_t> collisions; // <collision> elements per link, as written
 };
 
-UrdfOutline outline(const fs::path& file, const std::string& text) {
+std::string attribute(const TiXmlElement& e, const char* name) {
+  const char* value = e.Attribute(name);
+  return value ? value : "";
+}
+
+std::string child_link(const TiXmlElement& joint, const char* tag) {
+  const TiXmlElement* e = joint.FirstChildElement(tag);
+  return e ? attribute(*e, "link") : "";
+}
+
+UrdfOutline outline(const fs::path& file, const std::string& text, const AssetLimits& limits) {
   TiXmlDocument doc;
   doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error())
@@ -60,11 +54,66 @@ UrdfOutline outline(const fs::path& file, const std::string& text) {
   if (robot->ValueStr() != "robot")
     throw LoadError(file.string(), "<" + robot->ValueStr() + ">", "root element is not <robot>: not a URDF");
   UrdfOutline out;
-  out.robot_name = robot->Attribute("name") ? robot->Attribute("name") : "";
-  out.links = child_names(*robot, "link");
-  out.joints = child_names(*robot, "joint");
+  out.robot_name = attribute(*robot, "name");
+  for (const TiXmlElement* e = robot->FirstChildElement("link"); e != nullptr; e = e->NextSiblingElement("link")) {
+    out.links.push_back(attribute(*e, "name"));
+    std::size_t& n = out.collisions[out.links.back()];
+    for (const TiXmlElement* c = e->FirstChildElement("collision"); c != nullptr; c = c->NextSiblingElement("collision")) ++n;
+  }
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e != nullptr; e = e->NextSiblingElement("joint"))
+    out.joints.push_back({attribute(*e, "name"), child_link(*e, "parent"), child_link(*e, "child"), e->Row()});
   if (out.links.empty()) throw LoadError(file.string(), "robot '" + out.robot_name + "'", "no <link> elements");
+  if (out.links.size() > limits.max_urdf_links || out.joints.size() > limits.max_urdf_links)
+    throw LoadError(file.string(), "robot '" + out.robot_name + "'",
+                    fmt::format("{} links and {} joints, more than the limit of {}", out.links.size(),
+                                out.joints.size(), limits.max_urdf_links));
   return out;
+}
+
+// The joints must make the links one tree: every link one parent at most, one root, no cycle.
+// urdfdom checks less (a cycle away from the root passes) and names less.
+void check_tree(const fs::path& file, const UrdfOutline& outline) {
+  std::map<std::string, const JointOutline*> parent_joint; // child link -> its joint
+  std::map<std::string, std::vector<std::string>> children;
+  std::map<std::string, bool> known;
+  for (const auto& l : outline.links) known[l] = true;
+  for (const auto& j : outline.joints) {
+    const std::string element = fmt::format("joint '{}' (XML line {})", j.name, j.line);
+    for (const std::string* link : {&j.parent, &j.child})
+      if (!known.count(*link)) throw LoadError(file.string(), element, "refers to the unknown link '" + *link + "'");
+    if (j.parent == j.child) throw LoadError(file.string(), element, "joins link '" + j.child + "' to itself");
+    if (auto [it, fresh] = parent_joint.emplace(j.child, &j); !fresh)
+      throw LoadError(file.string(), element,
+                      fmt::format("link '{}' already has the parent joint '{}': a link has one parent", j.child,
+                                  it->second->name));
+    children[j.parent].push_back(j.child);
+  }
+  std::vector<std::string> roots;
+  for (const auto& l : outline.links)
+    if (!parent_joint.count(l)) roots.push_back(l);
+  if (roots.empty()) {
+    const JointOutline& j = *parent_joint.at(outline.links.front());
+    throw LoadError(file.string(), fmt::format("joint '{}' (XML line {})", j.name, j.line),
+                    "the joints form a cycle through every link: there is no root link");
+  }
+  if (roots.size() > 1)
+    throw LoadError(file.string(), "link '" + roots[1] + "'",
+                    fmt::format("{} links have no parent joint ('{}', '{}', ...): the links are not one tree",
+                                roots.size(), roots[0], roots[1]));
+  std::map<std::string, bool> reached{{roots[0], true}};
+  std::vector<std::string> open{roots[0]};
+  while (!open.empty()) {
+    const std::string link = open.back();
+    open.pop_back();
+    for (const auto& c : children[link])
+      if (reached.emplace(c, true).second) open.push_back(c);
+  }
+  for (const auto& l : outline.links)
+    if (!reached.count(l)) {
+      const JointOutline& j = *parent_joint.at(l);
+      throw LoadError(file.string(), fmt::format("joint '{}' (XML line {})", j.name, j.line),
+                      "link '" + l + "' is on a cycle of joints not connected to the root link '" + roots[0] + "'");
+    }
 }
 
 urdf::ModelInterfaceSharedPtr parse(const fs::path& file, const std::string& text, const UrdfOutline& outline,
@@ -83,7 +132,8 @@ urdf::ModelInterfaceSharedPtr parse(const fs::path& file, const std::string& tex
     else warnings.push_back("urdfdom: " + m.text);
   }
   if (!thrown.empty()) errors += (errors.empty() ? "" : "; ") + thrown;
-  if (!model)
+  // urdfdom drops an element it cannot read (mass="heavy", <sphere/> without a radius, NaN) and goes on.
+  if (!model || !errors.empty())
     throw LoadError(file.string(), "robot '" + outline.robot_name + "'",
                     "urdfdom rejects the file: " + (errors.empty() ? std::string("no reason given") : errors));
   return model;
@@ -136,8 +186,9 @@ public:
     : file_(std::move(file)), resolver_(UriSearchPaths{package_paths, {}}), meshes_(meshes) {}
 
   std::shared_ptr<const RobotGeometry> read() {
-    const std::string text = read_text(file_);
-    const UrdfOutline names = outline(file_, text);
+    const std::string text = read_xml_file(file_, meshes_.limits(), "URDF");
+    const UrdfOutline names = outline(file_, text, meshes_.limits());
+    check_tree(file_, names);
     auto robot = std::make_shared<RobotGeometry>();
     const auto model = parse(file_, text, names, robot->warnings);
 
@@ -148,12 +199,17 @@ public:
     for (const auto& name : names.links) {
       const auto link = model->getLink(name);
       if (!link) throw LoadError(file_.string(), "link '" + name + "'", "urdfdom did not keep this link");
+      if (link->collision_array.size() != names.collisions.at(name))
+        throw LoadError(file_.string(), "link '" + name + "'",
+                        fmt::format("{} <collision> elements written, urdfdom kept {}", names.collisions.at(name),
+                                    link->collision_array.size()));
       robot->links.push_back(read_link(*link, poses.at(name), robot->warnings));
     }
-    for (const auto& name : names.joints) {
-      const auto joint = model->getJoint(name);
-      if (!joint) throw LoadError(file_.string(), "joint '" + name + "'", "urdfdom did not keep this joint");
-      robot->joints.push_back({name, joint_type(joint->type), joint->parent_link_name, joint->child_link_name});
+    for (const auto& j : names.joints) {
+      const auto joint = model->getJoint(j.name);
+      if (!joint) throw LoadError(file_.string(), "joint '" + j.name + "'", "urdfdom did not keep this joint");
+      check_finite(to_isometry(joint->parent_to_joint_origin_transform), "joint '" + j.name + "' / origin");
+      robot->joints.push_back({j.name, joint_type(joint->type), joint->parent_link_name, joint->child_link_name});
     }
     summarise(*robot);
     for (const auto& w : robot->warnings) spdlog::warn("{}: {}", file_.string(), w);
@@ -176,6 +232,7 @@ private:
       }
       Shape shape = read_shape(*collision.geometry, element);
       shape.pose = to_isometry(collision.origin);
+      check_finite(shape.pose, element + " / origin");
       shape.origin = element;
       local.push_back(shape);
       shape.pose = pose * shape.pose;
@@ -189,6 +246,9 @@ private:
     }
     const auto& inertial = *link.inertial;
     const Eigen::Isometry3d frame = to_isometry(inertial.origin);
+    check_finite(frame, where + " / inertial / origin");
+    if (!std::isfinite(inertial.mass) || !inertia_matrix(inertial).allFinite())
+      throw LoadError(file_.string(), where + " / inertial", "mass and inertia must be finite numbers");
     out.mass = inertial.mass;
     out.inertia = frame.linear() * inertia_matrix(inertial) * frame.linear().transpose();
     double reach = 0;
@@ -205,34 +265,49 @@ private:
       const auto& box = static_cast<const urdf::Box&>(geometry);
       shape.kind = ShapeKind::box;
       shape.size = Vec3(box.dim.x, box.dim.y, box.dim.z);
+      check_size(shape.size, element + " / box", "size");
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
       shape.kind = ShapeKind::cylinder;
       shape.size = Vec3(cylinder.radius, cylinder.radius, cylinder.length);
+      check_size(shape.size, element + " / cylinder", "radius and length");
       break;
     }
     case urdf::Geometry::SPHERE: {
       const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
       shape.kind = ShapeKind::sphere;
       shape.size = Vec3::Constant(sphere.radius);
+      check_size(shape.size, element + " / sphere", "radius");
       break;
     }
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
-      const fs::path path = resolver_.resolve(mesh.filename, file_, element + " / mesh");
       const Vec3 scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      check_mesh_scale(scale, file_.string(), element + " / mesh");
+      const fs::path path = resolver_.resolve(mesh.filename, file_, element + " / mesh");
       shape.kind = ShapeKind::mesh;
       try {
         shape.mesh = meshes_.load(path, scale);
       } catch (const LoadError& e) {
-        throw LoadError(file_.string(), element + " / mesh", "mesh '" + e.file() + "': " + e.message());
+        throw LoadError(file_.string(), element + " / mesh", nested_mesh_error(e));
       }
       break;
     }
     }
     return shape;
+  }
+
+  void check_finite(const Eigen::Isometry3d& pose, const std::string& element) const {
+    if (!pose.matrix().allFinite())
+      throw LoadError(file_.string(), element, "position and rotation must be finite numbers (no NaN or infinity)");
+  }
+
+  void check_size(const Vec3& size, const std::string& element, const char* what) const {
+    if (!size.allFinite() || (size.array() <= 0.0).any())
+      throw LoadError(file_.string(), element,
+                      fmt::format("{} must be finite and positive, got ({}, {}, {})", what, size.x(), size.y(), size.z()));
   }
 
   static void summarise(RobotGeometry& robot) {

@@ -1,5 +1,6 @@
 #include "physics/world_loader.hpp"
 
+#include "physics/assets/file_guard.hpp"
 #include "physics/assets/library_output.hpp"
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
@@ -236,7 +237,7 @@ private:
     try {
       return meshes_->load(path, to_vec(mesh.Scale()));
     } catch (const LoadError& e) {
-      throw LoadError(defined_in.string(), element, "mesh '" + e.file() + "': " + e.message());
+      throw LoadError(defined_in.string(), element, nested_mesh_error(e));
     }
   }
 

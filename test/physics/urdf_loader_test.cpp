@@ -245,7 +245,7 @@ TEST(UrdfLoader, NoLinksMissingFileAndBrokenTree) {
   EXPECT_THAT(missing.message(), HasSubstr("does not exist"));
 
   const auto tree = load_error(fixture("bad_joint.urdf"));
-  EXPECT_EQ(tree.element(), "robot 'bad_joint'");
+  EXPECT_EQ(tree.element(), "joint 'to_nowhere' (XML line 4)");
   EXPECT_THAT(tree.message(), HasSubstr("ghost"));
 }
 

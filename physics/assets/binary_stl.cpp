@@ -1,0 +1,124 @@
+#include "physics/assets/binary_stl.hpp"
+
+#include "physics/load_error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace hemuro::physics {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uintmax_t kHeader = 84; // 80 bytes of text, a 32-bit triangle count
+constexpr std::uintmax_t kRecord = 50; // normal, three vertices (12 floats), attribute count
+constexpr std::size_t kBlock = 65536;  // triangles read at once
+
+std::uint32_t read_u32(const unsigned char* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+
+float read_float(const unsigned char* p) {
+  const std::uint32_t bits = read_u32(p);
+  float f;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// Vertex indices by position, open addressing over the vertices themselves.
+class VertexIndex {
+public:
+  explicit VertexIndex(std::vector<Eigen::Vector3f>& vertices) : vertices_(vertices), slots_(1u << 16, kEmpty) {}
+
+  std::uint32_t index_of(const Eigen::Vector3f& v) {
+    if ((vertices_.size() + 1) * 2 > slots_.size()) grow();
+    std::size_t slot = hash(v) & (slots_.size() - 1);
+    while (slots_[slot] != kEmpty) {
+      if (same(vertices_[slots_[slot]], v)) return slots_[slot];
+      slot = (slot + 1) & (slots_.size() - 1);
+    }
+    vertices_.push_back(v);
+    return slots_[slot] = static_cast<std::uint32_t>(vertices_.size() - 1);
+  }
+
+private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+
+  static std::array<std::uint32_t, 3> bits(const Eigen::Vector3f& v) {
+    std::array<std::uint32_t, 3> b;
+    std::memcpy(b.data(), v.data(), sizeof b);
+    return b;
+  }
+  static bool same(const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return bits(a) == bits(b); }
+  static std::size_t hash(const Eigen::Vector3f& v) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::uint32_t b : bits(v)) h = (h ^ b) * 0x100000001b3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+  void grow() {
+    std::vector<std::uint32_t>(slots_.size() * 2, kEmpty).swap(slots_);
+    for (std::uint32_t i = 0; i < vertices_.size(); ++i) {
+      std::size_t slot = hash(vertices_[i]) & (slots_.size() - 1);
+      while (slots_[slot] != kEmpty) slot = (slot + 1) & (slots_.size() - 1);
+      slots_[slot] = i;
+    }
+  }
+
+  std::vector<Eigen::Vector3f>& vertices_;
+  std::vector<std::uint32_t> slots_;
+};
+
+} // namespace
+
+bool is_binary_stl(const fs::path& file, std::uintmax_t size) {
+  if (size < kHeader) return false;
+  std::ifstream in(file, std::ios::binary);
+  unsigned char header[kHeader];
+  if (!in.read(reinterpret_cast<char*>(header), kHeader)) return false;
+  return size == kHeader + kRecord * std::uintmax_t(read_u32(header + 80));
+}
+
+std::shared_ptr<TriangleMesh> read_binary_stl(const fs::path& file, const AssetLimits& limits) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char header[kHeader];
+  if (!in.read(reinterpret_cast<char*>(header), kHeader)) throw LoadError(file.string(), "", "truncated STL header");
+  const std::size_t count = read_u32(header + 80);
+  if (count > limits.max_mesh_triangles)
+    throw LoadError(file.string(), "",
+                    fmt::format("mesh has {} triangles, more than the limit of {} for one collision mesh; "
+                                "decimate it (e.g. MeshLab's quadric edge collapse, Blender's Decimate modifier)",
+                                count, limits.max_mesh_triangles));
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->triangles.reserve(count);
+  VertexIndex index(mesh->vertices);
+  std::vector<unsigned char> block(kBlock * kRecord);
+  for (std::size_t done = 0; done < count;) {
+    const std::size_t n = std::min(kBlock, count - done);
+    if (!in.read(reinterpret_cast<char*>(block.data()), static_cast<std::streamsize>(n * kRecord)))
+      throw LoadError(file.string(), fmt::format("triangle {}", done), "truncated binary STL");
+    for (std::size_t t = 0; t < n; ++t) {
+      const unsigned char* record = block.data() + t * kRecord + 12; // past the facet normal
+      std::array<std::uint32_t, 3> triangle;
+      for (int corner = 0; corner < 3; ++corner) {
+        const unsigned char* p = record + corner * 12;
+        const Eigen::Vector3f v(read_float(p), read_float(p + 4), read_float(p + 8));
+        if (!v.allFinite())
+          throw LoadError(file.string(), fmt::format("triangle {}", done + t),
+                          "vertex is not finite (NaN or infinity); re-export the mesh");
+        triangle[corner] = index.index_of(v);
+      }
+      mesh->triangles.push_back(triangle);
+    }
+    done += n;
+  }
+  mesh->vertices.shrink_to_fit();
+  return mesh;
+}
+
+} // namespace hemuro::physics
