@@ -10,7 +10,11 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/library_output.cpp
   assets/binary_stl.cpp
   assets/collada_fix.cpp
+  assets/builtin_models.cpp
+  assets/cache_folder.cpp
   assets/file_guard.cpp
+  assets/include_walk.cpp
+  assets/world_instancing.cpp
   assets/mesh_loader.cpp
   assets/shape_bounds.cpp
   assets/static_world.cpp

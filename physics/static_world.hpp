@@ -17,6 +17,7 @@ struct StaticWorld {
   std::map<std::string, Vec3> waypoints;  // named positions, world frame [m] (floor height for ground goals)
   Eigen::AlignedBox3d extent;             // bounds of all non-plane shapes [m]; empty for the empty world
   std::vector<std::string> warnings;      // what was tolerated while loading
+  std::vector<std::string> input_files;   // every file it was read from: world, included models, meshes, waypoints
 
   std::size_t triangle_count() const;
 };

@@ -15,6 +15,11 @@ struct UriSearchPaths {
   std::vector<std::filesystem::path> model_paths;
 };
 
+// `given` followed by the folders of GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH and
+// IGN_GAZEBO_RESOURCE_PATH (model paths) and ROS_PACKAGE_PATH (package paths),
+// each a colon-separated list, as Gazebo and ROS read them.
+UriSearchPaths with_environment(UriSearchPaths given);
+
 struct UriResolution {
   std::filesystem::path path; // the existing file or directory; empty when unresolved
   std::string error;          // why it could not be resolved, naming the directories searched

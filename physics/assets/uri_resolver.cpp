@@ -2,6 +2,8 @@
 
 #include "physics/load_error.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <string_view>
 #include <system_error>
 
@@ -74,6 +76,25 @@ UriResolution local(const std::string& uri, std::string_view path_text, const fs
 }
 
 } // namespace
+
+UriSearchPaths with_environment(UriSearchPaths given) {
+  auto append = [](std::vector<fs::path>& to, const char* variable) {
+    const char* value = std::getenv(variable);
+    if (!value) return;
+    std::string_view rest(value);
+    while (!rest.empty()) {
+      const auto colon = rest.find(':');
+      const std::string_view part = rest.substr(0, colon);
+      if (!part.empty() && std::find(to.begin(), to.end(), fs::path(part)) == to.end()) to.emplace_back(part);
+      if (colon == std::string_view::npos) break;
+      rest.remove_prefix(colon + 1);
+    }
+  };
+  for (const char* variable : {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"})
+    append(given.model_paths, variable);
+  append(given.package_paths, "ROS_PACKAGE_PATH");
+  return given;
+}
 
 UriResolver::UriResolver(UriSearchPaths paths) : paths_(std::move(paths)) {}
 
