@@ -100,7 +100,7 @@ int main() {
 
   // -- planner queries between the named positions --
   {
-    GroundPlanner ground(hospital, GroundPlannerOptions{});
+    GroundPlanner ground(compile_world(hospital), GroundPlannerOptions{});
     const auto map = ground.map_for(pioneer.radius, pioneer.height, 0.0);
     std::vector<Vec2> places;
     for (const auto& [name, at] : hospital->waypoints) places.push_back(at.head<2>());

@@ -104,7 +104,7 @@ planning::DecompositionSpec read_task(const std::string& name, const Entry& e) {
 
 planning::RobotModel load_robot_model(const std::string& file) {
   const Entry root = Entry::load_file(file);
-  root.only_keys({"model", "category", "description", "urdf", "motion", "battery", "atomic_tasks", "tasks"});
+  root.only_keys({"model", "category", "description", "urdf", "package_paths", "motion", "battery", "atomic_tasks", "tasks"});
   planning::RobotModel model;
   model.source_file = file;
   model.name = root.at("model").as_string();
@@ -117,6 +117,12 @@ planning::RobotModel load_robot_model(const std::string& file) {
     if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
     model.urdf = p.lexically_normal().string();
   }
+  if (auto paths = root.find("package_paths"))
+    for (const Entry& e : paths->items()) {
+      std::filesystem::path p = e.as_string();
+      if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+      model.package_paths.push_back(p.lexically_normal().string());
+    }
   if (auto m = root.find("motion")) model.motion = read_motion(*m, model.category);
   else model.motion = read_motion(Entry{YAML::Node(YAML::NodeType::Map), file, "motion"}, model.category);
   if (auto b = root.find("battery")) model.battery = read_battery(*b);

@@ -33,11 +33,14 @@ set(HEMURO_PHYSICS_NAVIGATION_SOURCES
   navigation/ground_planner.cpp
   navigation/occupancy_grid.cpp
   navigation/path_follower.cpp
+  navigation/straight_navigation.cpp
   navigation/traffic.cpp
 )
 
 set(HEMURO_PHYSICS_BACKEND_SOURCES
   # -- the two backends behind World --
+  compiled/compiled_world.cpp
+  compiled/world_cache.cpp
   kinematic/kinematic_world.cpp
   bullet/bullet_flight.cpp
   bullet/bullet_ground_motion.cpp
@@ -45,6 +48,7 @@ set(HEMURO_PHYSICS_BACKEND_SOURCES
   bullet/bullet_world.cpp
   bullet/bullet_yield.cpp
   bullet/contact_counter.cpp
+  bullet/start_check.cpp
 )
 
 hemuro_layer(hemuro_physics

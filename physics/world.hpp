@@ -99,9 +99,12 @@ public:
   virtual RayHit ray_test(const Vec3& from, const Vec3& to) const = 0;
 };
 
+class CompiledWorld;
+
 // A world without collisions: robots move kinematically on the floor plane
 // (and in the air), paths are straight lines. Used for the empty world.
-std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const StaticWorld> world);
+std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const CompiledWorld> world);
+std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const StaticWorld> world); // compiled for this world only
 
 // Bullet-backed world: static meshes as triangle-mesh shapes, robots as
 // collision bodies built from their geometry, a grid planner for ground robots.
@@ -113,6 +116,14 @@ struct BulletOptions {
   double flight_clearance = 0.25; // [m] kept between a quadrotor's body and the geometry it flies past or over
   double max_step = 0.05;        // [s] step() integrates and checks contacts in sub-steps no longer than this
 };
+// The compiled world's scene and grids are shared by every world made from it.
+std::unique_ptr<World> make_bullet_world(std::shared_ptr<const CompiledWorld> world, BulletOptions options = {});
 std::unique_ptr<World> make_bullet_world(std::shared_ptr<const StaticWorld> world, BulletOptions options = {});
+
+// Why a robot cannot start at `start` in this world, or "" when it can: outside the
+// world's geometry, or (ground robots) with its footprint overlapping geometry, as the
+// Bullet backend's ground planner sees it. Builds, and so keeps in `world`, that robot's map.
+std::string start_problem(const std::shared_ptr<const CompiledWorld>& world, const BodySpec& body, const Pose& start,
+                          BulletOptions options = {});
 
 } // namespace hemuro::physics

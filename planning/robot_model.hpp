@@ -50,6 +50,7 @@ struct RobotModel {
   MotionSpec motion;
   BatterySpec battery;
   std::string urdf;                                  // URDF path, resolved against the model file; "" = none
+  std::vector<std::string> package_paths;            // folders serving the URDF's package:// URIs, resolved likewise
   std::map<std::string, AtomicTaskSpec> atomic_tasks;    // by name
   std::map<std::string, DecompositionSpec> tasks;        // decomposable tasks by name
 

@@ -75,7 +75,7 @@ actors::FleetConfig make_fleet_config(const PreparedRun& run) {
 
 std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run) {
   std::shared_ptr<physics::World> world =
-    run.backend == "bullet" ? physics::make_bullet_world(run.world) : physics::make_kinematic_world(run.world);
+    run.backend == "bullet" ? physics::make_bullet_world(run.compiled) : physics::make_kinematic_world(run.compiled);
   for (const auto& r : run.scenario.robots) {
     physics::Pose start;
     start.position = {r.start.value.x, r.start.value.y, r.start.value.z};

@@ -5,6 +5,9 @@
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
 #include "physics/urdf_loader.hpp"
+#include "physics/uri_resolver.hpp"
+#include "physics/world.hpp"
+#include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 
 #include <filesystem>
@@ -37,7 +40,10 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
   if (!model.urdf.empty()) {
     try {
       const fs::path urdf = model.urdf;
-      body.geometry = physics::load_urdf(urdf, {urdf.parent_path(), urdf.parent_path().parent_path()}, meshes);
+      physics::UriSearchPaths paths;
+      paths.package_paths.assign(model.package_paths.begin(), model.package_paths.end());
+      for (const fs::path& beside : {urdf.parent_path(), urdf.parent_path().parent_path()}) paths.package_paths.push_back(beside);
+      body.geometry = physics::load_urdf(urdf, physics::with_environment(paths).package_paths, meshes);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
@@ -54,6 +60,43 @@ std::map<std::string, planning::Position> positions_of(const physics::StaticWorl
   return out;
 }
 
+std::shared_ptr<const physics::CompiledWorld> load_world_compiled(const std::string& file,
+                                                                 const physics::WorldLoadOptions& options,
+                                                                 bool& from_cache) {
+  const auto folder = physics::world_cache_folder();
+  if (!folder) return physics::compile_world(physics::load_world(file, options));
+  auto loaded = physics::load_compiled_world(file, options, *folder);
+  from_cache = loaded.from_cache;
+  return loaded.world;
+}
+
+// Where the prepared run meets its world: a robot that cannot start where it is would never bid.
+// The maps built on the way are kept in the compiled world, and stored with it.
+void check_starts(const PreparedRun& run, const config::Scenario& scenario) {
+  if (run.backend != "bullet") return;
+  const auto grids_before = run.compiled->all_map_specs().size();
+  for (const auto& r : scenario.robots) {
+    physics::Pose start;
+    start.position = {r.start.value.x, r.start.value.y, r.start.value.z};
+    start.yaw = r.yaw;
+    std::string problem;
+    try {
+      problem = physics::start_problem(run.compiled, run.bodies.at(r.model), start);
+    } catch (const physics::LoadError& e) {
+      throw config::ConfigError(scenario.file, 0, "world", e.what());
+    }
+    if (!problem.empty())
+      throw config::ConfigError(scenario.file, r.start.line, "robot '" + r.name + "'", problem);
+  }
+  const auto folder = physics::world_cache_folder();
+  if (folder && run.compiled->all_map_specs().size() > grids_before) {
+    physics::WorldLoadOptions options;
+    for (const auto& p : scenario.world.model_paths) options.model_paths.emplace_back(p);
+    if (!scenario.world.waypoints.empty()) options.waypoints_file = fs::path(scenario.world.waypoints);
+    physics::store_compiled_world(*run.compiled, physics::compiled_world_file(scenario.world.file, options, *folder));
+  }
+}
+
 } // namespace
 
 PreparedRun prepare_run(const std::string& scenario_file) { return prepare_run(config::load_scenario(scenario_file)); }
@@ -68,20 +111,22 @@ PreparedRun prepare_run(config::Scenario scenario) {
     if (!w.waypoints.empty()) options.waypoints_file = fs::path(w.waypoints);
     options.meshes = meshes;
     try {
-      run.world = physics::load_world(w.file, options);
+      run.compiled = load_world_compiled(w.file, options, run.world_from_cache);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(scenario.file, 0, "world", e.what());
     }
     run.backend = w.backend.empty() ? "bullet" : w.backend;
   } else {
-    run.world = physics::make_empty_world({});
+    run.compiled = physics::compile_world(physics::make_empty_world({}));
     run.backend = "kinematic";
   }
+  run.world = run.compiled->world_ptr();
   config::resolve_positions(scenario, positions_of(*run.world));
   for (const auto& [name, model] : scenario.models) {
     run.models[name] = std::make_shared<const planning::RobotModel>(model);
     run.bodies[name] = body_of(model, *meshes);
   }
+  check_starts(run, scenario);
   run.scenario = std::move(scenario);
   return run;
 }

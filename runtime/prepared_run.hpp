@@ -5,6 +5,7 @@
 
 #include "config/scenario.hpp"
 #include "physics/body.hpp"
+#include "physics/compiled_world.hpp"
 #include "physics/static_world.hpp"
 
 #include <map>
@@ -15,14 +16,18 @@ namespace hemuro::runtime {
 
 struct PreparedRun {
   config::Scenario scenario;                                                // positions resolved
-  std::shared_ptr<const physics::StaticWorld> world;
+  std::shared_ptr<const physics::StaticWorld> world;                        // = compiled->world_ptr()
+  std::shared_ptr<const physics::CompiledWorld> compiled;                   // the world with its grids and scene, shared by the runs
+  bool world_from_cache = false;                                            // read from a compiled world (world_cache.hpp)
   std::string backend;                                                      // "kinematic" or "bullet"
   std::map<std::string, std::shared_ptr<const planning::RobotModel>> models; // by model name
   std::map<std::string, physics::BodySpec> bodies;                          // by model name
 };
 
-// Loads and checks `scenario_file`, its model files, URDFs and world. Throws
-// config::ConfigError naming the file (the scenario, a model file) and the entry.
+// Loads and checks `scenario_file`, its model files, URDFs and world (through the
+// compiled-world cache unless HEMURO_CACHE_DIR=off), and that every robot can start
+// where it is. Throws config::ConfigError naming the file (the scenario, a model
+// file) and the entry.
 PreparedRun prepare_run(const std::string& scenario_file);
 
 // The same for a scenario already parsed (benchmarks build scenarios in code).

@@ -7,7 +7,6 @@
 #include <spdlog/spdlog.h>
 
 #include <map>
-#include <mutex>
 
 namespace hemuro::physics {
 namespace {
@@ -31,28 +30,10 @@ std::unique_ptr<btCollisionShape> convex_primitive(const Shape& shape) {
   }
 }
 
-struct SceneCache {
-  std::mutex mutex;
-  std::map<const StaticWorld*, std::pair<std::weak_ptr<const StaticWorld>, std::shared_ptr<const StaticScene>>> scenes;
-};
-
-SceneCache& scene_cache() {
-  static SceneCache cache;
-  return cache;
-}
-
 } // namespace
 
-std::shared_ptr<const StaticScene> StaticScene::of(const std::shared_ptr<const StaticWorld>& world) {
-  SceneCache& cache = scene_cache();
-  std::lock_guard lock(cache.mutex);
-  for (auto it = cache.scenes.begin(); it != cache.scenes.end();)
-    it = it->second.first.expired() ? cache.scenes.erase(it) : std::next(it);
-  auto found = cache.scenes.find(world.get());
-  if (found != cache.scenes.end() && found->second.first.lock() == world) return found->second.second;
-  auto scene = std::make_shared<const StaticScene>(world);
-  cache.scenes[world.get()] = {world, scene};
-  return scene;
+std::shared_ptr<const StaticScene> StaticScene::of(const CompiledWorld& world) {
+  return world.scene([&] { return std::make_shared<const StaticScene>(world.world_ptr()); });
 }
 
 StaticScene::StaticScene(std::shared_ptr<const StaticWorld> world) : world_(std::move(world)) {

@@ -1,8 +1,9 @@
 #pragma once
-// Bullet collision shapes: those of a StaticWorld, built once per world and
-// shared read-only by every run in the process, and those of a robot body.
+// Bullet collision shapes: those of a StaticWorld, built once per compiled
+// world and shared read-only by every run that uses it, and those of a robot body.
 
 #include "physics/body.hpp"
+#include "physics/compiled_world.hpp"
 #include "physics/static_world.hpp"
 
 #include <memory>
@@ -22,8 +23,8 @@ public:
     std::size_t shape_index = 0;  // into StaticWorld::shapes
   };
 
-  // The scene of `world`, built on first use and cached while `world` lives.
-  static std::shared_ptr<const StaticScene> of(const std::shared_ptr<const StaticWorld>& world);
+  // The scene of `world`, built on its first use and kept by it.
+  static std::shared_ptr<const StaticScene> of(const CompiledWorld& world);
 
   explicit StaticScene(std::shared_ptr<const StaticWorld> world);
   ~StaticScene();

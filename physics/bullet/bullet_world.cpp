@@ -18,14 +18,14 @@
 namespace hemuro::physics {
 namespace detail {
 
-BulletWorld::BulletWorld(std::shared_ptr<const StaticWorld> world, BulletOptions options)
-  : world_(std::move(world)), options_(options), dispatcher_(&configuration_),
+BulletWorld::BulletWorld(std::shared_ptr<const CompiledWorld> world, BulletOptions options)
+  : compiled_(world ? std::move(world) : throw std::invalid_argument("make_bullet_world: null world")),
+    world_(&compiled_->world()), options_(options), dispatcher_(&configuration_),
     collision_(&dispatcher_, &broadphase_, &configuration_),
-    ground_(world_, GroundPlannerOptions{options.grid_resolution, options.floor_clearance, options.planning_margin}) {
-  if (!world_) throw std::invalid_argument("make_bullet_world: null StaticWorld");
+    ground_(compiled_, GroundPlannerOptions{options.grid_resolution, options.floor_clearance, options.planning_margin}) {
   if (!(options_.max_step > 0.0)) options_.max_step = 0.05;
   collision_.setForceUpdateAllAabbs(false); // static objects sleep: their bounds never change
-  scene_ = StaticScene::of(world_);
+  scene_ = StaticScene::of(*compiled_);
   for (const StaticScene::Entry& entry : scene_->entries()) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(const_cast<btCollisionShape*>(entry.shape)); // Bullet only reads static shapes
@@ -268,8 +268,13 @@ void BulletWorld::count_contacts() {
 
 } // namespace detail
 
-std::unique_ptr<World> make_bullet_world(std::shared_ptr<const StaticWorld> world, BulletOptions options) {
+std::unique_ptr<World> make_bullet_world(std::shared_ptr<const CompiledWorld> world, BulletOptions options) {
   return std::make_unique<detail::BulletWorld>(std::move(world), options);
+}
+
+std::unique_ptr<World> make_bullet_world(std::shared_ptr<const StaticWorld> world, BulletOptions options) {
+  if (!world) throw std::invalid_argument("make_bullet_world: null StaticWorld");
+  return make_bullet_world(compile_world(std::move(world)), options);
 }
 
 } // namespace hemuro::physics

@@ -113,7 +113,7 @@ private:
 
 class BulletWorld final : public World {
 public:
-  BulletWorld(std::shared_ptr<const StaticWorld> world, BulletOptions options);
+  BulletWorld(std::shared_ptr<const CompiledWorld> world, BulletOptions options);
   ~BulletWorld() override;
 
   RobotIndex add_robot(const std::string& name, const BodySpec& body, const Pose& start) override;
@@ -126,6 +126,9 @@ public:
   ContactCounts contacts() const override { return contacts_.counts(); }
   double time() const override { return time_; }
   RayHit ray_test(const Vec3& from, const Vec3& to) const override;
+
+  // start_check.cpp: why the robot cannot start where it is, or "".
+  std::string start_problem(RobotIndex robot);
 
 private:
   BulletRobot& at(RobotIndex robot);
@@ -172,7 +175,8 @@ private:
   PathEstimate estimate_flight(BulletRobot& robot, const Vec3& from, const Vec3& to);
   std::optional<double> surface_below(const Vec3& at) const;
 
-  std::shared_ptr<const StaticWorld> world_;
+  std::shared_ptr<const CompiledWorld> compiled_;
+  const StaticWorld* world_;
   BulletOptions options_;
   std::shared_ptr<const StaticScene> scene_;
   btDefaultCollisionConfiguration configuration_;

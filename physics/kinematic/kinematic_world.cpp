@@ -1,7 +1,9 @@
 // The kinematic backend: no collisions, straight-line paths, a unicycle
 // controller for ground robots and straight legs for a quadrotor.
 
+#include "physics/compiled_world.hpp"
 #include "physics/navigation/drive_controller.hpp"
+#include "physics/navigation/ground_navigation.hpp"
 #include "physics/navigation/flight_follower.hpp"
 #include "physics/navigation/motion_accounting.hpp"
 #include "physics/world.hpp"
@@ -52,9 +54,9 @@ struct KinematicRobot {
 
 class KinematicWorld final : public World {
 public:
-  explicit KinematicWorld(std::shared_ptr<const StaticWorld> world) : world_(std::move(world)) {
-    if (!world_) throw std::invalid_argument("make_kinematic_world: null StaticWorld");
-  }
+  explicit KinematicWorld(std::shared_ptr<const CompiledWorld> compiled)
+    : compiled_(compiled ? std::move(compiled) : throw std::invalid_argument("make_kinematic_world: null world")),
+      world_(compiled_->world_ptr()), navigation_(make_straight_navigation()) {}
 
   RobotIndex add_robot(const std::string& name, const BodySpec& body, const Pose& start) override {
     KinematicRobot robot;
@@ -74,6 +76,7 @@ public:
 
   PathEstimate estimate_path(RobotIndex robot, const Vec3& from, const Vec3& to, bool airborne) override {
     at(robot);
+    if (!airborne) return navigation_->estimate(navigation_->map_for(0, 0, 0), from.head<2>(), to.head<2>());
     PathEstimate estimate;
     estimate.reachable = true;
     estimate.length = (to.head<2>() - from.head<2>()).norm();
@@ -99,7 +102,7 @@ public:
     }
     switch (kind) {
     case MotionKind::navigate:
-      robot.drive_goal = cmd.target.head<2>();
+      robot.drive_goal = navigation_->route(navigation_->map_for(0, 0, 0), here.head<2>(), cmd.target.head<2>()).points.back();
       robot.activity = Activity::drive;
       return;
     case MotionKind::fly_to:
@@ -212,15 +215,22 @@ private:
     finish_motion(robot.state, MotionPhase::succeeded);
   }
 
+  std::shared_ptr<const CompiledWorld> compiled_;
   std::shared_ptr<const StaticWorld> world_;
+  std::unique_ptr<GroundNavigation> navigation_;
   std::vector<KinematicRobot> robots_;
   double time_ = 0.0; // [s] simulated
 };
 
 } // namespace
 
-std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const StaticWorld> world) {
+std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const CompiledWorld> world) {
   return std::make_unique<KinematicWorld>(std::move(world));
+}
+
+std::unique_ptr<World> make_kinematic_world(std::shared_ptr<const StaticWorld> world) {
+  if (!world) throw std::invalid_argument("make_kinematic_world: null StaticWorld");
+  return make_kinematic_world(compile_world(std::move(world)));
 }
 
 } // namespace hemuro::physics

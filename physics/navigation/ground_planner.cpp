@@ -4,72 +4,29 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
-#include <mutex>
 
 namespace hemuro::physics {
 namespace {
 
 long millimetres(double metres) { return std::lround(metres * 1000.0); }
 
-// Grids of the static geometry, shared by every run of the process while their world lives.
-struct SlabGrids {
-  std::shared_ptr<const OccupancyGrid> obstacles;
-  std::shared_ptr<const std::vector<float>> distance;
-};
-
-struct GridCache {
-  std::mutex mutex;
-  struct Entry {
-    std::weak_ptr<const StaticWorld> world;
-    SlabGrids grids;
-    std::map<long, std::shared_ptr<const GroundMap>> maps; // by clearance [um]
-  };
-  std::map<std::tuple<const StaticWorld*, long, long, long>, Entry> entries; // (world, resolution um, z_min mm, z_max mm)
-};
-
-GridCache& grid_cache() {
-  static GridCache cache;
-  return cache;
-}
-
-std::shared_ptr<const GroundMap> shared_map(const std::shared_ptr<const StaticWorld>& world, const SlabRaster& slab,
-                                            double clearance, double snap) {
-  GridCache& cache = grid_cache();
-  std::lock_guard lock(cache.mutex);
-  for (auto it = cache.entries.begin(); it != cache.entries.end();)
-    it = it->second.world.expired() ? cache.entries.erase(it) : std::next(it);
-  const auto key = std::make_tuple(world.get(), std::lround(slab.resolution * 1e6), millimetres(slab.z_min),
-                                   millimetres(slab.z_max));
-  GridCache::Entry& entry = cache.entries[key];
-  if (entry.world.lock() != world) {
-    entry = GridCache::Entry{};
-    entry.world = world;
-    auto obstacles = std::make_shared<const OccupancyGrid>(rasterise_slab(*world, slab));
-    entry.grids.distance = std::make_shared<const std::vector<float>>(obstacle_distance(*obstacles));
-    entry.grids.obstacles = std::move(obstacles);
-  }
-  auto& map = entry.maps[std::lround(clearance * 1e6)];
-  if (!map) map = GroundMap::build(entry.grids.obstacles, entry.grids.distance, clearance, snap);
-  return map;
-}
-
 } // namespace
 
-GroundPlanner::GroundPlanner(std::shared_ptr<const StaticWorld> world, GroundPlannerOptions options)
+GroundPlanner::GroundPlanner(std::shared_ptr<const CompiledWorld> world, GroundPlannerOptions options)
   : world_(std::move(world)), options_(options) {}
 
 GroundPlanner::MapId GroundPlanner::map_for(double radius, double height, double floor_z) {
   const auto key = std::make_tuple(millimetres(radius), millimetres(height), millimetres(floor_z));
   if (auto found = map_ids_.find(key); found != map_ids_.end()) return found->second;
 
-  SlabRaster slab;
+  SlabSpec slab;
   slab.resolution = options_.resolution;
   slab.z_min = floor_z + options_.floor_clearance;
   slab.z_max = floor_z + std::max(height, options_.floor_clearance + 0.01);
   // A free cell centre keeps the footprint `planning_margin` off the geometry, whatever the cell error (half a diagonal).
   const double clearance = radius + options_.planning_margin + options_.resolution * std::sqrt(0.5);
   MapEntry entry;
-  entry.map = shared_map(world_, slab, clearance, options_.planning_margin + options_.resolution);
+  entry.map = world_->ground_map(slab, clearance, options_.planning_margin + options_.resolution);
   entry.obstacles = entry.map->obstacles->size() > 0 && entry.map->obstacles->occupied_count() > 0;
   entry.planner = std::make_unique<GridPlanner>(entry.map);
   maps_.push_back(std::move(entry));

@@ -1,8 +1,10 @@
 #pragma once
-// The ground planning of one run: occupancy grids per robot size (built once
-// per (world, slab) in the process and shared), an A* planner per size, and
-// the path-length cache behind estimate_path (goal distance fields).
+// The ground planning of one run: the compiled world's maps per robot size
+// (built once and shared by every run), an A* planner per size, and the
+// path-length cache behind estimate_path (goal distance fields).
 
+#include "physics/compiled_world.hpp"
+#include "physics/navigation/ground_navigation.hpp"
 #include "physics/navigation/grid_planner.hpp"
 #include "physics/world.hpp"
 
@@ -19,14 +21,13 @@ struct GroundPlannerOptions {
   std::size_t max_goal_fields = 32; // distance fields kept per run (least recently used dropped)
 };
 
-class GroundPlanner {
+class GroundPlanner final : public GroundNavigation {
 public:
-  using MapId = std::size_t;
 
-  GroundPlanner(std::shared_ptr<const StaticWorld> world, GroundPlannerOptions options);
+  GroundPlanner(std::shared_ptr<const CompiledWorld> world, GroundPlannerOptions options);
 
   // The map of a robot of `radius` x `height` on a floor at `floor_z` (built on first use) [m].
-  MapId map_for(double radius, double height, double floor_z);
+  MapId map_for(double radius, double height, double floor_z) override;
   bool has_obstacles(MapId map) const; // false: nothing to avoid (straight lines)
   const GroundMap& map(MapId map) const;
   GridPlanner& planner(MapId map);
@@ -35,9 +36,9 @@ public:
   GridPath plan(MapId map, const Vec2& from, const Vec2& to);
   // The smoothed path down the goal's distance field (built on first use, then kept):
   // the path navigation follows, and whose length estimate() gives.
-  GridPath route(MapId map, const Vec2& from, const Vec2& to);
+  GridPath route(MapId map, const Vec2& from, const Vec2& to) override;
   // The length of route(), cached.
-  PathEstimate estimate(MapId map, const Vec2& from, const Vec2& to);
+  PathEstimate estimate(MapId map, const Vec2& from, const Vec2& to) override;
 
   struct Stats {
     std::size_t fields_built = 0;
@@ -58,7 +59,7 @@ private:
 
   GoalField& field(MapId map, const Cell& goal);
 
-  std::shared_ptr<const StaticWorld> world_;
+  std::shared_ptr<const CompiledWorld> world_;
   GroundPlannerOptions options_;
   std::map<std::tuple<long, long, long>, MapId> map_ids_; // (radius, height, floor) in mm
   std::vector<MapEntry> maps_;

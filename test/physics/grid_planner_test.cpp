@@ -153,7 +153,7 @@ TEST(GoalField, CostsMatchAStarAndReachability) {
 
 TEST(GroundPlanner, EstimateIsThePlannedLengthAndIsCached) {
   auto world = room(true, 4.0, 5.0).build();
-  GroundPlanner ground(world, GroundPlannerOptions{});
+  GroundPlanner ground(compile_world(world), GroundPlannerOptions{});
   const auto map = ground.map_for(0.25, 0.3, 0.0);
   EXPECT_EQ(ground.map_for(0.25, 0.3, 0.0), map);
   const Vec2 from(3, 8), to(17, 8);
