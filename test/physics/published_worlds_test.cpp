@@ -79,11 +79,17 @@ TEST(PublishedWorld, DefaultNamedWorldWithBuiltInsAndAWhitespaceColladaLoads) {
   EXPECT_EQ(world->name, "default");
   EXPECT_EQ(shapes_of_kind(*world, ShapeKind::plane), 1u); // model://ground_plane, not supplied by the fixture
   ASSERT_EQ(shapes_of_kind(*world, ShapeKind::mesh), 2u);  // the Collada box, placed twice
+  EXPECT_EQ(shapes_of_kind(*world, ShapeKind::box), 4u);   // the fence
   EXPECT_EQ(world->triangle_count(), 24u);
-  // The real geometry: box_a spans x 3.5..4.5 (the mesh's x 0.5..1.5 moved 3 m east).
-  EXPECT_NEAR(world->extent.max().x(), 4.5, 1e-4);
-  EXPECT_NEAR(world->extent.min().x(), -4.0, 1e-4);
-  EXPECT_NEAR(world->extent.max().z(), 0.5, 1e-4);
+  // The real geometry: box_a spans x 3.5..4.5 (the mesh's x 0.5..1.5 moved 3 m east), z 0..0.5.
+  const auto box_a = std::find_if(world->shapes.begin(), world->shapes.end(),
+                                  [](const Shape& s) { return s.origin.starts_with("model 'box_a'"); });
+  ASSERT_NE(box_a, world->shapes.end());
+  Eigen::AlignedBox3d bounds;
+  for (const auto& v : box_a->mesh->vertices) bounds.extend(box_a->pose * v.cast<double>());
+  EXPECT_NEAR(bounds.min().x(), 3.5, 1e-4);
+  EXPECT_NEAR(bounds.max().x(), 4.5, 1e-4);
+  EXPECT_NEAR(bounds.max().z(), 0.5, 1e-4);
   EXPECT_EQ(world->waypoints.size(), 4u);
 }
 

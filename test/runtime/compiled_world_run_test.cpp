@@ -1,0 +1,163 @@
+// Runs on compiled worlds: a world read from the cache gives the very outputs of
+// one read from source; a robot that cannot start where it is stops the run
+// before it starts; a published Gazebo world runs a scenario to completion.
+
+#include "config/config_error.hpp"
+#include "runtime/prepared_run.hpp"
+#include "runtime/run.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace hemuro;
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path source = HEMURO_SOURCE_DIR;
+
+class Scratch {
+public:
+  Scratch() {
+    std::random_device rd;
+    path_ = fs::temp_directory_path() / ("hemuro_compiled_run_" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path_);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+private:
+  fs::path path_;
+};
+
+// HEMURO_CACHE_DIR for one test.
+class CacheDir {
+public:
+  explicit CacheDir(const std::string& value) {
+    if (const char* old = std::getenv("HEMURO_CACHE_DIR")) old_ = old;
+    ::setenv("HEMURO_CACHE_DIR", value.c_str(), 1);
+  }
+  ~CacheDir() {
+    if (old_.empty()) ::unsetenv("HEMURO_CACHE_DIR");
+    else ::setenv("HEMURO_CACHE_DIR", old_.c_str(), 1);
+  }
+
+private:
+  std::string old_;
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string without_first_line(const std::string& text) { return text.substr(text.find('\n') + 1); }
+
+runtime::RunResult run_to(const runtime::PreparedRun& prepared, const fs::path& out) {
+  runtime::RunOptions options;
+  options.out_dir = out;
+  return runtime::run_scenario(prepared, options);
+}
+
+fs::path write_scenario(const Scratch& dir, const std::string& text) {
+  const fs::path file = dir.path() / "scenario.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+} // namespace
+
+TEST(CompiledWorldRun, HospitalFromTheCacheGivesByteIdenticalOutputs) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  const std::string scenario = (source / "scenarios" / "hospital.yaml").string();
+
+  const auto cold = runtime::prepare_run(scenario);
+  ASSERT_FALSE(cold.world_from_cache);
+  run_to(cold, dir.path() / "cold");
+  const auto warm = runtime::prepare_run(scenario);
+  ASSERT_TRUE(warm.world_from_cache);
+  EXPECT_FALSE(warm.compiled->all_slab_grids().empty()) << "the robots' grids were stored with the world";
+  const auto result = run_to(warm, dir.path() / "warm");
+  EXPECT_EQ(result.summary.missions_completed, 8u);
+
+  const std::string events = without_first_line(read(dir.path() / "cold" / "events.log"));
+  ASSERT_GT(events.size(), 1000u);
+  EXPECT_EQ(events, without_first_line(read(dir.path() / "warm" / "events.log")));
+  const std::string missions = read(dir.path() / "cold" / "missions.csv");
+  ASSERT_FALSE(missions.empty());
+  EXPECT_EQ(missions, read(dir.path() / "warm" / "missions.csv"));
+}
+
+TEST(CompiledWorldRun, WithTheCacheOffTheWorldIsReadFromSourceEveryTime) {
+  CacheDir cache("off");
+  const auto run = runtime::prepare_run((source / "scenarios" / "hospital.yaml").string());
+  EXPECT_FALSE(run.world_from_cache);
+  EXPECT_FALSE(runtime::prepare_run((source / "scenarios" / "hospital.yaml").string()).world_from_cache);
+}
+
+std::string hospital_with_robot_at(const std::string& start) {
+  return "name: start_check\nworld: {kind: sdf, file: " + (source / "worlds" / "hospital" / "hospital.sdf").string() +
+         "}\nmodels: [" + (source / "models" / "rosbot2.yaml").string() + "]\nrobots:\n" +
+         "  - {name: Thor, model: rosbot2, start: [4, 7]}\n  - {name: Lost, model: rosbot2, start: " + start +
+         "}\nmissions:\n  - {task: inspectPlace, goals: [BigRoom01], deadline: 160, owner: Thor}\n";
+}
+
+TEST(CompiledWorldRun, ARobotStartingOutsideTheWorldStopsCheckAndRun) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  const fs::path file = write_scenario(dir, hospital_with_robot_at("[40, 7]"));
+  try {
+    runtime::prepare_run(file.string());
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(file.string()));
+    EXPECT_THAT(e.what(), HasSubstr("robot 'Lost'"));
+    EXPECT_THAT(e.what(), HasSubstr("outside the world"));
+  }
+}
+
+TEST(CompiledWorldRun, ARobotStartingInsideAWallStopsCheckAndRun) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  // The hospital's outer wall runs along y = -5.
+  const fs::path file = write_scenario(dir, hospital_with_robot_at("[0, -5]"));
+  try {
+    runtime::prepare_run(file.string());
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("robot 'Lost'"));
+    EXPECT_THAT(e.what(), HasSubstr("inside an obstacle"));
+    EXPECT_THAT(e.what(), HasSubstr("model 'walls'"));
+  }
+}
+
+TEST(CompiledWorldRun, APublishedGazeboWorldRunsAScenarioToCompletion) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  const fs::path world = source / "test" / "physics" / "fixtures" / "worlds" / "published" / "published.world";
+  const fs::path file = write_scenario(
+    dir, "name: published\nworld: {kind: sdf, file: " + world.string() + "}\nmodels: [" +
+           (source / "models" / "generic_ugv.yaml").string() +
+           "]\nrobots:\n  - {name: R0, model: generic_ugv, start: West}\n  - {name: R1, model: generic_ugv, start: East}\n"
+           "missions:\n  - {task: deliverSmallSample, goals: [North, South], deadline: 200, owner: R0}\n"
+           "  - {task: inspectPlace, goals: [South], deadline: 200, owner: R0}\n");
+  const auto prepared = runtime::prepare_run(file.string());
+  EXPECT_EQ(prepared.world->name, "default");
+  const auto result = run_to(prepared, {});
+  EXPECT_EQ(result.summary.missions_completed, 2u);
+  EXPECT_EQ(result.summary.missions_lost, 0u);
+  EXPECT_EQ(result.summary.collisions_robot_world, 0u);
+}
