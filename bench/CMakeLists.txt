@@ -9,6 +9,7 @@ endfunction()
 
 # -- physics (links the physics layer only) --
 hemuro_bench(bench_physics SOURCES bench_physics.cpp LIBS hemuro_physics)
+hemuro_bench(bench_world_load SOURCES bench_world_load.cpp LIBS hemuro_physics)
 
 if(HEMURO_PHYSICS_ONLY)
   return()

@@ -2,11 +2,13 @@
 
 #include "physics/inspect.hpp"
 #include "physics/urdf_loader.hpp"
+#include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 namespace hemuro::cli {
 
@@ -46,12 +48,20 @@ int check_model_command(const std::string& urdf, const std::vector<std::string>&
 }
 
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
-                        const std::string& waypoints) {
+                        const std::string& waypoints, bool compile) {
   physics::WorldLoadOptions options;
   for (const auto& p : model_paths) options.model_paths.emplace_back(p);
   if (!waypoints.empty()) options.waypoints_file = std::filesystem::path(waypoints);
-  const auto loaded = physics::load_world(world, options);
-  std::fputs(physics::describe(*loaded).c_str(), stdout);
+  if (!compile) {
+    std::fputs(physics::describe(*physics::load_world(world, options)).c_str(), stdout);
+    return 0;
+  }
+  const auto folder = physics::world_cache_folder();
+  if (!folder) throw std::runtime_error("--compile: the cache is off (HEMURO_CACHE_DIR=off)");
+  const auto loaded = physics::load_compiled_world(world, options, *folder);
+  std::fputs(physics::describe(loaded.world->world()).c_str(), stdout);
+  if (loaded.cache_file.empty()) throw std::runtime_error("--compile: cannot write into " + folder->string());
+  std::printf("compiled: %s (%s)\n", loaded.cache_file.c_str(), loaded.from_cache ? "already current" : "written");
   return 0;
 }
 

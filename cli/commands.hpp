@@ -22,6 +22,6 @@ int run_command(const RunArgs& args);
 int check_scenario_command(const std::string& scenario);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
-                        const std::string& waypoints);
+                        const std::string& waypoints, bool compile = false);
 
 } // namespace hemuro::cli

@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   world_cmd->add_option("FILE", world, "SDF or .world file")->required();
   world_cmd->add_option("--model-path", model_paths, "Directory searched for model:// URIs (repeatable)");
   world_cmd->add_option("--waypoints", waypoints, "Named positions file (default: <world>.waypoints.yaml beside it)");
+  bool compile = false;
+  world_cmd->add_flag("--compile", compile, "Also compile the world into the cache folder (docs/worlds.md, \"Compiled worlds\")");
 
   try {
     app.parse(argc, argv);
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
     }
     if (*check_cmd) return check_scenario_command(check_file);
     if (*model_cmd) return check_model_command(urdf, package_paths);
-    if (*world_cmd) return check_world_command(world, model_paths, waypoints);
+    if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hemuro: error: %s\n", e.what());
     return 1;

@@ -5,11 +5,12 @@ set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
 function(hemuro_cli_test name)
   cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   if(C_FAILS)
     # A non-zero exit whose message matches: both must hold.
     add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120)
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120
+                         ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   endif()
   if(C_EXPECT)
     set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
@@ -66,3 +67,9 @@ if(EXISTS ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world)
 else()
   message(STATUS "../shared/realdata not found: the real-asset CLI tests are left out")
 endif()
+
+# A world compiled into the cache folder, then found current there.
+hemuro_cli_test(check_world_compile ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world --compile
+                EXPECT "world 'default'.*compiled: .*published-[0-9a-f]+\\.hcw")
+hemuro_cli_test(check_world_published ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world
+                EXPECT "shapes: 7 \\(box 4, mesh 2, plane 1\\)")
