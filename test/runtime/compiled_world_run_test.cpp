@@ -161,3 +161,30 @@ TEST(CompiledWorldRun, APublishedGazeboWorldRunsAScenarioToCompletion) {
   EXPECT_EQ(result.summary.missions_lost, 0u);
   EXPECT_EQ(result.summary.collisions_robot_world, 0u);
 }
+
+TEST(CompiledWorldRun, AModelFileMayGivePackagePathsForAUrdfOutsideItsPackage) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  // An ASCII STL triangle in vendor/cube_pkg, a URDF elsewhere that refers to it by package://.
+  fs::create_directories(dir.path() / "vendor" / "cube_pkg" / "meshes");
+  fs::create_directories(dir.path() / "robots");
+  std::ofstream(dir.path() / "vendor" / "cube_pkg" / "meshes" / "body.stl")
+    << "solid t\nfacet normal 0 0 1\nouter loop\nvertex -0.2 -0.2 0\nvertex 0.2 -0.2 0\nvertex 0 0.2 0.3\n"
+       "endloop\nendfacet\nendsolid t\n";
+  std::ofstream(dir.path() / "robots" / "bot.urdf")
+    << "<robot name=\"bot\"><link name=\"base\"><collision><geometry><mesh filename=\"package://cube_pkg/meshes/"
+       "body.stl\"/></geometry></collision></link></robot>\n";
+  std::string model = read(source / "models" / "generic_ugv.yaml");
+  const std::string urdf_line = "urdf: urdf/generic_ugv.urdf";
+  ASSERT_NE(model.find(urdf_line), std::string::npos);
+  model.replace(model.find(urdf_line), urdf_line.size(), "urdf: robots/bot.urdf\npackage_paths: [vendor]");
+  std::ofstream(dir.path() / "bot.yaml") << model;
+  const fs::path file = write_scenario(
+    dir, "name: packages\nworld: {kind: sdf, file: " + (source / "worlds" / "hospital" / "hospital.sdf").string() +
+           "}\nmodels: [bot.yaml]\nrobots:\n  - {name: B, model: generic_ugv, start: [4, 7]}\n"
+           "missions:\n  - {task: inspectPlace, goals: [BigRoom01], deadline: 160, owner: B}\n");
+  const auto prepared = runtime::prepare_run(file.string());
+  const auto& body = prepared.bodies.at("generic_ugv");
+  ASSERT_TRUE(body.geometry);
+  EXPECT_EQ(body.geometry->links.at(0).collisions.size(), 1u);
+}

@@ -652,7 +652,59 @@ def docs_text(worlds):
         for name, count in used.items():
             out.append("| `%s` | %s | %d | %d |" % (name, models[name].mesh_name, models[name].triangles, count))
         out.append("")
+    out += PUBLISHED_WORLDS_TEXT + [""] + COMPILED_WORLDS_TEXT + [""]
     return "\n".join(out)
+
+
+PUBLISHED_WORLDS_TEXT = [
+    "## Published Gazebo worlds", "",
+    "Worlds downloaded from public repositories load as they are (`test/physics/fixtures/worlds/published/` "
+    "is a small one with each case):", "",
+    "- `model://` is searched in `--model-path` (a scenario's `model_paths`), then `GAZEBO_MODEL_PATH`, "
+    "`GZ_SIM_RESOURCE_PATH` and `IGN_GAZEBO_RESOURCE_PATH`, then `<world dir>/models` and "
+    "`<world dir>/../models`; `package://` in `ROS_PACKAGE_PATH` too (each a colon-separated list).",
+    "- Gazebo's built-in `model://ground_plane` (a plane at z = 0) and `model://sun` (a light) are known "
+    "without the user supplying them; a model of the same name on a search path takes precedence. hemuro writes "
+    "their files into the cache folder (below).",
+    "- A world named `world` (reserved in SDFormat 1.7, refused by libsdformat 12) loads with a warning; "
+    "`default` loads as it is.",
+    "- Collada files whose `<color>` values start with whitespace, which assimp 5.2 cannot parse (assimp issues "
+    "#4951 and #5591), are normalised in memory before assimp reads them.",
+    "- Every collision mesh that fails is reported in one error, each with its file, element and the fix where "
+    "one is known; visual meshes are never read, so a missing one never blocks a load.",
+    "- A shape more than 100 km from the origin (a published world has static models at z = -7.6e8 m) is warned "
+    "about and kept out of the extent.",
+    "- Models that differ only in name and pose are read by libsdformat once and placed per instance "
+    "(libsdformat 12 costs about 2.5 MB and 16 ms per model it reads: a world of 10,000 small models would need "
+    "25 GB); distinct models are read 64 at a time. A world with `<frame>`s, world joints or poses `relative_to` "
+    "something is read whole.",
+]
+
+COMPILED_WORLDS_TEXT = [
+    "## Compiled worlds", "",
+    "`hemuro run` and `hemuro check` load an SDF world through a cache of compiled worlds, and "
+    "`hemuro check-world FILE --compile` fills it: a compiled world is a compact binary file (format in "
+    "`physics/compiled/world_cache.cpp`) with the collision shapes and their triangles (a mesh used by several "
+    "shapes stored once), the named positions, the warnings, and the occupancy grids and distance fields per robot "
+    "slab that runs built (the maps per robot radius are thresholds of those, rebuilt when loaded). It is read "
+    "without libsdformat or assimp: the AWS small warehouse in 0.14 s and 7.5 MB instead of 3.4 s and 150 MB "
+    "(`bench_world_load`).", "",
+    "- **Where**: `$HEMURO_CACHE_DIR/worlds`, else `$XDG_CACHE_HOME/hemuro/worlds`, else "
+    "`~/.cache/hemuro/worlds`; `HEMURO_CACHE_DIR=off` turns the cache off (every load from source). The files "
+    "may be deleted at any time.",
+    "- **Which entry**: `<world stem>-<hash>.hcw`, the hash of the world file's path, the model paths, the search "
+    "path variables above, the waypoints file and the format version.",
+    "- **Never stale**: an entry records every file it was compiled from (the world, every included `model.sdf` "
+    "and `model.config`, every mesh, the waypoints file) with its size and 64-bit content hash; it is used only "
+    "when all of them are unchanged and its format version is hemuro's. Anything else (a changed file, another "
+    "version, a truncated or damaged entry) is a miss: the world is loaded from source and compiled again. "
+    "Limitation: a model newly added to an earlier search folder, shadowing the one compiled in, is not noticed "
+    "until a compiled file changes or the entry is deleted.",
+    "- **Atomic**: an entry is written to a temporary file in the same folder and renamed over the old one, so "
+    "that concurrent runs never read a partial entry.",
+    "- **Identical runs**: a run on a world from its compiled form writes the same `events.log` (after its first "
+    "line) and `missions.csv` as one from source (`test/runtime/compiled_world_run_test.cpp`).",
+]
 
 
 # ---------------------------------------------------------------- main
