@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -34,7 +35,13 @@ float read_float(const unsigned char* p) {
 // Vertex indices by position, open addressing over the vertices themselves.
 class VertexIndex {
 public:
-  explicit VertexIndex(std::vector<Eigen::Vector3f>& vertices) : vertices_(vertices), slots_(1u << 16, kEmpty) {}
+  // Sized for `expected` vertices (a closed mesh has about half as many vertices as triangles).
+  VertexIndex(std::vector<Eigen::Vector3f>& vertices, std::size_t expected)
+    : vertices_(vertices), slots_(std::bit_ceil(std::max<std::size_t>(2 * expected, 1u << 16)), kEmpty) {}
+
+  // Brings the slot `v` hashes to into the cache ahead of index_of(v): the table is far larger than
+  // the caches, and each lookup would otherwise wait for memory.
+  void prefetch(const Eigen::Vector3f& v) const { __builtin_prefetch(&slots_[hash(v) & (slots_.size() - 1)]); }
 
   std::uint32_t index_of(const Eigen::Vector3f& v) {
     if ((vertices_.size() + 1) * 2 > slots_.size()) grow();
@@ -96,18 +103,24 @@ std::shared_ptr<TriangleMesh> read_binary_stl(const fs::path& file, const AssetL
                                 count, limits.max_mesh_triangles));
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->triangles.reserve(count);
-  VertexIndex index(mesh->vertices);
+  VertexIndex index(mesh->vertices, count / 2);
   std::vector<unsigned char> block(kBlock * kRecord);
   for (std::size_t done = 0; done < count;) {
     const std::size_t n = std::min(kBlock, count - done);
     if (!in.read(reinterpret_cast<char*>(block.data()), static_cast<std::streamsize>(n * kRecord)))
       throw LoadError(file.string(), fmt::format("triangle {}", done), "truncated binary STL");
+    auto corner_of = [&](std::size_t c) {
+      const unsigned char* p = block.data() + (c / 3) * kRecord + 12 + (c % 3) * 12; // past the facet normal
+      return Eigen::Vector3f(read_float(p), read_float(p + 4), read_float(p + 8));
+    };
+    constexpr std::size_t kAhead = 16; // corners prefetched ahead of the one looked up
+    for (std::size_t c = 0; c < std::min(kAhead, 3 * n); ++c) index.prefetch(corner_of(c));
     for (std::size_t t = 0; t < n; ++t) {
-      const unsigned char* record = block.data() + t * kRecord + 12; // past the facet normal
       std::array<std::uint32_t, 3> triangle;
-      for (int corner = 0; corner < 3; ++corner) {
-        const unsigned char* p = record + corner * 12;
-        const Eigen::Vector3f v(read_float(p), read_float(p + 4), read_float(p + 8));
+      for (std::size_t corner = 0; corner < 3; ++corner) {
+        const std::size_t c = 3 * t + corner;
+        if (c + kAhead < 3 * n) index.prefetch(corner_of(c + kAhead));
+        const Eigen::Vector3f v = corner_of(c);
         if (!v.allFinite())
           throw LoadError(file.string(), fmt::format("triangle {}", done + t),
                           "vertex is not finite (NaN or infinity); re-export the mesh");

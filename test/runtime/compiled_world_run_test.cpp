@@ -115,33 +115,30 @@ std::string hospital_with_robot_at(const std::string& start) {
          "}\nmissions:\n  - {task: inspectPlace, goals: [BigRoom01], deadline: 160, owner: Thor}\n";
 }
 
-TEST(CompiledWorldRun, ARobotStartingOutsideTheWorldStopsCheckAndRun) {
+// What prepare_run (behind `hemuro check` and `run`) says of a scenario with the robot Lost at `start`.
+std::string start_error(const std::string& start) {
   Scratch dir;
   CacheDir cache((dir.path() / "cache").string());
-  const fs::path file = write_scenario(dir, hospital_with_robot_at("[40, 7]"));
+  const fs::path file = write_scenario(dir, hospital_with_robot_at(start));
   try {
     runtime::prepare_run(file.string());
-    FAIL() << "no error";
   } catch (const config::ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(file.string()));
-    EXPECT_THAT(e.what(), HasSubstr("robot 'Lost'"));
-    EXPECT_THAT(e.what(), HasSubstr("outside the world"));
+    EXPECT_THAT(e.what(), HasSubstr(file.string() + ":6: robot 'Lost'"));
+    return e.what();
   }
+  ADD_FAILURE() << "no error for a start at " << start;
+  return "";
+}
+
+TEST(CompiledWorldRun, ARobotStartingOutsideTheWorldStopsCheckAndRun) {
+  EXPECT_THAT(start_error("[40, 7]"), HasSubstr("outside the world"));
 }
 
 TEST(CompiledWorldRun, ARobotStartingInsideAWallStopsCheckAndRun) {
-  Scratch dir;
-  CacheDir cache((dir.path() / "cache").string());
   // The hospital's outer wall runs along y = -5.
-  const fs::path file = write_scenario(dir, hospital_with_robot_at("[0, -5]"));
-  try {
-    runtime::prepare_run(file.string());
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("robot 'Lost'"));
-    EXPECT_THAT(e.what(), HasSubstr("inside an obstacle"));
-    EXPECT_THAT(e.what(), HasSubstr("model 'walls'"));
-  }
+  const std::string e = start_error("[0, -5]");
+  EXPECT_THAT(e, HasSubstr("inside an obstacle"));
+  EXPECT_THAT(e, HasSubstr("model 'walls'"));
 }
 
 TEST(CompiledWorldRun, APublishedGazeboWorldRunsAScenarioToCompletion) {
