@@ -63,10 +63,18 @@ private:
     return b;
   }
   static bool same(const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return bits(a) == bits(b); }
+  // Float bits of round coordinates differ only in their high bits: a full 64-bit finaliser
+  // (MurmurHash3's) spreads them into the low bits that pick the slot.
+  static std::uint64_t mix(std::uint64_t h) {
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    return h ^ (h >> 33);
+  }
   static std::size_t hash(const Eigen::Vector3f& v) {
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (std::uint32_t b : bits(v)) h = (h ^ b) * 0x100000001b3ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    const auto b = bits(v);
+    return static_cast<std::size_t>(mix((std::uint64_t(b[0]) | std::uint64_t(b[1]) << 32) ^ mix(b[2] + 0x9e3779b97f4a7c15ull)));
   }
   void grow() {
     std::vector<std::uint32_t>(slots_.size() * 2, kEmpty).swap(slots_);

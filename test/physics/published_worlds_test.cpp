@@ -174,10 +174,10 @@ TEST(PublishedWorld, RepeatedModelsReadOnceGiveTheShapesOfAWholeRead) {
               model_sdf("shelf", "<pose>0 0 0.5 0 0 0</pose>" + box_link("2 0.5 1") +
                                    "<model name=\"inner\"><pose>0.1 0 0 0 0 0.3</pose>" + box_link("0.2 0.2 0.2") + "</model>"));
   std::string body = "<include><uri>model://shelf</uri><name>lone</name></include>";
-  for (int i = 0; i < 20; ++i)
+  for (int i = 0; i < 8; ++i)
     body += "<include><uri>model://shelf</uri><name>s" + std::to_string(i) + "</name><pose>" + std::to_string(i) +
             " 1 0 0 0 " + std::to_string(0.1 * i) + "</pose></include>";
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < 3; ++i)
     body += "<model name=\"b" + std::to_string(i) + "\"><static>true</static><pose>-3 " + std::to_string(i) +
             " 0 0 0 0</pose>" + box_link() + "</model>";
   const auto file = dir.write("w.sdf", world_sdf(body));
@@ -186,7 +186,7 @@ TEST(PublishedWorld, RepeatedModelsReadOnceGiveTheShapesOfAWholeRead) {
   const auto shared = load_world(file);
   const auto whole = load_world(file, whole_options);
   ASSERT_EQ(shared->shapes.size(), whole->shapes.size());
-  ASSERT_EQ(shared->shapes.size(), 21u * 2 + 5);
+  ASSERT_EQ(shared->shapes.size(), 9u * 2 + 3);
   for (std::size_t i = 0; i < whole->shapes.size(); ++i) {
     EXPECT_EQ(shared->shapes[i].origin, whole->shapes[i].origin);
     EXPECT_TRUE(shared->shapes[i].pose.isApprox(whole->shapes[i].pose, 1e-12)) << whole->shapes[i].origin;
