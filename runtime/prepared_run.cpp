@@ -60,19 +60,14 @@ std::map<std::string, planning::Position> positions_of(const physics::StaticWorl
   return out;
 }
 
-std::shared_ptr<const physics::CompiledWorld> load_world_compiled(const std::string& file,
-                                                                 const physics::WorldLoadOptions& options,
-                                                                 bool& from_cache) {
-  const auto folder = physics::world_cache_folder();
-  if (!folder) return physics::compile_world(physics::load_world(file, options));
-  auto loaded = physics::load_compiled_world(file, options, *folder);
-  from_cache = loaded.from_cache;
-  return loaded.world;
+physics::CompiledWorldLoad load_world_compiled(const std::string& file, const physics::WorldLoadOptions& options) {
+  if (const auto folder = physics::world_cache_folder()) return physics::load_compiled_world(file, options, *folder);
+  return {std::make_shared<physics::CompiledWorld>(physics::load_world(file, options)), false, {}};
 }
 
 // Where the prepared run meets its world: a robot that cannot start where it is would never bid.
 // The maps built on the way are kept in the compiled world, and stored with it.
-void check_starts(const PreparedRun& run, const config::Scenario& scenario) {
+void check_starts(const PreparedRun& run, const config::Scenario& scenario, const fs::path& cache_file) {
   if (run.backend != "bullet") return;
   const auto grids_before = run.compiled->all_map_specs().size();
   for (const auto& r : scenario.robots) {
@@ -88,13 +83,8 @@ void check_starts(const PreparedRun& run, const config::Scenario& scenario) {
     if (!problem.empty())
       throw config::ConfigError(scenario.file, r.start.line, "robot '" + r.name + "'", problem);
   }
-  const auto folder = physics::world_cache_folder();
-  if (folder && run.compiled->all_map_specs().size() > grids_before) {
-    physics::WorldLoadOptions options;
-    for (const auto& p : scenario.world.model_paths) options.model_paths.emplace_back(p);
-    if (!scenario.world.waypoints.empty()) options.waypoints_file = fs::path(scenario.world.waypoints);
-    physics::store_compiled_world(*run.compiled, physics::compiled_world_file(scenario.world.file, options, *folder));
-  }
+  if (!cache_file.empty() && run.compiled->all_map_specs().size() > grids_before)
+    physics::store_compiled_world(*run.compiled, cache_file);
 }
 
 } // namespace
@@ -103,6 +93,7 @@ PreparedRun prepare_run(const std::string& scenario_file) { return prepare_run(c
 
 PreparedRun prepare_run(config::Scenario scenario) {
   PreparedRun run;
+  fs::path cache_file; // the world's compiled form, "" when not cached
   auto meshes = std::make_shared<physics::MeshLoader>();
   const auto& w = scenario.world;
   if (w.kind == "sdf") {
@@ -111,7 +102,10 @@ PreparedRun prepare_run(config::Scenario scenario) {
     if (!w.waypoints.empty()) options.waypoints_file = fs::path(w.waypoints);
     options.meshes = meshes;
     try {
-      run.compiled = load_world_compiled(w.file, options, run.world_from_cache);
+      auto loaded = load_world_compiled(w.file, options);
+      run.compiled = std::move(loaded.world);
+      run.world_from_cache = loaded.from_cache;
+      cache_file = loaded.cache_file;
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(scenario.file, 0, "world", e.what());
     }
@@ -126,7 +120,7 @@ PreparedRun prepare_run(config::Scenario scenario) {
     run.models[name] = std::make_shared<const planning::RobotModel>(model);
     run.bodies[name] = body_of(model, *meshes);
   }
-  check_starts(run, scenario);
+  check_starts(run, scenario, cache_file);
   run.scenario = std::move(scenario);
   return run;
 }

@@ -107,7 +107,9 @@ std::optional<InstancedWorld> plan_instances(const std::string& world_text, cons
     plan.groups[it->second].push_back(std::move(instance));
     ++plan.instances;
   }
-  if (plan.groups.empty() || plan.groups.size() == plan.instances) return std::nullopt; // nothing to share
+  // Nothing to share and one batch: read whole. Batches bound libsdformat's memory even without sharing.
+  if (plan.groups.empty() || (plan.groups.size() == plan.instances && plan.instances <= models_per_batch))
+    return std::nullopt;
   for (const auto& group : plan.groups) // includes without <name> share the model's name: libsdformat's to report
     if (group.size() > 1)
       for (const auto& instance : group)

@@ -34,7 +34,7 @@ struct InstancedWorld {
   std::size_t instances = 0;
 };
 
-// Nullopt when the world cannot be split this way (then libsdformat reads it whole).
+// Nullopt when the world cannot be split this way, or gains nothing by it (then libsdformat reads it whole).
 // Relative include URIs are made absolute against the world file's folder.
 std::optional<InstancedWorld> plan_instances(const std::string& world_text, const std::filesystem::path& world_file,
                                              std::size_t models_per_batch);

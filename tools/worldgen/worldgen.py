@@ -676,7 +676,8 @@ PUBLISHED_WORLDS_TEXT = [
     "about and kept out of the extent.",
     "- Models that differ only in name and pose are read by libsdformat once and placed per instance "
     "(libsdformat 12 costs about 2.5 MB and 16 ms per model it reads: a world of 10,000 small models would need "
-    "25 GB); distinct models are read 64 at a time. A world with `<frame>`s, world joints or poses `relative_to` "
+    "25 GB); distinct models are read 64 at a time, so that memory stays bounded (2,000 distinct models: 22 s, "
+    "190 MB instead of 38 s and 4.9 GB). A world with `<frame>`s, world joints or poses `relative_to` "
     "something is read whole.",
 ]
 
