@@ -46,6 +46,6 @@ int chaos_command(const ChaosArgs& args);
 int check_scenario_command(const std::string& scenario);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
-                        const std::string& waypoints);
+                        const std::string& waypoints, bool compile = false);
 
 } // namespace hemuro::cli

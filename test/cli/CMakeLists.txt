@@ -5,11 +5,12 @@ set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
 function(hemuro_cli_test name)
   cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   if(C_FAILS)
     # A non-zero exit whose message matches: both must hold.
     add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120)
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120
+                         ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   endif()
   if(C_EXPECT)
     set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
@@ -82,3 +83,8 @@ hemuro_cli_test(chaos_empty_32 ARGS chaos scenarios/empty_32.yaml --runs 60 --jo
 hemuro_cli_test(chaos_hospital ARGS chaos scenarios/hospital.yaml --runs 30 --jobs 2 --seed 3
                 --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_hospital EXPECT "\nviolations 0\n")
 set_tests_properties(cli.chaos_empty_300 cli.chaos_empty_32 cli.chaos_hospital PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# A world compiled into the cache folder, then found current there.
+hemuro_cli_test(check_world_compile ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world --compile
+                EXPECT "world 'default'.*compiled: .*published-[0-9a-f]+\\.hcw")
+hemuro_cli_test(check_world_published ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world
+                EXPECT "shapes: 7 \\(box 4, mesh 2, plane 1\\)")
