@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include "cli/settings.hpp"
+
 #include "physics/inspect.hpp"
 #include "physics/urdf_loader.hpp"
 #include "physics/world_loader.hpp"
@@ -10,11 +12,20 @@
 
 namespace hemuro::cli {
 
-int check_scenario_command(const std::string& scenario) {
-  const runtime::PreparedRun run = runtime::prepare_run(scenario);
+int check_scenario_command(const std::string& scenario, const Settings& settings) {
+  const runtime::PreparedRun run = runtime::prepare_run(scenario, parse_settings(settings));
   const auto& s = run.scenario;
   std::printf("%s: ok\n", scenario.c_str());
   std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));
+  for (const auto& p : s.parameters) {
+    std::string kind{config::to_string(p.decl.type)};
+    if (p.decl.type == config::ParameterType::choice) {
+      kind.clear();
+      for (const auto& o : p.decl.options) kind += (kind.empty() ? "" : "|") + o;
+    }
+    std::printf("  parameter  %s = %s (%s, default %s)%s%s\n", p.decl.name.c_str(), p.value.c_str(), kind.c_str(),
+                p.decl.default_value.c_str(), p.decl.help.empty() ? "" : ": ", p.decl.help.c_str());
+  }
   std::printf("  world      %s (%s backend, %zu shapes, %zu triangles, %zu named positions)\n",
               s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane", run.backend.c_str(), run.world->shapes.size(),
               run.world->triangle_count(), run.world->waypoints.size() + s.positions.size());

@@ -4,22 +4,38 @@
 // what is wrong); 2 (run only) the run ended with missions lost or unfinished.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hemuro::cli {
 
+// --set name=value, repeated.
+using Settings = std::vector<std::string>;
+
 struct RunArgs {
   std::string scenario;
+  Settings settings;
   std::optional<std::uint64_t> seed;
   std::string out;            // "" = out/<scenario name>
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
 };
 
+struct BatchArgs {
+  std::vector<std::string> scenarios;
+  std::string sweep_file;      // "" = none
+  std::vector<std::string> sweeps;  // name=v1,v2
+  std::string seeds;           // "" = each scenario's seed
+  unsigned jobs = 0;           // 0 = the number of cores
+  std::string out;             // "" = out/batch
+  bool quiet = false;
+};
+
 int run_command(const RunArgs& args);
-int check_scenario_command(const std::string& scenario);
+int batch_command(const BatchArgs& args);
+int check_scenario_command(const std::string& scenario, const Settings& settings);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints);

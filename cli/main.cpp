@@ -26,11 +26,25 @@ int main(int argc, char** argv) {
   auto* realtime_opt =
     run_cmd->add_option("--realtime", realtime, "Run against the wall clock, F simulated seconds per second (default 1)")
       ->expected(0, 1);
+  run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary, not the event lines");
 
+  BatchArgs batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Run scenarios over a sweep of parameters and seeds, in parallel; "
+                                                 "write table.csv, report.html and a folder per run");
+  batch_cmd->add_option("SCENARIO", batch.scenarios, "Scenario files (YAML)");
+  batch_cmd->add_option("--sweep-file", batch.sweep_file, "Sweep file (YAML): scenarios, their sweeps and seeds");
+  batch_cmd->add_option("--sweep", batch.sweeps, "Sweep a parameter: name=v1,v2,... (repeatable)");
+  batch_cmd->add_option("--seeds", batch.seeds, "Seeds: 1-5, 1,3,7 (default: each scenario's seed)");
+  batch_cmd->add_option("--jobs", batch.jobs, "Runs at once (default: the number of cores)");
+  batch_cmd->add_option("--out", batch.out, "Output folder (default: out/batch)");
+  batch_cmd->add_flag("--quiet", batch.quiet, "Print only the summary, no progress bar");
+
   std::string check_file;
+  Settings check_settings;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
+  check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
 
   std::string urdf;
   std::vector<std::string> package_paths;
@@ -59,7 +73,8 @@ int main(int argc, char** argv) {
       }
       return run_command(run);
     }
-    if (*check_cmd) return check_scenario_command(check_file);
+    if (*batch_cmd) return batch_command(batch);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints);
   } catch (const std::exception& e) {

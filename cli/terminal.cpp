@@ -11,15 +11,24 @@ Terminal::Terminal(std::FILE* out, bool progress_bar, bool event_lines)
 
 void Terminal::progress(const runtime::Progress& p) {
   if (!bar_enabled_) return;
+  char text[96];
+  std::snprintf(text, sizeof text, "%zu/%zu missions  t = %.1f s simulated", p.missions_done, p.missions_total, p.sim_time);
+  show_bar(p.missions_total ? static_cast<double>(p.missions_done) / p.missions_total : 0.0, text);
+}
+
+void Terminal::progress(const runtime::BatchProgress& p) {
+  if (!bar_enabled_) return;
+  char text[96];
+  const double left = p.done ? p.wall_s / p.done * (p.total - p.done) : 0.0;
+  std::snprintf(text, sizeof text, "%zu/%zu runs  %.1f s, about %.0f s left", p.done, p.total, p.wall_s, left);
+  show_bar(p.total ? static_cast<double>(p.done) / p.total : 0.0, text);
+}
+
+void Terminal::show_bar(double fraction, const std::string& text) {
   std::lock_guard lock{mutex_};
   constexpr int width = 30;
-  const double fraction = p.missions_total ? static_cast<double>(p.missions_done) / p.missions_total : 0.0;
   const int filled = static_cast<int>(std::lround(fraction * width));
-  char text[160];
-  std::snprintf(text, sizeof text, "[%s%s] %zu/%zu missions  t = %.1f s simulated",
-                std::string(filled, '#').c_str(), std::string(width - filled, '-').c_str(), p.missions_done,
-                p.missions_total, p.sim_time);
-  bar_ = text;
+  bar_ = "[" + std::string(filled, '#') + std::string(width - filled, '-') + "] " + text;
   clear_bar();
   draw_bar();
   std::fflush(out_);

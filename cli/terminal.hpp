@@ -2,6 +2,7 @@
 // The CLI's terminal: event lines `[Agent] text` and, when stdout is a
 // terminal, a progress bar on the last line that the lines scroll above.
 
+#include "runtime/batch.hpp"
 #include "runtime/run.hpp"
 
 #include <spdlog/sinks/base_sink.h>
@@ -19,6 +20,7 @@ public:
 
   // Redraws the bar (no-op without a bar).
   void progress(const runtime::Progress& p);
+  void progress(const runtime::BatchProgress& p);
   // Removes the bar before the CLI prints its own output.
   void finish();
 
@@ -29,6 +31,7 @@ protected:
 private:
   void clear_bar();
   void draw_bar();
+  void show_bar(double fraction, const std::string& text);
 
   std::FILE* out_;
   bool bar_enabled_;

@@ -1,4 +1,4 @@
 # config: scenario and robot model files (YAML) -> validated descriptions.
 hemuro_layer(hemuro_config
-  SOURCES model_file.cpp scenario_file.cpp yaml_entry.cpp
+  SOURCES model_file.cpp parameters.cpp reference_results.cpp scenario_file.cpp sweep.cpp yaml_entry.cpp
   DEPENDS hemuro_planning yaml-cpp)

@@ -3,6 +3,8 @@
 // the world, named positions, robot models and instances, charging stations,
 // missions and the protocol parameters. All times are simulated seconds.
 
+#include "config/parameters.hpp"
+#include "config/reference_results.hpp"
 #include "planning/charging.hpp"
 #include "planning/robot_model.hpp"
 
@@ -101,6 +103,7 @@ struct NoiseParams {
 struct Scenario {
   std::string name;
   std::string file;                       // the scenario file
+  std::vector<Parameter> parameters;      // declared, with the values this scenario was read with
   std::uint64_t seed = 1;
   WorldSpec world;
   std::map<std::string, planning::Position> positions;  // declared in the scenario
@@ -114,6 +117,7 @@ struct Scenario {
   double status_period = 1.0;             // [s] robots report to the directory
   double control_rate = 20.0;             // [Hz] physics stepping
   double max_time = 36000.0;              // [s] simulated; the run stops there
+  std::vector<ReferenceResult> references; // published results for some of its configurations
 };
 
 } // namespace hemuro::config

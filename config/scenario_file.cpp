@@ -1,6 +1,7 @@
 #include "config/scenario_file.hpp"
 
 #include "config/model_file.hpp"
+#include "config/reference_results.hpp"
 #include "config/yaml_entry.hpp"
 #include "planning/allocation.hpp"
 #include "planning/decomposition.hpp"
@@ -17,8 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::initializer_list<const char*> top_level_keys = {
-  "name", "extends", "seed", "world", "positions", "models", "robots", "stations", "missions", "mission_rounds",
-  "auction", "battery", "noise", "status", "physics", "run"};
+  "name", "extends", "parameters", "seed", "world", "positions", "models", "robots", "robot_count", "stations",
+  "missions", "mission_rounds", "auction", "battery", "noise", "status", "physics", "run", "references"};
 
 // Top-level sections, each from the file that set it last (`extends:` layering).
 using Sections = std::map<std::string, Entry>;
@@ -284,12 +285,30 @@ void read_battery(const Entry& e, BatteryParams& b) {
   if (auto v = e.find("charge_tick")) b.charge_tick = v->positive();
 }
 
+// Keeps the first `robot_count` robots of the list.
+void keep_first_robots(const Entry& count, Scenario& s, std::set<std::string>& agents) {
+  const long long n = count.as_int();
+  if (n < 1 || n > static_cast<long long>(s.robots.size()))
+    count.fail("must be between 1 and the " + std::to_string(s.robots.size()) + " robots listed (got " +
+               std::to_string(n) + ")");
+  for (std::size_t i = static_cast<std::size_t>(n); i < s.robots.size(); ++i) agents.erase(s.robots[i].name);
+  s.robots.resize(static_cast<std::size_t>(n));
+}
+
 } // namespace
 
-Scenario load_scenario(const std::string& file) {
+Scenario load_scenario(const std::string& file, const ParameterSettings& settings) {
   Sections sections;
   std::set<std::string> visiting;
   read_layers(file, sections, visiting);
+  std::vector<Parameter> parameters;
+  {
+    auto declared = sections.find("parameters");
+    parameters = resolve_parameters(declared == sections.end() ? std::vector<ParameterDecl>{} : read_parameters(declared->second),
+                                    settings, file);
+    for (const auto& [name, entry] : sections)
+      if (name != "parameters") substitute_parameters(entry, parameters);
+  }
   auto section = [&](const char* key) -> std::optional<Entry> {
     auto it = sections.find(key);
     return it == sections.end() ? std::nullopt : std::optional<Entry>{it->second};
@@ -301,6 +320,7 @@ Scenario load_scenario(const std::string& file) {
 
   Scenario s;
   s.file = file;
+  s.parameters = std::move(parameters);
   s.name = section("name") ? section("name")->as_string() : fs::path(file).stem().string();
   if (auto seed = section("seed")) {
     const long long v = seed->as_int();
@@ -317,6 +337,7 @@ Scenario load_scenario(const std::string& file) {
   read_models(required("models"), s);
   std::set<std::string> agents;
   read_robots(required("robots"), s, agents);
+  if (auto count = section("robot_count")) keep_first_robots(*count, s, agents);
   if (auto st = section("stations")) read_stations(*st, s, agents);
   long long rounds = 1;
   if (auto r = section("mission_rounds")) {
@@ -343,6 +364,7 @@ Scenario load_scenario(const std::string& file) {
     run->only_keys({"max_time"});
     if (auto v = run->find("max_time")) s.max_time = v->positive();
   }
+  if (auto r = section("references")) s.references = read_references(*r, s.parameters);
   return s;
 }
 

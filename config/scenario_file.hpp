@@ -9,9 +9,10 @@
 
 namespace hemuro::config {
 
-// Parses `file` (following `extends:`), loads the model files it lists and
-// checks everything that does not need the world's geometry.
-Scenario load_scenario(const std::string& file);
+// Parses `file` (following `extends:`), sets its parameters (`settings`
+// override their defaults) and substitutes them, loads the model files it
+// lists and checks everything that does not need the world's geometry.
+Scenario load_scenario(const std::string& file, const ParameterSettings& settings = {});
 
 // Resolves every named position (robot starts and bases, stations, spots,
 // mission goals) against the scenario's own positions, then `world_positions`.

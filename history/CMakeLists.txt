@@ -3,5 +3,6 @@
 hemuro_layer(hemuro_history
   SOURCES
     event.cpp
+    figures.cpp
     jsonl.cpp
   DEPENDS nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 # runtime: assembles a run from a scenario (world, bodies, actors), drives
 # simulated or real time, writes the outputs.
 hemuro_layer(hemuro_runtime
-  SOURCES fleet_setup.cpp outputs.cpp parallel.cpp prepared_run.cpp run.cpp
-  DEPENDS hemuro_actors hemuro_config hemuro_physics hemuro_protocols CAF::core nlohmann_json::nlohmann_json
+  SOURCES asset_cache.cpp batch.cpp batch_table.cpp fleet_setup.cpp outputs.cpp parallel.cpp prepared_run.cpp run.cpp
+  DEPENDS hemuro_actors hemuro_config hemuro_history hemuro_physics hemuro_protocols CAF::core nlohmann_json::nlohmann_json
           spdlog::spdlog)

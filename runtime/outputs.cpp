@@ -28,14 +28,14 @@ std::string csv_time(double t) {
   return os.str();
 }
 
+} // namespace
+
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string{"\"\""} : std::string{c};
   return out + "\"";
 }
-
-} // namespace
 
 std::shared_ptr<spdlog::logger> open_event_log(const std::filesystem::path& file) {
   {

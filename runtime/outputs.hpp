@@ -19,6 +19,9 @@ namespace hemuro::runtime {
 // logger actor's lines `[12.3456 s][Agent] text`. Throws std::runtime_error when it cannot be created.
 std::shared_ptr<spdlog::logger> open_event_log(const std::filesystem::path& file);
 
+// A CSV field, quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s);
+
 // missions.csv: one row per mission.
 void write_missions_csv(const std::filesystem::path& file, const std::vector<actors::MissionRow>& missions);
 

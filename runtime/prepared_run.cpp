@@ -3,15 +3,9 @@
 #include "config/config_error.hpp"
 #include "config/scenario_file.hpp"
 #include "physics/load_error.hpp"
-#include "physics/mesh_loader.hpp"
-#include "physics/urdf_loader.hpp"
-#include "physics/world_loader.hpp"
-
-#include <filesystem>
+#include "runtime/asset_cache.hpp"
 
 namespace hemuro::runtime {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -22,7 +16,7 @@ physics::DriveKind drive_kind(const std::string& d) {
   return physics::DriveKind::unicycle;
 }
 
-physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader& meshes) {
+physics::BodySpec body_of(const planning::RobotModel& model, AssetCache& assets) {
   physics::BodySpec body;
   body.model = model.name;
   body.drive = drive_kind(model.motion.drive);
@@ -36,8 +30,7 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
   if (!model.urdf.empty()) {
     try {
-      const fs::path urdf = model.urdf;
-      body.geometry = physics::load_urdf(urdf, {urdf.parent_path(), urdf.parent_path().parent_path()}, meshes);
+      body.geometry = assets.urdf(model.urdf);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
@@ -56,19 +49,21 @@ std::map<std::string, planning::Position> positions_of(const physics::StaticWorl
 
 } // namespace
 
-PreparedRun prepare_run(const std::string& scenario_file) { return prepare_run(config::load_scenario(scenario_file)); }
+PreparedRun prepare_run(const std::string& scenario_file, const config::ParameterSettings& settings) {
+  return prepare_run(config::load_scenario(scenario_file, settings));
+}
 
 PreparedRun prepare_run(config::Scenario scenario) {
+  AssetCache assets;
+  return prepare_run(std::move(scenario), assets);
+}
+
+PreparedRun prepare_run(config::Scenario scenario, AssetCache& assets) {
   PreparedRun run;
-  auto meshes = std::make_shared<physics::MeshLoader>();
   const auto& w = scenario.world;
   if (w.kind == "sdf") {
-    physics::WorldLoadOptions options;
-    for (const auto& p : w.model_paths) options.model_paths.emplace_back(p);
-    if (!w.waypoints.empty()) options.waypoints_file = fs::path(w.waypoints);
-    options.meshes = meshes;
     try {
-      run.world = physics::load_world(w.file, options);
+      run.world = assets.world(w);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(scenario.file, 0, "world", e.what());
     }
@@ -80,7 +75,7 @@ PreparedRun prepare_run(config::Scenario scenario) {
   config::resolve_positions(scenario, positions_of(*run.world));
   for (const auto& [name, model] : scenario.models) {
     run.models[name] = std::make_shared<const planning::RobotModel>(model);
-    run.bodies[name] = body_of(model, *meshes);
+    run.bodies[name] = body_of(model, assets);
   }
   run.scenario = std::move(scenario);
   return run;

@@ -23,9 +23,13 @@ struct PreparedRun {
 
 // Loads and checks `scenario_file`, its model files, URDFs and world. Throws
 // config::ConfigError naming the file (the scenario, a model file) and the entry.
-PreparedRun prepare_run(const std::string& scenario_file);
+PreparedRun prepare_run(const std::string& scenario_file, const config::ParameterSettings& settings = {});
 
 // The same for a scenario already parsed (benchmarks build scenarios in code).
 PreparedRun prepare_run(config::Scenario scenario);
+
+class AssetCache;
+// The same, taking the world and the robots' URDFs from `assets` (loaded there on first use).
+PreparedRun prepare_run(config::Scenario scenario, AssetCache& assets);
 
 } // namespace hemuro::runtime

@@ -1,15 +1,34 @@
-# The thesis's hospital experiment (section 5.2.2, Tables 9 and 10): a Pioneer
-# 3-DX (Afrodite) and a ROSbot 2.0 (Thor) in the meshed hospital world, the
-# eight missions of Table 10 offered at t = 0 by CStation1, batteries around
-# 60 % to force charging. Bullet backend: paths are planned on the world's
-# occupancy grid and costs come from the planned length.
+# The thesis's hospital experiment (section 5.2.2, Tables 9, 10 and 14): Pioneer
+# 3-DX and ROSbot 2.0 robots in the meshed hospital world, rounds of Table 10's
+# eight missions offered at t = 0 by CStation1, batteries at 60 % to force
+# charging. Bullet backend: paths are planned on the world's occupancy grid
+# and costs come from the planned length.
+#
+# Table 14's six configurations are `--set robots=2|4 --set rounds=1|2|4`
+# (8, 16 and 32 missions); `hemuro batch sweeps/thesis.yaml` runs them all.
 #
 # Deadlines: Table 9 says 100 s (deliveries) and 50 s (inspections,
 # measurements), but with the robots' 0.2 m/s estimates some missions cannot
-# be bid for in that time; the original code used 180 s and 160 s, as here.
-# hospital_thesis_deadlines.yaml keeps Table 9's.
+# be bid for in that time; the original code used 180 s and 160 s, the
+# default here. `--set deadlines=table9` runs Table 9's.
 name: hospital
-seed: 1
+
+parameters:
+  robots: {type: int, default: 2, min: 1, max: 4, help: "robots in the fleet, the first N of the list below (Table 14: 2 or 4)"}
+  rounds: {type: int, default: 1, min: 1, max: 1000, help: "rounds of Table 10's eight missions (Table 14: 1, 2, 4)"}
+  battery: {type: number, default: 60, min: 0, max: 100, help: "every robot's battery at the start [%]"}
+  allocator: {type: choice, default: joint, options: [joint, contract_net], help: "contract_net: the thesis's rule"}
+  alpha: {type: number, default: 0.5, min: 0, max: 1, help: "energy weight in a bid's price"}
+  deadlines:
+    type: choice
+    default: original
+    help: "table9: the thesis's Table 9 (100 s / 50 s); original: the original code's (180 s / 160 s)"
+    options:
+      table9: {delivery_deadline: 100, inspection_deadline: 50}
+      original: {delivery_deadline: 180, inspection_deadline: 160}
+  delivery_deadline: {type: number, default: 180, min: 1, help: "relative deadline of the deliveries [s]"}
+  inspection_deadline: {type: number, default: 160, min: 1, help: "relative deadline of inspections and measurements [s]"}
+
 world:
   kind: sdf
   file: ../worlds/hospital/hospital.sdf
@@ -18,25 +37,40 @@ models:
   - ../models/p3dx.yaml
   - ../models/rosbot2.yaml
 
+# In the thesis's order: its 2-robot runs used Afrodite and Thor, its 4-robot runs all four.
+robot_count: $robots
 robots:
-  - {name: Afrodite, model: p3dx, start: [-2, 7], yaw: 0, battery: 60}
-  - {name: Thor, model: rosbot2, start: [4, 7], yaw: 0, battery: 60}
+  - {name: Afrodite, model: p3dx, start: [-2, 7], yaw: 0, battery: $battery}
+  - {name: Thor, model: rosbot2, start: [4, 7], yaw: 0, battery: $battery}
+  - {name: Athena, model: p3dx, start: [2, 7], yaw: 0, battery: $battery}
+  - {name: Zeus, model: rosbot2, start: [-4, 7], yaw: 0, battery: $battery}
 
 stations:
   - {name: CStation1, position: CStation1}
   - {name: CStation2, position: CStation2}
 
+mission_rounds: $rounds
 missions:
-  - {task: inspectPlace, goals: [BigRoom01], deadline: 160, owner: CStation1}
-  - {task: inspectPlace, goals: [BigRoom03], deadline: 160, owner: CStation1}
-  - {task: deliverSmallSample, goals: [Room01, Reception], deadline: 180, owner: CStation1}
-  - {task: deliverSmallSample, goals: [Room03, Reception], deadline: 180, owner: CStation1}
-  - {task: deliverBigSample, goals: [Room02, Storage01], deadline: 180, owner: CStation1}
-  - {task: deliverBigSample, goals: [Room04, Storage02], deadline: 180, owner: CStation1}
-  - {task: measureTemperature, goals: [Room02], deadline: 160, owner: CStation1}
-  - {task: measureTemperature, goals: [Room04], deadline: 160, owner: CStation1}
+  - {task: inspectPlace, goals: [BigRoom01], deadline: $inspection_deadline, owner: CStation1}
+  - {task: inspectPlace, goals: [BigRoom03], deadline: $inspection_deadline, owner: CStation1}
+  - {task: deliverSmallSample, goals: [Room01, Reception], deadline: $delivery_deadline, owner: CStation1}
+  - {task: deliverSmallSample, goals: [Room03, Reception], deadline: $delivery_deadline, owner: CStation1}
+  - {task: deliverBigSample, goals: [Room02, Storage01], deadline: $delivery_deadline, owner: CStation1}
+  - {task: deliverBigSample, goals: [Room04, Storage02], deadline: $delivery_deadline, owner: CStation1}
+  - {task: measureTemperature, goals: [Room02], deadline: $inspection_deadline, owner: CStation1}
+  - {task: measureTemperature, goals: [Room04], deadline: $inspection_deadline, owner: CStation1}
 
 auction:
-  allocator: joint
+  allocator: $allocator
+  alpha: $alpha
 battery:
   low_threshold: 30
+
+# Table 14: the duration of one Gazebo run of each configuration, in real time.
+references:
+  - {when: {robots: 2, rounds: 1, battery: 60}, makespan_s: 408.856, source: "thesis Table 14 #1"}
+  - {when: {robots: 2, rounds: 2, battery: 60}, makespan_s: 841.346, source: "thesis Table 14 #2"}
+  - {when: {robots: 2, rounds: 4, battery: 60}, makespan_s: 1519.02, source: "thesis Table 14 #3"}
+  - {when: {robots: 4, rounds: 1, battery: 60}, makespan_s: 311.471, source: "thesis Table 14 #4"}
+  - {when: {robots: 4, rounds: 2, battery: 60}, makespan_s: 468.589, source: "thesis Table 14 #5"}
+  - {when: {robots: 4, rounds: 4, battery: 60}, makespan_s: 854.497, source: "thesis Table 14 #6"}
