@@ -33,6 +33,27 @@ hemuro_cli_test(negative_deadline FAILS ARGS check ${FIXTURES}/negative_deadline
                 EXPECT "missions\\[0\\].deadline: must be > 0 \\(got -5\\)")
 hemuro_cli_test(unknown_position FAILS ARGS run ${FIXTURES}/unknown_position.yaml
                 EXPECT "missions\\[1\\].goals\\[0\\]: unknown position 'Room99'")
+hemuro_cli_test(check_parameters ARGS check scenarios/hospital.yaml --set robots=4
+                EXPECT "parameter  robots = 4 \\(int, default 2\\).*robot      Zeus")
+hemuro_cli_test(set_ill_typed FAILS ARGS run scenarios/hospital.yaml --set robots=four
+                EXPECT "hospital.yaml:[0-9]+: parameters.robots: --set robots=four: expected an int, got 'four'")
+hemuro_cli_test(set_unknown FAILS ARGS run scenarios/hospital.yaml --set robotz=4
+                EXPECT "parameters: --set robotz=4: unknown parameter 'robotz' \\(declared: robots, rounds")
+hemuro_cli_test(set_out_of_range FAILS ARGS run scenarios/hospital.yaml --set rounds=0 EXPECT "--set rounds=0: must be >= 1")
+hemuro_cli_test(set_malformed FAILS ARGS run scenarios/hospital.yaml --set robots EXPECT "--set 'robots': expected name=value")
+hemuro_cli_test(set_twice FAILS ARGS check scenarios/hospital.yaml --set robots=2 --set robots=4
+                EXPECT "parameter 'robots' is set twice")
+# --quiet prints the summary and nothing per robot or per event.
+add_test(NAME cli.run_quiet COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_quiet
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_quiet PROPERTIES PASS_REGULAR_EXPRESSION "missions +4 offered"
+                     FAIL_REGULAR_EXPRESSION "Robo0|Robo1|distance_m|\\[CStation1\\]" TIMEOUT 120)
+hemuro_cli_test(batch_seeds ARGS batch scenarios/empty.yaml --seeds 1-3 --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch
+                EXPECT "Batch: 3 runs, 1 configurations, 2 jobs.*empty .* 3 .* 12/0/0/0 of 12")
+hemuro_cli_test(batch_unknown_parameter FAILS ARGS batch scenarios/empty.yaml --sweep robots=2,4 --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch_bad
+                EXPECT "empty.yaml: parameters: --set robots=2: unknown parameter 'robots' \\(declared: none\\)")
+hemuro_cli_test(batch_bad_seeds FAILS ARGS batch scenarios/empty.yaml --seeds 5-1 EXPECT "--seeds 5-1: '5-1' runs backwards")
+hemuro_cli_test(batch_nothing FAILS ARGS batch EXPECT "give scenario files or --sweep-file")
 hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a factor > 0")
 
 # check-model / check-world, on the project's assets and on broken ones.

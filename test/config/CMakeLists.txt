@@ -1,1 +1,1 @@
-hemuro_test(config_test SOURCES scenario_file_test.cpp LIBS hemuro)
+hemuro_test(config_test SOURCES parameters_test.cpp scenario_file_test.cpp sweep_test.cpp LIBS hemuro)
