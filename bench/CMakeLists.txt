@@ -16,3 +16,4 @@ endif()
 
 # -- runtime --
 hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)
+hemuro_bench(bench_batch SOURCES bench_batch.cpp LIBS hemuro)
