@@ -25,6 +25,7 @@ include(HemuroWarnings)
 #   protocols : CAF message types and typed actor interfaces
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
+#   report    : report.html and SVG charts of runs and batches
 option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
 if(HEMURO_PHYSICS_ONLY)
   add_subdirectory(physics)
@@ -45,11 +46,12 @@ add_subdirectory(config)
 add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
+add_subdirectory(report)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
   hemuro_planning hemuro_history hemuro_physics hemuro_config
-  hemuro_protocols hemuro_actors hemuro_runtime)
+  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
 add_library(hemuro::hemuro ALIAS hemuro)
 
 add_subdirectory(cli)

@@ -2,6 +2,8 @@
 
 #include "cli/terminal.hpp"
 #include "config/sweep.hpp"
+#include "report/batch_report.hpp"
+#include "report/run_report.hpp"
 #include "runtime/batch.hpp"
 #include "runtime/batch_table.hpp"
 
@@ -56,7 +58,7 @@ void print_summary(const runtime::BatchResult& batch, const std::filesystem::pat
                 settings_text(c.settings).c_str(), c.runs.size(), c.makespan_min, c.makespan_median, c.makespan_max,
                 reference, c.completed, c.failed, c.lost, c.unfinished, c.missions);
   }
-  std::printf("Outputs in %s: table.csv, runs/\n", out.string().c_str());
+  std::printf("Outputs in %s: table.csv, report.html, runs/\n", out.string().c_str());
 }
 
 } // namespace
@@ -70,9 +72,14 @@ int batch_command(const BatchArgs& args) {
   options.jobs = args.jobs;
   options.out_dir = out;
   options.on_progress = [terminal](const runtime::BatchProgress& p) { terminal->progress(p); };
+  options.after_run = [&out](const runtime::BatchRunResult& r) {
+    const auto dir = out / r.folder;
+    report::write_run_report(dir, {r.prepared->scenario, r.result, report::history_in(dir), *r.prepared->world});
+  };
   const auto batch = runtime::run_batch(plan, options);
   terminal->finish();
   runtime::write_csv(out / "table.csv", runtime::batch_table(batch));
+  report::write_batch_report(out, batch);
   print_summary(batch, out);
   const bool all_ended = std::all_of(batch.runs.begin(), batch.runs.end(), [](const runtime::BatchRunResult& r) {
     return r.result.summary.missions_lost + r.result.summary.missions_unfinished == 0;

@@ -2,6 +2,7 @@
 
 #include "cli/settings.hpp"
 #include "cli/terminal.hpp"
+#include "report/run_report.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 
@@ -39,7 +40,7 @@ void print_summary(const runtime::RunResult& result, const config::Scenario& sce
     for (const auto& [name, r] : s.robots)
       std::printf("  %-12s %10zu %12.1f\n", name.c_str(), r.missions_completed, r.distance_m);
   }
-  if (!out.empty()) std::printf("Outputs in %s: events.log, missions.csv, summary.json\n", out.string().c_str());
+  if (!out.empty()) std::printf("Outputs in %s: events.log, missions.csv, summary.json, report.html\n", out.string().c_str());
 }
 
 } // namespace
@@ -56,6 +57,7 @@ int run_command(const RunArgs& args) {
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
+  report::write_run_report(out, {run.scenario, result, report::history_in(out), *run.world});
   print_summary(result, run.scenario, out, !args.quiet);
   const auto& s = result.summary;
   return s.missions_lost + s.missions_unfinished > 0 ? 2 : 0;

@@ -1,0 +1,198 @@
+#include "report/batch_report.hpp"
+
+#include "report/html.hpp"
+#include "report/svg.hpp"
+#include "runtime/batch_table.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace hemuro::report {
+
+namespace {
+
+// The parameter whose values are drawn as series, when it is swept.
+constexpr const char* series_parameter = "allocator";
+
+std::string label_of(const runtime::BatchConfiguration& c, const runtime::BatchResult& batch) {
+  std::string out;
+  for (const auto& [k, v] : c.settings)
+    if (k != series_parameter) out += (out.empty() ? "" : " ") + k + "=" + v;
+  const auto missions = batch.runs[c.runs.front()].result.summary.missions_declared;
+  return (out.empty() ? "" : out + ", ") + std::to_string(missions) + " missions";
+}
+
+std::string series_of(const runtime::BatchConfiguration& c) {
+  const auto it = c.settings.find(series_parameter);
+  return it == c.settings.end() ? "runs" : it->second;
+}
+
+struct ScenarioChart {
+  std::string scenario;
+  std::vector<std::string> labels;   // x categories, in order of first appearance
+  std::vector<std::string> series;
+  std::vector<const runtime::BatchConfiguration*> configurations;
+};
+
+std::vector<ScenarioChart> charts_of(const std::vector<runtime::BatchConfiguration>& configurations,
+                                     const runtime::BatchResult& batch) {
+  std::vector<ScenarioChart> out;
+  for (const auto& c : configurations) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const ScenarioChart& s) { return s.scenario == c.scenario; });
+    if (it == out.end()) {
+      out.push_back({c.scenario, {}, {}, {}});
+      it = std::prev(out.end());
+    }
+    const std::string label = label_of(c, batch), series = series_of(c);
+    if (std::find(it->labels.begin(), it->labels.end(), label) == it->labels.end()) it->labels.push_back(label);
+    if (std::find(it->series.begin(), it->series.end(), series) == it->series.end()) it->series.push_back(series);
+    it->configurations.push_back(&c);
+  }
+  return out;
+}
+
+std::size_t index_of(const std::vector<std::string>& v, const std::string& s) {
+  return static_cast<std::size_t>(std::find(v.begin(), v.end(), s) - v.begin());
+}
+
+
+std::string pct(double ours, double theirs) {
+  return (ours >= theirs ? "+" : "") + num((ours - theirs) / theirs * 100.0) + " %";
+}
+
+} // namespace
+
+std::string makespan_svg(const runtime::BatchResult& batch) {
+  const auto configurations = runtime::batch_configurations(batch);
+  const auto charts = charts_of(configurations, batch);
+  constexpr double width = 960, panel = 330, left = 70, right = 20;
+  Svg svg(width, panel * static_cast<double>(charts.size()) + 10, "makespan");
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    const auto& chart = charts[k];
+    const double top = panel * static_cast<double>(k) + 40, bottom = top + panel - 110;
+    double max_value = 1;
+    for (const auto* c : chart.configurations)
+      max_value = std::max({max_value, c->makespan_max, c->reference_makespan_s.value_or(0.0)});
+    auto axis = ticks(0, max_value * 1.05, 5);
+    if (axis.size() > 1 && axis.back() < max_value * 1.05) axis.push_back(axis.back() + (axis[1] - axis[0]));
+    const Scale y{0, axis.back(), bottom, top};
+    svg.text(left, top - 18, chart.scenario + ": makespan [s] over the seeds (min, median, max)",
+             {{"font-weight", "bold"}});
+    for (double v : axis) {
+      svg.line(left, y(v), width - right, y(v), {{"stroke", "#e5e5e5"}});
+      svg.text(left - 6, y(v) + 4, num(v), {{"text-anchor", "end"}});
+    }
+    const double group = (width - left - right) / static_cast<double>(chart.labels.size());
+    const double slot = group / static_cast<double>(chart.series.size() + 1);
+    for (std::size_t i = 0; i < chart.labels.size(); ++i)
+      svg.text(left + group * (static_cast<double>(i) + 0.5), bottom + 18, chart.labels[i],
+               {{"text-anchor", "middle"}, {"font-size", "10"}});
+    for (const auto* c : chart.configurations) {
+      const std::size_t i = index_of(chart.labels, label_of(*c, batch)), s = index_of(chart.series, series_of(*c));
+      const double x = left + group * static_cast<double>(i) + slot * (static_cast<double>(s) + 1);
+      svg.open("g", {{"class", "configuration"}, {"data-scenario", c->scenario}, {"data-label", chart.labels[i]},
+                     {"data-series", chart.series[s]}, {"data-median", num(c->makespan_median)}});
+      svg.title(c->scenario + " " + chart.labels[i] + ", " + chart.series[s] + ": min " + num(c->makespan_min) +
+                ", median " + num(c->makespan_median) + ", max " + num(c->makespan_max) + " s over " +
+                std::to_string(c->runs.size()) + " runs");
+      svg.line(x, y(c->makespan_min), x, y(c->makespan_max),
+               {{"class", "range"}, {"stroke", series_colour(s)}, {"stroke-width", "3"}});
+      svg.line(x - 6, y(c->makespan_min), x + 6, y(c->makespan_min), {{"stroke", series_colour(s)}});
+      svg.line(x - 6, y(c->makespan_max), x + 6, y(c->makespan_max), {{"stroke", series_colour(s)}});
+      svg.element("circle", {{"class", "median"}, {"cx", num(x)}, {"cy", num(y(c->makespan_median))}, {"r", "5"},
+                             {"fill", series_colour(s)}});
+      svg.close("g");
+    }
+    // Published results: one per label (they do not depend on the series).
+    std::map<std::string, const runtime::BatchConfiguration*> references;
+    for (const auto* c : chart.configurations)
+      if (c->reference_makespan_s) references.emplace(label_of(*c, batch), c);
+    for (const auto& [label, c] : references) {
+      const double x = left + group * (static_cast<double>(index_of(chart.labels, label)) + 0.5);
+      const double py = y(*c->reference_makespan_s);
+      svg.open("g", {{"class", "reference"}, {"data-label", label}, {"data-value", num(*c->reference_makespan_s)}});
+      svg.title(c->reference + ": " + num(*c->reference_makespan_s) + " s");
+      svg.element("path", {{"d", "M" + num(x) + " " + num(py - 7) + " L" + num(x + 7) + " " + num(py) + " L" + num(x) +
+                                     " " + num(py + 7) + " L" + num(x - 7) + " " + num(py) + " Z"},
+                           {"fill", "none"}, {"stroke", "#000"}, {"stroke-width", "2"}});
+      svg.close("g");
+    }
+    double lx = left;
+    for (std::size_t s = 0; s < chart.series.size(); ++s) {
+      svg.element("circle", {{"cx", num(lx + 5)}, {"cy", num(bottom + 40)}, {"r", "5"}, {"fill", series_colour(s)}});
+      svg.text(lx + 14, bottom + 44, chart.series[s]);
+      lx += 30 + 7.0 * static_cast<double>(chart.series[s].size());
+    }
+    if (!references.empty()) {
+      svg.element("path", {{"d", "M" + num(lx + 5) + " " + num(bottom + 33) + " l7 7 l-7 7 l-7 -7 Z"}, {"fill", "none"},
+                           {"stroke", "#000"}, {"stroke-width", "2"}});
+      svg.text(lx + 16, bottom + 44, "published result (hover for its source)");
+    }
+  }
+  return svg.str();
+}
+
+namespace {
+
+std::string html_of(const runtime::BatchResult& batch, const std::string& chart) {
+  const auto configurations = runtime::batch_configurations(batch);
+  std::string body = "<h1>Batch report</h1>\n<table class=\"facts\">\n";
+  body += row("runs", std::to_string(batch.runs.size()) + " in " + std::to_string(configurations.size()) +
+                        " configurations, " + std::to_string(batch.jobs) + " at a time");
+  body += row("wall time", num(batch.prepare_wall_s + batch.wall_s) + " s (" + num(batch.prepare_wall_s) +
+                             " s loading and checking, " + num(batch.wall_s) + " s running)");
+  body += row("loaded once", std::to_string(batch.world_loads) + " world(s), " + std::to_string(batch.urdf_loads) +
+                               " URDF(s)");
+  body += "</table>\n<h2>Makespan</h2>\n<p class=\"how\">For every configuration, the time from the start until "
+          "the last mission ended, in simulated seconds: the line spans the fastest and the slowest seed, the dot "
+          "is the median; one colour per allocator. A black diamond is the published result for that "
+          "configuration (the thesis ran each once, in Gazebo, in real time).</p>\n<div class=\"chart\">" +
+          chart + "</div>\n";
+  body += "<h2>Configurations</h2>\n<table class=\"configurations\">\n<tr><th>scenario</th><th>parameters</th>"
+          "<th>runs</th><th>min [s]</th><th>median [s]</th><th>max [s]</th><th>published [s]</th>"
+          "<th>median vs published</th><th>completed / failed / lost / unfinished</th></tr>\n";
+  for (const auto& c : configurations) {
+    std::string settings;
+    for (const auto& [k, v] : c.settings) settings += (settings.empty() ? "" : ", ") + k + "=" + v;
+    body += "<tr><td>" + escape(c.scenario) + "</td><td>" + escape(settings) + "</td><td class=\"n\">" +
+            std::to_string(c.runs.size()) + "</td><td class=\"n\">" + num(c.makespan_min) + "</td><td class=\"n\">" +
+            num(c.makespan_median) + "</td><td class=\"n\">" + num(c.makespan_max) + "</td><td class=\"n\">" +
+            (c.reference_makespan_s ? num(*c.reference_makespan_s) : "") + "</td><td class=\"n\">" +
+            (c.reference_makespan_s ? pct(c.makespan_median, *c.reference_makespan_s) : "") + "</td><td>" +
+            std::to_string(c.completed) + " / " + std::to_string(c.failed) + " / " + std::to_string(c.lost) + " / " +
+            std::to_string(c.unfinished) + " of " + std::to_string(c.missions) + "</td></tr>\n";
+  }
+  body += "</table>\n<h2>Runs</h2>\n<p class=\"how\">Every run's own report, with its timeline, battery levels "
+          "and map; table.csv has these rows with every figure.</p>\n<table class=\"runs\">\n<tr><th>run</th>"
+          "<th>scenario</th><th>parameters</th><th>seed</th><th>makespan [s]</th><th>completed</th><th>lost</th>"
+          "<th>redirections</th><th>charging requests</th><th>report</th></tr>\n";
+  for (const auto& r : batch.runs) {
+    const auto& s = r.result.summary;
+    std::string settings;
+    for (const auto& [k, v] : r.run.settings) settings += (settings.empty() ? "" : ", ") + k + "=" + v;
+    const std::string link = (r.folder / "report.html").generic_string();
+    body += "<tr class=\"run\"><td class=\"n\">" + std::to_string(r.index + 1) + "</td><td>" + escape(s.scenario) +
+            "</td><td>" + escape(settings) + "</td><td class=\"n\">" + std::to_string(r.seed) + "</td><td class=\"n\">" +
+            num(s.makespan_s) + "</td><td class=\"n\">" + std::to_string(s.missions_completed) + " of " +
+            std::to_string(s.missions_declared) + "</td><td class=\"n\">" + std::to_string(s.missions_lost) +
+            "</td><td class=\"n\">" + std::to_string(s.reallocations) + "</td><td class=\"n\">" +
+            std::to_string(s.charging_requests) + "</td><td><a href=\"" + escape(link) + "\">report</a></td></tr>\n";
+  }
+  body += "</table>\n";
+  return page("hemuro: batch of " + std::to_string(batch.runs.size()) + " runs", body);
+}
+
+} // namespace
+
+std::string batch_report_html(const runtime::BatchResult& batch) { return html_of(batch, makespan_svg(batch)); }
+
+void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch) {
+  const std::string chart = makespan_svg(batch);
+  std::filesystem::create_directories(dir);
+  write_file(dir / "makespan.svg", chart);
+  write_file(dir / "report.html", html_of(batch, chart));
+}
+
+} // namespace hemuro::report

@@ -1,0 +1,50 @@
+#pragma once
+// The charts of a run's report, each an SVG document (also written as a file
+// of its own). Elements carry classes and data- attributes naming what they
+// show, so that a test (or a user's script) can read the data back:
+//   timeline: g.execution[data-robot][data-mission] (.completed), its
+//             rect.step[data-kind], rect.charging, g.redirection[data-reason]
+//   battery:  polyline.battery-series[data-robot], line.threshold
+//   figures:  g.panel[data-panel] with rect.bar[data-category][data-series][data-value]
+//   map:      polyline.path[data-robot], g.position[data-name], path.geometry
+
+#include "config/scenario.hpp"
+#include "physics/static_world.hpp"
+#include "report/run_story.hpp"
+#include "runtime/run.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hemuro::report {
+
+// Per robot over time: each execution with its travel, task and charge steps,
+// charging at a spot, idle time between, redirections marked with their reason.
+std::string timeline_svg(const RunStory& story);
+
+// Battery level per robot over time, with the low-battery threshold.
+std::string battery_svg(const RunStory& story, double low_threshold);
+
+// The original's figure: missions offered and charging requests per agent,
+// completions per robot, completed vs redirected per robot, redirection reasons.
+std::string figures_svg(const RunStory& story, const runtime::RunResult& result);
+
+// Top-down map: the world's geometry projected to the floor, the named
+// positions and stations, each robot's driven path.
+std::string map_svg(const RunStory& story, const physics::StaticWorld& world, const config::Scenario& scenario);
+
+// A bar chart panel: categories along x, one bar per series in each.
+struct BarSeries {
+  std::string name;
+  std::vector<double> values;  // one per category
+};
+struct BarPanel {
+  std::string id;              // data-panel
+  std::string title;
+  std::vector<std::string> categories;
+  std::vector<BarSeries> series;
+};
+class Svg;
+void draw_bar_panel(Svg& svg, double x, double y, double width, double height, const BarPanel& panel);
+
+} // namespace hemuro::report
