@@ -93,16 +93,28 @@ void read_world(const Entry& e, Scenario& s) {
     e.at("backend").fail("the bullet backend needs a world with geometry (kind: sdf)");
 }
 
+// A scenario's own limits for a model's motion (a sweep over speeds needs no copy of the model file).
+void override_motion(const Entry& e, planning::MotionSpec& motion) {
+  e.only_keys({"max_speed", "max_accel", "max_yaw_rate"});
+  if (auto v = e.find("max_speed")) motion.max_speed = v->positive();
+  if (auto v = e.find("max_accel")) motion.max_accel = v->positive();
+  if (auto v = e.find("max_yaw_rate")) motion.max_yaw_rate = v->positive();
+}
+
 void read_models(const Entry& e, Scenario& s) {
   for (const Entry& item : e.items()) {
-    const std::string file = relative_to(item.file(), item.as_string());
+    if (item.is_map()) item.only_keys({"file", "motion"});
+    const Entry file_entry = item.is_map() ? item.at("file") : item;
+    const std::string file = relative_to(file_entry.file(), file_entry.as_string());
     planning::RobotModel model;
     try {
       model = load_robot_model(file);
     } catch (const ConfigError& err) {
-      if (err.file() == file && err.message() == "no such file") item.fail("model file '" + file + "' does not exist");
+      if (err.file() == file && err.message() == "no such file") file_entry.fail("model file '" + file + "' does not exist");
       throw;
     }
+    if (item.is_map())
+      if (auto motion = item.find("motion")) override_motion(*motion, model.motion);
     if (s.models.count(model.name)) item.fail("model '" + model.name + "' is listed twice");
     s.models.emplace(model.name, std::move(model));
   }

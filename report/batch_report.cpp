@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace hemuro::report {
@@ -188,10 +189,56 @@ std::string html_of(const runtime::BatchResult& batch, const std::string& chart)
 
 std::string batch_report_html(const runtime::BatchResult& batch) { return html_of(batch, makespan_svg(batch)); }
 
+std::string configurations_markdown(const runtime::BatchResult& batch) {
+  const auto configurations = runtime::batch_configurations(batch);
+  std::vector<std::string> series;
+  struct Row {
+    std::string scenario, label, reference;
+    std::optional<double> published;
+    std::map<std::string, const runtime::BatchConfiguration*> by_series;
+  };
+  std::vector<Row> rows;
+  for (const auto& c : configurations) {
+    const std::string s = series_of(c), label = label_of(c, batch);
+    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.scenario == c.scenario && r.label == label; });
+    if (it == rows.end()) {
+      rows.push_back({c.scenario, label, c.reference, c.reference_makespan_s, {}});
+      it = std::prev(rows.end());
+    }
+    it->by_series[s] = &c;
+  }
+  std::string out = "| scenario | configuration | published [s] |";
+  std::string rule = "| --- | --- | ---: |";
+  for (const auto& s : series) {
+    out += " " + s + ": median [min, max] [s] | " + s + " vs published |";
+    rule += " ---: | ---: |";
+  }
+  out += " runs complete |\n" + rule + " --- |\n";
+  for (const auto& r : rows) {
+    out += "| " + r.scenario + " | " + r.label + " | " + (r.published ? num(*r.published) + " (" + r.reference + ")" : "") + " |";
+    bool complete = true;
+    for (const auto& s : series) {
+      const auto it = r.by_series.find(s);
+      if (it == r.by_series.end()) {
+        out += " | |";
+        continue;
+      }
+      const auto& c = *it->second;
+      complete = complete && c.completed == c.missions && c.lost == 0;
+      out += " " + num(c.makespan_median) + " [" + num(c.makespan_min) + ", " + num(c.makespan_max) + "] | " +
+             (r.published ? pct(c.makespan_median, *r.published) : "") + " |";
+    }
+    out += std::string{complete ? " all missions, 0 lost" : " **missions left or lost**"} + " |\n";
+  }
+  return out;
+}
+
 void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch) {
   const std::string chart = makespan_svg(batch);
   std::filesystem::create_directories(dir);
   write_file(dir / "makespan.svg", chart);
+  write_file(dir / "summary.md", configurations_markdown(batch));
   write_file(dir / "report.html", html_of(batch, chart));
 }
 

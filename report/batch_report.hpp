@@ -17,7 +17,11 @@ std::string makespan_svg(const runtime::BatchResult& batch);
 
 std::string batch_report_html(const runtime::BatchResult& batch);
 
-// Writes report.html and makespan.svg into `dir` (the batch's folder; run folders are relative to it).
+// A Markdown table of the configurations, one column per allocator (median
+// and min-max over the seeds), beside the published result: `summary.md`.
+std::string configurations_markdown(const runtime::BatchResult& batch);
+
+// Writes report.html, makespan.svg and summary.md into `dir` (the batch's folder; run folders are relative to it).
 void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch);
 
 } // namespace hemuro::report

@@ -26,6 +26,15 @@ parameters:
     options:
       table9: {delivery_deadline: 100, inspection_deadline: 50}
       original: {delivery_deadline: 180, inspection_deadline: 160}
+  speeds:
+    type: choice
+    default: limits
+    help: "limits: the UGVs drive at their navigation limits; thesis_average: at the 0.2 m/s the thesis measured in Gazebo"
+    options:
+      limits: {p3dx_speed: 0.32, rosbot_speed: 0.5}
+      thesis_average: {p3dx_speed: 0.2, rosbot_speed: 0.2}
+  p3dx_speed: {type: number, default: 0.32, min: 0.05, max: 2, help: "the Pioneer 3-DX's driving speed [m/s]"}
+  rosbot_speed: {type: number, default: 0.5, min: 0.05, max: 2, help: "the ROSbot's driving speed [m/s]"}
   delivery_deadline: {type: number, default: 180, min: 1, help: "relative deadline of the deliveries [s]"}
   inspection_deadline: {type: number, default: 160, min: 1, help: "relative deadline of inspections and measurements [s]"}
 
@@ -34,8 +43,8 @@ world:
   file: ../worlds/hospital/hospital.sdf
 
 models:
-  - ../models/p3dx.yaml
-  - ../models/rosbot2.yaml
+  - {file: ../models/p3dx.yaml, motion: {max_speed: $p3dx_speed}}
+  - {file: ../models/rosbot2.yaml, motion: {max_speed: $rosbot_speed}}
 
 # In the thesis's order: its 2-robot runs used Afrodite and Thor, its 4-robot runs all four.
 robot_count: $robots

@@ -16,6 +16,14 @@ parameters:
     options:
       table11: {delivery_deadline: 100}
       original: {delivery_deadline: 180}
+  speeds:
+    type: choice
+    default: limits
+    help: "limits: the ROSbots drive at their navigation limit; thesis_average: at the 0.2 m/s the thesis measured in Gazebo"
+    options:
+      limits: {rosbot_speed: 0.5}
+      thesis_average: {rosbot_speed: 0.2}
+  rosbot_speed: {type: number, default: 0.5, min: 0.05, max: 2, help: "the ROSbot's driving speed [m/s]"}
   delivery_deadline: {type: number, default: 100, min: 1, help: "relative deadline of the deliveries [s]"}
   inspection_deadline: {type: number, default: 380, min: 1, help: "relative deadline of an area inspection [s]"}
 
@@ -25,7 +33,7 @@ world:
 
 models:
   - ../models/clover.yaml
-  - ../models/rosbot2.yaml
+  - {file: ../models/rosbot2.yaml, motion: {max_speed: $rosbot_speed}}
 
 robots:
   - {name: Hermes, model: clover, start: UAVBase, battery: $battery}

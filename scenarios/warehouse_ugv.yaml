@@ -5,7 +5,7 @@
 extends: warehouse.yaml
 name: warehouse_ugv
 models:
-  - ../models/rosbot2.yaml
+  - {file: ../models/rosbot2.yaml, motion: {max_speed: $rosbot_speed}}
 robots:
   - {name: Afrodite, model: rosbot2, start: [3.5, -9], battery: $battery}
   - {name: Zeus, model: rosbot2, start: [4.5, -8], battery: $battery}

@@ -197,3 +197,45 @@ TEST(Parameters, ParseSetting) {
   EXPECT_THROW(parse_setting("robots"), std::invalid_argument);
   EXPECT_THROW(parse_setting("=4"), std::invalid_argument);
 }
+
+TEST(Parameters, TheShippedScenariosDeclareTheThesisConfigurations) {
+  const std::string scenarios = std::string{HEMURO_SOURCE_DIR} + "/scenarios/";
+  Scenario h = load_scenario(scenarios + "hospital.yaml");
+  EXPECT_EQ(h.robots.size(), 2u);
+  EXPECT_EQ(h.missions.size(), 8u);
+  EXPECT_DOUBLE_EQ(h.missions[0].deadline, 160.0) << "the original code's deadlines by default";
+  EXPECT_DOUBLE_EQ(h.models.at("rosbot2").motion.max_speed, 0.5);
+  h = load_scenario(scenarios + "hospital.yaml",
+                    {{"robots", "4"}, {"rounds", "4"}, {"deadlines", "table9"}, {"speeds", "thesis_average"}});
+  ASSERT_EQ(h.robots.size(), 4u);
+  EXPECT_EQ(h.robots[2].name, "Athena");
+  EXPECT_EQ(h.robots[3].name, "Zeus");
+  EXPECT_DOUBLE_EQ(h.robots[3].battery, 60.0);
+  EXPECT_EQ(h.missions.size(), 32u);
+  EXPECT_DOUBLE_EQ(h.missions[0].deadline, 50.0) << "Table 9: inspections 50 s";
+  EXPECT_DOUBLE_EQ(h.missions[2].deadline, 100.0) << "Table 9: deliveries 100 s";
+  EXPECT_DOUBLE_EQ(h.models.at("rosbot2").motion.max_speed, 0.2) << "a model's motion set by the scenario";
+  EXPECT_DOUBLE_EQ(h.models.at("p3dx").motion.max_speed, 0.2);
+  const auto* ref = matching_reference(h.references, h.parameters);
+  ASSERT_NE(ref, nullptr);
+  EXPECT_EQ(ref->source, "thesis Table 14 #6");
+  const Scenario ugv = load_scenario(scenarios + "warehouse_ugv.yaml", {{"allocator", "contract_net"}});
+  EXPECT_EQ(ugv.auction.allocator, "contract_net") << "warehouse.yaml's parameters, inherited";
+  EXPECT_EQ(matching_reference(ugv.references, ugv.parameters)->source, "thesis Table 15 #2");
+}
+
+TEST(Parameters, AModelsMotionOverrideIsChecked) {
+  DeclarationFile file("  s: {type: number, default: 0.3}");
+  std::string text;
+  {
+    std::ifstream in(file.path());
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string models = "models: [" + std::string{HEMURO_SOURCE_DIR} + "/models/generic_ugv.yaml]";
+  const std::string with = "models: [{file: " + std::string{HEMURO_SOURCE_DIR} + "/models/generic_ugv.yaml, motion: {max_speed: $s, max_sped: 1}}]";
+  text.replace(text.find(models), models.size(), with);
+  std::ofstream(file.path()) << text;
+  const auto e = error_loading(file.path());
+  EXPECT_EQ(e.entry(), "models[0].motion.max_sped");
+  EXPECT_THAT(e.message(), HasSubstr("unknown key (expected one of: max_speed, max_accel, max_yaw_rate)"));
+}
