@@ -72,7 +72,7 @@ std::string makespan_svg(const runtime::BatchResult& batch) {
   Svg svg(width, panel * static_cast<double>(charts.size()) + 10, "makespan");
   for (std::size_t k = 0; k < charts.size(); ++k) {
     const auto& chart = charts[k];
-    const double top = panel * static_cast<double>(k) + 40, bottom = top + panel - 110;
+    const double top = panel * static_cast<double>(k) + 40, bottom = top + panel - 120;
     double max_value = 1;
     for (const auto* c : chart.configurations)
       max_value = std::max({max_value, c->makespan_max, c->reference_makespan_s.value_or(0.0)});
@@ -87,9 +87,17 @@ std::string makespan_svg(const runtime::BatchResult& batch) {
     }
     const double group = (width - left - right) / static_cast<double>(chart.labels.size());
     const double slot = group / static_cast<double>(chart.series.size() + 1);
-    for (std::size_t i = 0; i < chart.labels.size(); ++i)
-      svg.text(left + group * (static_cast<double>(i) + 0.5), bottom + 18, chart.labels[i],
-               {{"text-anchor", "middle"}, {"font-size", "10"}});
+    // A label's words on lines of their own: configurations stay apart however many there are.
+    for (std::size_t i = 0; i < chart.labels.size(); ++i) {
+      std::vector<std::string> words{""};
+      for (char ch : chart.labels[i]) {
+        if (ch == ' ') words.emplace_back();
+        else if (ch != ',') words.back() += ch;
+      }
+      for (std::size_t w = 0; w < words.size(); ++w)
+        svg.text(left + group * (static_cast<double>(i) + 0.5), bottom + 14 + 11 * static_cast<double>(w), words[w],
+                 {{"text-anchor", "middle"}, {"font-size", "9"}});
+    }
     for (const auto* c : chart.configurations) {
       const std::size_t i = index_of(chart.labels, label_of(*c, batch)), s = index_of(chart.series, series_of(*c));
       const double x = left + group * static_cast<double>(i) + slot * (static_cast<double>(s) + 1);
@@ -122,14 +130,14 @@ std::string makespan_svg(const runtime::BatchResult& batch) {
     }
     double lx = left;
     for (std::size_t s = 0; s < chart.series.size(); ++s) {
-      svg.element("circle", {{"cx", num(lx + 5)}, {"cy", num(bottom + 40)}, {"r", "5"}, {"fill", series_colour(s)}});
-      svg.text(lx + 14, bottom + 44, chart.series[s]);
+      svg.element("circle", {{"cx", num(lx + 5)}, {"cy", num(bottom + 66)}, {"r", "5"}, {"fill", series_colour(s)}});
+      svg.text(lx + 14, bottom + 70, chart.series[s]);
       lx += 30 + 7.0 * static_cast<double>(chart.series[s].size());
     }
     if (!references.empty()) {
-      svg.element("path", {{"d", "M" + num(lx + 5) + " " + num(bottom + 33) + " l7 7 l-7 7 l-7 -7 Z"}, {"fill", "none"},
+      svg.element("path", {{"d", "M" + num(lx + 5) + " " + num(bottom + 59) + " l7 7 l-7 7 l-7 -7 Z"}, {"fill", "none"},
                            {"stroke", "#000"}, {"stroke-width", "2"}});
-      svg.text(lx + 16, bottom + 44, "published result (hover for its source)");
+      svg.text(lx + 16, bottom + 70, "published result (hover for its source)");
     }
   }
   return svg.str();
