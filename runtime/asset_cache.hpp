@@ -1,13 +1,15 @@
 #pragma once
 // Worlds and robot bodies loaded once for many runs (a batch): keyed by the
 // files they come from, shared read-only (std::shared_ptr<const ...>) by
-// every run and thread. Thread-safe.
+// every run and thread. Thread-safe: different files load at the same time,
+// a second asker of a file being loaded waits for it.
 
 #include "config/scenario.hpp"
 #include "physics/robot_geometry.hpp"
 #include "physics/static_world.hpp"
 
 #include <cstddef>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -34,10 +36,15 @@ public:
   std::size_t urdf_loads() const;   // URDFs read from their files
 
 private:
+  template <class T>
+  using Loads = std::map<std::string, std::shared_future<std::shared_ptr<const T>>>;
+  template <class T, class Load>
+  std::shared_ptr<const T> once(Loads<T>& loads, const std::string& key, Load load);
+
   mutable std::mutex mutex_;
-  std::shared_ptr<physics::MeshLoader> meshes_;
-  std::map<std::string, std::shared_ptr<const physics::StaticWorld>> worlds_;
-  std::map<std::string, std::shared_ptr<const physics::RobotGeometry>> urdfs_;
+  std::shared_ptr<physics::MeshLoader> meshes_;  // thread-safe itself
+  Loads<physics::StaticWorld> worlds_;
+  Loads<physics::RobotGeometry> urdfs_;
 };
 
 } // namespace hemuro::runtime

@@ -79,16 +79,16 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
   batch.jobs = options.jobs ? options.jobs : default_jobs();
   const auto prepare_start = wall_clock::now();
   AssetCache assets;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    BatchRunResult r;
+  batch.runs.resize(plan.size());
+  for_each_parallel(plan.size(), batch.jobs, [&](std::size_t i) {
+    BatchRunResult& r = batch.runs[i];
     r.index = i;
     r.run = plan[i];
     r.prepared = std::make_shared<const PreparedRun>(
       prepare_run(config::load_scenario(plan[i].scenario_file, plan[i].settings), assets));
     r.seed = plan[i].seed.value_or(r.prepared->scenario.seed);
     r.folder = run_folder(i, plan.size(), r.prepared->scenario.name, plan[i].settings, r.seed);
-    batch.runs.push_back(std::move(r));
-  }
+  });
   batch.world_loads = assets.world_loads();
   batch.urdf_loads = assets.urdf_loads();
   batch.prepare_wall_s = seconds_since(prepare_start);
