@@ -6,6 +6,7 @@
 #include "runtime/batch_table.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "run_files.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -27,20 +28,9 @@ namespace {
 const std::string source = HEMURO_SOURCE_DIR;
 const std::string fixture = source + "/test/config/fixtures/parameters.yaml";
 
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hemuro_batch_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string without_first_line(const std::string& text) { return text.substr(text.find('\n') + 1); }
+fs::path scratch(const std::string& name) { return test::scratch("batch_test", name); }
+using test::read;
+using test::without_first_line;
 
 std::size_t column(const runtime::BatchTable& t, const std::string& name) {
   const auto it = std::find(t.columns.begin(), t.columns.end(), name);

@@ -2,6 +2,7 @@
 
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "run_files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,20 +22,9 @@ namespace {
 
 const std::string source = HEMURO_SOURCE_DIR;
 
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hemuro_run_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string without_first_line(const std::string& text) { return text.substr(text.find('\n') + 1); }
+fs::path scratch(const std::string& name) { return test::scratch("run_test", name); }
+using test::read;
+using test::without_first_line;
 
 runtime::RunResult run(const std::string& scenario, const fs::path& out, std::optional<std::uint64_t> seed = {},
                        double realtime = 0.0) {
