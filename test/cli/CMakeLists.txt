@@ -50,6 +50,16 @@ set_tests_properties(cli.run_quiet PROPERTIES PASS_REGULAR_EXPRESSION "missions 
                      FAIL_REGULAR_EXPRESSION "Robo0|Robo1|distance_m|\\[CStation1\\]" TIMEOUT 120)
 hemuro_cli_test(batch_seeds ARGS batch scenarios/empty.yaml --seeds 1-3 --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch
                 EXPECT "Batch: 3 runs, 1 configurations, 2 jobs.*empty .* 3 .* 12/0/0/0 of 12")
+# A run of a batch gives what `hemuro run` gives with the same parameters and seed.
+set(SAME ${CMAKE_CURRENT_BINARY_DIR}/same)
+add_test(NAME cli.same_as_run.single COMMAND ${HEMURO_CLI} run scenarios/hospital.yaml --set robots=4 --set allocator=contract_net
+         --seed 2 --quiet --out ${SAME}/single WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.same_as_run.batch COMMAND ${HEMURO_CLI} batch scenarios/hospital.yaml --sweep robots=4
+         --sweep allocator=contract_net,joint --seeds 2 --jobs 2 --quiet --out ${SAME}/batch WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.same_as_run COMMAND ${CMAKE_COMMAND} -DA=${SAME}/single
+         -DB=${SAME}/batch/runs/001_hospital_allocator=contract_net_robots=4_seed=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs.cmake)
+set_tests_properties(cli.same_as_run.single cli.same_as_run.batch PROPERTIES FIXTURES_SETUP same_as_run TIMEOUT 120)
+set_tests_properties(cli.same_as_run PROPERTIES FIXTURES_REQUIRED same_as_run)
 hemuro_cli_test(batch_unknown_parameter FAILS ARGS batch scenarios/empty.yaml --sweep robots=2,4 --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch_bad
                 EXPECT "empty.yaml: parameters: --set robots=2: unknown parameter 'robots' \\(declared: none\\)")
 hemuro_cli_test(batch_bad_seeds FAILS ARGS batch scenarios/empty.yaml --seeds 5-1 EXPECT "--seeds 5-1: '5-1' runs backwards")

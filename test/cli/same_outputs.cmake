@@ -1,0 +1,22 @@
+# Fails unless two runs' folders hold the same missions.csv and the same
+# events.log after its first line (the wall-clock start).
+# Run as: cmake -DA=<folder> -DB=<folder> -P same_outputs.cmake
+foreach(file missions.csv events.log)
+  file(READ ${A}/${file} a)
+  file(READ ${B}/${file} b)
+  if(file STREQUAL "events.log")
+    foreach(text a b)
+      string(FIND "${${text}}" "\n" first_end)
+      math(EXPR rest "${first_end} + 1")
+      string(SUBSTRING "${${text}}" ${rest} -1 ${text})
+    endforeach()
+  endif()
+  string(LENGTH "${a}" length)
+  if(length LESS 200)
+    message(FATAL_ERROR "${A}/${file}: only ${length} characters")
+  endif()
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${A}/${file} and ${B}/${file} differ")
+  endif()
+  message(STATUS "${file}: the same (${length} characters)")
+endforeach()
