@@ -5,7 +5,7 @@
 # and costs come from the planned length.
 #
 # Table 14's six configurations are `--set robots=2|4 --set rounds=1|2|4`
-# (8, 16 and 32 missions); `hemuro batch sweeps/thesis.yaml` runs them all.
+# (8, 16 and 32 missions); `hemuro batch --sweep-file sweeps/thesis.yaml` runs them all.
 #
 # Deadlines: Table 9 says 100 s (deliveries) and 50 s (inspections,
 # measurements), but with the robots' 0.2 m/s estimates some missions cannot
