@@ -60,6 +60,13 @@ add_test(NAME cli.same_as_run COMMAND ${CMAKE_COMMAND} -DA=${SAME}/single
          -DB=${SAME}/batch/runs/001_hospital_allocator=contract_net_robots=4_seed=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs.cmake)
 set_tests_properties(cli.same_as_run.single cli.same_as_run.batch PROPERTIES FIXTURES_SETUP same_as_run TIMEOUT 120)
 set_tests_properties(cli.same_as_run PROPERTIES FIXTURES_REQUIRED same_as_run)
+# Every configuration of Tables 14 and 15, both allocators: all missions completed, none failed, lost or unfinished.
+add_test(NAME cli.batch_thesis_configurations_complete
+         COMMAND ${HEMURO_CLI} batch --sweep-file sweeps/thesis.yaml --seeds 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_thesis
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.batch_thesis_configurations_complete PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Batch: 16 runs, 16 configurations"
+  FAIL_REGULAR_EXPRESSION "[0-9]+/([1-9][0-9]*/[0-9]+/[0-9]+|[0-9]+/[1-9][0-9]*/[0-9]+|[0-9]+/[0-9]+/[1-9][0-9]*) of")
 hemuro_cli_test(batch_unknown_parameter FAILS ARGS batch scenarios/empty.yaml --sweep robots=2,4 --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch_bad
                 EXPECT "empty.yaml: parameters: --set robots=2: unknown parameter 'robots' \\(declared: none\\)")
 hemuro_cli_test(batch_bad_seeds FAILS ARGS batch scenarios/empty.yaml --seeds 5-1 EXPECT "--seeds 5-1: '5-1' runs backwards")
