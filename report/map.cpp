@@ -112,6 +112,15 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
   if (b.empty()) b.add(0, 0);
   constexpr double margin = 2.0;  // [m]
   b.x0 -= margin, b.y0 -= margin, b.x1 += margin, b.y1 += margin;
+  // The whole world when it is not much larger than that region (a long building stays cropped).
+  if (!world.extent.isEmpty()) {
+    const auto& lo = world.extent.min();
+    const auto& hi = world.extent.max();
+    if (hi.x() - lo.x() <= 1.6 * (b.x1 - b.x0) && hi.y() - lo.y() <= 1.6 * (b.y1 - b.y0)) {
+      b.add(lo.x(), lo.y());
+      b.add(hi.x(), hi.y());
+    }
+  }
 
   constexpr double max_w = 960, max_h = 760;
   const double ppm = std::min(max_w / (b.x1 - b.x0), max_h / (b.y1 - b.y0));  // pixels per metre
