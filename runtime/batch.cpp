@@ -7,6 +7,7 @@
 #include "runtime/parallel.hpp"
 
 #include <chrono>
+#include <exception>
 #include <mutex>
 
 namespace hemuro::runtime {
@@ -80,15 +81,23 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
   const auto prepare_start = wall_clock::now();
   AssetCache assets;
   batch.runs.resize(plan.size());
+  std::vector<std::exception_ptr> errors(plan.size());
   for_each_parallel(plan.size(), batch.jobs, [&](std::size_t i) {
-    BatchRunResult& r = batch.runs[i];
-    r.index = i;
-    r.run = plan[i];
-    r.prepared = std::make_shared<const PreparedRun>(
-      prepare_run(config::load_scenario(plan[i].scenario_file, plan[i].settings), assets));
-    r.seed = plan[i].seed.value_or(r.prepared->scenario.seed);
-    r.folder = run_folder(i, plan.size(), r.prepared->scenario.name, plan[i].settings, r.seed);
+    try {
+      BatchRunResult& r = batch.runs[i];
+      r.index = i;
+      r.run = plan[i];
+      r.prepared = std::make_shared<const PreparedRun>(
+        prepare_run(config::load_scenario(plan[i].scenario_file, plan[i].settings), assets));
+      r.seed = plan[i].seed.value_or(r.prepared->scenario.seed);
+      r.folder = run_folder(i, plan.size(), r.prepared->scenario.name, plan[i].settings, r.seed);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
   });
+  // The first run's error in plan order, whichever thread met it first.
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   batch.world_loads = assets.world_loads();
   batch.urdf_loads = assets.urdf_loads();
   batch.prepare_wall_s = seconds_since(prepare_start);
