@@ -18,7 +18,16 @@ mkdir -p "$work"
 cp "$source/test/report/browser/package.json" "$source/test/report/browser/package-lock.json" \
    "$source/test/report/browser/check_reports.mjs" "$work/"
 if ! cmp -s "$work/package-lock.json" "$work/node_modules/.package-lock.json" 2>/dev/null; then
-  (cd "$work" && "$npm" ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+  if ! (cd "$work" && "$npm" ci --ignore-scripts --no-audit --no-fund --loglevel=error) > "$work/npm.log" 2>&1; then
+    cat "$work/npm.log"
+    # No way to the registry (no network, or a certificate this machine does not trust): nothing to drive
+    # the browser with. Any other npm failure is a failure.
+    if grep -qE "code (ENOTFOUND|EAI_AGAIN|ECONNREFUSED|ECONNRESET|ETIMEDOUT|ENETUNREACH|SELF_SIGNED_CERT_IN_CHAIN|UNABLE_TO_GET_ISSUER_CERT_LOCALLY|UNABLE_TO_VERIFY_LEAF_SIGNATURE|CERT_[A-Z_]+)" "$work/npm.log"; then
+      echo "SKIP: npm could not reach its registry to install playwright-core (see above)"
+      exit 77
+    fi
+    exit 1
+  fi
 fi
 rm -rf "$work/run" "$work/batch" "$work/screenshots"
 mkdir -p "$work/screenshots"
