@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/settings.hpp"
 
 #include "runtime/chaos.hpp"
 #include "runtime/prepared_run.hpp"
@@ -11,7 +12,7 @@
 namespace hemuro::cli {
 
 int chaos_command(const ChaosArgs& args) {
-  const runtime::PreparedRun run = runtime::prepare_run(args.scenario);
+  const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   runtime::ChaosOptions options;
   options.runs = args.runs;
   options.jobs = args.jobs;

@@ -4,6 +4,7 @@
 // what is wrong); 2 (run only) the run ended with missions lost or unfinished.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,14 +20,28 @@ struct FaultArgs {
   double reorder = 0.0;
 };
 
+// --set name=value, repeated.
+using Settings = std::vector<std::string>;
+
 struct RunArgs {
   std::string scenario;
+  Settings settings;
   std::optional<std::uint64_t> seed;
   std::string out;            // "" = out/<scenario name>
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
+};
+
+struct BatchArgs {
+  std::vector<std::string> scenarios;
+  std::string sweep_file;      // "" = none
+  std::vector<std::string> sweeps;  // name=v1,v2
+  std::string seeds;           // "" = each scenario's seed
+  unsigned jobs = 0;           // 0 = the number of cores
+  std::string out;             // "" = out/batch
+  bool quiet = false;
 };
 
 int run_command(const RunArgs& args);
@@ -39,11 +54,13 @@ struct ChaosArgs {
   int max_faults = 4;
   std::string out;            // where failing runs are kept; "" = out/chaos-<scenario name>
   double expires_after = 0.0; // [s] absolute deadline of missions without one; 0 = 3 x the undisturbed makespan + 300 s
+  Settings settings;          // --set name=value
 };
 
 // 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).
 int chaos_command(const ChaosArgs& args);
-int check_scenario_command(const std::string& scenario);
+int batch_command(const BatchArgs& args);
+int check_scenario_command(const std::string& scenario, const Settings& settings);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints, bool compile = false);

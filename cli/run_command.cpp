@@ -1,7 +1,9 @@
 #include "cli/commands.hpp"
 
+#include "cli/settings.hpp"
 #include "cli/terminal.hpp"
 #include "config/scenario_faults.hpp"
+#include "report/run_report.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 
@@ -14,11 +16,13 @@ namespace hemuro::cli {
 
 namespace {
 
-void print_summary(const runtime::RunResult& result, const std::filesystem::path& out) {
+void print_summary(const runtime::RunResult& result, const config::Scenario& scenario, const std::filesystem::path& out,
+                   bool per_robot) {
   const auto& s = result.summary;
   std::printf("\nScenario %s: seed %llu, allocator %s, %s backend, %s time\n", s.scenario.c_str(),
               static_cast<unsigned long long>(s.seed), s.allocator.c_str(), s.backend.c_str(),
               s.realtime_requested > 0 ? "real" : "virtual");
+  if (!scenario.parameters.empty()) std::printf("  parameters      %s\n", parameter_line(scenario.parameters).c_str());
   std::printf("  missions        %zu offered, %zu completed, %zu failed, %zu lost, %zu unfinished (%s)\n",
               s.missions_offered, s.missions_completed, s.missions_failed, s.missions_lost, s.missions_unfinished,
               s.end_reason.c_str());
@@ -40,10 +44,14 @@ void print_summary(const runtime::RunResult& result, const std::filesystem::path
   std::printf("  messages        %llu   collisions %llu robot-world, %llu robot-robot\n",
               static_cast<unsigned long long>(s.messages), static_cast<unsigned long long>(s.collisions_robot_world),
               static_cast<unsigned long long>(s.collisions_robot_robot));
-  std::printf("  %-12s %10s %12s\n", "robot", "completed", "distance_m");
-  for (const auto& [name, r] : s.robots) std::printf("  %-12s %10zu %12.1f\n", name.c_str(), r.missions_completed, r.distance_m);
+  if (per_robot) {
+    std::printf("  %-12s %10s %12s\n", "robot", "completed", "distance_m");
+    for (const auto& [name, r] : s.robots)
+      std::printf("  %-12s %10zu %12.1f\n", name.c_str(), r.missions_completed, r.distance_m);
+  }
   if (!out.empty())
-    std::printf("Outputs in %s: events.log, missions.csv, summary.json, history.jsonl\n", out.string().c_str());
+    std::printf("Outputs in %s: events.log, missions.csv, summary.json, history.jsonl, report.html\n",
+                out.string().c_str());
 }
 
 } // namespace
@@ -63,7 +71,7 @@ config::FaultSchedule fault_schedule(const FaultArgs& args, const config::Scenar
 }
 
 int run_command(const RunArgs& args) {
-  const runtime::PreparedRun run = runtime::prepare_run(args.scenario);
+  const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   const config::FaultSchedule faults = fault_schedule(args.faults, run.scenario);
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / run.scenario.name : std::filesystem::path(args.out);
   auto terminal = std::make_shared<Terminal>(stdout, isatty(STDOUT_FILENO) != 0, !args.quiet);
@@ -77,7 +85,8 @@ int run_command(const RunArgs& args) {
   options.expires_after = args.expires_after;
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
-  print_summary(result, out);
+  report::write_run_report(out, {run.scenario, result, result.history, *run.world});
+  print_summary(result, run.scenario, out, !args.quiet);
   const auto& s = result.summary;
   if (s.missions_lost + s.missions_unfinished > 0) return 2;
   return s.verdict.ok() ? 0 : 3;

@@ -2,6 +2,7 @@
 
 #include "config/model_file.hpp"
 #include "config/scenario_faults.hpp"
+#include "config/reference_results.hpp"
 #include "config/yaml_entry.hpp"
 #include "planning/allocation.hpp"
 #include "planning/decomposition.hpp"
@@ -18,8 +19,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::initializer_list<const char*> top_level_keys = {
-  "name", "extends", "seed", "world", "positions", "models", "robots", "stations", "missions", "mission_rounds",
-  "auction", "battery", "noise", "status", "physics", "run", "faults", "supervision"};
+  "name", "extends", "parameters", "seed", "world", "positions", "models", "robots", "robot_count", "stations",
+  "missions", "mission_rounds", "auction", "battery", "noise", "status", "physics", "run", "references", "faults",
+  "supervision"};
 
 // Top-level sections, each from the file that set it last (`extends:` layering).
 using Sections = std::map<std::string, Entry>;
@@ -93,16 +95,28 @@ void read_world(const Entry& e, Scenario& s) {
     e.at("backend").fail("the bullet backend needs a world with geometry (kind: sdf)");
 }
 
+// A scenario's own limits for a model's motion (a sweep over speeds needs no copy of the model file).
+void override_motion(const Entry& e, planning::MotionSpec& motion) {
+  e.only_keys({"max_speed", "max_accel", "max_yaw_rate"});
+  if (auto v = e.find("max_speed")) motion.max_speed = v->positive();
+  if (auto v = e.find("max_accel")) motion.max_accel = v->positive();
+  if (auto v = e.find("max_yaw_rate")) motion.max_yaw_rate = v->positive();
+}
+
 void read_models(const Entry& e, Scenario& s) {
   for (const Entry& item : e.items()) {
-    const std::string file = relative_to(item.file(), item.as_string());
+    if (item.is_map()) item.only_keys({"file", "motion"});
+    const Entry file_entry = item.is_map() ? item.at("file") : item;
+    const std::string file = relative_to(file_entry.file(), file_entry.as_string());
     planning::RobotModel model;
     try {
       model = load_robot_model(file);
     } catch (const ConfigError& err) {
-      if (err.file() == file && err.message() == "no such file") item.fail("model file '" + file + "' does not exist");
+      if (err.file() == file && err.message() == "no such file") file_entry.fail("model file '" + file + "' does not exist");
       throw;
     }
+    if (item.is_map())
+      if (auto motion = item.find("motion")) override_motion(*motion, model.motion);
     if (s.models.count(model.name)) item.fail("model '" + model.name + "' is listed twice");
     s.models.emplace(model.name, std::move(model));
   }
@@ -286,12 +300,30 @@ void read_battery(const Entry& e, BatteryParams& b) {
   if (auto v = e.find("charge_tick")) b.charge_tick = v->positive();
 }
 
+// Keeps the first `robot_count` robots of the list.
+void keep_first_robots(const Entry& count, Scenario& s, std::set<std::string>& agents) {
+  const long long n = count.as_int();
+  if (n < 1 || n > static_cast<long long>(s.robots.size()))
+    count.fail("must be between 1 and the " + std::to_string(s.robots.size()) + " robots listed (got " +
+               std::to_string(n) + ")");
+  for (std::size_t i = static_cast<std::size_t>(n); i < s.robots.size(); ++i) agents.erase(s.robots[i].name);
+  s.robots.resize(static_cast<std::size_t>(n));
+}
+
 } // namespace
 
-Scenario load_scenario(const std::string& file) {
+Scenario load_scenario(const std::string& file, const ParameterSettings& settings) {
   Sections sections;
   std::set<std::string> visiting;
   read_layers(file, sections, visiting);
+  std::vector<Parameter> parameters;
+  {
+    auto declared = sections.find("parameters");
+    parameters = resolve_parameters(declared == sections.end() ? std::vector<ParameterDecl>{} : read_parameters(declared->second),
+                                    settings, file);
+    for (const auto& [name, entry] : sections)
+      if (name != "parameters") substitute_parameters(entry, parameters);
+  }
   auto section = [&](const char* key) -> std::optional<Entry> {
     auto it = sections.find(key);
     return it == sections.end() ? std::nullopt : std::optional<Entry>{it->second};
@@ -303,6 +335,7 @@ Scenario load_scenario(const std::string& file) {
 
   Scenario s;
   s.file = file;
+  s.parameters = std::move(parameters);
   s.name = section("name") ? section("name")->as_string() : fs::path(file).stem().string();
   if (auto seed = section("seed")) {
     const long long v = seed->as_int();
@@ -319,6 +352,7 @@ Scenario load_scenario(const std::string& file) {
   read_models(required("models"), s);
   std::set<std::string> agents;
   read_robots(required("robots"), s, agents);
+  if (auto count = section("robot_count")) keep_first_robots(*count, s, agents);
   if (auto st = section("stations")) read_stations(*st, s, agents);
   long long rounds = 1;
   if (auto r = section("mission_rounds")) {
@@ -348,6 +382,7 @@ Scenario load_scenario(const std::string& file) {
     run->only_keys({"max_time"});
     if (auto v = run->find("max_time")) s.max_time = v->positive();
   }
+  if (auto r = section("references")) s.references = read_references(*r, s.parameters);
   return s;
 }
 

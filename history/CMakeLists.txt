@@ -3,6 +3,7 @@
 hemuro_layer(hemuro_history
   SOURCES
     event.cpp
+    figures.cpp
     invariants.cpp
     jsonl.cpp
     missions.cpp

@@ -3,12 +3,9 @@
 #include "config/config_error.hpp"
 #include "config/scenario_file.hpp"
 #include "physics/load_error.hpp"
-#include "physics/mesh_loader.hpp"
-#include "physics/urdf_loader.hpp"
-#include "physics/uri_resolver.hpp"
 #include "physics/world.hpp"
 #include "physics/world_cache.hpp"
-#include "physics/world_loader.hpp"
+#include "runtime/asset_cache.hpp"
 
 #include <filesystem>
 
@@ -25,7 +22,7 @@ physics::DriveKind drive_kind(const std::string& d) {
   return physics::DriveKind::unicycle;
 }
 
-physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader& meshes) {
+physics::BodySpec body_of(const planning::RobotModel& model, AssetCache& assets) {
   physics::BodySpec body;
   body.model = model.name;
   body.drive = drive_kind(model.motion.drive);
@@ -39,11 +36,7 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
   if (!model.urdf.empty()) {
     try {
-      const fs::path urdf = model.urdf;
-      physics::UriSearchPaths paths;
-      paths.package_paths.assign(model.package_paths.begin(), model.package_paths.end());
-      for (const fs::path& beside : {urdf.parent_path(), urdf.parent_path().parent_path()}) paths.package_paths.push_back(beside);
-      body.geometry = physics::load_urdf(urdf, physics::with_environment(paths).package_paths, meshes);
+      body.geometry = assets.urdf(model.urdf, model.package_paths);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
@@ -58,11 +51,6 @@ std::map<std::string, planning::Position> positions_of(const physics::StaticWorl
   std::map<std::string, planning::Position> out;
   for (const auto& [name, p] : world.waypoints) out[name] = {p.x(), p.y(), p.z()};
   return out;
-}
-
-physics::CompiledWorldLoad load_world_compiled(const std::string& file, const physics::WorldLoadOptions& options) {
-  if (const auto folder = physics::world_cache_folder()) return physics::load_compiled_world(file, options, *folder);
-  return {std::make_shared<physics::CompiledWorld>(physics::load_world(file, options)), false, {}};
 }
 
 // Where the prepared run meets its world: a robot that cannot start where it is would never bid.
@@ -89,21 +77,23 @@ void check_starts(const PreparedRun& run, const config::Scenario& scenario, cons
 
 } // namespace
 
-PreparedRun prepare_run(const std::string& scenario_file) { return prepare_run(config::load_scenario(scenario_file)); }
+PreparedRun prepare_run(const std::string& scenario_file, const config::ParameterSettings& settings) {
+  return prepare_run(config::load_scenario(scenario_file, settings));
+}
 
 PreparedRun prepare_run(config::Scenario scenario) {
+  AssetCache assets;
+  return prepare_run(std::move(scenario), assets);
+}
+
+PreparedRun prepare_run(config::Scenario scenario, AssetCache& assets) {
   PreparedRun run;
   fs::path cache_file; // the world's compiled form, "" when not cached
-  auto meshes = std::make_shared<physics::MeshLoader>();
   const auto& w = scenario.world;
   if (w.kind == "sdf") {
-    physics::WorldLoadOptions options;
-    for (const auto& p : w.model_paths) options.model_paths.emplace_back(p);
-    if (!w.waypoints.empty()) options.waypoints_file = fs::path(w.waypoints);
-    options.meshes = meshes;
     try {
-      auto loaded = load_world_compiled(w.file, options);
-      run.compiled = std::move(loaded.world);
+      const auto loaded = assets.world(w);
+      run.compiled = loaded.world;
       run.world_from_cache = loaded.from_cache;
       cache_file = loaded.cache_file;
     } catch (const physics::LoadError& e) {
@@ -118,7 +108,7 @@ PreparedRun prepare_run(config::Scenario scenario) {
   config::resolve_positions(scenario, positions_of(*run.world));
   for (const auto& [name, model] : scenario.models) {
     run.models[name] = std::make_shared<const planning::RobotModel>(model);
-    run.bodies[name] = body_of(model, *meshes);
+    run.bodies[name] = body_of(model, assets);
   }
   check_starts(run, scenario, cache_file);
   run.scenario = std::move(scenario);

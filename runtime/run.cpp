@@ -228,7 +228,7 @@ std::vector<std::string> owner_names(const config::Scenario& s) {
 
 } // namespace
 
-history::Bounds check_bounds(const config::Scenario& s, double link_delay) {
+history::Bounds check_bounds(const config::Scenario& s, double link_delay, double realtime) {
   history::Bounds b;
   b.bid_window = s.auction.bid_window;
   b.award_window = s.auction.award_window;
@@ -236,6 +236,9 @@ history::Bounds check_bounds(const config::Scenario& s, double link_delay) {
   b.charge_bid_window = s.battery.charge_bid_window;
   b.charge_award_window = s.battery.charge_award_window;
   b.slack = 5.0 + s.supervision.restart_delay + 4.0 * link_delay;
+  // Against the wall clock, a busy machine delays messages by whatever its scheduler does: half a second
+  // of wall time is allowed for it, in simulated seconds.
+  if (realtime > 0) b.slack += 0.5 * realtime;
   return b;
 }
 
@@ -346,7 +349,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   }
   summary.wall_s = std::chrono::duration<double>(wall_clock::now() - wall_start).count();
   summary.realtime_factor = summary.wall_s > 0 ? summary.sim_end_s / summary.wall_s : 0.0;
-  summary.verdict = history::check(result.history, check_bounds(run.scenario, faults.link.delay));
+  summary.verdict = history::check(result.history, check_bounds(run.scenario, faults.link.delay, options.realtime));
   if (sinks.events) sinks.events->flush();
   if (options.terminal) options.terminal->flush();
 

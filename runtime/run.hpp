@@ -63,7 +63,8 @@ struct RunResult {
 
 RunResult run_scenario(const PreparedRun& run, const RunOptions& options);
 
-// The invariant checker's bounds for a scenario's protocol timings.
-history::Bounds check_bounds(const config::Scenario& scenario, double link_delay = 0.0);
+// The invariant checker's bounds for a scenario's protocol timings (with the run's link delay [s]
+// and real-time factor, 0 in virtual time).
+history::Bounds check_bounds(const config::Scenario& scenario, double link_delay = 0.0, double realtime = 0.0);
 
 } // namespace hemuro::runtime
