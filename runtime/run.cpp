@@ -49,12 +49,11 @@ actors::PlannedFault planned(const config::FaultSpec& f) {
 }
 
 struct Closing {
-  std::vector<proto::AgentStatus> statuses;
   history::History history;
 };
 
-// At the stop: every owner reports what it still holds open (traced as mission_open), the
-// directory's last word on the robots is taken, the end is traced, and the history collected.
+// At the stop: every owner reports what it still holds open (traced as mission_open), the end is
+// traced, and the history collected.
 std::future<Closing> close_run(caf::actor_system& sys, const actors::Environment& env,
                                std::vector<std::string> owners, std::string end_reason) {
   auto promise = std::make_shared<std::promise<Closing>>();
@@ -68,9 +67,6 @@ std::future<Closing> close_run(caf::actor_system& sys, const actors::Environment
       e.reason = end_reason;
       e.time = std::chrono::duration<double>(self->clock().now() - env.run->origin).count() * env.run->time_scale;
       self->send(env.services.recorder, proto::Trace{e});
-      self->request(env.services.directory, std::chrono::seconds(5), proto::DirectorySnapshot{})
-        .then([closing](const std::vector<proto::AgentStatus>& s) { closing->statuses = s; },
-              [](const caf::error&) {});
       self->request(env.services.recorder, std::chrono::seconds(30), proto::GetHistory{})
         .then(
           [promise, closing](const history::History& h) {
@@ -192,7 +188,17 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   s.charging_no_offer = c.charging_no_offer;
   s.restarts = c.restarts;
   s.makespan_s = c.makespan;
+  for (std::size_t i = 0; i < world.robot_count(); ++i) {
+    auto& r = s.robots[world.robot_name(i)];
+    r.distance_m = world.robot(i).odometer;
+    r.airborne_s = world.robot(i).airborne_time;
+    r.status_end = "available";
+  }
   for (const auto& e : h) {
+    // A robot's last status is its agent's own last word: the directory's may be a status period old.
+    if (e.kind == history::Kind::robot_status) s.robots[e.robot].status_end = e.name;
+    if (e.kind == history::Kind::actor_down && s.robots.count(e.name)) s.robots[e.name].status_end = "down";
+    if (e.kind == history::Kind::actor_restarted && s.robots.count(e.name)) s.robots[e.name].status_end = "available";
     if (e.kind == history::Kind::fault_injected) ++s.faults_injected[e.reason];
     if (e.kind == history::Kind::mission_completed) ++s.robots[e.robot].missions_completed;
     if (e.kind == history::Kind::robot_sample && e.battery >= 0) s.robots[e.robot].battery_end = e.battery;
@@ -211,12 +217,6 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   const auto contacts = world.contacts();
   s.collisions_robot_world = contacts.robot_world;
   s.collisions_robot_robot = contacts.robot_robot;
-  for (std::size_t i = 0; i < world.robot_count(); ++i) {
-    auto& r = s.robots[world.robot_name(i)];
-    r.distance_m = world.robot(i).odometer;
-    r.airborne_s = world.robot(i).airborne_time;
-    r.status_end = "down";
-  }
   return s;
 }
 
@@ -343,7 +343,6 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     result.history = std::move(closed.history);
     summary = summarise(run, seed, options.realtime, result.history, *context->counters, *world, *directory_counters,
                         *logger_counters);
-    for (const auto& st : closed.statuses) summary.robots[st.name].status_end = std::string{proto::to_string(st.status)};
     summary.end_reason = end_reason;
     summary.sim_end_s = sim_end;
   }
