@@ -19,6 +19,7 @@
 #include "config/fault_schedule.hpp"
 #include "history/invariants.hpp"
 #include "history/missions.hpp"
+#include "runtime/clock_driver.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run_summary.hpp"
 
@@ -34,19 +35,13 @@ class logger;
 
 namespace hemuro::runtime {
 
-struct Progress {
-  double sim_time = 0.0;        // [s]
-  double max_time = 0.0;        // [s]
-  std::size_t missions_done = 0;
-  std::size_t missions_total = 0;
-};
-
 struct RunOptions {
   std::optional<std::uint64_t> seed;            // overrides the scenario's seed
   std::filesystem::path out_dir;                // the outputs; empty: no files
   double realtime = 0.0;                        // 0: virtual time; F > 0: F simulated seconds per wall second
   std::shared_ptr<spdlog::logger> terminal;     // `[Agent] text` lines; null: none
   std::function<void(const Progress&)> on_progress; // called now and then from the driving thread
+  DriveOptions drive;                           // pace, pause and a hook between steps (declared, max_time: the scenario's)
   config::FaultSchedule faults;                 // added to the scenario's (link faults: these win when set)
   bool journal_sync = true;                     // wait for the disk at the journals' sync points
   bool trace_samples = true;                    // robot positions and batteries in the history

@@ -8,7 +8,17 @@
 #include <string>
 #include <vector>
 
+namespace hemuro::actors {
+struct MessageCounters;
+struct FrontCounters;
+}
+namespace hemuro::physics {
+class World;
+}
+
 namespace hemuro::runtime {
+
+struct PreparedRun;
 
 struct RobotFigures {
   std::size_t missions_completed = 0;
@@ -60,5 +70,10 @@ struct RunSummary {
   std::uint64_t service_messages_lost = 0;                // sent to a service while it was down
   history::Verdict verdict;                               // the invariant checker's
 };
+
+// The figures of a run, from its history and what its actors counted (the verdict is left to the caller).
+RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime, const history::History& history,
+                     const actors::MessageCounters& counters, const physics::World& world,
+                     const actors::FrontCounters& directory_front, const actors::FrontCounters& logger_front);
 
 } // namespace hemuro::runtime

@@ -145,3 +145,21 @@ TEST(Run, WarehouseUavFliesItsInspectionsAndTheUgvDelivers) {
   const double expected = 100.0 - 2 * (1.0 + 1.5 + 5.0 + 1.0) - 0.333 * s.robots.at("Hermes").airborne_s;
   EXPECT_NEAR(s.robots.at("Hermes").battery_end, expected, 1.5) << "the last status report may be up to 1 s old";
 }
+
+TEST(Run, PacedVirtualTimeFollowsTheWallClockPausesAndStillReplaysExactly) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  const auto fast = runtime::run_scenario(prepared, {});
+  runtime::RunOptions paced;
+  paced.drive.pace = 200.0;  // 52 simulated seconds in about a quarter of a second
+  int steps = 0, pauses = 0;
+  paced.drive.between_steps = [&] { ++steps; };
+  paced.drive.paused = [&] { return ++pauses <= 5; };  // paused for the first five looks
+  const auto slow = runtime::run_scenario(prepared, paced);
+  EXPECT_GT(slow.summary.wall_s, fast.summary.makespan_s / 200.0 * 0.8) << "paced by the wall clock";
+  EXPECT_GT(steps, 10);
+  EXPECT_EQ(slow.missions.size(), fast.missions.size());
+  for (std::size_t i = 0; i < fast.missions.size(); ++i) {
+    EXPECT_EQ(slow.missions[i].finished, fast.missions[i].finished) << "the pace changes when, not what";
+    EXPECT_EQ(slow.missions[i].executor, fast.missions[i].executor);
+  }
+}
