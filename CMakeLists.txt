@@ -27,6 +27,8 @@ include(HemuroSanitizers)
 #   protocols : CAF message types and typed actor interfaces
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
+#   report    : report.html and SVG charts of runs and batches
+
 # The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
 option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
 if(HEMURO_FUZZ)
@@ -62,16 +64,18 @@ endif()
 add_subdirectory(planning)
 add_subdirectory(input)
 add_subdirectory(history)
+add_subdirectory(storage)
 add_subdirectory(physics)
 add_subdirectory(config)
 add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
+add_subdirectory(report)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_input hemuro_history hemuro_physics hemuro_config
-  hemuro_protocols hemuro_actors hemuro_runtime)
+  hemuro_planning hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
 add_library(hemuro::hemuro ALIAS hemuro)
 
 add_subdirectory(cli)

@@ -9,6 +9,7 @@ endfunction()
 
 # -- physics (links the physics layer only) --
 hemuro_bench(bench_physics SOURCES bench_physics.cpp LIBS hemuro_physics)
+hemuro_bench(bench_world_load SOURCES bench_world_load.cpp LIBS hemuro_physics)
 
 if(HEMURO_PHYSICS_ONLY)
   return()
@@ -16,6 +17,8 @@ endif()
 
 # -- runtime --
 hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)
+hemuro_bench(bench_chaos SOURCES bench_chaos.cpp LIBS hemuro)
+hemuro_bench(bench_batch SOURCES bench_batch.cpp LIBS hemuro)
 
 # -- hostile input: `hemuro check` on issue 9's files, each in its own process --
 hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURCE_DIR}/test/cli/cli_process.cpp

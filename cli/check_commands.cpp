@@ -1,12 +1,16 @@
 #include "cli/commands.hpp"
 
+#include "cli/settings.hpp"
+
 #include "physics/inspect.hpp"
 #include "physics/urdf_loader.hpp"
+#include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 namespace hemuro::cli {
 
@@ -19,11 +23,20 @@ std::string count(std::size_t n, const char* noun) {
 
 } // namespace
 
-int check_scenario_command(const std::string& scenario) {
-  const runtime::PreparedRun run = runtime::prepare_run(scenario);
+int check_scenario_command(const std::string& scenario, const Settings& settings) {
+  const runtime::PreparedRun run = runtime::prepare_run(scenario, parse_settings(settings));
   const auto& s = run.scenario;
   std::printf("%s: ok\n", scenario.c_str());
   std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));
+  for (const auto& p : s.parameters) {
+    std::string kind{config::to_string(p.decl.type)};
+    if (p.decl.type == config::ParameterType::choice) {
+      kind.clear();
+      for (const auto& o : p.decl.options) kind += (kind.empty() ? "" : "|") + o;
+    }
+    std::printf("  parameter  %s = %s (%s, default %s)%s%s\n", p.decl.name.c_str(), p.value.c_str(), kind.c_str(),
+                p.decl.default_value.c_str(), p.decl.help.empty() ? "" : ": ", p.decl.help.c_str());
+  }
   std::printf("  world      %s (%s backend, %s, %s, %s)\n", s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane",
               run.backend.c_str(), count(run.world->shapes.size(), "shape").c_str(),
               count(run.world->triangle_count(), "triangle").c_str(),
@@ -57,12 +70,20 @@ int check_model_command(const std::string& urdf, const std::vector<std::string>&
 }
 
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
-                        const std::string& waypoints) {
+                        const std::string& waypoints, bool compile) {
   physics::WorldLoadOptions options;
   for (const auto& p : model_paths) options.model_paths.emplace_back(p);
   if (!waypoints.empty()) options.waypoints_file = std::filesystem::path(waypoints);
-  const auto loaded = physics::load_world(world, options);
-  std::fputs(physics::describe(*loaded).c_str(), stdout);
+  if (!compile) {
+    std::fputs(physics::describe(*physics::load_world(world, options)).c_str(), stdout);
+    return 0;
+  }
+  const auto folder = physics::world_cache_folder();
+  if (!folder) throw std::runtime_error("--compile: the cache is off (HEMURO_CACHE_DIR=off)");
+  const auto loaded = physics::load_compiled_world(world, options, *folder);
+  std::fputs(physics::describe(loaded.world->world()).c_str(), stdout);
+  if (loaded.cache_file.empty()) throw std::runtime_error("--compile: cannot write into " + folder->string());
+  std::printf("compiled: %s (%s)\n", loaded.cache_file.c_str(), loaded.from_cache ? "already current" : "written");
   return 0;
 }
 

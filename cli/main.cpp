@@ -16,7 +16,8 @@ constexpr const char* exit_codes_help =
   "Exit codes:\n"
   "  0  success (run: every mission reached an end, completed or given up)\n"
   "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
-  "  2  run only: some missions were still open or lost when the run stopped";
+  "  2  run, batch: some missions were still open or lost when a run stopped\n"
+  "  3  run: an invariant of the run was broken; chaos: some schedule broke one";
 
 // A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
 std::string printable(const std::string& text) {
@@ -59,11 +60,56 @@ int main(int argc, char** argv) {
                    "Run against the wall clock, F simulated seconds per second (default 1; at most 100 with "
                    "physics at 20 Hz)")
       ->expected(0, 1);
+  run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
+  run_cmd->add_option("--fault", run.faults.faults,
+                      "Inject a fault (repeatable): 'crash|kill TARGET at T', 'crash-owner|kill-owner AGENT at T', "
+                      "'mute ROBOT at T [for D]', 'stall ROBOT at T for D', 'drain ROBOT at T by P'");
+  run_cmd->add_option("--drop", run.faults.drop, "Probability that a message between agents is lost")
+    ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--delay", run.faults.delay, "Delay every message between agents by up to this many seconds")
+    ->check(CLI::Range(0.0, 60.0));
+  run_cmd->add_option("--duplicate", run.faults.duplicate, "Probability that a message between agents arrives twice")
+    ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--reorder", run.faults.reorder,
+                      "Probability that a message between agents is held back behind later ones")
+    ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--expires-after", run.expires_after,
+                      "Absolute deadline [s], from its offer, of every mission the scenario leaves without one")
+    ->check(CLI::Range(1.0, 1e9));
+
+  ChaosArgs chaos;
+  auto* chaos_cmd = app.add_subcommand("chaos", "Run a scenario under many random fault schedules and check every run");
+  chaos_cmd->add_option("SCENARIO", chaos.scenario, "Scenario file (YAML)")->required();
+  chaos_cmd->add_option("--set", chaos.settings, "Set a scenario parameter: name=value (repeatable)");
+  chaos_cmd->add_option("--runs", chaos.runs, "Number of random fault schedules (default 100)")->check(CLI::Range(1, 10000000));
+  chaos_cmd->add_option("--jobs", chaos.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(0, 1024));
+  std::string chaos_seed;
+  auto* chaos_seed_opt = chaos_cmd->add_option("--seed", chaos_seed, "The campaign's seed, 0 to 2^64-1 (default 1)");
+  chaos_cmd->add_option("--max-faults", chaos.max_faults, "At most this many faults per schedule (default 4)")
+    ->check(CLI::Range(1, 100));
+  chaos_cmd->add_option("--out", chaos.out, "Where failing runs are kept (default: out/chaos-<scenario name>)");
+  chaos_cmd->add_option("--expires-after", chaos.expires_after,
+                        "Absolute deadline [s] of missions the scenario leaves without one "
+                        "(default: 3 x the undisturbed makespan + 300)")
+    ->check(CLI::Range(1.0, 1e9));
+
+  BatchArgs batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Run scenarios over a sweep of parameters and seeds, in parallel; "
+                                                 "write table.csv, report.html and a folder per run");
+  batch_cmd->add_option("SCENARIO", batch.scenarios, "Scenario files (YAML)");
+  batch_cmd->add_option("--sweep-file", batch.sweep_file, "Sweep file (YAML): scenarios, their sweeps and seeds");
+  batch_cmd->add_option("--sweep", batch.sweeps, "Sweep a parameter: name=v1,v2,... (repeatable)");
+  batch_cmd->add_option("--seeds", batch.seeds, "Seeds: 1-5, 1,3,7 (default: each scenario's seed)");
+  batch_cmd->add_option("--jobs", batch.jobs, "Runs at once (default: the number of cores)");
+  batch_cmd->add_option("--out", batch.out, "Output folder (default: out/batch)");
+  batch_cmd->add_flag("--quiet", batch.quiet, "Print only the summary, no progress bar");
 
   std::string check_file;
+  Settings check_settings;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
+  check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
 
   std::string urdf;
   std::vector<std::string> package_paths;
@@ -77,6 +123,8 @@ int main(int argc, char** argv) {
   world_cmd->add_option("FILE", world, "SDF or .world file")->required();
   world_cmd->add_option("--model-path", model_paths, "Directory searched for model:// URIs (repeatable)");
   world_cmd->add_option("--waypoints", waypoints, "Named positions file (default: <world>.waypoints.yaml beside it)");
+  bool compile = false;
+  world_cmd->add_flag("--compile", compile, "Also compile the world into the cache folder (docs/worlds.md, \"Compiled worlds\")");
 
   try {
     app.parse(argc, argv);
@@ -90,9 +138,14 @@ int main(int argc, char** argv) {
       if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
       return run_command(run);
     }
-    if (*check_cmd) return check_scenario_command(check_file);
+    if (*chaos_cmd) {
+      if (chaos_seed_opt->count() > 0) chaos.seed = parse_seed(chaos_seed);
+      return chaos_command(chaos);
+    }
+    if (*batch_cmd) return batch_command(batch);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings);
     if (*model_cmd) return check_model_command(urdf, package_paths);
-    if (*world_cmd) return check_world_command(world, model_paths, waypoints);
+    if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n", e.what());
     return 1;

@@ -2,6 +2,8 @@
 
 #include "config/limits.hpp"
 #include "config/model_file.hpp"
+#include "config/reference_results.hpp"
+#include "config/scenario_faults.hpp"
 #include "config/scenario_name.hpp"
 #include "config/workload.hpp"
 #include "config/yaml_entry.hpp"
@@ -22,8 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::initializer_list<const char*> top_level_keys = {
-  "name", "extends", "seed", "world", "positions", "models", "robots", "stations", "missions", "mission_rounds",
-  "auction", "battery", "noise", "status", "physics", "run"};
+  "name", "extends", "parameters", "seed", "world", "positions", "models", "robots", "robot_count", "stations",
+  "missions", "mission_rounds", "auction", "battery", "noise", "status", "physics", "run", "references", "faults",
+  "supervision"};
 
 // Top-level sections, each from the file that set it last (`extends:` layering).
 using Sections = std::map<std::string, Entry>;
@@ -103,20 +106,32 @@ void read_world(const Entry& e, Scenario& s) {
     e.at("backend").fail("the bullet backend needs a world with geometry (kind: sdf)");
 }
 
+// A scenario's own limits for a model's motion (a sweep over speeds needs no copy of the model file).
+void override_motion(const Entry& e, planning::MotionSpec& motion) {
+  e.only_keys({"max_speed", "max_accel", "max_yaw_rate"});
+  if (auto v = e.find("max_speed")) motion.max_speed = v->in_range(0.001, 100);
+  if (auto v = e.find("max_accel")) motion.max_accel = v->in_range(0.001, 1000);
+  if (auto v = e.find("max_yaw_rate")) motion.max_yaw_rate = v->in_range(0.001, 100);
+}
+
 void read_models(const Entry& e, Scenario& s) {
   const auto items = e.items();
   if (items.size() > limits::max_model_files)
     e.fail("more than " + std::to_string(limits::max_model_files) + " model files; that is the limit");
   for (const Entry& item : items) {
-    const std::string file = relative_to(item.file(), item.as_string());
+    if (item.is_map()) item.only_keys({"file", "motion"});
+    const Entry file_entry = item.is_map() ? item.at("file") : item;
+    const std::string file = relative_to(file_entry.file(), file_entry.as_string());
     planning::RobotModel model;
     try {
       model = load_robot_model(file);
     } catch (const ConfigError& err) {
       // A problem of the model file as a whole (missing, a directory, too big) names this entry.
       if (err.file() != file || err.line() != 0 || !err.entry().empty()) throw;
-      item.fail("model file '" + file + "' " + (err.message() == "no such file" ? "does not exist" : err.message()));
+      file_entry.fail("model file '" + file + "' " + (err.message() == "no such file" ? "does not exist" : err.message()));
     }
+    if (item.is_map())
+      if (auto motion = item.find("motion")) override_motion(*motion, model.motion);
     if (s.models.count(model.name)) item.fail("model '" + model.name + "' is listed twice");
     s.models.emplace(model.name, std::move(model));
   }
@@ -277,7 +292,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
-               "watchdog_grace", "bid_latency", "battery_reserve", "aging"});
+               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "expires_after"});
   if (auto v = e.find("bid_window")) a.bid_window = v->duration();
   if (auto v = e.find("award_window")) a.award_window = v->duration();
   if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->duration();
@@ -299,6 +314,7 @@ void read_auction(const Entry& e, AuctionParams& a) {
   }
   if (auto v = e.find("battery_reserve")) a.battery_reserve = v->in_range(0, 100);
   if (auto v = e.find("aging")) a.aging = v->in_range(0, 1e3);
+  if (auto v = e.find("expires_after")) a.expires_after = v->duration();
 }
 
 void read_battery(const Entry& e, BatteryParams& b) {
@@ -333,12 +349,30 @@ void check_timer_load(const Scenario& s, const Sections& sections) {
   throw ConfigError(s.file, 0, "run.max_time", text);
 }
 
+// Keeps the first `robot_count` robots of the list.
+void keep_first_robots(const Entry& count, Scenario& s, std::set<std::string>& agents) {
+  const long long n = count.as_int();
+  if (n < 1 || n > static_cast<long long>(s.robots.size()))
+    count.fail("must be between 1 and the " + std::to_string(s.robots.size()) + " robots listed (got " +
+               std::to_string(n) + ")");
+  for (std::size_t i = static_cast<std::size_t>(n); i < s.robots.size(); ++i) agents.erase(s.robots[i].name);
+  s.robots.resize(static_cast<std::size_t>(n));
+}
+
 } // namespace
 
-Scenario load_scenario(const std::string& file) {
+Scenario load_scenario(const std::string& file, const ParameterSettings& settings) {
   Sections sections;
   std::set<std::string> visiting;
   read_layers(file, sections, visiting);
+  std::vector<Parameter> parameters;
+  {
+    auto declared = sections.find("parameters");
+    parameters = resolve_parameters(declared == sections.end() ? std::vector<ParameterDecl>{} : read_parameters(declared->second),
+                                    settings, file);
+    for (const auto& [name, entry] : sections)
+      if (name != "parameters") substitute_parameters(entry, parameters);
+  }
   auto section = [&](const char* key) -> std::optional<Entry> {
     auto it = sections.find(key);
     return it == sections.end() ? std::nullopt : std::optional<Entry>{it->second};
@@ -350,6 +384,7 @@ Scenario load_scenario(const std::string& file) {
 
   Scenario s;
   s.file = file;
+  s.parameters = std::move(parameters);
   if (auto name = section("name")) {
     s.name = name->as_string();
     if (auto why = unsafe_scenario_name(s.name)) name->fail(*why);
@@ -371,6 +406,7 @@ Scenario load_scenario(const std::string& file) {
   read_models(required("models"), s);
   std::set<std::string> agents;
   read_robots(required("robots"), s, agents);
+  if (auto count = section("robot_count")) keep_first_robots(*count, s, agents);
   if (auto st = section("stations")) read_stations(*st, s, agents);
   long long rounds = 1;
   if (auto r = section("mission_rounds")) {
@@ -394,10 +430,14 @@ Scenario load_scenario(const std::string& file) {
     ph->only_keys({"rate_hz"});
     if (auto v = ph->find("rate_hz")) s.control_rate = v->in_range(20, 1000);
   }
+  if (auto f = section("faults")) read_faults(*f, s);
+  if (auto sv = section("supervision")) read_supervision(*sv, s);
+  check_fault_targets(s);
   if (auto run = section("run")) {
     run->only_keys({"max_time"});
     if (auto v = run->find("max_time")) s.max_time = v->duration();
   }
+  if (auto r = section("references")) s.references = read_references(*r, s.parameters);
   check_timer_load(s, sections);
   return s;
 }

@@ -3,5 +3,8 @@
 hemuro_layer(hemuro_history
   SOURCES
     event.cpp
+    figures.cpp
+    invariants.cpp
     jsonl.cpp
+    missions.cpp
   DEPENDS nlohmann_json::nlohmann_json)

@@ -7,15 +7,18 @@
 //     |<-- ChargeBid(spot, cost) | ChargeRefusal                          |
 //     |        window closes: the robot takes the cheapest bid (nearest spot)
 //     |--- ChargeAward --------------------->|--- ReserveSpot ---------->|   award window (2 s), robot's timer
+//     |--- ChargeAbort (withdraw) ---------->|--- ChargeAbort ---------->|   no answer in the award window: whatever
+//     |                                      |                            |   the station reserved for it is freed
 //     |<-- ChargeAccept(spot, position) -----|<-- SpotReserved | refusal -|   reserved until ETA + margin
 //     |        the robot drives there (its lowBattery sequence)           |
 //     |--- ChargeArrived ------------------------------------------------>|   expired reservation: refused
-//     |<-- ChargeDelivered(amount) ----------------------------------------|   every charge tick
+//     |        the spot charges the robot's battery in the world every tick (ChargeBattery)
 //     |<-- ChargeComplete --------------------------------------------------|   full: the spot is free again
 //     |--- ChargeAbort ---------------------------------------------------->|   the robot gives up: the spot is free
 //                                            |<-- SpotChanged(free) -----|   every change, to the station's view
-// The spot also frees itself when its reservation expires or when the robot's
-// actor goes down, so a failing robot never leaks a spot.
+// The spot also frees itself when its reservation expires, when the robot's
+// actor goes down, or when the robot is no longer at the spot while it
+// charges, so neither a failing robot nor a lost message leaks a spot.
 
 #include "protocols/types.hpp"
 
@@ -30,7 +33,6 @@ struct ChargeRefusal;
 struct ChargeAward;
 struct ChargeAccept;
 struct ChargeArrived;
-struct ChargeDelivered;
 struct ChargeComplete;
 struct ChargeAbort;
 struct ReserveSpot;
@@ -39,13 +41,13 @@ struct SpotChanged;
 
 // The robot's side (its battery manager).
 using ChargingClient = caf::typed_actor<caf::reacts_to<ChargeBid>, caf::reacts_to<ChargeRefusal>,
-                                        caf::reacts_to<ChargeAccept>, caf::reacts_to<ChargeDelivered>,
-                                        caf::reacts_to<ChargeComplete>>;
+                                        caf::reacts_to<ChargeAccept>, caf::reacts_to<ChargeComplete>>;
 
 using ChargingSpot = caf::typed_actor<caf::replies_to<ReserveSpot>::with<SpotReserved>, caf::reacts_to<ChargeArrived>,
                                       caf::reacts_to<ChargeAbort>>;
 
-using ChargingStation = caf::typed_actor<caf::reacts_to<ChargeRequest>, caf::reacts_to<ChargeAward>>;
+using ChargingStation =
+  caf::typed_actor<caf::reacts_to<ChargeRequest>, caf::reacts_to<ChargeAward>, caf::reacts_to<ChargeAbort>>;
 
 // Within a station: each spot tells its station when it becomes free or taken.
 using SpotObserver = caf::typed_actor<caf::reacts_to<SpotChanged>>;
@@ -96,13 +98,7 @@ struct ChargeArrived {
   std::string request;
   std::string robot_name;
   ChargingClient robot;
-  double battery = 0.0;      // [%] on arrival
   double rate = 0.0;         // [%/s] the robot model's charge rate
-};
-
-struct ChargeDelivered {
-  std::string request;
-  double amount = 0.0;       // [battery %] since the previous delivery
 };
 
 struct ChargeComplete {
@@ -161,11 +157,7 @@ typename Inspector::result_type inspect(Inspector& f, ChargeAccept& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ChargeArrived& x) {
-  return f(caf::meta::type_name("ChargeArrived"), x.request, x.robot_name, x.robot, x.battery, x.rate);
-}
-template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, ChargeDelivered& x) {
-  return f(caf::meta::type_name("ChargeDelivered"), x.request, x.amount);
+  return f(caf::meta::type_name("ChargeArrived"), x.request, x.robot_name, x.robot, x.rate);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ChargeComplete& x) {

@@ -3,9 +3,9 @@
 #include "config/config_error.hpp"
 #include "config/scenario_file.hpp"
 #include "physics/load_error.hpp"
-#include "physics/mesh_loader.hpp"
-#include "physics/urdf_loader.hpp"
-#include "physics/world_loader.hpp"
+#include "physics/world.hpp"
+#include "physics/world_cache.hpp"
+#include "runtime/asset_cache.hpp"
 
 #include <filesystem>
 
@@ -22,7 +22,7 @@ physics::DriveKind drive_kind(const std::string& d) {
   return physics::DriveKind::unicycle;
 }
 
-physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader& meshes) {
+physics::BodySpec body_of(const planning::RobotModel& model, AssetCache& assets) {
   physics::BodySpec body;
   body.model = model.name;
   body.drive = drive_kind(model.motion.drive);
@@ -36,8 +36,7 @@ physics::BodySpec body_of(const planning::RobotModel& model, physics::MeshLoader
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
   if (!model.urdf.empty()) {
     try {
-      const fs::path urdf = model.urdf;
-      body.geometry = physics::load_urdf(urdf, {urdf.parent_path(), urdf.parent_path().parent_path()}, meshes);
+      body.geometry = assets.urdf(model.urdf, model.package_paths);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
@@ -54,34 +53,64 @@ std::map<std::string, planning::Position> positions_of(const physics::StaticWorl
   return out;
 }
 
+// Where the prepared run meets its world: a robot that cannot start where it is would never bid.
+// The maps built on the way are kept in the compiled world, and stored with it.
+void check_starts(const PreparedRun& run, const config::Scenario& scenario, const fs::path& cache_file) {
+  if (run.backend != "bullet") return;
+  const auto grids_before = run.compiled->all_map_specs().size();
+  for (const auto& r : scenario.robots) {
+    physics::Pose start;
+    start.position = {r.start.value.x, r.start.value.y, r.start.value.z};
+    start.yaw = r.yaw;
+    std::string problem;
+    try {
+      problem = physics::start_problem(run.compiled, run.bodies.at(r.model), start);
+    } catch (const physics::LoadError& e) {
+      throw config::ConfigError(scenario.file, 0, "world", e.what());
+    }
+    if (!problem.empty())
+      throw config::ConfigError(scenario.file, r.start.line, "robot '" + r.name + "'", problem);
+  }
+  if (!cache_file.empty() && run.compiled->all_map_specs().size() > grids_before)
+    physics::store_compiled_world(*run.compiled, cache_file);
+}
+
 } // namespace
 
-PreparedRun prepare_run(const std::string& scenario_file) { return prepare_run(config::load_scenario(scenario_file)); }
+PreparedRun prepare_run(const std::string& scenario_file, const config::ParameterSettings& settings) {
+  return prepare_run(config::load_scenario(scenario_file, settings));
+}
 
 PreparedRun prepare_run(config::Scenario scenario) {
+  AssetCache assets;
+  return prepare_run(std::move(scenario), assets);
+}
+
+PreparedRun prepare_run(config::Scenario scenario, AssetCache& assets) {
   PreparedRun run;
-  auto meshes = std::make_shared<physics::MeshLoader>();
+  fs::path cache_file; // the world's compiled form, "" when not cached
   const auto& w = scenario.world;
   if (w.kind == "sdf") {
-    physics::WorldLoadOptions options;
-    for (const auto& p : w.model_paths) options.model_paths.emplace_back(p);
-    if (!w.waypoints.empty()) options.waypoints_file = fs::path(w.waypoints);
-    options.meshes = meshes;
     try {
-      run.world = physics::load_world(w.file, options);
+      const auto loaded = assets.world(w);
+      run.compiled = loaded.world;
+      run.world_from_cache = loaded.from_cache;
+      cache_file = loaded.cache_file;
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(scenario.file, 0, "world", e.what());
     }
     run.backend = w.backend.empty() ? "bullet" : w.backend;
   } else {
-    run.world = physics::make_empty_world({});
+    run.compiled = physics::compile_world(physics::make_empty_world({}));
     run.backend = "kinematic";
   }
+  run.world = run.compiled->world_ptr();
   config::resolve_positions(scenario, positions_of(*run.world));
   for (const auto& [name, model] : scenario.models) {
     run.models[name] = std::make_shared<const planning::RobotModel>(model);
-    run.bodies[name] = body_of(model, *meshes);
+    run.bodies[name] = body_of(model, assets);
   }
+  check_starts(run, scenario, cache_file);
   run.scenario = std::move(scenario);
   return run;
 }

@@ -5,11 +5,12 @@ set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
 function(hemuro_cli_test name)
   cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   if(C_FAILS)
     # A non-zero exit whose message matches: both must hold.
     add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120)
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120
+                         ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   endif()
   if(C_EXPECT)
     set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
@@ -33,6 +34,44 @@ hemuro_cli_test(negative_deadline FAILS ARGS check ${FIXTURES}/negative_deadline
                 EXPECT "missions\\[0\\].deadline: must be between 0.001 and 1000000 \\(got -5\\)")
 hemuro_cli_test(unknown_position FAILS ARGS run ${FIXTURES}/unknown_position.yaml
                 EXPECT "missions\\[1\\].goals\\[0\\]: unknown position 'Room99'")
+hemuro_cli_test(check_parameters ARGS check scenarios/hospital.yaml --set robots=4
+                EXPECT "parameter  robots = 4 \\(int, default 2\\).*robot      Zeus")
+hemuro_cli_test(set_ill_typed FAILS ARGS run scenarios/hospital.yaml --set robots=four
+                EXPECT "hospital.yaml:[0-9]+: parameters.robots: --set robots=four: expected an int, got 'four'")
+hemuro_cli_test(set_unknown FAILS ARGS run scenarios/hospital.yaml --set robotz=4
+                EXPECT "parameters: --set robotz=4: unknown parameter 'robotz' \\(declared: robots, rounds")
+hemuro_cli_test(set_out_of_range FAILS ARGS run scenarios/hospital.yaml --set rounds=0 EXPECT "--set rounds=0: must be >= 1")
+hemuro_cli_test(set_malformed FAILS ARGS run scenarios/hospital.yaml --set robots EXPECT "--set 'robots': expected name=value")
+hemuro_cli_test(set_twice FAILS ARGS check scenarios/hospital.yaml --set robots=2 --set robots=4
+                EXPECT "parameter 'robots' is set twice")
+# --quiet prints the summary and nothing per robot or per event.
+add_test(NAME cli.run_quiet COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_quiet
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_quiet PROPERTIES PASS_REGULAR_EXPRESSION "missions +4 offered"
+                     FAIL_REGULAR_EXPRESSION "Robo0|Robo1|distance_m|\\[CStation1\\]" TIMEOUT 120)
+hemuro_cli_test(batch_seeds ARGS batch scenarios/empty.yaml --seeds 1-3 --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch
+                EXPECT "Batch: 3 runs, 1 configurations, 2 jobs.*empty .* 3 .* 12/0/0/0 of 12")
+# A run of a batch gives what `hemuro run` gives with the same parameters and seed.
+set(SAME ${CMAKE_CURRENT_BINARY_DIR}/same)
+add_test(NAME cli.same_as_run.single COMMAND ${HEMURO_CLI} run scenarios/hospital.yaml --set robots=4 --set allocator=contract_net
+         --seed 2 --quiet --out ${SAME}/single WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.same_as_run.batch COMMAND ${HEMURO_CLI} batch scenarios/hospital.yaml --sweep robots=4
+         --sweep allocator=contract_net,joint --seeds 2 --jobs 2 --quiet --out ${SAME}/batch WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.same_as_run COMMAND ${CMAKE_COMMAND} -DA=${SAME}/single
+         -DB=${SAME}/batch/runs/001_hospital_allocator=contract_net_robots=4_seed=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs.cmake)
+set_tests_properties(cli.same_as_run.single cli.same_as_run.batch PROPERTIES FIXTURES_SETUP same_as_run TIMEOUT 120)
+set_tests_properties(cli.same_as_run PROPERTIES FIXTURES_REQUIRED same_as_run)
+# Every configuration of Tables 14 and 15, both allocators: all missions completed, none failed, lost or unfinished.
+add_test(NAME cli.batch_thesis_configurations_complete
+         COMMAND ${HEMURO_CLI} batch --sweep-file sweeps/thesis.yaml --seeds 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_thesis
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.batch_thesis_configurations_complete PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Batch: 16 runs, 16 configurations"
+  FAIL_REGULAR_EXPRESSION "[0-9]+/([1-9][0-9]*/[0-9]+/[0-9]+|[0-9]+/[1-9][0-9]*/[0-9]+|[0-9]+/[0-9]+/[1-9][0-9]*) of")
+hemuro_cli_test(batch_unknown_parameter FAILS ARGS batch scenarios/empty.yaml --sweep robots=2,4 --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch_bad
+                EXPECT "empty.yaml: parameters: --set robots=2: unknown parameter 'robots' \\(declared: none\\)")
+hemuro_cli_test(batch_bad_seeds FAILS ARGS batch scenarios/empty.yaml --seeds 5-1 EXPECT "--seeds 5-1: '5-1' runs backwards")
+hemuro_cli_test(batch_nothing FAILS ARGS batch EXPECT "give scenario files or --sweep-file")
 hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a finite factor > 0")
 
 # check-model / check-world, on the project's assets and on broken ones.
@@ -66,6 +105,27 @@ if(EXISTS ${REALDATA}/small_warehouse/worlds/no_roof_small_warehouse.world)
 else()
   message(STATUS "../shared/realdata not found: the real-asset CLI tests are left out")
 endif()
+
+# Faults from the command line, and chaos campaigns: every random schedule must keep every invariant.
+hemuro_cli_test(run_with_faults ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_faults
+                --fault "crash Robo0 at 8" --fault "kill-owner CStation1 at 12" --drop 0.02 --delay 0.2
+                EXPECT "4 offered, 4 completed, 0 failed, 0 lost.*invariants      all hold")
+hemuro_cli_test(unknown_fault_target FAILS ARGS run scenarios/empty.yaml --fault "crash Zeus at 3"
+                EXPECT "--fault 'crash Zeus at 3': nothing named 'Zeus'")
+hemuro_cli_test(malformed_fault FAILS ARGS run scenarios/empty.yaml --fault "explode Robo0 at 3"
+                EXPECT "unknown fault 'explode'")
+hemuro_cli_test(chaos_empty_300 ARGS chaos scenarios/empty.yaml --runs 300 --jobs 2 --seed 1
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_empty EXPECT "\nviolations 0\n")
+hemuro_cli_test(chaos_empty_32 ARGS chaos scenarios/empty_32.yaml --runs 60 --jobs 2 --seed 2
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_empty_32 EXPECT "\nviolations 0\n")
+hemuro_cli_test(chaos_hospital ARGS chaos scenarios/hospital.yaml --runs 30 --jobs 2 --seed 3
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_hospital EXPECT "\nviolations 0\n")
+set_tests_properties(cli.chaos_empty_300 cli.chaos_empty_32 cli.chaos_hospital PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# A world compiled into the cache folder, then found current there.
+hemuro_cli_test(check_world_compile ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world --compile
+                EXPECT "world 'default'.*compiled: .*published-[0-9a-f]+\\.hcw")
+hemuro_cli_test(check_world_published ARGS check-world ${PHYSICS_FIXTURES}/worlds/published/published.world
+                EXPECT "shapes: 7 \\(box 4, mesh 2, plane 1\\)")
 
 # Issue 9 through the binary: hostile files, usage errors, the terminal, the default output folder.
 hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS util)

@@ -67,7 +67,7 @@ TEST(CommandLine, HelpListsTheExitCodes) {
     const CliRun run = run_hemuro(args);
     expect_exit(run, 0);
     EXPECT_THAT(run.out, AllOf(HasSubstr("Exit codes:"), HasSubstr("  0  success"), HasSubstr("  1  an error"),
-                               HasSubstr("  2  run only")));
+                               HasSubstr("  2  run, batch"), HasSubstr("  3  run: an invariant")));
   }
 }
 

@@ -6,14 +6,16 @@
 #   - a header of the layer's own folder,
 #   - a header of a layer that its line below lists, or
 #   - a header of a library that its line lists (the include prefixes of each library are below).
-# Anything else fails, naming the file, the line and the include. Headers in a `detail/` folder are
-# private to their layer. A top-level folder holding C++ files that is neither a layer nor one of
-# `not_layers` fails too.
+# Anything else fails, naming the file, the line and the include. A top-level folder holding C++
+# files that is neither a layer nor one of `not_layers` fails too.
 #
 # Adding a layer is one line under "Layers": `layer(NAME USES...)`, where USES are layers and
-# libraries. A sub-folder (physics/detail) follows its layer's line unless it has a line of its own,
-# for example `layer(physics/urdf eigen urdfdom tinyxml)`. One line per layer, so that branches that
-# add layers merge cleanly.
+# libraries. A sub-folder follows its layer's line unless it has a line of its own, like physics'
+# sub-folders: then its files follow that line, they may also use the public headers of its layer
+# (the files directly in the layer's folder), and the sub-folder is private: only its own files and
+# the lines that name it (a sibling's `layer(physics/bullet physics/navigation ...)`) may include it.
+# Headers in a `detail/` folder without a line of its own are private to their layer. One line per
+# layer, so that branches that add layers merge cleanly.
 
 cmake_minimum_required(VERSION 3.25)
 
@@ -39,13 +41,20 @@ macro(layer name)
 endmacro()
 layer(planning)
 layer(history   planning json)
+layer(storage   posix)
 layer(input     yaml)
-layer(physics   input eigen bullet urdfdom tinyxml assimp sdformat yaml spdlog fmt)
+layer(physics   eigen)
+layer(physics/assets     input eigen urdfdom tinyxml assimp sdformat yaml spdlog fmt)
+layer(physics/navigation eigen spdlog fmt)
+layer(physics/compiled   physics/navigation eigen spdlog fmt)
+layer(physics/kinematic  physics/navigation eigen spdlog fmt)
+layer(physics/bullet     physics/assets physics/navigation eigen bullet spdlog fmt)
 layer(config    planning input yaml)
-layer(protocols planning caf)
-layer(actors    planning physics protocols caf spdlog fmt)
-layer(runtime   planning input history physics config protocols actors caf spdlog fmt json)
-layer(cli       planning input history physics config runtime cli11 spdlog fmt posix)
+layer(protocols planning history caf)
+layer(actors    planning history storage physics protocols caf spdlog fmt)
+layer(runtime   planning input history storage physics config protocols actors caf spdlog fmt json)
+layer(report    planning history config physics runtime eigen)
+layer(cli       planning input history physics config runtime report cli11 spdlog fmt posix)
 
 # Top-level folders of C++ that are not layers: they may include anything.
 set(not_layers bench test tools)
@@ -66,6 +75,7 @@ if(NOT SOURCE_DIR)
 endif()
 
 # The prefixes a layer may include: its top-level folder, its layers' folders, its libraries'.
+# (Sub-layers inside those folders are checked apart: is_private.)
 function(allowed_prefixes layer out)
   string(REGEX REPLACE "/.*" "" top ${layer})
   set(prefixes ${top}/)
@@ -97,7 +107,17 @@ function(is_allowed target prefixes out)
   endforeach()
 endfunction()
 
-# The most specific layer line for a file's folder ("physics/detail" before "physics").
+# A header inside a sub-layer (a sub-folder with a line of its own) that `layer` may not include:
+# only the sub-layer itself and the lines naming it may.
+function(is_private target layer out)
+  layer_of("${target}" owner)
+  set(${out} FALSE PARENT_SCOPE)
+  if(owner MATCHES "/" AND NOT owner STREQUAL layer AND NOT owner IN_LIST uses_${layer})
+    set(${out} TRUE PARENT_SCOPE)
+  endif()
+endfunction()
+
+# The most specific layer line for a file's folder ("physics/bullet" before "physics").
 function(layer_of rel out)
   set(best "")
   foreach(l ${layers})
@@ -142,7 +162,11 @@ function(check_file file layer)
       set(shown "\"${target}\"")
     endif()
     is_allowed("${target}" "${prefixes}" ok)
-    if(NOT ok)
+    is_private("${target}" ${layer} private)
+    if(private)
+      layer_of("${target}" owner)
+      string(APPEND found "  ${rel}:${number}: #include ${shown}: ${owner}/ is private to itself and the lines naming it\n")
+    elseif(NOT ok)
       set(listed ${top} ${uses_${layer}} "the standard library")
       string(REPLACE ";" ", " listed "${listed}")
       string(APPEND found "  ${rel}:${number}: #include ${shown}: not allowed in ${layer}/ (it may use ${listed})\n")

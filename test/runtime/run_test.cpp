@@ -2,6 +2,7 @@
 
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "run_files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,20 +22,9 @@ namespace {
 
 const std::string source = HEMURO_SOURCE_DIR;
 
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("hemuro_run_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string without_first_line(const std::string& text) { return text.substr(text.find('\n') + 1); }
+fs::path scratch(const std::string& name) { return test::scratch("run_test", name); }
+using test::read;
+using test::without_first_line;
 
 runtime::RunResult run(const std::string& scenario, const fs::path& out, std::optional<std::uint64_t> seed = {},
                        double realtime = 0.0) {
@@ -154,4 +144,22 @@ TEST(Run, WarehouseUavFliesItsInspectionsAndTheUgvDelivers) {
   // Two inspections: per flight arm 1 %, takeOff 1.5 %, five pictures 5 %, land 1 %; plus 0.333 %/s airborne.
   const double expected = 100.0 - 2 * (1.0 + 1.5 + 5.0 + 1.0) - 0.333 * s.robots.at("Hermes").airborne_s;
   EXPECT_NEAR(s.robots.at("Hermes").battery_end, expected, 1.5) << "the last status report may be up to 1 s old";
+}
+
+TEST(Run, PacedVirtualTimeFollowsTheWallClockPausesAndStillReplaysExactly) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  const auto fast = runtime::run_scenario(prepared, {});
+  runtime::RunOptions paced;
+  paced.drive.pace = 200.0;  // 52 simulated seconds in about a quarter of a second
+  int steps = 0, pauses = 0;
+  paced.drive.between_steps = [&] { ++steps; };
+  paced.drive.paused = [&] { return ++pauses <= 5; };  // paused for the first five looks
+  const auto slow = runtime::run_scenario(prepared, paced);
+  EXPECT_GT(slow.summary.wall_s, fast.summary.makespan_s / 200.0 * 0.8) << "paced by the wall clock";
+  EXPECT_GT(steps, 10);
+  EXPECT_EQ(slow.missions.size(), fast.missions.size());
+  for (std::size_t i = 0; i < fast.missions.size(); ++i) {
+    EXPECT_EQ(slow.missions[i].finished, fast.missions[i].finished) << "the pace changes when, not what";
+    EXPECT_EQ(slow.missions[i].executor, fast.missions[i].executor);
+  }
 }

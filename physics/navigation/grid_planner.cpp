@@ -1,0 +1,407 @@
+#include "physics/navigation/grid_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace hemuro::physics {
+namespace {
+
+constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
+
+// The eight moves, straight ones first (the order fixes every tie), as padded-index offsets.
+struct Moves {
+  std::array<std::ptrdiff_t, 8> offset;
+  std::array<std::ptrdiff_t, 8> side_a, side_b; // diagonal moves: the two cells cut past (0: none)
+  std::array<std::uint32_t, 8> cost;          // [1/29 cell]
+
+  explicit Moves(int stride) {
+    const int dx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+    const int dy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+    for (int k = 0; k < 8; ++k) {
+      offset[k] = dx[k] + static_cast<std::ptrdiff_t>(dy[k]) * stride;
+      const bool diagonal = dx[k] != 0 && dy[k] != 0;
+      side_a[k] = diagonal ? dx[k] : 0;
+      side_b[k] = diagonal ? static_cast<std::ptrdiff_t>(dy[k]) * stride : 0;
+      cost[k] = diagonal ? kDiagonalCost : kStraightCost;
+    }
+  }
+  // A move onto a free cell; a diagonal one also needs both cells it cuts past free.
+  bool allowed(const std::uint8_t* blocked, std::size_t from, int k) const {
+    const std::size_t to = from + offset[k];
+    if (blocked[to]) return false;
+    return k < 4 || (!blocked[from + side_a[k]] && !blocked[from + side_b[k]]);
+  }
+};
+
+std::string point_text(const Vec2& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
+
+double polyline_length(const std::vector<Vec2>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+} // namespace
+
+std::shared_ptr<const GroundMap> GroundMap::build(std::shared_ptr<const OccupancyGrid> obstacles,
+                                                  std::shared_ptr<const std::vector<float>> distance,
+                                                  double clearance, double snap_distance) {
+  auto map = std::make_shared<GroundMap>();
+  map->blocked = inflate(*obstacles, *distance, clearance);
+  map->obstacles = std::move(obstacles);
+  map->distance = std::move(distance);
+  map->clearance = clearance;
+  map->snap_distance = snap_distance;
+  const OccupancyGrid& blocked = map->blocked;
+  map->stride = blocked.width() + 2;
+  map->padded.assign(static_cast<std::size_t>(map->stride) * (blocked.height() + 2), 1);
+  for (int y = 0; y < blocked.height(); ++y)
+    for (int x = 0; x < blocked.width(); ++x) map->padded[map->padded_index(Cell(x, y))] = blocked.occupied(Cell(x, y)) ? 1 : 0;
+  return map;
+}
+
+void BucketQueue::clear() {
+  for (auto& bucket : ring_) bucket.clear();
+  current_ = 0;
+  size_ = 0;
+}
+
+void BucketQueue::push(std::uint32_t key, std::uint32_t value) {
+  if (size_ == 0) current_ = key;
+  ring_[key % ring_.size()].push_back(value);
+  ++size_;
+}
+
+std::pair<std::uint32_t, std::uint32_t> BucketQueue::pop() {
+  while (ring_[current_ % ring_.size()].empty()) ++current_;
+  auto& bucket = ring_[current_ % ring_.size()];
+  const std::uint32_t value = bucket.back();
+  bucket.pop_back();
+  --size_;
+  return {current_, value};
+}
+
+GridPlanner::GridPlanner(std::shared_ptr<const GroundMap> map)
+  : map_(std::move(map)), blocked_(map_->padded), g_(blocked_.size(), kUnreached), parent_(blocked_.size(), -1),
+    seen_(blocked_.size(), 0), closed_(blocked_.size(), 0) {}
+
+bool GridPlanner::blocked(const Cell& cell) const {
+  const OccupancyGrid& grid = map_->blocked;
+  if (cell.x() < -1 || cell.y() < -1 || cell.x() > grid.width() || cell.y() > grid.height()) return true;
+  return blocked_[map_->padded_index(cell)] != 0;
+}
+
+void GridPlanner::stamp_disc(const Vec2& centre, double radius) {
+  const OccupancyGrid& grid = map_->blocked;
+  if (grid.size() == 0 || radius <= 0.0) return;
+  const Cell low = grid.cell_of(centre - Vec2::Constant(radius));
+  const Cell high = grid.cell_of(centre + Vec2::Constant(radius));
+  for (int y = std::max(low.y(), 0); y <= std::min(high.y(), grid.height() - 1); ++y) {
+    for (int x = std::max(low.x(), 0); x <= std::min(high.x(), grid.width() - 1); ++x) {
+      const Cell cell(x, y);
+      if ((grid.centre(cell) - centre).norm() > radius) continue;
+      const std::size_t i = map_->padded_index(cell);
+      if (blocked_[i] == 0) {
+        blocked_[i] = 1;
+        stamped_.push_back(i);
+      }
+    }
+  }
+}
+
+void GridPlanner::clear_stamps() {
+  for (std::size_t i : stamped_) blocked_[i] = 0;
+  stamped_.clear();
+}
+
+bool GridPlanner::line_of_sight(const Vec2& a, const Vec2& b) const {
+  const OccupancyGrid& grid = map_->blocked;
+  const Vec2 pa = (a - grid.origin()) / grid.resolution();
+  const Vec2 pb = (b - grid.origin()) / grid.resolution();
+  Cell cell(static_cast<int>(std::floor(pa.x())), static_cast<int>(std::floor(pa.y())));
+  const Cell end(static_cast<int>(std::floor(pb.x())), static_cast<int>(std::floor(pb.y())));
+  const Vec2 delta = pb - pa;
+  const int step_x = delta.x() > 0 ? 1 : (delta.x() < 0 ? -1 : 0);
+  const int step_y = delta.y() > 0 ? 1 : (delta.y() < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double t_delta_x = step_x != 0 ? 1.0 / std::abs(delta.x()) : inf;
+  const double t_delta_y = step_y != 0 ? 1.0 / std::abs(delta.y()) : inf;
+  double t_max_x = step_x > 0 ? (cell.x() + 1 - pa.x()) * t_delta_x : (step_x < 0 ? (pa.x() - cell.x()) * t_delta_x : inf);
+  double t_max_y = step_y > 0 ? (cell.y() + 1 - pa.y()) * t_delta_y : (step_y < 0 ? (pa.y() - cell.y()) * t_delta_y : inf);
+  int budget = std::abs(end.x() - cell.x()) + std::abs(end.y() - cell.y()) + 2;
+  while (true) {
+    if (blocked(cell)) return false;
+    if (cell == end || budget-- <= 0) return true;
+    if (std::abs(t_max_x - t_max_y) < 1e-9) {
+      // Through a cell corner: both cells beside it must be free too.
+      if (blocked(Cell(cell.x() + step_x, cell.y())) || blocked(Cell(cell.x(), cell.y() + step_y))) return false;
+      cell += Cell(step_x, step_y);
+      t_max_x += t_delta_x;
+      t_max_y += t_delta_y;
+      --budget;
+    } else if (t_max_x < t_max_y) {
+      cell.x() += step_x;
+      t_max_x += t_delta_x;
+    } else {
+      cell.y() += step_y;
+      t_max_y += t_delta_y;
+    }
+  }
+}
+
+bool GridPlanner::nearest_free(const Cell& cell, double within, Cell& out) const {
+  const OccupancyGrid& grid = map_->blocked;
+  const int reach = static_cast<int>(std::ceil(within / grid.resolution()));
+  double best = std::numeric_limits<double>::infinity();
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const Cell candidate(cell.x() + dx, cell.y() + dy);
+      const double distance = std::hypot(dx, dy) * grid.resolution();
+      if (distance > within || distance >= best || blocked(candidate)) continue;
+      best = distance;
+      out = candidate;
+    }
+  }
+  return std::isfinite(best);
+}
+
+GridEndpoints GridPlanner::endpoints(const Vec2& from, const Vec2& to) const {
+  GridEndpoints ends;
+  const OccupancyGrid& grid = map_->blocked;
+  ends.start = grid.cell_of(from);
+  ends.goal = grid.cell_of(to);
+  if (!grid.contains(ends.start)) {
+    ends.reason = "start " + point_text(from) + " is outside the map";
+    return ends;
+  }
+  if (!grid.contains(ends.goal)) {
+    ends.reason = "goal " + point_text(to) + " is outside the map";
+    return ends;
+  }
+  if (map_->obstacles->occupied(ends.goal)) {
+    ends.reason = "goal " + point_text(to) + " is inside an obstacle";
+    return ends;
+  }
+  if (blocked(ends.goal)) {
+    Cell free;
+    if (!nearest_free(ends.goal, map_->snap_distance, free)) {
+      const bool by_stamp = !grid.occupied(ends.goal);
+      ends.reason = "goal " + point_text(to) +
+                    (by_stamp ? " is taken by another robot"
+                              : fmt::format(" is closer than {:.2f} m to an obstacle", map_->clearance));
+      return ends;
+    }
+    ends.goal = free;
+    ends.goal_moved = true;
+  }
+  if (blocked(ends.start)) {
+    Cell free;
+    if (!nearest_free(ends.start, map_->clearance + map_->snap_distance, free)) {
+      ends.reason = "start " + point_text(from) + " is boxed in by obstacles";
+      return ends;
+    }
+    ends.start = free;
+    ends.start_moved = true;
+  }
+  ends.valid = true;
+  return ends;
+}
+
+void GridPlanner::smooth(std::vector<Vec2>& points) const {
+  if (points.size() <= 2) return;
+  // Greedy shortcuts from the start and from the goal; the shorter result wins. From each
+  // anchor the farthest visible point is found by doubling the step, then bisecting.
+  const auto shortcut = [this](const std::vector<Vec2>& dense, std::vector<Vec2>& out) {
+    out.clear();
+    out.push_back(dense.front());
+    const std::size_t n = dense.size();
+    std::size_t anchor = 0;
+    while (anchor < n - 1) {
+      std::size_t seen = anchor + 1; // always kept: consecutive cells see each other
+      std::size_t step = 1;
+      std::size_t unseen = n;        // first index known not to be visible
+      while (seen + step < n) {
+        if (!line_of_sight(dense[anchor], dense[seen + step])) {
+          unseen = seen + step;
+          break;
+        }
+        seen += step;
+        step *= 2;
+      }
+      if (unseen == n && seen != n - 1) {
+        if (line_of_sight(dense[anchor], dense[n - 1]))
+          seen = n - 1;
+        else
+          unseen = n - 1;
+      }
+      while (unseen - seen > 1) {
+        const std::size_t middle = seen + (unseen - seen) / 2;
+        if (line_of_sight(dense[anchor], dense[middle]))
+          seen = middle;
+        else
+          unseen = middle;
+      }
+      out.push_back(dense[seen]);
+      anchor = seen;
+    }
+  };
+  std::vector<Vec2> forward, backward;
+  shortcut(points, forward);
+  std::reverse(points.begin(), points.end());
+  shortcut(points, backward);
+  std::reverse(backward.begin(), backward.end());
+  points = polyline_length(backward) < polyline_length(forward) - 1e-9 ? std::move(backward) : std::move(forward);
+}
+
+GridPath GridPlanner::plan(const Vec2& from, const Vec2& to) {
+  GridPath path;
+  expanded_ = 0;
+  const GridEndpoints ends = endpoints(from, to);
+  if (!ends.valid) {
+    path.reason = ends.reason;
+    return path;
+  }
+  const OccupancyGrid& grid = map_->blocked;
+  const Vec2 goal_point = ends.goal_moved ? grid.centre(ends.goal) : to;
+
+  if (++generation_ == 0) {
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    generation_ = 1;
+  }
+  const Moves moves(map_->stride);
+  const std::uint8_t* blocked = blocked_.data();
+  const std::size_t start = map_->padded_index(ends.start);
+  const std::size_t goal = map_->padded_index(ends.goal);
+  const int goal_x = ends.goal.x(), goal_y = ends.goal.y();
+  const int stride = map_->stride;
+  const auto heuristic = [&](std::size_t i) { // octile, in step-cost units: consistent
+    const std::uint32_t dx = static_cast<std::uint32_t>(std::abs(static_cast<int>(i % stride) - 1 - goal_x));
+    const std::uint32_t dy = static_cast<std::uint32_t>(std::abs(static_cast<int>(i / stride) - 1 - goal_y));
+    return kStraightCost * std::max(dx, dy) + (kDiagonalCost - kStraightCost) * std::min(dx, dy);
+  };
+  open_.clear();
+  g_[start] = 0;
+  parent_[start] = -1;
+  seen_[start] = generation_;
+  open_.push(heuristic(start), static_cast<std::uint32_t>(start));
+  bool found = false;
+  while (!open_.empty()) {
+    const std::size_t index = open_.pop().second;
+    if (closed_[index] == generation_) continue;
+    closed_[index] = generation_;
+    ++expanded_;
+    if (index == goal) {
+      found = true;
+      break;
+    }
+    const std::uint32_t g_here = g_[index];
+    for (int k = 0; k < 8; ++k) {
+      if (!moves.allowed(blocked, index, k)) continue;
+      const std::size_t i = index + moves.offset[k];
+      if (closed_[i] == generation_) continue;
+      const std::uint32_t g = g_here + moves.cost[k];
+      if (seen_[i] == generation_ && g >= g_[i]) continue;
+      seen_[i] = generation_;
+      g_[i] = g;
+      parent_[i] = static_cast<std::int32_t>(index);
+      open_.push(g + heuristic(i), static_cast<std::uint32_t>(i));
+    }
+  }
+  if (!found) {
+    path.reason = "no path from " + point_text(from) + " to " + point_text(to);
+    return path;
+  }
+  for (std::int32_t i = static_cast<std::int32_t>(goal); i >= 0; i = parent_[i])
+    path.points.push_back(grid.centre(map_->padded_cell(static_cast<std::size_t>(i))));
+  std::reverse(path.points.begin(), path.points.end());
+  if (ends.start_moved)
+    path.points.insert(path.points.begin(), from);
+  else
+    path.points.front() = from;
+  if (path.points.size() == 1)
+    path.points.push_back(goal_point);
+  else
+    path.points.back() = goal_point;
+  smooth(path.points);
+  path.length = polyline_length(path.points);
+  path.found = true;
+  return path;
+}
+
+GoalField::GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal)
+  : map_(std::move(map)), goal_(goal), cost_(map_->padded.size(), kUnreached), done_(map_->padded.size(), 0) {
+  if (map_->blocked.contains(goal_) && !map_->blocked.occupied(goal_)) {
+    const std::size_t i = map_->padded_index(goal_);
+    cost_[i] = 0;
+    open_.push(0, static_cast<std::uint32_t>(i));
+  }
+}
+
+void GoalField::settle_until(std::size_t target) {
+  const Moves moves(map_->stride);
+  const std::uint8_t* blocked = map_->padded.data();
+  while (!done_[target] && !open_.empty()) {
+    const auto [cost_here, index] = open_.pop();
+    if (done_[index]) continue;
+    done_[index] = 1;
+    ++settled_;
+    for (int k = 0; k < 8; ++k) {
+      if (!moves.allowed(blocked, index, k)) continue;
+      const std::size_t i = index + moves.offset[k];
+      const std::uint32_t cost = cost_here + moves.cost[k];
+      if (done_[i] || cost >= cost_[i]) continue;
+      cost_[i] = cost;
+      open_.push(cost, static_cast<std::uint32_t>(i));
+    }
+  }
+  if (open_.empty()) open_.clear();
+}
+
+double GoalField::cost(const Cell& cell) {
+  const OccupancyGrid& grid = map_->blocked;
+  if (!grid.contains(cell) || grid.occupied(cell)) return std::numeric_limits<double>::infinity();
+  const std::size_t i = map_->padded_index(cell);
+  settle_until(i);
+  return done_[i] ? static_cast<double>(cost_[i]) / kStraightCost * grid.resolution()
+                  : std::numeric_limits<double>::infinity();
+}
+
+void GoalField::descend(const Cell& from, std::vector<Vec2>& out) {
+  out.clear();
+  if (!std::isfinite(cost(from))) return;
+  const OccupancyGrid& grid = map_->blocked;
+  const Moves moves(map_->stride);
+  const std::uint8_t* blocked = map_->padded.data();
+  const std::size_t goal = map_->padded_index(goal_);
+  std::size_t at = map_->padded_index(from);
+  out.push_back(grid.centre(from));
+  for (std::size_t guard = 0; at != goal && guard < cost_.size(); ++guard) {
+    const std::uint32_t here = cost_[at];
+    std::uint32_t best = kUnreached;
+    std::size_t best_index = at;
+    for (int k = 0; k < 8; ++k) {
+      if (!moves.allowed(blocked, at, k)) continue;
+      const std::size_t i = at + moves.offset[k];
+      if (!done_[i] || cost_[i] >= here) continue;
+      const std::uint32_t through = cost_[i] + moves.cost[k];
+      if (through < best) {
+        best = through;
+        best_index = i;
+      }
+    }
+    if (best_index == at) {
+      out.clear();
+      return;
+    }
+    at = best_index;
+    out.push_back(grid.centre(map_->padded_cell(at)));
+  }
+}
+
+} // namespace hemuro::physics
