@@ -10,6 +10,7 @@
 #include "physics/static_world.hpp"
 
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,6 +22,7 @@ namespace hemuro::physics {
 class OccupancyGrid;
 struct GroundMap;
 class StaticScene;
+class GoalField;
 
 // A horizontal slice of the world that a ground robot's body sweeps [m].
 struct SlabSpec {
@@ -48,6 +50,11 @@ public:
   std::shared_ptr<const SlabGrids> slab_grids(const SlabSpec& slab) const;
   // The map of a robot whose free cells keep `clearance` [m] off the geometry in `slab`.
   std::shared_ptr<const GroundMap> ground_map(const SlabSpec& slab, double clearance, double snap_distance) const;
+  // The distance field of `goal` (a cell of `map`, one of this world's maps), built by `build` on first
+  // use and kept for every run and thread, the least recently used dropped past max_field_bytes. Two
+  // threads asking for the same field at once build it once.
+  std::shared_ptr<const GoalField> goal_field(const std::shared_ptr<const GroundMap>& map, int x, int y,
+                                              const std::function<std::shared_ptr<const GoalField>()>& build) const;
   // The backend's scene, built by `build` on first use and kept.
   std::shared_ptr<const StaticScene> scene(const std::function<std::shared_ptr<const StaticScene>()>& build) const;
 
@@ -61,6 +68,7 @@ public:
   std::vector<MapSpec> all_map_specs() const;
 
   static constexpr std::size_t max_grid_cells = 64'000'000; // one slab: 1 byte + 4 bytes of distance per cell
+  static constexpr std::size_t max_field_bytes = 512u << 20; // goal fields kept at once
 
 private:
   using SlabKey = std::tuple<long, long, long, long>;              // z_min, z_max, resolution, padding [um]
@@ -72,6 +80,16 @@ private:
   mutable std::map<SlabKey, std::shared_ptr<const SlabGrids>> grids_;
   mutable std::map<MapKey, std::pair<MapSpec, std::shared_ptr<const GroundMap>>> maps_;
   mutable std::shared_ptr<const StaticScene> scene_;
+  struct FieldSlot {
+    std::shared_future<std::shared_ptr<const GoalField>> field;
+    std::uint64_t last_use = 0;
+    std::size_t bytes = 0;
+  };
+  using FieldKey = std::tuple<const GroundMap*, int, int>;
+  mutable std::mutex field_mutex_;
+  mutable std::map<FieldKey, FieldSlot> fields_;
+  mutable std::size_t field_bytes_ = 0;
+  mutable std::uint64_t field_uses_ = 0;
 };
 
 // A world compiled on the spot, with nothing derived yet.

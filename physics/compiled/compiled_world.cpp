@@ -61,6 +61,50 @@ std::shared_ptr<const GroundMap> CompiledWorld::ground_map(const SlabSpec& slab,
   return entry.second;
 }
 
+std::shared_ptr<const GoalField> CompiledWorld::goal_field(
+  const std::shared_ptr<const GroundMap>& map, int x, int y,
+  const std::function<std::shared_ptr<const GoalField>()>& build) const {
+  const FieldKey key{map.get(), x, y};
+  std::promise<std::shared_ptr<const GoalField>> promise;
+  std::shared_future<std::shared_ptr<const GoalField>> mine;
+  {
+    std::lock_guard lock(field_mutex_);
+    auto [it, fresh] = fields_.try_emplace(key);
+    it->second.last_use = ++field_uses_;
+    if (!fresh) {
+      auto field = it->second.field;
+      return field.get();  // waits while another thread builds it
+    }
+    mine = promise.get_future().share();
+    it->second.field = mine;
+  }
+  std::shared_ptr<const GoalField> field;
+  try {
+    field = build();
+  } catch (...) {
+    std::lock_guard lock(field_mutex_);
+    fields_.erase(key);
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+  promise.set_value(field);
+  std::lock_guard lock(field_mutex_);
+  if (auto it = fields_.find(key); it != fields_.end()) {
+    it->second.bytes = field->bytes();
+    field_bytes_ += it->second.bytes;
+  }
+  // Runs that still use a dropped field keep it alive; the next asker builds it again.
+  while (field_bytes_ > max_field_bytes && fields_.size() > 1) {
+    auto oldest = fields_.end();
+    for (auto it = fields_.begin(); it != fields_.end(); ++it)
+      if (it->second.bytes > 0 && (oldest == fields_.end() || it->second.last_use < oldest->second.last_use)) oldest = it;
+    if (oldest == fields_.end()) break;
+    field_bytes_ -= oldest->second.bytes;
+    fields_.erase(oldest);
+  }
+  return field;
+}
+
 std::shared_ptr<const StaticScene> CompiledWorld::scene(
   const std::function<std::shared_ptr<const StaticScene>()>& build) const {
   std::lock_guard lock(mutex_);

@@ -335,44 +335,40 @@ GridPath GridPlanner::plan(const Vec2& from, const Vec2& to) {
 }
 
 GoalField::GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal)
-  : map_(std::move(map)), goal_(goal), cost_(map_->padded.size(), kUnreached), done_(map_->padded.size(), 0) {
-  if (map_->blocked.contains(goal_) && !map_->blocked.occupied(goal_)) {
-    const std::size_t i = map_->padded_index(goal_);
-    cost_[i] = 0;
-    open_.push(0, static_cast<std::uint32_t>(i));
-  }
-}
-
-void GoalField::settle_until(std::size_t target) {
+  : map_(std::move(map)), goal_(goal), cost_(map_->padded.size(), kUnreached) {
+  if (!map_->blocked.contains(goal_) || map_->blocked.occupied(goal_)) return;
   const Moves moves(map_->stride);
   const std::uint8_t* blocked = map_->padded.data();
-  while (!done_[target] && !open_.empty()) {
-    const auto [cost_here, index] = open_.pop();
-    if (done_[index]) continue;
-    done_[index] = 1;
+  std::vector<std::uint8_t> done(cost_.size(), 0);
+  BucketQueue open{kDiagonalCost};
+  const std::size_t start = map_->padded_index(goal_);
+  cost_[start] = 0;
+  open.push(0, static_cast<std::uint32_t>(start));
+  while (!open.empty()) {
+    const auto [cost_here, index] = open.pop();
+    if (done[index]) continue;
+    done[index] = 1;
     ++settled_;
     for (int k = 0; k < 8; ++k) {
       if (!moves.allowed(blocked, index, k)) continue;
       const std::size_t i = index + moves.offset[k];
       const std::uint32_t cost = cost_here + moves.cost[k];
-      if (done_[i] || cost >= cost_[i]) continue;
+      if (done[i] || cost >= cost_[i]) continue;
       cost_[i] = cost;
-      open_.push(cost, static_cast<std::uint32_t>(i));
+      open.push(cost, static_cast<std::uint32_t>(i));
     }
   }
-  if (open_.empty()) open_.clear();
 }
 
-double GoalField::cost(const Cell& cell) {
+double GoalField::cost(const Cell& cell) const {
   const OccupancyGrid& grid = map_->blocked;
   if (!grid.contains(cell) || grid.occupied(cell)) return std::numeric_limits<double>::infinity();
-  const std::size_t i = map_->padded_index(cell);
-  settle_until(i);
-  return done_[i] ? static_cast<double>(cost_[i]) / kStraightCost * grid.resolution()
-                  : std::numeric_limits<double>::infinity();
+  const std::uint32_t c = cost_[map_->padded_index(cell)];
+  return c != kUnreached ? static_cast<double>(c) / kStraightCost * grid.resolution()
+                         : std::numeric_limits<double>::infinity();
 }
 
-void GoalField::descend(const Cell& from, std::vector<Vec2>& out) {
+void GoalField::descend(const Cell& from, std::vector<Vec2>& out) const {
   out.clear();
   if (!std::isfinite(cost(from))) return;
   const OccupancyGrid& grid = map_->blocked;
@@ -388,7 +384,7 @@ void GoalField::descend(const Cell& from, std::vector<Vec2>& out) {
     for (int k = 0; k < 8; ++k) {
       if (!moves.allowed(blocked, at, k)) continue;
       const std::size_t i = at + moves.offset[k];
-      if (!done_[i] || cost_[i] >= here) continue;
+      if (cost_[i] >= here) continue;
       const std::uint32_t through = cost_[i] + moves.cost[k];
       if (through < best) {
         best = through;

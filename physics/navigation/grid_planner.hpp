@@ -114,27 +114,25 @@ private:
   std::size_t expanded_ = 0;
 };
 
-// Dijkstra from one goal cell over a map's free cells, settled lazily as far
-// as the queries need. Not thread-safe; one per goal and map.
+// A goal's distance field over a map: Dijkstra from the goal over every
+// reachable cell, settled once at construction, then read-only (so that every
+// run and thread of a process shares it through the compiled world).
 class GoalField {
 public:
   GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal);
 
   const Cell& goal() const { return goal_; }
   // Path cost [m] (octile metric) from `cell` to the goal; +inf when unreachable.
-  double cost(const Cell& cell);
+  double cost(const Cell& cell) const;
   // The optimal grid path from `cell` to the goal as cell centres (empty when unreachable).
-  void descend(const Cell& cell, std::vector<Vec2>& out);
+  void descend(const Cell& cell, std::vector<Vec2>& out) const;
   std::size_t settled() const { return settled_; }
+  std::size_t bytes() const { return cost_.size() * sizeof(std::uint32_t); }
 
 private:
-  void settle_until(std::size_t index);
-
   std::shared_ptr<const GroundMap> map_;
   Cell goal_;
-  std::vector<std::uint32_t> cost_; // [1/29 cell] by padded index; max until reached
-  std::vector<std::uint8_t> done_;
-  BucketQueue open_{kDiagonalCost};
+  std::vector<std::uint32_t> cost_; // [1/29 cell] by padded index; kUnreached when unreachable
   std::size_t settled_ = 0;
 };
 

@@ -52,21 +52,17 @@ GridPath GroundPlanner::plan(MapId map, const Vec2& from, const Vec2& to) {
   return planner(map).plan(from, to);
 }
 
-GoalField& GroundPlanner::field(MapId map, const Cell& goal) {
-  const auto key = std::make_tuple(map, goal.x(), goal.y());
-  FieldEntry& entry = fields_[key];
-  entry.last_use = ++uses_;
-  if (!entry.field) {
-    entry.field = std::make_unique<GoalField>(maps_.at(map).map, goal);
-    ++stats_.fields_built;
-    while (fields_.size() > std::max<std::size_t>(options_.max_goal_fields, 1)) {
-      auto oldest = fields_.begin();
-      for (auto it = fields_.begin(); it != fields_.end(); ++it)
-        if (it->second.last_use < oldest->second.last_use) oldest = it;
-      fields_.erase(oldest);
-    }
+const GoalField& GroundPlanner::field(MapId map, const Cell& goal) {
+  if (fields_.size() >= 64) fields_.clear();  // what is hot stays in the compiled world's cache
+  auto& held = fields_[std::make_tuple(map, goal.x(), goal.y())];
+  if (!held) {
+    const auto& ground = maps_.at(map).map;
+    held = world_->goal_field(ground, goal.x(), goal.y(), [&] {
+      ++stats_.fields_built;
+      return std::make_shared<const GoalField>(ground, goal);
+    });
   }
-  return *fields_.at(key).field;
+  return *held;
 }
 
 GridPath GroundPlanner::route(MapId map, const Vec2& from, const Vec2& to) {

@@ -18,7 +18,6 @@ struct GroundPlannerOptions {
   double resolution = 0.05;      // [m] cell size
   double floor_clearance = 0.05; // [m] geometry lower than this above the floor is no obstacle
   double planning_margin = 0.05; // [m] kept between the robot's footprint and the geometry, beyond the cell error
-  std::size_t max_goal_fields = 32; // distance fields kept per run (least recently used dropped)
 };
 
 class GroundPlanner final : public GroundNavigation {
@@ -52,20 +51,15 @@ private:
     std::unique_ptr<GridPlanner> planner;
     bool obstacles = false;
   };
-  struct FieldEntry {
-    std::unique_ptr<GoalField> field;
-    std::uint64_t last_use = 0;
-  };
-
-  GoalField& field(MapId map, const Cell& goal);
+  // The goal's field, shared with every run of the process through the compiled world.
+  const GoalField& field(MapId map, const Cell& goal);
 
   std::shared_ptr<const CompiledWorld> world_;
   GroundPlannerOptions options_;
   std::map<std::tuple<long, long, long>, MapId> map_ids_; // (radius, height, floor) in mm
   std::vector<MapEntry> maps_;
-  std::map<std::tuple<MapId, int, int>, FieldEntry> fields_;                // (map, goal cell)
+  std::map<std::tuple<MapId, int, int>, std::shared_ptr<const GoalField>> fields_; // (map, goal cell): held while in use
   std::map<std::tuple<MapId, long, long, long, long>, PathEstimate> estimates_; // (map, from, to) in mm
-  std::uint64_t uses_ = 0;
   Stats stats_;
 };
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <thread>
 
 namespace hemuro::physics {
 namespace {
@@ -173,6 +175,36 @@ TEST(GroundPlanner, EstimateIsThePlannedLengthAndIsCached) {
   const PathEstimate wall = ground.estimate(map, from, Vec2(10.0, 8));
   EXPECT_FALSE(wall.reachable);
   EXPECT_EQ(wall.reason.rfind("unreachable: ", 0), 0u);
+}
+
+TEST(GroundPlanner, GoalFieldsAreSharedByEveryRunOfTheCompiledWorld) {
+  auto compiled = compile_world(room(true, 4.0, 5.0).build());
+  GroundPlanner first(compiled, GroundPlannerOptions{});
+  GroundPlanner second(compiled, GroundPlannerOptions{});
+  const auto map = first.map_for(0.25, 0.3, 0.0);
+  ASSERT_EQ(second.map_for(0.25, 0.3, 0.0), map);
+  const Vec2 to(17, 8);
+  const PathEstimate a = first.estimate(map, Vec2(3, 8), to);
+  const PathEstimate b = second.estimate(map, Vec2(3, 8), to);
+  ASSERT_TRUE(a.reachable);
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(first.stats().fields_built + second.stats().fields_built, 1u);
+
+  // Threads asking for a new goal at once build its field once and read the same costs.
+  std::vector<std::unique_ptr<GroundPlanner>> planners;
+  for (int i = 0; i < 4; ++i) planners.push_back(std::make_unique<GroundPlanner>(compiled, GroundPlannerOptions{}));
+  std::vector<double> lengths(planners.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    threads.emplace_back([&, i] {
+      planners[i]->map_for(0.25, 0.3, 0.0);
+      lengths[i] = planners[i]->estimate(map, Vec2(2, 2), Vec2(18, 2)).length;
+    });
+  for (auto& t : threads) t.join();
+  std::size_t built = 0;
+  for (const auto& p : planners) built += p->stats().fields_built;
+  EXPECT_EQ(built, 1u);
+  for (double length : lengths) EXPECT_EQ(length, lengths.front());
 }
 
 } // namespace
