@@ -10,6 +10,7 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/library_output.cpp
   assets/binary_stl.cpp
   assets/collada_fix.cpp
+  assets/importer_guard.cpp
   assets/builtin_models.cpp
   assets/cache_folder.cpp
   assets/file_guard.cpp

@@ -2,6 +2,7 @@
 
 #include "physics/assets/binary_stl.hpp"
 #include "physics/assets/collada_fix.hpp"
+#include "physics/assets/importer_guard.hpp"
 #include "physics/assets/file_guard.hpp"
 #include "physics/load_error.hpp"
 
@@ -101,7 +102,12 @@ std::shared_ptr<TriangleMesh> import_with_assimp(const fs::path& file, const Ass
     std::string xml = read_text_file(file, limits.max_other_mesh_bytes, "mesh");
     if (const std::size_t fixed = strip_collada_color_whitespace(xml))
       spdlog::debug("{}: {} <color> values with leading whitespace normalised (assimp 5.2 bug)", file.string(), fixed);
+    check_collada_arrays(file.string(), xml);
     scene = importer.ReadFileFromMemory(xml.data(), xml.size(), flags, "dae");
+  } else if (lower_extension(file) == ".ply") {
+    const std::string bytes = read_text_file(file, limits.max_other_mesh_bytes, "mesh");
+    check_ply(file.string(), bytes, limits.max_mesh_triangles);
+    scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, "ply");
   } else {
     scene = importer.ReadFile(file.string(), flags);
   }

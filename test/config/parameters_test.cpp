@@ -62,7 +62,9 @@ private:
 
 TEST(Parameters, DefaultsAreSubstitutedWhereTheScenarioNamesThem) {
   const Scenario s = load_scenario(params);
-  EXPECT_EQ(s.name, "params_$2") << "'$$' is a literal '$'";
+  EXPECT_EQ(s.name, "params_2");
+  ASSERT_EQ(s.references.size(), 2u);
+  EXPECT_EQ(s.references[0].source, "a $5 paper") << "'$$' is a literal '$'";
   ASSERT_EQ(s.robots.size(), 2u) << "robot_count: $fleet keeps the first two";
   EXPECT_EQ(s.robots[1].name, "R2");
   EXPECT_DOUBLE_EQ(s.robots[0].battery, 80.0);
@@ -148,7 +150,7 @@ TEST(Parameters, ASubstitutedValueIsCheckedWhereItIsUsed) {
   EXPECT_DOUBLE_EQ(s.max_time, 12.0);
   const auto e = error_loading(file.path(), {{"b", "-3"}});
   EXPECT_EQ(e.entry(), "run.max_time");
-  EXPECT_EQ(e.message(), "must be > 0 (got -3)");
+  EXPECT_EQ(e.message(), "must be between 0.001 and 1000000 (got -3)");
 }
 
 TEST(Parameters, BadDeclarationsAreNamed) {

@@ -2,10 +2,10 @@
 // the format (by the file's extension: 0 STL, 1 Collada, 2 OBJ, 3 PLY), the rest is the file. A
 // LoadError is the expected outcome.
 //
-// HEMURO_FUZZ_MESH_FORMATS (default "stl,obj") lists the formats fuzzed; inputs of the others are
-// skipped. assimp 5.2.5's Collada and PLY importers hang, leak memory without bound or crash on
-// malformed files (test/fuzz/crashes/), which a bounded CI run would find until the mesh loader
-// guards against them; fuzz them with HEMURO_FUZZ_MESH_FORMATS=stl,dae,obj,ply.
+// HEMURO_FUZZ_MESH_FORMATS (default "stl,dae,obj,ply") lists the formats fuzzed; inputs of the
+// others are skipped. assimp 5.2.5's Collada and PLY importers hang, crash or abort on malformed
+// files; physics/assets/importer_guard checks those formats before assimp sees them, and its
+// findings (corpus/mesh/mesh_*.bin) seed every run.
 
 #include "fuzz_files.hpp"
 #include "physics/load_error.hpp"
@@ -23,7 +23,7 @@ constexpr std::array<const char*, 4> extensions = {"stl", "dae", "obj", "ply"};
 
 std::array<bool, 4> formats_fuzzed() {
   const char* listed = std::getenv("HEMURO_FUZZ_MESH_FORMATS");
-  const std::string list = "," + std::string{listed ? listed : "stl,obj"} + ",";
+  const std::string list = "," + std::string{listed ? listed : "stl,dae,obj,ply"} + ",";
   std::array<bool, 4> on{};
   for (std::size_t i = 0; i < extensions.size(); ++i) on[i] = list.find(std::string{","} + extensions[i] + ",") != list.npos;
   return on;

@@ -7,8 +7,7 @@ hemuro_test(bullet_yield_test SOURCES bullet_yield_test.cpp LIBS hemuro_physics)
 # -- asset loaders (URDF, meshes, SDF worlds) and the project's own robots and worlds --
 hemuro_test(asset_loader_test
   SOURCES uri_resolver_test.cpp mesh_loader_test.cpp urdf_loader_test.cpp world_loader_test.cpp hostile_assets_test.cpp
-          published_worlds_test.cpp
-          published_worlds_test.cpp
+          published_worlds_test.cpp importer_guard_test.cpp
           waypoints_file_test.cpp inspect_test.cpp
   LIBS hemuro_physics)
 hemuro_test(asset_worlds_test SOURCES authored_worlds_test.cpp aws_warehouse_test.cpp LIBS hemuro_physics)

@@ -103,7 +103,7 @@ history::History built_history() {
 runtime::RunResult built_result() {
   runtime::RunResult r;
   auto& s = r.summary;
-  s.scenario = "params_$2";
+  s.scenario = "params_2";
   s.missions_declared = 2;
   s.missions_completed = 2;
   s.makespan_s = 70;
@@ -238,7 +238,7 @@ TEST(BatchReport, AWhiskerPerConfigurationAndAMarkPerPublishedResult) {
     r.prepared = prepared;
     r.seed = i % 2 + 1;
     r.folder = runtime::run_folder(i, 4, "params", r.run.settings, r.seed);
-    r.result.summary.scenario = "params_$2";
+    r.result.summary.scenario = "params_2";
     r.result.summary.makespan_s = makespans[i];
     r.result.summary.missions_declared = 1;
     batch.runs.push_back(r);

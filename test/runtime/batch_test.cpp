@@ -130,7 +130,7 @@ TEST(Batch, TheTableHasARowPerRunAndAColumnPerParameter) {
 
   const auto& first = table.rows[0];
   EXPECT_EQ(first[column(table, "run")], "1");
-  EXPECT_EQ(first[column(table, "scenario")], "params_$1");
+  EXPECT_EQ(first[column(table, "scenario")], "params_1");
   EXPECT_EQ(first[column(table, "fleet")], "1");
   EXPECT_EQ(first[column(table, "pace")], "relaxed") << "unswept parameters show their values";
   EXPECT_EQ(first[column(table, "seed")], "1");
