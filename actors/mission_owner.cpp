@@ -5,6 +5,7 @@
 
 #include <caf/atom.hpp>
 
+#include <functional>
 #include <map>
 
 namespace hemuro::actors {
@@ -107,7 +108,10 @@ public:
              double at) {
         carry_out(book_.on_timer({static_cast<planning::TimerKind>(kind), at, mission, auction, token}, now()));
       },
-      [this](refresh_atom) { register_with_directory(); },
+      [this](refresh_atom) {
+        register_with_directory();
+        retry_lookups();
+      },
     };
   }
 
@@ -208,7 +212,7 @@ private:
     with_robot(
       q.robot,
       [this, q](const proto::RobotPublic& r) { tell(r, proto::QueryMission{q.mission, q.auction, agent(), initiator()}); },
-      [this, q] { carry_out(book_.on_robot_down(q.robot, "not in the directory", now())); });
+      [this, q] { carry_out(book_.on_robot_down(q.robot, "not in the directory", now())); }, robot_lookup_attempts);
   }
 
   void act(const planning::SendAssign& a) {
@@ -240,7 +244,7 @@ private:
   void act(const planning::Watch& w) {
     with_robot(
       w.robot, [this](const proto::RobotPublic& r) { monitor(r); },
-      [this, w] { carry_out(book_.on_robot_down(w.robot, "not in the directory", now())); });
+      [this, w] { carry_out(book_.on_robot_down(w.robot, "not in the directory", now())); }, robot_lookup_attempts);
   }
   void act(const planning::Unwatch& u) {
     if (auto it = robots_.find(u.robot); it != robots_.end()) demonitor(it->second.address());
@@ -273,18 +277,42 @@ private:
     return it == robots_.end() ? proto::RobotPublic{} : caf::actor_cast<proto::RobotPublic>(it->second);
   }
 
-  // Calls `found` with the robot's handle, asking the directory when this owner does not know it.
+  // A lookup of a robot this owner holds no handle of, asked of the directory up to `attempts` times
+  // (one per refresh period): a restarted directory learns the robots again from their status reports,
+  // so a robot it does not list yet, or a directory that is down, is not yet a robot that is down.
+  struct Lookup {
+    std::string robot;
+    std::function<void(const proto::RobotPublic&)> found;
+    std::function<void()> missing;
+    int attempts = 1;
+  };
+
+  // Calls `found` with the robot's handle, asking the directory when this owner does not know it,
+  // and `missing` when `attempts` lookups did not find it.
   template <class Found, class Missing = void (*)()>
-  void with_robot(const std::string& name, Found found, Missing missing = [] {}) {
-    if (auto h = robot_handle(name)) return found(h);
+  void with_robot(const std::string& name, Found found, Missing missing = [] {}, int attempts = 1) {
+    look_up(Lookup{name, std::move(found), std::move(missing), attempts});
+  }
+
+  void look_up(Lookup lookup) {
+    if (auto h = robot_handle(lookup.robot)) return lookup.found(h);
     request(services().directory, after(config_.auction.award_window), proto::FindRobots{})
       .then(
-        [this, name, found, missing](const std::vector<proto::RobotEntry>& robots) {
+        [this, lookup](const std::vector<proto::RobotEntry>& robots) mutable {
           for (const auto& r : robots) robots_[r.name] = caf::actor_cast<caf::actor>(r.robot);
-          if (auto h = robot_handle(name)) found(h);
-          else missing();
+          if (auto h = robot_handle(lookup.robot)) lookup.found(h);
+          else look_up_later(std::move(lookup));
         },
-        [missing](const caf::error&) { missing(); });
+        [this, lookup](const caf::error&) mutable { look_up_later(std::move(lookup)); });
+  }
+
+  void look_up_later(Lookup lookup) {
+    if (--lookup.attempts <= 0) return lookup.missing();
+    pending_lookups_.push_back(std::move(lookup));
+  }
+
+  void retry_lookups() {
+    for (auto& lookup : std::exchange(pending_lookups_, {})) look_up(std::move(lookup));
   }
 
   void on_down(const caf::down_msg& down) {
@@ -302,6 +330,8 @@ private:
   std::map<std::string, caf::actor> robots_;   // the latest handle of each robot, by name
   std::map<std::string, proto::MissionOffer> offers_;
   std::shared_ptr<storage::Journal> journal_;
+  std::vector<Lookup> pending_lookups_;  // retried at the next refresh
+  static constexpr int robot_lookup_attempts = 3;  // before a robot the directory does not list counts as down
 };
 
 } // namespace

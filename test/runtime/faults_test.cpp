@@ -117,6 +117,19 @@ TEST(Faults, AnOwnerKilledWhileItsExecutorsRunAsksThemAndTheirReportsStillCount)
   EXPECT_TRUE(row(r, "M04").reasons.empty());
 }
 
+TEST(Faults, AnOwnerRestartedWhileTheDirectoryRestartsDoesNotTakeItsExecutorsForDown) {
+  // The restarted directory lists no robot until their next status reports: the owner asks again
+  // at its next refreshes instead of re-offering missions that still run (found by a chaos campaign,
+  // where the re-offered mission then ran on two robots at once).
+  for (const char* directory : {"kill directory at 8.5", "kill directory at 9"}) {
+    SCOPED_TRACE(directory);
+    const auto r = run(empty(), {"kill-owner CStation1 at 8", directory});
+    all_complete(r);
+    EXPECT_TRUE(row(r, "M03").reasons.empty()) << "M03 kept running on Robo0";
+    EXPECT_TRUE(row(r, "M04").reasons.empty()) << "M04 kept running on Robo1";
+  }
+}
+
 TEST(Faults, ModuleCrashesAndKillsAreRecoveredByTheAgent) {
   for (const char* f : {"crash Robo0/executor at 8", "kill Robo1/battery at 8", "crash Robo0/bidder at 3",
                         "kill Robo1/reporter at 3"}) {
