@@ -21,6 +21,12 @@ namespace hemuro::actors {
 
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind, std::uint64_t stream = 0);
 
+// hemuro actors alive in this process (constructed, not yet destroyed): zero between runs.
+std::size_t live_actors();
+namespace detail {
+void count_actor(int change);
+}
+
 // The longest timer an actor sets [s]: far beyond any run, far below the clock's overflow.
 inline constexpr double max_timer_seconds = 1e9;
 
@@ -32,6 +38,7 @@ public:
   ActorBase(caf::actor_config& cfg, Environment env, ActorKind kind, std::string agent)
     : super(cfg), env_(std::move(env)), kind_(kind), agent_(std::move(agent)),
       rng_(stream_seed(env_.run->seed, agent_, kind)), link_rng_(stream_seed(env_.run->seed, agent_, kind, 1)) {
+    detail::count_actor(+1);
     // A handler that throws ends the actor with the exception's text as its exit reason.
     this->set_exception_handler([](caf::scheduled_actor*, std::exception_ptr& e) -> caf::error {
       try {
@@ -42,6 +49,17 @@ public:
         return caf::make_error(caf::sec::runtime_error, "unknown exception");
       }
     });
+  }
+
+  ~ActorBase() override { detail::count_actor(-1); }
+
+  // Once the actor has terminated: the handles it holds to other actors are let go, so that actors
+  // holding each other (a station and its spots, an agent and its modules, the directory and what
+  // it lists) are freed when the run ends rather than kept alive by each other.
+  void on_exit() override {
+    release_handles();
+    env_.services = {};
+    super::on_exit();
   }
 
   ActorKind kind() const { return kind_; }
@@ -62,6 +80,12 @@ public:
   }
 
   std::mt19937_64& rng() { return rng_; }
+
+protected:
+  // Drops every handle to another actor this actor keeps beyond its environment.
+  virtual void release_handles() {}
+
+public:
   double uniform(double lo, double hi) { return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng_); }
 
   // Fault injection: crash as a real fault would.

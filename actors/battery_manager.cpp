@@ -246,6 +246,13 @@ private:
     return 0.0;
   }
 
+  void release_handles() override {
+    config_ = {};
+    stations_.clear();
+    spot_ = nullptr;
+    accepted_ = {};
+  }
+
   BatteryConfig config_;
   double level_;
   proto::Position position_;

@@ -57,6 +57,10 @@ private:
     return rp;
   }
 
+  void release_handles() override {
+    config_ = {};
+  }
+
   BidderConfig config_;
 };
 

@@ -129,6 +129,11 @@ private:
   }
 
   planning::SpotSpec spec_;
+  void release_handles() override {
+    station_ = nullptr;
+    holder_ = nullptr;
+  }
+
   proto::SpotObserver station_;
   double tick_;
   planning::SpotReservation reservation_;
@@ -291,6 +296,11 @@ private:
   static constexpr double kRequestMemory = 600.0;  // [s]
 
   StationConfig config_;
+  void release_handles() override {
+    spots_.clear();
+    requests_.clear();
+  }
+
   std::map<std::string, Spot> spots_;
   std::map<std::string, Request> requests_;
   std::map<std::string, std::string> reserved_;  // request -> the spot reserved for it

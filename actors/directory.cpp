@@ -116,6 +116,13 @@ private:
       }
   }
 
+  void release_handles() override {
+    robots_.clear();
+    stations_.clear();
+    owners_.clear();
+    departed_.clear();
+  }
+
   std::map<std::string, Robot> robots_;
   std::map<std::string, proto::StationEntry> stations_;
   std::map<std::string, proto::OwnerEntry> owners_;

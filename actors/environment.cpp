@@ -1,5 +1,7 @@
 #include "actors/environment.hpp"
 
+#include <atomic>
+
 namespace hemuro::actors {
 
 std::string_view to_string(ActorKind kind) {
@@ -21,6 +23,13 @@ std::uint64_t MessageCounters::total() const {
 #include "actors/actor_base.hpp"
 
 namespace hemuro::actors {
+
+namespace {
+std::atomic<std::size_t> live_actor_count{0};
+}
+
+std::size_t live_actors() { return live_actor_count.load(); }
+void detail::count_actor(int change) { live_actor_count.fetch_add(static_cast<std::size_t>(change)); }
 
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKind kind, std::uint64_t stream) {
   // FNV-1a over the name and kind, mixed with the run seed (splitmix64 finaliser).

@@ -242,6 +242,11 @@ private:
     send(config_.host, proto::ExecutionEnded{run.cmd.offer.mission, run.cmd.auction, ok, reason, std::move(detail), took});
   }
 
+  void release_handles() override {
+    config_ = {};
+    run_.reset();
+  }
+
   ExecutorConfig config_;
   std::optional<Run> run_;
   std::uint64_t runs_ = 0;

@@ -60,6 +60,10 @@ private:
     }
   }
 
+  void release_handles() override {
+    root_ = nullptr;
+  }
+
   Supervisor root_;
   std::vector<PlannedFault> faults_;
 };

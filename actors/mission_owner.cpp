@@ -325,6 +325,12 @@ private:
     }
   }
 
+  void release_handles() override {
+    robots_.clear();
+    offers_.clear();
+    pending_lookups_.clear();
+  }
+
   OwnerConfig config_;
   planning::MissionBook book_;
   std::map<std::string, caf::actor> robots_;   // the latest handle of each robot, by name

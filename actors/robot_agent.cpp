@@ -674,6 +674,20 @@ private:
                 "battery " + fmt(n.battery) + " % (" + n.reason + "): going to charge");
   }
 
+  void release_handles() override {
+    config_ = {};
+    bidder_ = nullptr;
+    executor_ = nullptr;
+    battery_ = nullptr;
+    reporter_ = nullptr;
+    reserved_.reset();
+    running_.reset();
+    next_.reset();
+    owners_.clear();
+    unacked_.clear();
+    snap_ = {};
+  }
+
   RobotAgentConfig config_;
   proto::RobotSnapshot snap_;
   proto::BidderModule bidder_;

@@ -44,6 +44,8 @@ public:
 
 private:
   std::shared_ptr<FrontCounters> counters_;
+  void on_exit() override { backend_ = nullptr; }  // the backend may hold a handle to its front
+
   caf::actor backend_;
 };
 

@@ -30,6 +30,11 @@ public:
   }
 
 private:
+  void release_handles() override {
+    config_ = {};
+    snapshot_ = {};
+  }
+
   ReporterConfig config_;
   proto::RobotSnapshot snapshot_;
 };

@@ -146,6 +146,10 @@ private:
   static std::string owner_target(const std::string& agent) { return agent + "/owner"; }
 
   SupervisorSpec spec_;
+  void release_handles() override {
+    children_.clear();
+  }
+
   std::vector<Child> children_;
   std::deque<double> restarts_;
   std::set<caf::actor_addr> stopped_;

@@ -274,6 +274,11 @@ private:
     if (active) keep_stepping();
   }
 
+  void release_handles() override {
+    robots_.clear();
+    index_.clear();
+  }
+
   WorldActorConfig config_;
   double dt_;
   std::map<std::string, std::size_t> index_;

@@ -2,6 +2,7 @@
 // of fault, what recovers it, and the invariant checker's verdict; and broken
 // variants of the actors, which the checker must catch.
 
+#include "actors/actor_base.hpp"
 #include "config/fault_schedule.hpp"
 #include "history/invariants.hpp"
 #include "planning/book_fact.hpp"
@@ -182,6 +183,17 @@ TEST(Faults, LostDelayedDuplicatedAndReorderedMessagesChangeNoOutcome) {
   EXPECT_GT(links.at("duplicated"), 0u);
   EXPECT_GT(links.at("delayed"), 0u);
   EXPECT_GT(links.at("reordered"), 0u);
+}
+
+TEST(Faults, EveryActorOfARunIsFreedWhenItEnds) {
+  // Actors hold handles to each other (a station and its spots, an agent and its modules, the
+  // directory and the robots it lists): they let go of them when they terminate, or a campaign of
+  // runs keeps every run's actors alive (10,000 chaos runs grew to 2.4 GB).
+  const std::size_t before = actors::live_actors();
+  run(empty(), {});
+  run(empty(), {"crash Robo1 at 8", "kill CStation1 at 3", "kill-owner CStation1 at 9", "kill directory at 4"},
+      {0.02, 0.2, 0.02, 0.02});
+  EXPECT_EQ(actors::live_actors(), before);
 }
 
 TEST(Faults, ASchedulerOfFaultsIsDeterministicUnderTheSeed) {
