@@ -19,8 +19,17 @@ std::string violations(const runtime::RunResult& r) {
   return out;
 }
 
+// A sanitizer build runs 5-15 times slower: the wall clock it keeps pace with goes slower too, so
+// that timers still fire when the simulated time says.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr double build_slowdown = 10.0;
+#else
+constexpr double build_slowdown = 1.0;
+#endif
+
 runtime::RunResult realtime(const std::string& scenario, std::vector<std::string> faults, config::LinkFaultSpec link,
                             double factor) {
+  factor /= build_slowdown;
   const auto prepared = runtime::prepare_run(std::string{HEMURO_SOURCE_DIR} + "/scenarios/" + scenario);
   runtime::RunOptions o;
   o.realtime = factor;
