@@ -103,6 +103,15 @@ public:
     this->send(env_.services.recorder, proto::Trace{std::move(event)});
   }
 
+  // An actor's life event (started, restarted, down) for the run's history.
+  void trace_actor(history::Kind kind, const std::string& name, const std::string& reason) {
+    history::Event e;
+    e.kind = kind;
+    e.name = name;
+    e.reason = reason;
+    trace(std::move(e));
+  }
+
   // A message to another agent, `latency` seconds from now, through the run's seeded link
   // faults (drop, delay, duplicate, reorder).
   template <class Handle, class Message>

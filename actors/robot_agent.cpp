@@ -252,14 +252,6 @@ private:
     }
   }
 
-  void trace_actor(history::Kind kind, const std::string& name, const std::string& reason) {
-    history::Event e;
-    e.kind = kind;
-    e.name = name;
-    e.reason = reason;
-    trace(std::move(e));
-  }
-
   // Crash and mute are ours to carry out; kill is our supervisor's (or, for a module, ours).
   void inject(const proto::InjectFault& f) {
     if (f.target == agent()) {

@@ -55,14 +55,6 @@ private:
     ++c.incarnation;
   }
 
-  void trace_actor(history::Kind kind, const std::string& name, const std::string& reason) {
-    history::Event e;
-    e.kind = kind;
-    e.name = name;
-    e.reason = reason;
-    trace(std::move(e));
-  }
-
   void on_exit(caf::exit_msg& msg) {
     for (const auto& c : children_)
       if (c.handle && c.handle.address() == msg.source) return;  // its down message does the work

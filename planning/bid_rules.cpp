@@ -1,19 +1,13 @@
 #include "planning/bid_rules.hpp"
 
+#include "planning/number_text.hpp"
+
 #include "planning/cost.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
 namespace hemuro::planning {
-
-namespace {
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-} // namespace
 
 std::optional<std::string> filter_refusal(const RobotModel& model, const OfferFilter& filter) {
   if (!filter.categories.empty() &&
@@ -27,11 +21,11 @@ std::optional<std::string> filter_refusal(const RobotModel& model, const OfferFi
 BidDecision decide_bid(const Estimate& estimate, double battery, double deadline, const BidParams& params) {
   if (!estimate.feasible) return {false, estimate.reason, 0.0};
   if (battery <= params.low_battery)
-    return {false, "battery " + fmt(battery) + " % is at or below the low threshold " + fmt(params.low_battery) + " %", 0.0};
+    return {false, "battery " + number_text(battery) + " % is at or below the low threshold " + number_text(params.low_battery) + " %", 0.0};
   if (estimate.energy + params.battery_reserve > battery)
-    return {false, "needs " + fmt(estimate.energy) + " % of battery, has " + fmt(battery) + " %", 0.0};
+    return {false, "needs " + number_text(estimate.energy) + " % of battery, has " + number_text(battery) + " %", 0.0};
   if (estimate.duration > deadline)
-    return {false, "needs " + fmt(estimate.duration) + " s, deadline " + fmt(deadline) + " s", 0.0};
+    return {false, "needs " + number_text(estimate.duration) + " s, deadline " + number_text(deadline) + " s", 0.0};
   return {true, {}, price(estimate.energy, estimate.duration, deadline, params.alpha)};
 }
 

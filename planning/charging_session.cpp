@@ -1,17 +1,11 @@
 #include "planning/charging_session.hpp"
 
+#include "planning/number_text.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
 namespace hemuro::planning {
-
-namespace {
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-} // namespace
 
 double charging_eta(const Position& robot, const Position& spot, double speed) {
   return speed > 0 ? distance_2d(robot, spot) * 1.5 / speed : 60.0;
@@ -46,7 +40,7 @@ charge::Actions ChargingSession::on_offer(const SpotOffer& offer) {
   SpotOffer o = offer;
   o.arrival = arrivals_++;
   offers_.push_back(o);
-  out.emplace_back(charge::Note{"I received a bid from " + o.station + " (" + o.spot + ", cost " + fmt(o.cost) + ")"});
+  out.emplace_back(charge::Note{"I received a bid from " + o.station + " (" + o.spot + ", cost " + number_text(o.cost) + ")"});
   return out;
 }
 

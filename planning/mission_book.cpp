@@ -1,5 +1,7 @@
 #include "planning/mission_book.hpp"
 
+#include "planning/number_text.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -7,13 +9,7 @@ namespace hemuro::planning {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.2f") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string seconds(double v) { return fmt(v, "%g") + " s"; }
+std::string seconds(double v) { return number_text(v, "%g") + " s"; }
 
 std::string describe(const MissionOffer& o) {
   std::string goals;
@@ -366,7 +362,7 @@ void MissionBook::award_next(Actions& out, Mission& m, double now) {
   if (m.candidate >= m.candidates.size()) return wait_and_reoffer(out, m, now, "No bidder left for mission " + id);
   const Bid& bid = m.candidates[m.candidate];
   note(out, "Mission " + id + ": " + std::to_string(m.bids.size()) + " bid" + (m.bids.size() == 1 ? "" : "s") +
-              "; awarding " + bid.bidder + " (price " + fmt(bid.price, "%.4f") + ")");
+              "; awarding " + bid.bidder + " (price " + number_text(bid.price, "%.4f") + ")");
   BookFact f = base_fact(BookFact::Kind::awarded, m, now);
   f.robot = bid.bidder;
   f.value = bid.price;
@@ -419,7 +415,7 @@ void MissionBook::start(Actions& out, Mission& m, const std::string& robot, doub
   f.value = estimate;
   fact(out, std::move(f));
   note(out, "Mission " + m.spec.offer.mission + (emergency ? " runs as an emergency on " : " starts on ") + robot +
-              (estimate > 0 ? " (estimated " + fmt(estimate, "%.1f") + " s)" : ""));
+              (estimate > 0 ? " (estimated " + number_text(estimate, "%.1f") + " s)" : ""));
   out.emplace_back(Timer{TimerKind::watchdog, now + m.spec.offer.deadline + settings_.watchdog_grace,
                          m.spec.offer.mission, m.auction, 0});
 }
@@ -457,7 +453,7 @@ void MissionBook::complete(Actions& out, Mission& m, std::uint32_t auction, cons
   f.value = execution_time;
   fact(out, std::move(f));
   out.emplace_back(SendAck{m.spec.offer.mission, auction, robot});
-  note(out, "Mission " + m.spec.offer.mission + " completed by " + robot + " in " + fmt(execution_time, "%.1f") + " s");
+  note(out, "Mission " + m.spec.offer.mission + " completed by " + robot + " in " + number_text(execution_time, "%.1f") + " s");
 }
 
 Actions MissionBook::on_done(const std::string& mission, std::uint32_t auction, const std::string& robot,
