@@ -28,6 +28,7 @@ include(HemuroSanitizers)
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
+#   ros       : the ros backend (robots behind a middleware; ROS 1 in ros/ros1, optional) and hemuro's ROS face
 
 # The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
 option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
@@ -71,11 +72,12 @@ add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
 add_subdirectory(report)
+add_subdirectory(ros)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
   hemuro_planning hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
-  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
+  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_ros)
 add_library(hemuro::hemuro ALIAS hemuro)
 
 add_subdirectory(cli)

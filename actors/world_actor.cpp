@@ -52,6 +52,7 @@ public:
   behavior_type make_behavior() override {
     set_down_handler([this](const caf::down_msg& d) { on_subscriber_down(d); });
     for (std::size_t i = 0; i < robots_.size(); ++i) sample(i);
+    if (config_.world->live()) keep_stepping();
     return {
       [this](const proto::Attach& a) -> proto::AttachAck {
         auto i = find(a.robot_name);
@@ -255,7 +256,10 @@ private:
       r.last_odometer = s.odometer;
       r.was_airborne = s.airborne;
       bool drained = false;
-      if (r.battery) drained = r.battery->follow({r.driving_distance, r.driving_time, s.airborne_time}) > 0;
+      if (r.battery) {
+        if (const auto measured = config_.world->measured_battery(i)) drained = follow_reading(*r.battery, *measured);
+        else drained = r.battery->follow({r.driving_distance, r.driving_time, s.airborne_time}) > 0;
+      }
       if (drained && r.battery->level() <= 0.0 && r.pending) {
         // An empty battery stops the robot where it is (a UAV falls to the floor below).
         config_.world->command(i, physics::MotionCommand{s.airborne ? physics::MotionKind::land : physics::MotionKind::hold});
@@ -271,7 +275,14 @@ private:
       const bool came_to_rest = !pending && moved && s.velocity.squaredNorm() == 0.0;
       if (now() - r.last_update >= config_.status_period - 1e-9 || came_to_rest) push_update(i);
     }
-    if (active) keep_stepping();
+    if (active || config_.world->live()) keep_stepping();
+  }
+
+  // A real robot's battery reading replaces the modelled level; true when the level changed.
+  static bool follow_reading(planning::BatteryPack& pack, double measured) {
+    const double change = measured - pack.level();
+    if (change > 0) return pack.charge(change) > 0;
+    return change < 0 && pack.drain(-change) > 0;
   }
 
   void release_handles() override {

@@ -8,7 +8,9 @@
 //   owns:     the physics::World (mutable run state over a shared static world) and every robot's
 //             battery (planning::BatteryPack): the physical truth a restarted agent reads back. Steps
 //             the world at the control rate in simulated time while any motion is active or any robot
-//             is airborne, and not at all otherwise. A robot whose agent goes down stops where it is.
+//             is airborne, and not at all otherwise; a live world (real robots: World::live) all the
+//             time, its robots' battery readings (World::measured_battery) replacing the modelled
+//             levels. A robot whose agent goes down stops where it is.
 //   supervised by: the runtime (a service)
 
 #include "actors/actor_base.hpp"

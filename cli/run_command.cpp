@@ -5,6 +5,7 @@
 #include "cli/terminal.hpp"
 #include "config/scenario_faults.hpp"
 #include "report/run_report.hpp"
+#include "ros/ros_run.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 
@@ -104,6 +105,7 @@ int run_command(const RunArgs& args) {
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
   options.faults = faults;
   options.expires_after = args.expires_after;
+  ros_bridge::use_ros_backend(run, options);
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
   report::write_run_report(out, {run.scenario, result, result.history, *run.world});

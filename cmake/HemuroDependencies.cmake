@@ -32,3 +32,23 @@ if(HEMURO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
+
+# ROS 1 (optional): the ros backend and hemuro's ROS interface (ros/ros1). On where the packages are
+# found; -DHEMURO_WITH_ROS=OFF leaves it out. The messages are headers only.
+option(HEMURO_WITH_ROS "Build the ros backend where ROS 1 is installed" ON)
+set(HEMURO_ROS1 OFF)
+if(HEMURO_WITH_ROS)
+  pkg_check_modules(ROS1 QUIET IMPORTED_TARGET roscpp actionlib)
+  find_path(ROS1_MOVE_BASE_MSGS move_base_msgs/MoveBaseAction.h)
+  find_path(ROS1_NAV_MSGS nav_msgs/Odometry.h)
+  find_path(ROS1_SENSOR_MSGS sensor_msgs/BatteryState.h)
+  find_path(ROS1_STD_MSGS std_msgs/String.h)
+  find_program(ROSCORE_PROGRAM roscore)
+  if(ROS1_FOUND AND ROS1_MOVE_BASE_MSGS AND ROS1_NAV_MSGS AND ROS1_SENSOR_MSGS AND ROS1_STD_MSGS)
+    set(HEMURO_ROS1 ON)
+    message(STATUS "ROS 1 found (roscpp ${ROS1_roscpp_VERSION}): the ros backend is on")
+  else()
+    message(STATUS "ROS 1 not found (libroscpp-dev, libactionlib-dev, libmove-base-msgs-dev, libnav-msgs-dev, "
+                   "libsensor-msgs-dev, libstd-msgs-dev): the ros backend is off")
+  endif()
+endif()

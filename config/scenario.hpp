@@ -32,7 +32,7 @@ struct WorldSpec {
   std::string file;                       // sdf: the world file, resolved against the scenario file
   std::vector<std::string> model_paths;   // sdf: where model:// URIs are looked up
   std::string waypoints;                  // sdf: named positions file ("" = beside the world file)
-  std::string backend;                    // "kinematic" | "bullet" ("" = kinematic for empty, bullet for sdf)
+  std::string backend;                    // "kinematic" | "bullet" | "ros" ("" = kinematic for empty, bullet for sdf)
 };
 
 struct RobotSpec {

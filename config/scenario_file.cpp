@@ -100,8 +100,9 @@ void read_world(const Entry& e, Scenario& s) {
     e.at("file").fail("an empty world has no file (use kind: sdf)");
   }
   s.world.backend = e.get("backend", "");
-  if (!s.world.backend.empty() && s.world.backend != "kinematic" && s.world.backend != "bullet")
-    e.at("backend").fail("unknown backend '" + s.world.backend + "' (known: kinematic, bullet)");
+  if (!s.world.backend.empty() && s.world.backend != "kinematic" && s.world.backend != "bullet" &&
+      s.world.backend != "ros")
+    e.at("backend").fail("unknown backend '" + s.world.backend + "' (known: kinematic, bullet, ros)");
   if (s.world.kind == "empty" && s.world.backend == "bullet")
     e.at("backend").fail("the bullet backend needs a world with geometry (kind: sdf)");
 }

@@ -97,6 +97,11 @@ public:
 
   // Scene queries against static geometry.
   virtual RayHit ray_test(const Vec3& from, const Vec3& to) const = 0;
+
+  // Worlds of real robots (the ros backend): they change between commands, so they are stepped
+  // all the time, and a robot may report its battery [%], which then replaces the modelled one.
+  virtual bool live() const { return false; }
+  virtual std::optional<double> measured_battery(RobotIndex) const { return std::nullopt; }
 };
 
 class CompiledWorld;

@@ -3,6 +3,7 @@
 #include "physics/world.hpp"
 
 #include <map>
+#include <stdexcept>
 
 namespace hemuro::runtime {
 
@@ -91,15 +92,21 @@ std::vector<actors::RobotBattery> robot_batteries(const PreparedRun& run) {
 }
 
 std::shared_ptr<physics::World> make_physics_world(const PreparedRun& run) {
+  if (run.backend == "ros")
+    throw std::invalid_argument(run.scenario.file + ": the ros backend's world is made by ros/ros_run.hpp (hemuro run)");
   std::shared_ptr<physics::World> world =
     run.backend == "bullet" ? physics::make_bullet_world(run.compiled) : physics::make_kinematic_world(run.compiled);
+  add_robots(run, *world);
+  return world;
+}
+
+void add_robots(const PreparedRun& run, physics::World& world) {
   for (const auto& r : run.scenario.robots) {
     physics::Pose start;
     start.position = {r.start.value.x, r.start.value.y, r.start.value.z};
     start.yaw = r.yaw;
-    world->add_robot(r.name, run.bodies.at(r.model), start);
+    world.add_robot(r.name, run.bodies.at(r.model), start);
   }
-  return world;
 }
 
 } // namespace hemuro::runtime

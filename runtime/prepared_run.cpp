@@ -102,7 +102,7 @@ PreparedRun prepare_run(config::Scenario scenario, AssetCache& assets) {
     run.backend = w.backend.empty() ? "bullet" : w.backend;
   } else {
     run.compiled = physics::compile_world(physics::make_empty_world({}));
-    run.backend = "kinematic";
+    run.backend = w.backend == "ros" ? "ros" : "kinematic";
   }
   run.world = run.compiled->world_ptr();
   config::resolve_positions(scenario, positions_of(*run.world));

@@ -20,7 +20,7 @@ struct PreparedRun {
   std::shared_ptr<const physics::StaticWorld> world;                        // = compiled->world_ptr()
   std::shared_ptr<const physics::CompiledWorld> compiled;                   // the world with its grids and scene, shared by the runs
   bool world_from_cache = false;                                            // read from a compiled world (world_cache.hpp)
-  std::string backend;                                                      // "kinematic" or "bullet"
+  std::string backend;                                                      // "kinematic", "bullet" or "ros"
   std::map<std::string, std::shared_ptr<const planning::RobotModel>> models; // by model name
   std::map<std::string, physics::BodySpec> bodies;                          // by model name
 };

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 namespace hemuro::runtime {
 
@@ -54,6 +55,9 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   const std::uint64_t seed = options.seed.value_or(run.scenario.seed);
   const bool virtual_time = options.realtime <= 0;
   const config::FaultSchedule faults = faults_of(run, options);
+  if (run.backend == "ros" && virtual_time)
+    throw std::invalid_argument(run.scenario.file + ": the ros backend drives real robots: it runs in real time "
+                                "only (hemuro run --realtime)");
 
   RunActorsOptions spawn;
   spawn.sinks.terminal = options.terminal;
@@ -68,7 +72,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   } else {
     context->journals = storage::memory_journals();
   }
-  std::shared_ptr<physics::World> world = make_physics_world(run);
+  std::shared_ptr<physics::World> world = options.make_world ? options.make_world(run) : make_physics_world(run);
   context->seed = seed;
   context->time_scale = virtual_time ? 1.0 : options.realtime;
   context->link_faults = {faults.link.drop, faults.link.delay, faults.link.duplicate, faults.link.reorder};

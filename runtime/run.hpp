@@ -32,6 +32,9 @@
 namespace spdlog {
 class logger;
 }
+namespace hemuro::physics {
+class World;
+}
 
 namespace hemuro::runtime {
 
@@ -47,6 +50,9 @@ struct RunOptions {
   bool trace_samples = true;                    // robot positions and batteries in the history
   double expires_after = 0.0;                   // [s] > 0: absolute deadline for missions the scenario leaves without
   actors::Sabotage sabotage;                    // tests only: deliberate bugs
+  // Builds the run's physics world, its robots added (the ros backend's: ros/ros_run.hpp); null: the
+  // scenario's kinematic or Bullet world.
+  std::function<std::shared_ptr<physics::World>(const PreparedRun&)> make_world;
 };
 
 struct RunResult {

@@ -33,6 +33,7 @@ set(library_yaml     yaml-cpp/)
 set(library_json     nlohmann/)
 set(library_cli11    CLI/)
 set(library_posix    unistd.h fcntl.h poll.h signal.h sys/ netinet/ arpa/)
+set(library_ros1     ros/ actionlib/ actionlib_msgs/ move_base_msgs/ nav_msgs/ sensor_msgs/ std_msgs/ geometry_msgs/)
 
 # -- Layers, lowest first: what each may use besides its own folder and the standard library --
 macro(layer name)
@@ -54,7 +55,9 @@ layer(protocols planning history caf)
 layer(actors    planning history storage physics protocols caf spdlog fmt)
 layer(runtime   planning input history storage physics config protocols actors caf spdlog fmt json)
 layer(report    planning history config physics runtime eigen)
-layer(cli       planning input history physics config runtime report cli11 spdlog fmt posix)
+layer(ros       planning history config physics runtime json spdlog fmt)
+layer(ros/ros1  ros1)
+layer(cli       planning input history physics config runtime report ros cli11 spdlog fmt posix)
 
 # Top-level folders of C++ that are not layers: they may include anything.
 set(not_layers bench test tools)

@@ -1,0 +1,78 @@
+// The ros backend against a real roscore on loopback and fake ROS robots (fake_move_base): the empty
+// scenario's four missions, one robot's first goal aborted by its action server and re-auctioned.
+
+#include "ros/ros_run.hpp"
+#include "ros_test_support.hpp"
+#include "runtime/prepared_run.hpp"
+#include "runtime/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace hemuro {
+namespace {
+
+constexpr double time_scale = 10.0;  // simulated seconds per wall second
+
+std::string scaled(double v) { return std::to_string(v); }
+
+TEST(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
+  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
+  test::RosGraph graph;
+  const auto middleware = graph.connect();
+  // The scenario's starts; Robo0 reports 90 % although the scenario says 100: the reading wins.
+  graph.start({"Robo0", 4, 7, {"--speed", "1", "--time-scale", scaled(time_scale), "--battery", "90", "--drain", "0.1"}});
+  graph.start({"Robo1", -2, 7, {"--speed", "1", "--time-scale", scaled(time_scale), "--abort-goals", "1"}});
+  ASSERT_TRUE(graph.wait_for_robots(middleware, {"Robo0", "Robo1"})) << "the fake robots did not come up";
+
+  runtime::PreparedRun run = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty_ros.yaml");
+  ASSERT_EQ(run.backend, "ros");
+  run.scenario.max_time = 400;  // 40 s of wall time at most
+  runtime::RunOptions options;
+  options.realtime = time_scale;
+  options.journal_sync = false;
+  ros_bridge::use_ros_backend(run, options, {/*server_timeout*/ 60.0});
+  const runtime::RunResult result = runtime::run_scenario(run, options);
+  EXPECT_TRUE(graph.all_running());
+
+  EXPECT_EQ(result.summary.end_reason, "all_missions_done");
+  EXPECT_EQ(result.summary.missions_completed, 4u);
+  EXPECT_TRUE(result.summary.verdict.ok());
+  const auto aborted = std::find_if(result.history.begin(), result.history.end(), [](const history::Event& e) {
+    return e.kind == history::Kind::mission_reallocated && e.robot == "Robo1" &&
+           e.detail.find("aborted by /Robo1/move_base") != std::string::npos;
+  });
+  ASSERT_NE(aborted, result.history.end()) << "no mission was re-auctioned after Robo1's server aborted";
+  const auto row = std::find_if(result.missions.begin(), result.missions.end(),
+                                [&](const history::MissionRow& r) { return r.id == aborted->mission; });
+  ASSERT_NE(row, result.missions.end());
+  EXPECT_EQ(row->status, "Complete");
+  EXPECT_GE(row->auctions, 2u);
+
+  // Robo0's battery is its reading (90 %, draining as it drives), never the scenario's 100 %.
+  double robo0_max = 0, robo0_min = 100;
+  for (const auto& e : result.history)
+    if (e.kind == history::Kind::robot_sample && e.robot == "Robo0" && e.time > 10.0) {
+      robo0_max = std::max(robo0_max, e.battery);
+      robo0_min = std::min(robo0_min, e.battery);
+    }
+  EXPECT_LE(robo0_max, 90.0 + 1e-6);
+  EXPECT_LT(robo0_min, 90.0);
+}
+
+TEST(RosBackend, ARobotWithoutActionServerFailsItsGoalClearly) {
+  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
+  test::RosGraph graph;
+  auto middleware = graph.connect();
+  auto session = middleware->robots();
+  auto link = session->robot("Nobody");
+  EXPECT_EQ(link->action_name(), "/Nobody/move_base");
+  for (int i = 0; i < 20; ++i) session->spin();
+  EXPECT_FALSE(link->server_connected());
+  EXPECT_FALSE(link->pose().has_value());
+  EXPECT_FALSE(link->battery().has_value());
+}
+
+} // namespace
+} // namespace hemuro
