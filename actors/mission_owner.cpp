@@ -1,5 +1,6 @@
 #include "actors/mission_owner.hpp"
 
+#include "history/mission_goals.hpp"
 #include "protocols/task_module.hpp"
 #include "storage/journal.hpp"
 
@@ -35,6 +36,7 @@ history::Event history_of(const BookFact& f, const std::string& owner) {
       e.kind = history::Kind::mission_submitted;
       e.name = f.spec.offer.task;
       e.value = f.spec.offer.deadline;
+      e.detail = history::goals_detail(f.spec.offer.goals);
       break;
     case K::offered: e.kind = history::Kind::mission_offered; break;
     case K::awarded: e.kind = history::Kind::mission_awarded; break;

@@ -13,8 +13,10 @@ bool is_end(history::Kind k) {
 
 class RecorderActor : public ActorBase<proto::Recorder> {
 public:
-  RecorderActor(caf::actor_config& cfg, Environment env, std::shared_ptr<RunProgress> progress)
-    : ActorBase(cfg, std::move(env), ActorKind::recorder, "Recorder"), progress_(std::move(progress)) {}
+  RecorderActor(caf::actor_config& cfg, Environment env, std::shared_ptr<RunProgress> progress,
+                std::shared_ptr<history::LiveFeed> feed)
+    : ActorBase(cfg, std::move(env), ActorKind::recorder, "Recorder"), progress_(std::move(progress)),
+      feed_(std::move(feed)) {}
 
   behavior_type make_behavior() override {
     return {
@@ -26,6 +28,7 @@ public:
           progress_->ended.store(ended_.size(), std::memory_order_release);
         progress_->sim_time.store(e.time, std::memory_order_relaxed);
         if (e.kind == history::Kind::actor_down && e.name == "scenario") progress_->gave_up.store(true);
+        if (feed_) feed_->publish(history_.size(), e);
         history_.push_back(std::move(t.event));
       },
       [this](const proto::GetHistory&) { return history_; },
@@ -34,6 +37,7 @@ public:
 
 private:
   std::shared_ptr<RunProgress> progress_;
+  std::shared_ptr<history::LiveFeed> feed_;
   history::History history_;
   std::set<std::string> booked_;
   std::set<std::string> ended_;
@@ -41,8 +45,9 @@ private:
 
 } // namespace
 
-proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress) {
-  return spawn_counted<RecorderActor>(sys, std::move(env), std::move(progress));
+proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress,
+                               std::shared_ptr<history::LiveFeed> feed) {
+  return spawn_counted<RecorderActor>(sys, std::move(env), std::move(progress), std::move(feed));
 }
 
 } // namespace hemuro::actors

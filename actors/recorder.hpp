@@ -3,10 +3,13 @@
 //   receives: Trace from every actor; GetHistory
 //   replies:  the history so far, in the order it arrived
 //   owns:     the history; publishes the run's progress (missions booked and ended) to the driver,
-//             the one place where the actors' world meets the thread that drives the run
+//             the one place where the actors' world meets the thread that drives the run; and, when
+//             given a live feed, every event with its index to whoever watches the run (the dashboard),
+//             without ever waiting for them (history/live_feed.hpp: bounded, drops counted)
 //   supervised by: the runtime; outside the fault model (instrumentation, like a test harness's log)
 
 #include "actors/actor_base.hpp"
+#include "history/live_feed.hpp"
 
 #include <atomic>
 #include <memory>
@@ -21,6 +24,7 @@ struct RunProgress {
   std::atomic<bool> gave_up{false};    // the scenario supervisor gave up: the run cannot go on
 };
 
-proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress);
+proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress,
+                               std::shared_ptr<history::LiveFeed> feed = nullptr);
 
 } // namespace hemuro::actors

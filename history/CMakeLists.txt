@@ -6,5 +6,7 @@ hemuro_layer(hemuro_history
     figures.cpp
     invariants.cpp
     jsonl.cpp
+    live_feed.cpp
+    mission_goals.cpp
     missions.cpp
   DEPENDS nlohmann_json::nlohmann_json)

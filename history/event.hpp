@@ -23,7 +23,8 @@ enum class Kind : std::uint8_t {
   run_started,         // name = scenario, value = seed
   run_ended,           // reason = all_missions_done | max_time | stalled | ...
   // -- a mission, as its owner books it --
-  mission_submitted,   // mission, owner, name = task, value = relative deadline [s]
+  mission_submitted,   // mission, owner, name = task, value = relative deadline [s],
+                       // detail = the goals (history/mission_goals.hpp)
   mission_offered,     // mission, owner, auction, value = number of robots called
   mission_awarded,     // mission, owner, auction, robot, value = price
   mission_started,     // mission, owner, auction, robot, value = the robot's estimate [s]
