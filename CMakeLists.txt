@@ -26,6 +26,7 @@ include(HemuroWarnings)
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
+#   web       : the live dashboard and replays (cpp-httplib)
 option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
 if(HEMURO_PHYSICS_ONLY)
   add_subdirectory(physics)
@@ -48,11 +49,12 @@ add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
 add_subdirectory(report)
+add_subdirectory(web)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
   hemuro_planning hemuro_history hemuro_storage hemuro_physics hemuro_config
-  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
+  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web)
 add_library(hemuro::hemuro ALIAS hemuro)
 
 add_subdirectory(cli)

@@ -20,6 +20,13 @@ struct FaultArgs {
   double reorder = 0.0;
 };
 
+// The dashboard (web/): where it listens, its token, how long it stays after the run.
+struct WebArgs {
+  std::string listen;         // "[HOST:]PORT"; "" = no dashboard
+  std::string token;          // "" = a fresh one where the host is not loopback, none otherwise
+  double linger = -1.0;       // [s] serving after the run has ended; < 0 = until interrupted (Ctrl-C)
+};
+
 // --set name=value, repeated.
 using Settings = std::vector<std::string>;
 
@@ -32,6 +39,8 @@ struct RunArgs {
   bool quiet = false;
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
+  double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
+  WebArgs web;
 };
 
 struct BatchArgs {
@@ -59,6 +68,9 @@ struct ChaosArgs {
 
 // 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).
 int chaos_command(const ChaosArgs& args);
+
+// Replays a finished run (its history.jsonl and scene.json) in the dashboard, until interrupted.
+int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
 int check_scenario_command(const std::string& scenario, const Settings& settings);
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);

@@ -43,6 +43,24 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--expires-after", run.expires_after,
                       "Absolute deadline [s], from its offer, of every mission the scenario leaves without one")
     ->check(CLI::Range(1.0, 1e9));
+  run_cmd->add_option("--pace", run.pace, "Virtual time at a watchable pace: F simulated seconds per wall second")
+    ->check(CLI::Range(0.001, 1e6));
+  auto add_web = [](CLI::App* cmd, WebArgs& web) {
+    cmd->add_option("--web", web.listen,
+                    "Serve the dashboard on [HOST:]PORT (host 127.0.0.1 when not given; port 0: any free port); "
+                    "a host not loopback needs a token, printed at start");
+    cmd->add_option("--web-token", web.token, "The dashboard's token (default: a fresh one where the host is not loopback)");
+    cmd->add_option("--web-linger", web.linger,
+                    "Seconds the dashboard stays after the run (default: until Ctrl-C)");
+  };
+  add_web(run_cmd, run.web);
+
+  std::string serve_dir;
+  WebArgs serve_web;
+  serve_web.listen = "8080";
+  auto* serve_cmd = app.add_subcommand("serve", "Replay a finished run in the dashboard (from its history.jsonl and scene.json)");
+  serve_cmd->add_option("OUT_DIR", serve_dir, "The run's output folder")->required();
+  add_web(serve_cmd, serve_web);
 
   ChaosArgs chaos;
   auto* chaos_cmd = app.add_subcommand("chaos", "Run a scenario under many random fault schedules and check every run");
@@ -105,6 +123,7 @@ int main(int argc, char** argv) {
       }
       return run_command(run);
     }
+    if (*serve_cmd) return serve_command(serve_dir, serve_web);
     if (*chaos_cmd) return chaos_command(chaos);
     if (*batch_cmd) return batch_command(batch);
     if (*check_cmd) return check_scenario_command(check_file, check_settings);

@@ -1,16 +1,20 @@
 #include "cli/commands.hpp"
 
+#include "cli/dashboard_session.hpp"
 #include "cli/settings.hpp"
 #include "cli/terminal.hpp"
 #include "config/scenario_faults.hpp"
+#include "history/jsonl.hpp"
 #include "report/run_report.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "web/scene.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace hemuro::cli {
 
@@ -50,7 +54,7 @@ void print_summary(const runtime::RunResult& result, const config::Scenario& sce
       std::printf("  %-12s %10zu %12.1f\n", name.c_str(), r.missions_completed, r.distance_m);
   }
   if (!out.empty())
-    std::printf("Outputs in %s: events.log, missions.csv, summary.json, history.jsonl, report.html\n",
+    std::printf("Outputs in %s: events.log, missions.csv, summary.json, history.jsonl, report.html, scene.json\n",
                 out.string().c_str());
 }
 
@@ -83,13 +87,30 @@ int run_command(const RunArgs& args) {
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
   options.faults = faults;
   options.expires_after = args.expires_after;
+  options.drive.pace = args.pace;
+  web::Scene scene = web::scene_of(run.scenario, *run.world);
+  std::optional<DashboardSession> dashboard;
+  if (!args.web.listen.empty()) dashboard.emplace(args.web, scene, options);
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
   report::write_run_report(out, {run.scenario, result, result.history, *run.world});
+  web::write_scene(out / "scene.json", scene);
   print_summary(result, run.scenario, out, !args.quiet);
+  if (dashboard) dashboard->linger(args.web.linger);
   const auto& s = result.summary;
   if (s.missions_lost + s.missions_unfinished > 0) return 2;
   return s.verdict.ok() ? 0 : 3;
+}
+
+int serve_command(const std::string& out_dir, const WebArgs& web) {
+  const std::filesystem::path dir(out_dir);
+  if (!std::filesystem::is_directory(dir)) throw std::invalid_argument(out_dir + ": not a folder of a run's outputs");
+  web::Scene scene = web::read_scene(dir / "scene.json");
+  const history::History history = history::read_jsonl(dir / "history.jsonl");
+  DashboardSession dashboard(web, std::move(scene), history);
+  std::printf("Replaying %s: %zu events\n", out_dir.c_str(), history.size());
+  dashboard.linger(web.linger);
+  return 0;
 }
 
 } // namespace hemuro::cli

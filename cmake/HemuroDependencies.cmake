@@ -28,6 +28,8 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The dashboard's web server (web/): Debian builds cpp-httplib as a shared library.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 if(HEMURO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -6,7 +6,8 @@
 //             rect.step[data-kind], rect.charging, g.redirection[data-reason]
 //   battery:  polyline.battery-series[data-robot], line.threshold
 //   figures:  g.panel[data-panel] with rect.bar[data-category][data-series][data-value]
-//   map:      polyline.path[data-robot], g.position[data-name], path.geometry
+//   map:      polyline.path[data-robot], g.position[data-name], path.geometry,
+//             g.frame[data-x0][data-y1][data-ppm] (world metres to pixels)
 
 #include "config/scenario.hpp"
 #include "physics/static_world.hpp"

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hemuro::report {
 
@@ -130,6 +131,13 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
 
   Svg svg(w, h + 24, "map");
   svg.rect(0, 0, w, h, {{"fill", "#fbfbf8"}, {"stroke", "#999"}});
+  // The projection, for scripts that draw on the map (the dashboard): px = (x - x0) * ppm, py = (y1 - y) * ppm.
+  auto exact = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return std::string(text);
+  };
+  svg.element("g", {{"class", "frame"}, {"data-x0", exact(b.x0)}, {"data-y1", exact(b.y1)}, {"data-ppm", exact(ppm)}});
   const double floor_z = world.extent.isEmpty() ? 0.0 : std::max(0.0, world.extent.min().z());
   std::string d;
   for (const auto& poly : footprints(world, floor_z)) {

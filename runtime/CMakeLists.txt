@@ -1,8 +1,8 @@
 # runtime: assembles a run from a scenario (world, bodies, actors), drives
 # simulated or real time, writes the outputs.
 hemuro_layer(hemuro_runtime
-  SOURCES asset_cache.cpp batch.cpp batch_table.cpp chaos.cpp clock_driver.cpp fleet_setup.cpp outputs.cpp parallel.cpp
-          prepared_run.cpp run.cpp run_actors.cpp run_summary.cpp
+  SOURCES asset_cache.cpp batch.cpp batch_table.cpp chaos.cpp clock_driver.cpp control_gateway.cpp fleet_setup.cpp outputs.cpp parallel.cpp
+          prepared_run.cpp run.cpp run_actors.cpp run_control.cpp run_summary.cpp
   DEPENDS hemuro_actors hemuro_config hemuro_history hemuro_physics hemuro_protocols hemuro_storage CAF::core
           nlohmann_json::nlohmann_json
           spdlog::spdlog)

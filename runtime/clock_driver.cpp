@@ -70,6 +70,7 @@ DriveEnd drive_realtime(const actors::RunProgress& progress, double factor, cons
   const auto wall_limit = std::chrono::duration<double>(o.max_time / factor);
   DriveEnd end;
   for (;;) {
+    if (o.between_steps) o.between_steps();
     end.sim_end = std::chrono::duration<double>(wall_clock::now() - start).count() * factor;
     if (all_done(progress, o.declared)) return end.reason = "all_missions_done", end;
     if (progress.gave_up.load()) return end.reason = "supervision_gave_up", end;

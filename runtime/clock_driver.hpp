@@ -29,7 +29,8 @@ struct DriveOptions {
   std::function<void(const Progress&)> on_progress;  // now and then, from the driving thread
   double pace = 0.0;                                 // virtual time: simulated s per wall s; 0: as fast as possible
   // Virtual time: called on the driving thread before every step of the scheduler, where other threads'
-  // requests may enter the actor system safely (the testing scheduler is not thread-safe).
+  // requests may enter the actor system safely (the testing scheduler is not thread-safe); real time: on
+  // every round of the driver's watch.
   std::function<void()> between_steps;
   std::function<bool()> paused;                      // while true, simulated time stands still
 };

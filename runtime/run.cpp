@@ -3,6 +3,7 @@
 #include "history/jsonl.hpp"
 #include "physics/world.hpp"
 #include "protocols/registry.hpp"
+#include "runtime/control_gateway.hpp"
 #include "runtime/fleet_setup.hpp"
 #include "runtime/outputs.hpp"
 #include "runtime/run_actors.hpp"
@@ -59,6 +60,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.sinks.terminal = options.terminal;
   spawn.faults = faults;
   spawn.expires_after = options.expires_after;
+  spawn.live_feed = options.live_feed;
   auto context = std::make_shared<actors::RunContext>();
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
@@ -94,10 +96,22 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     drive.declared = run.scenario.missions.size();
     drive.max_time = run.scenario.max_time;
     if (options.on_progress) drive.on_progress = options.on_progress;
+    const std::vector<std::string> owners = owner_names(run.scenario);
+    if (options.control) {
+      options.control->set_can_pause(virtual_time);
+      drive.between_steps = [&sys, &actors, &owners, control = options.control, outer = drive.between_steps] {
+        if (outer) outer();
+        carry_requests(sys, actors.env, owners, *control);
+      };
+      drive.paused = [control = options.control, outer = drive.paused] {
+        return control->paused() || (outer && outer());
+      };
+    }
     const DriveEnd end = virtual_time ? drive_virtual(*sched, *actors.progress, context->origin, drive)
                                       : drive_realtime(*actors.progress, options.realtime, drive);
 
-    auto closing = close_run(sys, actors.env, owner_names(run.scenario), end.reason);
+    if (options.control) options.control->close();
+    auto closing = close_run(sys, actors.env, owners, end.reason);
     if (virtual_time) {
       sched->run();
       for (int i = 0; i < 100 && closing.wait_for(std::chrono::seconds(0)) != std::future_status::ready; ++i) {
@@ -113,6 +127,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     actors.stop();
     if (virtual_time) sched->run();
     else sys.await_all_actors_done();
+    if (options.live_feed) options.live_feed->close();
 
     std::stable_sort(result.history.begin(), result.history.end(),
                      [](const history::Event& a, const history::Event& b) { return a.time < b.time; });

@@ -21,6 +21,7 @@
 #include "history/missions.hpp"
 #include "runtime/clock_driver.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/run_control.hpp"
 #include "runtime/run_summary.hpp"
 
 #include <cstdint>
@@ -47,6 +48,11 @@ struct RunOptions {
   bool trace_samples = true;                    // robot positions and batteries in the history
   double expires_after = 0.0;                   // [s] > 0: absolute deadline for missions the scenario leaves without
   actors::Sabotage sabotage;                    // tests only: deliberate bugs
+  // Watching and steering the run from other threads (the dashboard): every recorded event is published
+  // to live_feed (closed at the run's end); control's requests enter the run on the driving thread, its
+  // pause holds virtual time (closed at the run's end: later requests fail with RunEnded).
+  std::shared_ptr<history::LiveFeed> live_feed;
+  std::shared_ptr<RunControl> control;
 };
 
 struct RunResult {

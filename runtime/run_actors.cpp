@@ -36,7 +36,7 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   a.progress = std::make_shared<actors::RunProgress>();
   a.directory_front_counters = std::make_shared<actors::FrontCounters>();
   a.logger_front_counters = std::make_shared<actors::FrontCounters>();
-  a.env.services.recorder = actors::spawn_recorder(sys, a.env, a.progress);
+  a.env.services.recorder = actors::spawn_recorder(sys, a.env, a.progress, options.live_feed);
   a.recorder = caf::actor_cast<caf::actor>(a.env.services.recorder);
   a.directory_front = actors::spawn_service_front(sys, a.directory_front_counters);
   a.logger_front = actors::spawn_service_front(sys, a.logger_front_counters);

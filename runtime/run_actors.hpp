@@ -10,6 +10,7 @@
 #include "actors/service_front.hpp"
 #include "config/fault_schedule.hpp"
 #include "history/event.hpp"
+#include "history/live_feed.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <caf/actor.hpp>
@@ -41,6 +42,7 @@ struct RunActorsOptions {
   actors::LoggerSinks sinks;
   config::FaultSchedule faults;   // the crash, kill, mute, stall and drain faults to inject
   double expires_after = 0.0;     // [s] > 0: absolute deadline for missions the scenario leaves without
+  std::shared_ptr<history::LiveFeed> live_feed;  // the recorder publishes every event to it; null: none
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,

@@ -1,5 +1,7 @@
 #include "runtime/run_control.hpp"
 
+#include <utility>
+
 namespace hemuro::runtime {
 
 template <class R>

@@ -1,0 +1,32 @@
+#include "web/live_pump.hpp"
+
+#include "history/jsonl.hpp"
+
+namespace hemuro::web {
+
+LivePump::LivePump(std::shared_ptr<history::LiveFeed> feed, std::shared_ptr<EventLog> log)
+  : feed_(std::move(feed)), log_(std::move(log)), thread_([this] { pump(); }) {}
+
+LivePump::~LivePump() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void LivePump::pump() {
+  std::vector<history::FedEvent> taken;
+  std::uint64_t next = 0;
+  for (;;) {
+    taken.clear();
+    if (feed_->take(taken, 4096, std::chrono::milliseconds(200)) == 0) {
+      if (feed_->closed_and_empty()) break;
+      continue;
+    }
+    for (const auto& fed : taken) {
+      if (fed.index > next) gaps_ += fed.index - next;
+      next = fed.index + 1;
+      log_->append(history::to_json_line(fed.event));
+    }
+  }
+  log_->finish();
+}
+
+} // namespace hemuro::web
