@@ -25,6 +25,7 @@ struct WebArgs {
   std::string listen;         // "[HOST:]PORT"; "" = no dashboard
   std::string token;          // "" = a fresh one where the host is not loopback, none otherwise
   double linger = -1.0;       // [s] serving after the run has ended; < 0 = until interrupted (Ctrl-C)
+  bool paused = false;        // the run's clock held at 0 until the page resumes it (virtual time)
 };
 
 // --set name=value, repeated.

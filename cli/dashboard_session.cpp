@@ -19,6 +19,7 @@ extern "C" void on_interrupt(int) { interrupted = 1; }
 DashboardSession::DashboardSession(const WebArgs& args, web::Scene scene, runtime::RunOptions& options)
   : feed_(std::make_shared<history::LiveFeed>()), log_(std::make_shared<web::EventLog>()) {
   auto control = std::make_shared<runtime::RunControl>(options.realtime <= 0);
+  if (args.paused && !control->pause(true)) throw std::invalid_argument("--paused: a real-time run's clock cannot pause");
   options.live_feed = feed_;
   options.control = control;
   pump_ = std::make_unique<web::LivePump>(feed_, log_);

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
                     "Seconds the dashboard stays after the run (default: until Ctrl-C)");
   };
   add_web(run_cmd, run.web);
+  run_cmd->add_flag("--paused", run.web.paused, "With --web: hold the clock at 0 until the page resumes it");
 
   std::string serve_dir;
   WebArgs serve_web;

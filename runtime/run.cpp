@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 namespace hemuro::runtime {
 
@@ -99,9 +100,11 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     const std::vector<std::string> owners = owner_names(run.scenario);
     if (options.control) {
       options.control->set_can_pause(virtual_time);
-      drive.between_steps = [&sys, &actors, &owners, control = options.control, outer = drive.between_steps] {
+      // Requests enter once the run's actors have had their first round (the owners are in the directory).
+      drive.between_steps = [&sys, &actors, &owners, control = options.control, outer = drive.between_steps,
+                             first_round = true]() mutable {
         if (outer) outer();
-        carry_requests(sys, actors.env, owners, *control);
+        if (!std::exchange(first_round, false)) carry_requests(sys, actors.env, owners, *control);
       };
       drive.paused = [control = options.control, outer = drive.paused] {
         return control->paused() || (outer && outer());

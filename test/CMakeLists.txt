@@ -25,6 +25,7 @@ add_subdirectory(protocols)
 add_subdirectory(actors)
 add_subdirectory(runtime)
 add_subdirectory(report)
+add_subdirectory(web)
 add_subdirectory(cli)
 add_test(NAME layers.includes_respect_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)

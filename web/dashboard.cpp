@@ -231,10 +231,11 @@ void Dashboard::route() {
            const auto& cancel = std::get<CancelMission>(parsed);
            intake(res, control_->withdraw(cancel.owner, cancel.mission, "cancelled from the dashboard"));
          });
-  s.Post("/api/clock", [this, live_only, json_body, bad](const httplib::Request& req, httplib::Response& res) {
+  s.Post("/api/clock", [this, live_only, json_body, bad, run_ended](const httplib::Request& req, httplib::Response& res) {
     if (!live_only(res) || !json_body(req, res)) return;
     auto parsed = parse_set_paused(req.body);
     if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(res, why->message);
+    if (control_->ended()) return run_ended(res);
     if (!control_->pause(std::get<SetPaused>(parsed).paused))
       return reply_error(res, 409, "this run's clock cannot pause (a real-time run)");
     res.set_content(status_json(), "application/json");

@@ -188,7 +188,7 @@ function drawTimeline() {
   const left = 90;
   svg.setAttribute('height', String(names.length * rowHeight + 20));
   svg.replaceChildren();
-  const span = Math.max(state.time, 1);
+  const span = Math.max(scene.mode === 'replay' && allEvents.length ? allEvents[allEvents.length - 1].t : state.time, 1);
   const x = (t) => left + (t / span) * (width - left - 10);
   names.forEach((name, i) => {
     const label = svgElement('text', { x: 4, y: i * rowHeight + 13, 'font-size': 11 });

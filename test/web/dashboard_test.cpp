@@ -1,0 +1,237 @@
+// The dashboard's server over loopback: the page and its api, server-sent events, the token, bad
+// and fuzzed requests refused cleanly, and a live run steered through it (missions added and
+// cancelled through the owners' intake).
+
+#include "history/jsonl.hpp"
+#include "runtime/prepared_run.hpp"
+#include "runtime/run.hpp"
+#include "web/dashboard.hpp"
+#include "web/live_pump.hpp"
+#include "web/page_requests.hpp"
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <future>
+#include <random>
+
+using namespace hemuro;
+using ::testing::HasSubstr;
+using nlohmann::json;
+
+namespace {
+
+const std::string source = HEMURO_SOURCE_DIR;
+
+web::Scene small_scene() {
+  web::Scene s;
+  s.scenario = "tiny";
+  s.robots = {{"Robo0", "generic_ugv", "ugv"}};
+  s.positions = {{"Room01", {10.5, 5.5, 0}}};
+  s.owners = {"CStation1"};
+  s.tasks = {{"inspectPlace", {1}}};
+  s.map_svg = "<svg xmlns=\"http://www.w3.org/2000/svg\"><g class=\"frame\" data-x0=\"0\" data-y1=\"0\" data-ppm=\"1\"/></svg>";
+  return s;
+}
+
+std::shared_ptr<web::EventLog> finished_log(int events) {
+  auto log = std::make_shared<web::EventLog>();
+  for (int i = 0; i < events; ++i) {
+    history::Event e;
+    e.time = i;
+    e.kind = history::Kind::robot_sample;
+    e.robot = "Robo0";
+    e.position = {static_cast<double>(i), 1, 0};
+    log->append(history::to_json_line(e));
+  }
+  log->finish();
+  return log;
+}
+
+web::DashboardOptions loopback(std::string token = {}) {
+  web::DashboardOptions o;
+  o.endpoint = {"127.0.0.1", 0};
+  o.token = std::move(token);
+  return o;
+}
+
+httplib::Client client(int port) {
+  httplib::Client c("127.0.0.1", port);
+  c.set_connection_timeout(5);
+  c.set_read_timeout(10);
+  return c;
+}
+
+// Reads the event stream until `finished` (or `enough` returns true); the events' JSON objects, in order.
+std::vector<json> stream(httplib::Client& c, const std::string& path, const std::function<bool(const json&)>& enough = {}) {
+  std::string buffer;
+  std::vector<json> events;
+  bool done = false;
+  auto res = c.Get(path.c_str(), [&](const char* data, std::size_t n) {
+    buffer.append(data, n);
+    for (std::size_t end; (end = buffer.find("\n\n")) != std::string::npos; buffer.erase(0, end + 2)) {
+      const std::string message = buffer.substr(0, end);
+      if (message.find("event: finished") != std::string::npos) done = true;
+      if (message.find("event: events") == std::string::npos) continue;
+      const auto data_at = message.find("data: ");
+      const json batch = json::parse(message.substr(data_at + 6));
+      for (const auto& e : batch["events"]) {
+        events.push_back(e);
+        if (enough && enough(e)) done = true;
+      }
+    }
+    return !done;
+  });
+  return events;
+}
+
+httplib::Result post(httplib::Client& c, const std::string& path, const std::string& body,
+                     const char* type = "application/json") {
+  return c.Post(path.c_str(), body, type);
+}
+
+} // namespace
+
+TEST(Dashboard, ServesThePageTheSceneAndTheEventsOfAReplay) {
+  web::Dashboard d(small_scene(), finished_log(500), nullptr, loopback());
+  const int port = d.start();
+  auto c = client(port);
+  auto page = c.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_THAT(page->body, HasSubstr("<script src=\"app.js\">"));
+  auto js = c.Get("/app.js");
+  ASSERT_TRUE(js);
+  EXPECT_THAT(js->get_header_value("Content-Type"), HasSubstr("javascript"));
+  EXPECT_THAT(js->body, HasSubstr("EventSource"));
+  EXPECT_EQ(c.Get("/nothing-here")->status, 404);
+  auto scene = json::parse(c.Get("/api/scene")->body);
+  EXPECT_EQ(scene["mode"], "replay");
+  EXPECT_EQ(scene["robots"][0]["name"], "Robo0");
+  EXPECT_EQ(scene["tasks"]["inspectPlace"], json::array({1}));
+
+  const auto events = stream(c, "/api/events");
+  ASSERT_EQ(events.size(), 500u);
+  EXPECT_EQ(events[499]["position"][0], 499.0);
+  EXPECT_EQ(stream(c, "/api/events?from=490").size(), 10u);
+
+  // A replay cannot be steered.
+  auto add = post(c, "/api/missions", R"({"task":"inspectPlace","goals":["Room01"],"deadline":10,"owner":"CStation1"})");
+  ASSERT_TRUE(add);
+  EXPECT_EQ(add->status, 409);
+  EXPECT_THAT(add->body, HasSubstr("replay"));
+  d.stop();
+}
+
+TEST(Dashboard, WithATokenEveryRequestWithoutItIsRefused) {
+  const std::string token = web::new_token();
+  web::Dashboard d(small_scene(), finished_log(3), nullptr, loopback(token));
+  auto c = client(d.start());
+  for (const char* path : {"/", "/app.js", "/api/scene", "/api/status", "/api/events", "/api/missions"}) {
+    auto res = c.Get(path);
+    ASSERT_TRUE(res) << path;
+    EXPECT_EQ(res->status, 401) << path;
+    EXPECT_THAT(res->body, HasSubstr("token")) << path;
+  }
+  EXPECT_EQ(post(c, "/api/clock", R"({"paused":true})")->status, 401);
+  EXPECT_EQ(c.Get("/?token=not-the-token")->status, 401);
+  EXPECT_EQ(c.Get(("/?token=" + token.substr(1)).c_str())->status, 401);
+
+  auto page = c.Get(("/?token=" + token).c_str());
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  const std::string cookie = page->get_header_value("Set-Cookie");
+  EXPECT_THAT(cookie, HasSubstr("hemuro_token=" + token));
+  EXPECT_THAT(cookie, HasSubstr("HttpOnly"));
+  EXPECT_EQ(c.Get("/api/scene", {{"Authorization", "Bearer " + token}})->status, 200);
+  EXPECT_EQ(c.Get("/app.js", {{"Cookie", "other=1; hemuro_token=" + token}})->status, 200);
+  EXPECT_EQ(c.Get("/app.js", {{"Cookie", "xhemuro_token=" + token}})->status, 401);
+  EXPECT_EQ(d.counters().refused, 10u);
+}
+
+TEST(Dashboard, MalformedAndFuzzedBodiesAreRefusedCleanlyAndChangeNothing) {
+  auto control = std::make_shared<runtime::RunControl>();  // no run behind it: nothing may reach it
+  web::Dashboard d(small_scene(), finished_log(1), control, loopback());
+  auto c = client(d.start());
+  auto as_text = post(c, "/api/missions", R"({"task":"inspectPlace"})", "text/plain");
+  EXPECT_EQ(as_text->status, 415);
+  auto form = post(c, "/api/clock", "paused=true", "application/x-www-form-urlencoded");
+  EXPECT_EQ(form->status, 415);
+  auto huge = post(c, "/api/missions", std::string(web::max_request_body + 10, '{'));
+  ASSERT_TRUE(huge);
+  EXPECT_EQ(huge->status, 413);
+  auto bad = post(c, "/api/missions", R"({"task":"inspectPlace","goals":["Mars"],"deadline":10,"owner":"CStation1"})");
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_THAT(json::parse(bad->body)["error"].get<std::string>(), HasSubstr("no position named 'Mars'"));
+
+  std::mt19937 rng(11);
+  const std::string good = R"({"task":"inspectPlace","goals":["Room01"],"deadline":10,"owner":"CStation1"})";
+  for (int i = 0; i < 300; ++i) {
+    std::string body = good;
+    for (int k = 0; k < 3; ++k) body[rng() % body.size()] = static_cast<char>(rng() % 256);
+    if (i % 2) body.resize(rng() % body.size());
+    for (const char* path : {"/api/missions", "/api/missions/cancel", "/api/clock"}) {
+      auto res = post(c, path, body);
+      ASSERT_TRUE(res) << path << ": no answer to a fuzzed body";
+      ASSERT_GE(res->status, 400) << path << " took " << body;
+      ASSERT_LT(res->status, 500) << path << ": " << res->body;
+      ASSERT_TRUE(json::accept(res->body)) << res->body;
+    }
+  }
+  EXPECT_FALSE(control->has_requests()) << "no refused request reached the run";
+  EXPECT_FALSE(control->paused());
+  EXPECT_EQ(c.Get("/api/status")->status, 200) << "and the server still answers";
+}
+
+TEST(Dashboard, ALiveRunTakesMissionsAndCancellationsFromThePageThroughItsOwners) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  auto feed = std::make_shared<history::LiveFeed>();
+  auto log = std::make_shared<web::EventLog>();
+  auto control = std::make_shared<runtime::RunControl>();
+  control->pause(true);
+  web::LivePump pump(feed, log);
+  web::Dashboard d(web::scene_of(prepared.scenario, *prepared.world), log, control, loopback());
+  auto c = client(d.start());
+  runtime::RunOptions options;
+  options.live_feed = feed;
+  options.control = control;
+  options.drive.pace = 1000;
+  auto running = std::async(std::launch::async, [&] { return runtime::run_scenario(prepared, options); });
+
+  auto add = [&](const char* goal) {
+    auto res = post(c, "/api/missions",
+                    std::string(R"({"task":"inspectPlace","deadline":300,"owner":"CStation1","goals":[")") + goal + "\"]}");
+    EXPECT_TRUE(res && res->status == 200) << (res ? res->body : "no answer");
+    return res ? json::parse(res->body) : json{};
+  };
+  const auto kept = add("BigRoom02");
+  const auto dropped = add("Stairs02");
+  EXPECT_EQ(kept["accepted"], true);
+  EXPECT_NE(kept["mission"], dropped["mission"]);
+  auto cancel = post(c, "/api/missions/cancel",
+                     json{{"owner", "CStation1"}, {"mission", dropped["mission"]}}.dump());
+  EXPECT_EQ(cancel->status, 200) << cancel->body;
+  auto unknown = post(c, "/api/missions/cancel", R"({"owner":"CStation1","mission":"W999"})");
+  EXPECT_EQ(unknown->status, 422) << unknown->body;
+  auto listed = c.Get("/api/missions");
+  ASSERT_TRUE(listed);
+  EXPECT_EQ(json::parse(listed->body).size(), prepared.scenario.missions.size() + 2);
+  EXPECT_EQ(json::parse(post(c, "/api/clock", R"({"paused":false})")->body)["paused"], false);
+
+  const auto events = stream(c, "/api/events");
+  const auto result = running.get();
+  auto ended_as = [&](const json& id) {
+    for (const auto& e : events)
+      if (e.value("mission", "") == id && (e["kind"] == "mission_completed" || e["kind"] == "mission_cancelled"))
+        return e["kind"].get<std::string>();
+    return std::string("not ended");
+  };
+  EXPECT_EQ(ended_as(kept["mission"]), "mission_completed");
+  EXPECT_EQ(ended_as(dropped["mission"]), "mission_cancelled");
+  EXPECT_EQ(result.summary.end_reason, "all_missions_done");
+  EXPECT_GE(events.size(), result.history.size() - 2);
+  EXPECT_EQ(post(c, "/api/clock", R"({"paused":true})")->status, 409) << "the run has ended";
+}
