@@ -150,8 +150,10 @@ void Dashboard::route() {
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(
       "text/event-stream",
-      [this, cursor](std::size_t, httplib::DataSink& sink) {
+      [this, cursor, last = std::chrono::steady_clock::time_point{}](std::size_t, httplib::DataSink& sink) mutable {
         if (stopping_) return false;
+        std::this_thread::sleep_until(last + options_.interval);
+        last = std::chrono::steady_clock::now();
         const LogBatch batch = log_->read(*cursor, options_.batch, options_.max_lag, std::chrono::milliseconds(500));
         std::string message;
         if (batch.skipped > 0) {

@@ -27,6 +27,7 @@
 #include "web/scene.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -43,6 +44,8 @@ struct DashboardOptions {
   std::string token;               // required on every request when not empty
   std::size_t max_lag = 50'000;    // [events] a client's bound
   std::size_t batch = 2'000;       // [events] at most per server-sent message
+  std::chrono::milliseconds interval{100};  // at least this long between a client's messages (a page
+                                   // redraws at most so often; fewer wake-ups compete with the run)
   std::size_t threads = 48;        // the server's; each SSE client holds one while connected
 };
 

@@ -22,6 +22,19 @@ void EventLog::append(std::string json) {
   grown_.notify_all();
 }
 
+void EventLog::append(std::vector<std::string> json) {
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& j : json) events_.push_back(std::move(j));
+    counters_.appended += json.size();
+    while (events_.size() > capacity_) {
+      events_.pop_front();
+      ++base_;
+    }
+  }
+  grown_.notify_all();
+}
+
 void EventLog::finish() {
   {
     std::lock_guard lock(mutex_);

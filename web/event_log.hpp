@@ -39,6 +39,7 @@ public:
   explicit EventLog(std::size_t capacity = 1'000'000);
 
   void append(std::string json);
+  void append(std::vector<std::string> json);  // in order, readers woken once
   void finish();
 
   // From `cursor` (updated past what is returned): up to `max_events`, waiting up to `wait` for the

@@ -20,11 +20,14 @@ void LivePump::pump() {
       if (feed_->closed_and_empty()) break;
       continue;
     }
+    std::vector<std::string> lines;
+    lines.reserve(taken.size());
     for (const auto& fed : taken) {
       if (fed.index > next) gaps_ += fed.index - next;
       next = fed.index + 1;
-      log_->append(history::to_json_line(fed.event));
+      lines.push_back(history::to_json_line(fed.event));
     }
+    log_->append(std::move(lines));
   }
   log_->finish();
 }
