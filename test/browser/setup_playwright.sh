@@ -1,6 +1,7 @@
 # Sourced by the browser checks (test/report/browser, test/web/browser) with `source` and $source
 # (the repository) and $work (the check's folder) set: finds Debian's chromium, node and npm and
-# installs the test driver (playwright-core, from test/report/browser/package-lock.json) into $work.
+# installs the test driver (playwright-core, from test/report/browser/package-lock.json) into $work,
+# beside test/browser/chromium.mjs (the checks' way to start chromium).
 # Exits 77 (skipped) where chromium, node or npm is absent or npm cannot reach its registry; sets
 # $chromium, $node and $npm otherwise.
 chromium=$(command -v chromium || true)
@@ -12,7 +13,8 @@ if [ -z "$chromium" ] || [ -z "$node" ] || [ -z "$npm" ]; then
   exit 77
 fi
 mkdir -p "$work"
-cp "$source/test/report/browser/package.json" "$source/test/report/browser/package-lock.json" "$work/"
+cp "$source/test/report/browser/package.json" "$source/test/report/browser/package-lock.json" \
+   "$source/test/browser/chromium.mjs" "$work/"
 if ! cmp -s "$work/package-lock.json" "$work/node_modules/.package-lock.json" 2>/dev/null; then
   if ! (cd "$work" && "$npm" ci --ignore-scripts --no-audit --no-fund --loglevel=error) > "$work/npm.log" 2>&1; then
     cat "$work/npm.log"

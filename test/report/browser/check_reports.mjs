@@ -2,9 +2,8 @@
 // they load offline without console errors and that their charts hold the
 // runs' data. Keeps a full-page screenshot of each.
 //   node check_reports.mjs CHROMIUM RUN_DIR BATCH_DIR SCREENSHOT_DIR
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
@@ -96,19 +95,12 @@ async function checkBatch(browser) {
   await page.close();
 }
 
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'hemuro-chromium-'));
-// A fresh profile (--user-data-dir) for every check.
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath, headless: true, viewport: { width: 1100, height: 900 },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const { browser, close } = await launchChromium(executablePath, { width: 1100, height: 900 });
 try {
   await checkRun(browser);
   await checkBatch(browser);
 } finally {
-  await browser.close();
-  fs.rmSync(profile, { recursive: true, force: true });
+  await close();
 }
 if (failures.length) {
   for (const f of failures) console.log(`FAIL ${f}`);

@@ -4,10 +4,9 @@
 // adds nothing, the clock pauses and resumes, a token is required where one is
 // set, no console errors; the replay's slider moves the robots back in time.
 //   node check_dashboard.mjs CHROMIUM HEMURO OUT_DIR SCREENSHOT_DIR
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 
 const [executablePath, hemuro, outDir, shots] = process.argv.slice(2);
@@ -147,21 +146,15 @@ async function checkReplay(browser) {
   await stop(serve.child);
 }
 
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'hemuro-chromium-'));
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath, headless: true, viewport: { width: 1400, height: 1000 },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const { browser, close } = await launchChromium(executablePath, { width: 1400, height: 1000 });
 try {
   await checkLive(browser);
   await checkReplay(browser);
 } catch (err) {
   failures.push(`${err.stack || err}`);
 } finally {
-  await browser.close();
+  await close();
   for (const c of children) if (c.exitCode === null) c.kill('SIGTERM');
-  fs.rmSync(profile, { recursive: true, force: true });
 }
 if (failures.length) {
   for (const f of failures) console.log(`FAIL ${f}`);
