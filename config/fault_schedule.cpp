@@ -1,5 +1,7 @@
 #include "config/fault_schedule.hpp"
 
+#include "config/limits.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -82,12 +84,14 @@ std::variant<FaultSpec, std::string> parse_fault(std::string_view text) {
   else return "unknown fault '" + w[0] + "' (known: crash, kill, crash-owner, kill-owner, mute, stall, drain)";
   f.target = owner ? w[1] + "/owner" : w[1];
   const auto at = parse_number(w[3]);
-  if (!at || *at < 0) return "the time of '" + std::string{text} + "' must be a number of seconds >= 0";
+  if (!at || *at < 0 || *at > limits::max_seconds)
+    return "the time of '" + std::string{text} + "' must be a number of seconds from 0 to " + number(limits::max_seconds);
   f.at = *at;
   for (std::size_t i = 4; i < w.size(); i += 2) {
     if (i + 1 >= w.size()) return usage;
     const auto v = parse_number(w[i + 1]);
-    if (!v || *v <= 0) return "'" + w[i] + " " + w[i + 1] + "' needs a positive number";
+    if (!v || *v <= 0 || *v > limits::max_seconds)
+      return "'" + w[i] + " " + w[i + 1] + "' needs a positive number of at most " + number(limits::max_seconds);
     if (w[i] == "for" && (f.kind == FaultSpec::Kind::mute || f.kind == FaultSpec::Kind::stall)) f.duration = *v;
     else if (w[i] == "by" && f.kind == FaultSpec::Kind::drain) f.amount = std::min(*v, 100.0);
     else return "'" + w[i] + "' does not apply to " + std::string{to_string(f.kind)} + ": " + usage;

@@ -24,7 +24,7 @@ namespace {
 void read_intensity(const Entry& e, SupervisionParams::Intensity& i) {
   e.only_keys({"restarts", "period"});
   if (auto v = e.find("restarts")) i.restarts = static_cast<int>(v->in_range(0, 10000));
-  if (auto v = e.find("period")) i.period = v->positive();
+  if (auto v = e.find("period")) i.period = v->duration();
 }
 
 } // namespace

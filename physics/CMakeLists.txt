@@ -10,6 +10,7 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/library_output.cpp
   assets/binary_stl.cpp
   assets/collada_fix.cpp
+  assets/importer_guard.cpp
   assets/builtin_models.cpp
   assets/cache_folder.cpp
   assets/file_guard.cpp
@@ -53,5 +54,5 @@ set(HEMURO_PHYSICS_BACKEND_SOURCES
 
 hemuro_layer(hemuro_physics
   SOURCES ${HEMURO_PHYSICS_ASSET_SOURCES} ${HEMURO_PHYSICS_NAVIGATION_SOURCES} ${HEMURO_PHYSICS_BACKEND_SOURCES}
-  DEPENDS Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
+  DEPENDS hemuro_input Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
           sdformat12::sdformat12 yaml-cpp spdlog::spdlog)
