@@ -122,3 +122,22 @@ TEST(RunControl, ARealTimeRunCannotPause) {
   EXPECT_FALSE(control.pause(true));
   EXPECT_FALSE(control.paused());
 }
+
+TEST(RunControl, ARealTimeRunTakesMissionsFromAnotherThreadToo) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  auto control = std::make_shared<runtime::RunControl>(false);
+  runtime::RunOptions options;
+  options.control = control;
+  options.realtime = 50;
+  auto running = std::async(std::launch::async, [&] { return runtime::run_scenario(prepared, options); });
+  runtime::IntakeReply booked;
+  for (int attempt = 0; attempt < 100; ++attempt) {  // until the owner is up in the directory
+    booked = answer(control->submit("CStation1", inspection("RT1", {0, 14, 0})));
+    if (booked.accepted) break;
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_TRUE(booked.accepted) << booked.reason;
+  const auto result = running.get();
+  ASSERT_TRUE(row(result, "RT1"));
+  EXPECT_EQ(row(result, "RT1")->status, "Complete");
+}
