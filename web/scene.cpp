@@ -35,7 +35,12 @@ Scene scene_of(const config::Scenario& scenario, const physics::StaticWorld& wor
   }
   for (const auto& [name, p] : world.waypoints) s.positions[name] = {p.x(), p.y(), p.z()};
   for (const auto& [name, p] : scenario.positions) s.positions[name] = p;
-  for (const auto& st : scenario.stations) s.stations.push_back({st.name, st.position.value});
+  for (const auto& st : scenario.stations) {
+    SceneStation station{st.name, st.position.value, {}};
+    // As the station names them in the history (actors/charging_station.cpp).
+    for (const auto& spot : st.spots) station.spots.push_back({st.name + "/" + spot.spec.name, spot.spec.position});
+    s.stations.push_back(std::move(station));
+  }
   s.owners = runtime::owner_names(scenario);
   s.map_svg = report::map_svg(report::RunStory{}, world, scenario);
   return s;
@@ -49,7 +54,11 @@ std::string to_json(const Scene& scene) {
   j["positions"] = json::object();
   for (const auto& [name, p] : scene.positions) j["positions"][name] = position_json(p);
   j["stations"] = json::array();
-  for (const auto& st : scene.stations) j["stations"].push_back({{"name", st.name}, {"at", position_json(st.position)}});
+  for (const auto& st : scene.stations) {
+    json spots = json::array();
+    for (const auto& spot : st.spots) spots.push_back({{"name", spot.name}, {"at", position_json(spot.position)}});
+    j["stations"].push_back({{"name", st.name}, {"at", position_json(st.position)}, {"spots", spots}});
+  }
   j["owners"] = scene.owners;
   j["tasks"] = json::object();
   for (const auto& [task, counts] : scene.tasks) j["tasks"][task] = counts;
@@ -69,7 +78,11 @@ Scene read_scene(const std::filesystem::path& file) {
     for (const auto& r : j.at("robots"))
       s.robots.push_back({r.at("name").get<std::string>(), r.at("model").get<std::string>(), r.at("category").get<std::string>()});
     for (const auto& [name, p] : j.at("positions").items()) s.positions[name] = position_of(p);
-    for (const auto& st : j.at("stations")) s.stations.push_back({st.at("name").get<std::string>(), position_of(st.at("at"))});
+    for (const auto& st : j.at("stations")) {
+      SceneStation station{st.at("name").get<std::string>(), position_of(st.at("at")), {}};
+      for (const auto& spot : st.at("spots")) station.spots.push_back({spot.at("name").get<std::string>(), position_of(spot.at("at"))});
+      s.stations.push_back(std::move(station));
+    }
     s.owners = j.at("owners").get<std::vector<std::string>>();
     for (const auto& [task, counts] : j.at("tasks").items()) s.tasks[task] = counts.get<std::set<std::size_t>>();
     s.map_svg = j.at("map_svg").get<std::string>();

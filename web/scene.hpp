@@ -23,9 +23,15 @@ struct SceneRobot {
   std::string category;   // ugv | uav
 };
 
+struct SceneSpot {
+  std::string name;       // "Station/Spot", as the history names it
+  planning::Position position;
+};
+
 struct SceneStation {
   std::string name;
   planning::Position position;
+  std::vector<SceneSpot> spots;
 };
 
 struct Scene {

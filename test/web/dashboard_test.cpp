@@ -32,6 +32,7 @@ web::Scene small_scene() {
   s.robots = {{"Robo0", "generic_ugv", "ugv"}};
   s.positions = {{"Room01", {10.5, 5.5, 0}}};
   s.owners = {"CStation1"};
+  s.stations = {{"CStation1", {9, 14, 0}, {{"CStation1/Spot1", {9, 14, 0}}}}};
   s.tasks = {{"inspectPlace", {1}}};
   s.map_svg = "<svg xmlns=\"http://www.w3.org/2000/svg\"><g class=\"frame\" data-x0=\"0\" data-y1=\"0\" data-ppm=\"1\"/></svg>";
   return s;
@@ -112,6 +113,7 @@ TEST(Dashboard, ServesThePageTheSceneAndTheEventsOfAReplay) {
   EXPECT_EQ(scene["mode"], "replay");
   EXPECT_EQ(scene["robots"][0]["name"], "Robo0");
   EXPECT_EQ(scene["tasks"]["inspectPlace"], json::array({1}));
+  EXPECT_EQ(scene["stations"][0]["spots"][0]["name"], "CStation1/Spot1");
 
   const auto events = stream(c, "/api/events");
   ASSERT_EQ(events.size(), 500u);

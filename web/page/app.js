@@ -19,7 +19,8 @@ let paused = false;
 let dirty = false;
 
 function freshState() {
-  const s = { time: 0, robots: new Map(), missions: new Map(), executions: [], kinds: new Set() };
+  const s = { time: 0, robots: new Map(), missions: new Map(), executions: [], kinds: new Set(), spots: new Map() };
+  for (const st of scene.stations) for (const spot of st.spots) s.spots.set(spot.name, { ...spot, state: 'free', robot: '' });
   scene.robots.forEach((r, i) => s.robots.set(r.name, {
     name: r.name, model: r.model, category: r.category, colour: colours[i % colours.length],
     x: null, y: null, battery: null, status: '', mission: '',
@@ -64,6 +65,14 @@ function apply(e) {
       try { m.goals = e.detail ? JSON.parse(e.detail) : []; } catch (_) { m.goals = []; }
       break;
     }
+    case 'spot_reserved': case 'spot_occupied': case 'spot_released': {
+      const spot = state.spots.get(e.station);
+      if (spot) {
+        spot.state = { spot_reserved: 'reserved', spot_occupied: 'occupied', spot_released: 'free' }[e.kind];
+        spot.robot = e.kind === 'spot_released' ? '' : (e.robot || '');
+      }
+      break;
+    }
     case 'mission_offered': mission(e.mission).status = 'offered'; break;
     case 'mission_awarded': { const m = mission(e.mission); m.status = 'awarded'; m.executor = e.robot || ''; break; }
     case 'mission_started': {
@@ -103,6 +112,14 @@ function drawMap() {
   const overlay = document.querySelector('#map svg #overlay');
   if (!overlay || !frame) return;
   overlay.replaceChildren();
+  for (const spot of state.spots.values()) {
+    const mark = svgElement('rect', { class: `spot ${spot.state}`, 'data-spot': spot.name, 'data-state': spot.state,
+                                      x: px(spot.at[0]) - 4, y: py(spot.at[1]) - 4, width: 8, height: 8 });
+    const title = svgElement('title', {});
+    title.textContent = `${spot.name}: ${spot.state}${spot.robot ? ` (${spot.robot})` : ''}`;
+    mark.append(title);
+    overlay.append(mark);
+  }
   for (const r of state.robots.values()) {
     if (r.x === null) continue;
     const m = r.mission ? state.missions.get(r.mission) : null;

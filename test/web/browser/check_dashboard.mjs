@@ -68,6 +68,7 @@ async function checkLive(browser) {
   await page.waitForFunction(() => document.querySelectorAll('#missions tbody tr').length >= 4, null, within);
   await page.waitForFunction(() => document.querySelectorAll('#map g.robot-mark').length === 2, null, within);
   equal(await page.locator('#run-state').textContent(), 'paused', 'the run starts paused');
+  equal(await page.locator('#map rect.spot').count(), 6, 'the stations\' spots (three each)');
   const declared = await page.locator('#missions tbody tr').count();
   equal(declared, 4, 'the scenario\'s missions');
   await page.screenshot({ path: path.join(shots, 'live_paused.png'), fullPage: true });
