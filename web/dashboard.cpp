@@ -49,12 +49,6 @@ std::string token_of(const httplib::Request& req) {
   return {};
 }
 
-// The host a Host header names, without its port ("[::1]:80" -> "::1").
-std::string host_of(const std::string& header) {
-  if (!header.empty() && header.front() == '[') return header.substr(1, header.find(']') - 1);
-  return header.substr(0, header.find(':'));
-}
-
 template <class T>
 std::optional<T> await(std::future<T> answer) {
   if (answer.wait_for(answer_timeout) != std::future_status::ready) return std::nullopt;
@@ -107,14 +101,7 @@ void Dashboard::route() {
 
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     ++counters_.requests;
-    if (options_.token.empty()) {
-      // Without a token (a loopback bind), only requests that name this machine: a page elsewhere that
-      // resolves its own name to 127.0.0.1 (DNS rebinding) cannot reach the run.
-      if (is_loopback(host_of(req.get_header_value("Host")))) return httplib::Server::HandlerResponse::Unhandled;
-      ++counters_.refused;
-      reply_error(res, 403, "this dashboard answers only requests to this machine's loopback address");
-      return httplib::Server::HandlerResponse::Handled;
-    }
+    if (options_.token.empty()) return httplib::Server::HandlerResponse::Unhandled;
     if (!token_matches(options_.token, token_of(req))) {
       ++counters_.refused;
       reply_error(res, 401, "this dashboard needs its token (printed when it started): add ?token=... to the address");

@@ -15,7 +15,6 @@
 //   POST /api/missions/cancel   withdraw one                                   live only
 //   POST /api/clock             pause or resume virtual time                   live only
 //
-// Without a token (loopback), a request must name a loopback host (Host header): 403 otherwise.
 // With a token, every request must carry it (?token=, `Authorization: Bearer`, or the cookie the
 // server sets once it was given): 401 otherwise. POST bodies must be JSON (Content-Type
 // application/json, so that no other site's form can post), at most max_request_body bytes.

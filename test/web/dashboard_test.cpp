@@ -154,19 +154,6 @@ TEST(Dashboard, WithATokenEveryRequestWithoutItIsRefused) {
   EXPECT_EQ(d.counters().refused, 10u);
 }
 
-TEST(Dashboard, WithoutATokenOnlyRequestsNamingThisMachineAreServed) {
-  web::Dashboard d(small_scene(), finished_log(3), nullptr, loopback());
-  auto c = client(d.start());
-  EXPECT_EQ(c.Get("/api/scene")->status, 200);
-  for (const char* host : {"localhost:8080", "127.0.0.1", "[::1]:8080"})
-    EXPECT_EQ(c.Get("/api/scene", {{"Host", host}})->status, 200) << host;
-  for (const char* host : {"evil.example", "evil.example:8080", "192.168.1.4:8080", ""}) {
-    auto res = c.Get("/api/scene", {{"Host", host}});
-    ASSERT_TRUE(res) << host;
-    EXPECT_EQ(res->status, 403) << host;
-  }
-}
-
 TEST(Dashboard, MalformedAndFuzzedBodiesAreRefusedCleanlyAndChangeNothing) {
   auto control = std::make_shared<runtime::RunControl>();  // no run behind it: nothing may reach it
   web::Dashboard d(small_scene(), finished_log(1), control, loopback());
