@@ -252,14 +252,6 @@ private:
     }
   }
 
-  void trace_actor(history::Kind kind, const std::string& name, const std::string& reason) {
-    history::Event e;
-    e.kind = kind;
-    e.name = name;
-    e.reason = reason;
-    trace(std::move(e));
-  }
-
   // Crash and mute are ours to carry out; kill is our supervisor's (or, for a module, ours).
   void inject(const proto::InjectFault& f) {
     if (f.target == agent()) {
@@ -672,6 +664,20 @@ private:
     Job job{JobKind::charging, std::move(offer), 0, {}, n.reservation, false, false};
     queue_first(std::move(job), proto::FailureReason::low_battery,
                 "battery " + fmt(n.battery) + " % (" + n.reason + "): going to charge");
+  }
+
+  void release_handles() override {
+    config_ = {};
+    bidder_ = nullptr;
+    executor_ = nullptr;
+    battery_ = nullptr;
+    reporter_ = nullptr;
+    reserved_.reset();
+    running_.reset();
+    next_.reset();
+    owners_.clear();
+    unacked_.clear();
+    snap_ = {};
   }
 
   RobotAgentConfig config_;
