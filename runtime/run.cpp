@@ -3,6 +3,7 @@
 #include "history/jsonl.hpp"
 #include "physics/world.hpp"
 #include "protocols/registry.hpp"
+#include "runtime/control_gateway.hpp"
 #include "runtime/fleet_setup.hpp"
 #include "runtime/outputs.hpp"
 #include "runtime/run_actors.hpp"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace hemuro::runtime {
 
@@ -63,6 +65,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.sinks.terminal = options.terminal;
   spawn.faults = faults;
   spawn.expires_after = options.expires_after;
+  spawn.live_feed = options.live_feed;
   auto context = std::make_shared<actors::RunContext>();
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
@@ -98,10 +101,24 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     drive.declared = run.scenario.missions.size();
     drive.max_time = run.scenario.max_time;
     if (options.on_progress) drive.on_progress = options.on_progress;
+    const std::vector<std::string> owners = owner_names(run.scenario);
+    if (options.control) {
+      options.control->set_can_pause(virtual_time);
+      // Requests enter once the run's actors have had their first round (the owners are in the directory).
+      drive.between_steps = [&sys, &actors, &owners, control = options.control, outer = drive.between_steps,
+                             first_round = true]() mutable {
+        if (outer) outer();
+        if (!std::exchange(first_round, false)) carry_requests(sys, actors.env, owners, *control);
+      };
+      drive.paused = [control = options.control, outer = drive.paused] {
+        return control->paused() || (outer && outer());
+      };
+    }
     const DriveEnd end = virtual_time ? drive_virtual(*sched, *actors.progress, context->origin, drive)
                                       : drive_realtime(*actors.progress, options.realtime, drive);
 
-    auto closing = close_run(sys, actors.env, owner_names(run.scenario), end.reason);
+    if (options.control) options.control->close();
+    auto closing = close_run(sys, actors.env, owners, end.reason);
     if (virtual_time) {
       sched->run();
       for (int i = 0; i < 100 && closing.wait_for(std::chrono::seconds(0)) != std::future_status::ready; ++i) {
@@ -117,6 +134,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     actors.stop();
     if (virtual_time) sched->run();
     else sys.await_all_actors_done();
+    if (options.live_feed) options.live_feed->close();
 
     std::stable_sort(result.history.begin(), result.history.end(),
                      [](const history::Event& a, const history::Event& b) { return a.time < b.time; });
