@@ -113,7 +113,7 @@ int run_command(const RunArgs& args) {
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   std::optional<DashboardSession> dashboard;
   if (!args.web.listen.empty()) dashboard.emplace(args.web, scene, options);
-  ros_bridge::use_ros_backend(run, options);
+  const auto ros_interface = ros_bridge::use_ros_backend(run, options);
   const runtime::RunResult result = runtime::run_scenario(run, options);
   terminal->finish();
   report::write_run_report(out, {run.scenario, result, result.history, *run.world});

@@ -16,9 +16,14 @@ std::shared_ptr<physics::World> make_ros_run_world(const runtime::PreparedRun& r
   return world;
 }
 
-void use_ros_backend(const runtime::PreparedRun& run, runtime::RunOptions& options, RosWorldOptions ros) {
-  if (run.backend != "ros") return;
-  options.make_world = [ros](const runtime::PreparedRun& r) { return make_ros_run_world(r, ros); };
+std::unique_ptr<MissionInterface> use_ros_backend(const runtime::PreparedRun& run, runtime::RunOptions& options,
+                                                  RosRunOptions ros) {
+  if (run.backend != "ros") return nullptr;
+  const auto middleware = open_middleware();
+  options.make_world = [world = ros.world](const runtime::PreparedRun& r) { return make_ros_run_world(r, world); };
+  if (!options.control) options.control = std::make_shared<runtime::RunControl>(options.realtime <= 0);
+  return std::make_unique<MissionInterface>(middleware->missions(ros.ns), web::scene_of(run.scenario, *run.world),
+                                            options.control, ros.interface);
 }
 
 } // namespace hemuro::ros_bridge

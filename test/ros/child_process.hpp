@@ -45,6 +45,16 @@ public:
     return waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
   }
 
+  // Until the process has exited on its own (at most `seconds`); whether it did.
+  bool wait(double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (running()) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+  }
+
   // SIGINT to the group, up to 5 s for the leader to exit, then SIGKILL to whatever is left of the
   // group while the leader, not yet reaped, still holds its id.
   void stop() {

@@ -13,7 +13,13 @@
 namespace hemuro {
 namespace {
 
-constexpr double time_scale = 10.0;  // simulated seconds per wall second
+// Simulated seconds per wall second, for hemuro and the fake robots alike; a sanitizer build runs
+// 5-15 times slower, so its wall clock goes slower too.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr double time_scale = 2.0;
+#else
+constexpr double time_scale = 10.0;
+#endif
 
 std::string scaled(double v) { return std::to_string(v); }
 
@@ -32,7 +38,9 @@ TEST(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
   runtime::RunOptions options;
   options.realtime = time_scale;
   options.journal_sync = false;
-  ros_bridge::use_ros_backend(run, options, {/*server_timeout*/ 60.0});
+  ros_bridge::RosRunOptions ros;
+  ros.world.server_timeout = 60.0;
+  const auto interface = ros_bridge::use_ros_backend(run, options, ros);
   const runtime::RunResult result = runtime::run_scenario(run, options);
   EXPECT_TRUE(graph.all_running());
 
@@ -59,6 +67,45 @@ TEST(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
     }
   EXPECT_LE(robo0_max, 90.0 + 1e-6);
   EXPECT_LT(robo0_min, 90.0);
+}
+
+TEST(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
+  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
+  test::RosGraph graph;
+  const auto middleware = graph.connect();
+  graph.start({"Robo0", 4, 7, {"--speed", "1", "--time-scale", scaled(time_scale)}});
+  graph.start({"Robo1", -2, 7, {"--speed", "1", "--time-scale", scaled(time_scale)}});
+  ASSERT_TRUE(graph.wait_for_robots(middleware, {"Robo0", "Robo1"})) << "the fake robots did not come up";
+
+  runtime::PreparedRun run = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty_ros.yaml");
+  run.scenario.max_time = 400;
+  runtime::RunOptions options;
+  options.realtime = time_scale;
+  options.journal_sync = false;
+  ros_bridge::RosRunOptions ros;
+  ros.world.server_timeout = 60.0;
+  ros.interface.status_period = 0.2;
+  const auto interface = ros_bridge::use_ros_backend(run, options, ros);
+  // A ROS client of hemuro: rostopic, listening to the answers and the agents, then adding a mission
+  // (waiting for hemuro's subscription, as rostopic pub does) before the run starts.
+  auto answers = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/answers"}, "answers.log");
+  auto agents = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/agents"}, "agents.log");
+  auto missions = graph.tool({ROSTOPIC, "echo", "-n", "3", "/hemuro/missions"}, "missions.log");
+  auto add = graph.tool({ROSTOPIC, "pub", "-1", "/hemuro/add_mission", "std_msgs/String",
+                         R"(data: '{"task": "inspectPlace", "goals": ["BigRoom03"], "deadline": 80, "owner": "CStation1", "id": "ros_extra"}')"},
+                        "add.log");
+  ASSERT_TRUE(add->wait(30)) << "rostopic pub did not finish";
+  const runtime::RunResult result = runtime::run_scenario(run, options);
+
+  EXPECT_EQ(result.summary.missions_completed, 5u);
+  EXPECT_TRUE(std::any_of(result.missions.begin(), result.missions.end(),
+                          [](const auto& r) { return r.id == "ros_extra" && r.status == "Complete"; }));
+  EXPECT_TRUE(answers->wait(10));
+  EXPECT_NE(graph.read("answers.log").find("ros_extra"), std::string::npos) << graph.read("answers.log");
+  EXPECT_TRUE(agents->wait(10));
+  EXPECT_NE(graph.read("agents.log").find("Robo1"), std::string::npos) << graph.read("agents.log");
+  EXPECT_TRUE(missions->wait(10));
+  EXPECT_NE(graph.read("missions.log").find("ros_extra"), std::string::npos) << graph.read("missions.log");
 }
 
 TEST(RosBackend, ARobotWithoutActionServerFailsItsGoalClearly) {

@@ -14,6 +14,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <thread>
@@ -40,6 +42,7 @@ inline std::string ros_missing() {
   if (!ros_bridge::middleware_built()) return "hemuro was built without ROS 1";
   if (!std::filesystem::exists(ROSCORE)) return "roscore is not installed (ros-core)";
   if (!std::filesystem::exists(FAKE_MOVE_BASE)) return "the fake_move_base helper was not built";
+  if (!std::filesystem::exists(ROSTOPIC)) return "rostopic is not installed (ros-core)";
   return {};
 }
 
@@ -105,6 +108,15 @@ public:
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;
+  }
+
+  // A ROS command-line tool (rostopic ...) in the graph, its output in the test's folder.
+  std::unique_ptr<ChildProcess> tool(std::vector<std::string> argv, const std::string& log) {
+    return std::make_unique<ChildProcess>(argv, (folder_ / log).string());
+  }
+  std::string read(const std::string& log) const {
+    std::ifstream in(folder_ / log);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 
   bool all_running() const {
