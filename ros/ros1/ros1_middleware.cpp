@@ -9,8 +9,10 @@
 #include <sensor_msgs/BatteryState.h>
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <utility>
 
 namespace hemuro::ros_bridge::ros1 {
 

@@ -15,7 +15,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/BatteryState.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <string>

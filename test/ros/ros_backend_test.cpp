@@ -23,9 +23,22 @@ constexpr double time_scale = 10.0;
 
 std::string scaled(double v) { return std::to_string(v); }
 
-TEST(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
-  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
-  test::RosGraph graph;
+class RosBackend : public ::testing::Test {
+protected:
+  void SetUp() override {
+    if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
+  }
+  void TearDown() override {
+    if (test::ros_missing().empty()) shared_graph().stop_robots();
+  }
+  static test::RosGraph& shared_graph() {
+    static test::RosGraph graph;
+    return graph;
+  }
+};
+
+TEST_F(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
+  test::RosGraph& graph = shared_graph();
   const auto middleware = graph.connect();
   // The scenario's starts; Robo0 reports 90 % although the scenario says 100: the reading wins.
   graph.start({"Robo0", 4, 7, {"--speed", "1", "--time-scale", scaled(time_scale), "--battery", "90", "--drain", "0.1"}});
@@ -69,9 +82,8 @@ TEST(RosBackend, EmptyScenarioCompletesWithAnAbortedGoalReauctioned) {
   EXPECT_LT(robo0_min, 90.0);
 }
 
-TEST(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
-  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
-  test::RosGraph graph;
+TEST_F(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
+  test::RosGraph& graph = shared_graph();
   const auto middleware = graph.connect();
   graph.start({"Robo0", 4, 7, {"--speed", "1", "--time-scale", scaled(time_scale)}});
   graph.start({"Robo1", -2, 7, {"--speed", "1", "--time-scale", scaled(time_scale)}});
@@ -108,9 +120,8 @@ TEST(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
   EXPECT_NE(graph.read("missions.log").find("ros_extra"), std::string::npos) << graph.read("missions.log");
 }
 
-TEST(RosBackend, ARobotWithoutActionServerFailsItsGoalClearly) {
-  if (const auto why = test::ros_missing(); !why.empty()) GTEST_SKIP() << why;
-  test::RosGraph graph;
+TEST_F(RosBackend, ARobotWithoutActionServerFailsItsGoalClearly) {
+  test::RosGraph& graph = shared_graph();
   auto middleware = graph.connect();
   auto session = middleware->robots();
   auto link = session->robot("Nobody");

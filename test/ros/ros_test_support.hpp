@@ -1,7 +1,8 @@
 #pragma once
-// A ROS 1 graph of a test's own: a roscore on loopback at a free port (ROS_MASTER_URI, ROS_IP and
-// ROS_HOSTNAME set for this process and its children, logs in a folder of the test's) and the fake
-// robots it starts (test/ros/fake_move_base.cpp), all stopped by pid at the end.
+// A ROS 1 graph of a test process's own: a roscore on loopback at a free port (ROS_MASTER_URI, ROS_IP
+// and ROS_HOSTNAME set for this process and its children, logs in a folder of its own) and the fake
+// robots a test starts (test/ros/fake_move_base.cpp), all stopped by pid at the end. One per process:
+// a process's ROS node knows one master (ros::init reads ROS_MASTER_URI once).
 
 #include "ros/middleware.hpp"
 #include "child_process.hpp"
@@ -64,8 +65,8 @@ public:
     setenv("ROS_HOSTNAME", "127.0.0.1", 1);
     setenv("ROS_HOME", folder_.c_str(), 1);
     setenv("ROS_LOG_DIR", (folder_ / "log").c_str(), 1);
-    roscore_ = std::make_unique<ChildProcess>(std::vector<std::string>{ROSCORE, "-p", std::to_string(port)},
-                                              (folder_ / "roscore.log").string());
+    port_ = std::to_string(port);
+    start_roscore();
   }
   ~RosGraph() {
     robots_.clear();
@@ -75,13 +76,18 @@ public:
   }
 
   // The process's middleware, once the master answers (at most `seconds`).
-  std::shared_ptr<ros_bridge::Middleware> connect(double seconds = 20.0) {
+  std::shared_ptr<ros_bridge::Middleware> connect(double seconds = 60.0) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     for (;;) {
       try {
         return ros_bridge::open_middleware();
       } catch (const ros_bridge::MiddlewareUnavailable&) {
-        if (std::chrono::steady_clock::now() > until || !roscore_->running()) throw;
+        if (std::chrono::steady_clock::now() > until) throw;
+        // roslaunch gives its master 10 s to come up; on a loaded machine it may not, and gives up.
+        if (!roscore_->running()) {
+          if (++roscore_starts_ > 3) throw;
+          start_roscore();
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
     }
@@ -119,6 +125,8 @@ public:
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 
+  void stop_robots() { robots_.clear(); }
+
   bool all_running() const {
     for (const auto& r : robots_)
       if (!r->running()) return false;
@@ -126,7 +134,15 @@ public:
   }
 
 private:
+  void start_roscore() {
+    roscore_.reset();
+    roscore_ = std::make_unique<ChildProcess>(std::vector<std::string>{ROSCORE, "-p", port_},
+                                              (folder_ / "roscore.log").string());
+  }
+
   std::filesystem::path folder_;
+  std::string port_;
+  int roscore_starts_ = 1;
   std::unique_ptr<ChildProcess> roscore_;
   std::vector<std::unique_ptr<ChildProcess>> robots_;
 };
