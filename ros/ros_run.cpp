@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <stdexcept>
+
 namespace hemuro::ros_bridge {
 
 std::shared_ptr<physics::World> make_ros_run_world(const runtime::PreparedRun& run, RosWorldOptions options) {
@@ -19,6 +21,9 @@ std::shared_ptr<physics::World> make_ros_run_world(const runtime::PreparedRun& r
 std::unique_ptr<MissionInterface> use_ros_backend(const runtime::PreparedRun& run, runtime::RunOptions& options,
                                                   RosRunOptions ros) {
   if (run.backend != "ros") return nullptr;
+  if (options.realtime <= 0)
+    throw std::invalid_argument(run.scenario.file + ": the ros backend drives real robots: it runs in real time "
+                                "only (hemuro run --realtime)");
   const auto middleware = open_middleware();
   options.make_world = [world = ros.world](const runtime::PreparedRun& r) { return make_ros_run_world(r, world); };
   if (!options.control) options.control = std::make_shared<runtime::RunControl>(options.realtime <= 0);

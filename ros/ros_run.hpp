@@ -24,7 +24,8 @@ struct RosRunOptions {
 
 // Sets `options` up for a run on the ros backend: its world, and a run control (the dashboard's when
 // it has one) for the ROS interface, which it returns: keep it until run_scenario has returned.
-// Nothing, and null, for other backends. Throws MiddlewareUnavailable.
+// Nothing, and null, for other backends. Throws MiddlewareUnavailable, and std::invalid_argument in
+// virtual time.
 std::unique_ptr<MissionInterface> use_ros_backend(const runtime::PreparedRun& run, runtime::RunOptions& options,
                                                   RosRunOptions ros = {});
 

@@ -57,8 +57,8 @@ layer(actors    planning history storage physics protocols caf spdlog fmt)
 layer(runtime   planning input history storage physics config protocols actors caf spdlog fmt json)
 layer(report    planning history config physics runtime eigen)
 layer(web       planning history config physics runtime report httplib json spdlog fmt posix)
-layer(ros       planning history config physics runtime web json spdlog fmt)
 layer(ros/ros1  ros1)
+layer(ros       planning history config physics runtime web ros/ros1 json spdlog fmt)
 layer(cli       planning input history physics config runtime report web ros cli11 spdlog fmt posix)
 
 # Top-level folders of C++ that are not layers: they may include anything.

@@ -3,7 +3,11 @@
 // readings passed on, and the model world's path estimates.
 
 #include "physics/static_world.hpp"
+#include "ros/ros_run.hpp"
 #include "ros/ros_world.hpp"
+#include "runtime/fleet_setup.hpp"
+#include "runtime/prepared_run.hpp"
+#include "runtime/run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -174,6 +178,100 @@ TEST_F(RosWorldTest, PathsAreTheModelWorlds) {
   EXPECT_DOUBLE_EQ(est.length, 5.0);
   EXPECT_EQ(world->robot_name(robot), "R");
   EXPECT_EQ(world->robot_count(), 1u);
+}
+
+} // namespace
+} // namespace hemuro::ros_bridge
+
+namespace hemuro::ros_bridge {
+namespace {
+
+TEST(RosRun, TheRosBackendRunsInRealTimeOnly) {
+  const auto run = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty_ros.yaml");
+  EXPECT_EQ(run.backend, "ros");
+  runtime::RunOptions options;
+  try {
+    use_ros_backend(run, options);
+    FAIL() << "a virtual-time run on the ros backend was set up";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("real time only"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(runtime::run_scenario(run, options), std::invalid_argument);
+}
+
+TEST(RosRun, OtherBackendsAreLeftAlone) {
+  const auto run = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty.yaml");
+  runtime::RunOptions options;
+  EXPECT_EQ(use_ros_backend(run, options), nullptr);
+  EXPECT_FALSE(options.make_world);
+  EXPECT_FALSE(options.control);
+}
+
+} // namespace
+} // namespace hemuro::ros_bridge
+
+namespace hemuro::ros_bridge {
+namespace {
+
+// A kinematic world whose robots report a battery, as real robots do: the world actor's level follows
+// the reading, not the model, and the world is stepped while nothing moves.
+class MeasuredWorld final : public physics::World {
+public:
+  explicit MeasuredWorld(std::unique_ptr<physics::World> inner) : inner_(std::move(inner)) {}
+  physics::RobotIndex add_robot(const std::string& n, const physics::BodySpec& b, const physics::Pose& p) override {
+    return inner_->add_robot(n, b, p);
+  }
+  std::size_t robot_count() const override { return inner_->robot_count(); }
+  const std::string& robot_name(physics::RobotIndex i) const override { return inner_->robot_name(i); }
+  physics::PathEstimate estimate_path(physics::RobotIndex i, const physics::Vec3& a, const physics::Vec3& b,
+                                      bool air) override {
+    return inner_->estimate_path(i, a, b, air);
+  }
+  void command(physics::RobotIndex i, const physics::MotionCommand& c) override { inner_->command(i, c); }
+  void step(double dt) override {
+    inner_->step(dt);
+    ++steps;
+  }
+  const physics::RobotState& robot(physics::RobotIndex i) const override { return inner_->robot(i); }
+  physics::ContactCounts contacts() const override { return inner_->contacts(); }
+  double time() const override { return inner_->time(); }
+  physics::RayHit ray_test(const physics::Vec3& a, const physics::Vec3& b) const override { return inner_->ray_test(a, b); }
+  bool live() const override { return true; }
+  std::optional<double> measured_battery(physics::RobotIndex i) const override {
+    if (inner_->robot_name(i) == "Robo0") return 55.0;
+    return std::nullopt;
+  }
+  std::size_t steps = 0;
+
+private:
+  std::unique_ptr<physics::World> inner_;
+};
+
+TEST(WorldActor, FollowsMeasuredBatteriesAndStepsALiveWorld) {
+  auto run = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty.yaml");
+  runtime::RunOptions options;
+  std::shared_ptr<MeasuredWorld> world;
+  options.make_world = [&world](const runtime::PreparedRun& r) {
+    world = std::make_shared<MeasuredWorld>(physics::make_kinematic_world(r.compiled));
+    runtime::add_robots(r, *world);
+    return world;
+  };
+  const auto result = runtime::run_scenario(run, options);
+  EXPECT_EQ(result.summary.missions_completed, 4u);
+  ASSERT_TRUE(world);
+  // Stepped at 20 Hz all the run long, not only while something moved.
+  EXPECT_GE(static_cast<double>(world->steps), 0.95 * 20.0 * result.summary.sim_end_s);
+  bool robo0 = false;
+  for (const auto& e : result.history) {
+    if (e.kind != history::Kind::robot_sample || e.time <= 0.0) continue;
+    if (e.robot == "Robo0") {
+      robo0 = true;
+      EXPECT_DOUBLE_EQ(e.battery, 55.0) << "at " << e.time;
+    } else {
+      EXPECT_GT(e.battery, 55.0);  // the model's: Robo1 starts at 100 % and drains little
+    }
+  }
+  EXPECT_TRUE(robo0);
 }
 
 } // namespace
