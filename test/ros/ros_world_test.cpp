@@ -266,7 +266,9 @@ TEST(WorldActor, FollowsMeasuredBatteriesAndStepsALiveWorld) {
     if (e.kind != history::Kind::robot_sample || e.time <= 0.0) continue;
     if (e.robot == "Robo0") {
       robo0 = true;
-      EXPECT_DOUBLE_EQ(e.battery, 55.0) << "at " << e.time;
+      // The reading, or for one sample the reading less a task step's fixed cost (1 %), until the next.
+      EXPECT_LE(e.battery, 55.0) << "at " << e.time;
+      EXPECT_GE(e.battery, 54.0) << "at " << e.time;
     } else {
       EXPECT_GT(e.battery, 55.0);  // the model's: Robo1 starts at 100 % and drains little
     }
