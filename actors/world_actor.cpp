@@ -1,5 +1,6 @@
 #include "actors/world_actor.hpp"
 
+#include "history/robot_path.hpp"
 #include "physics/world.hpp"
 #include "planning/battery_pack.hpp"
 
@@ -99,6 +100,7 @@ public:
           return promise;
         }
         config_.world->command(*i, pc);
+        trace_path(*i);
         if (!settle(*i)) keep_stepping();
         return promise;
       },
@@ -164,6 +166,8 @@ private:
     double driving_distance = 0.0;  // [m]
     double driving_time = 0.0;      // [s] steps in which the robot moved on the ground
     std::optional<planning::BatteryPack> battery;
+    std::uint64_t traced_path = 0;  // revision of the path in the last robot_path event
+    bool path_traced = false;       // whether that event had a path (not [])
   };
 
   std::optional<std::size_t> find(const std::string& name) const {
@@ -188,6 +192,31 @@ private:
     e.position = pos(s.pose.position);
     e.yaw = s.pose.yaw;
     e.battery = level(i);
+    trace(std::move(e));
+    trace_path(i);
+  }
+
+  // A robot_path event when robot i got a new path or stopped following one.
+  void trace_path(std::size_t i) {
+    if (!run_context().trace_samples) return;
+    Robot& r = robots_[i];
+    const physics::FollowedPath path = config_.world->followed_path(i);
+    const bool follows = !path.points.empty();
+    if (path.revision == r.traced_path && follows == r.path_traced) return;
+    r.traced_path = path.revision;
+    r.path_traced = follows;
+    std::vector<planning::Position> points;
+    points.reserve(path.points.size());
+    double length = 0.0;
+    for (std::size_t k = 0; k < path.points.size(); ++k) {
+      points.push_back(pos(path.points[k]));
+      if (k > 0) length += (path.points[k] - path.points[k - 1]).norm();
+    }
+    history::Event e;
+    e.kind = history::Kind::robot_path;
+    e.robot = config_.world->robot_name(i);
+    e.detail = history::path_detail(points);
+    e.value = length;
     trace(std::move(e));
   }
 

@@ -54,6 +54,8 @@ enum class Kind : std::uint8_t {
   // -- the owner's bounded waits (bid windows, award windows): every one opened must be closed --
   step_opened,         // name = step id, owner, mission, auction, robot, reason = bids | award, value = bound [s]
   step_closed,         // name = step id, owner, mission, auction, robot, reason = outcome
+  // -- motion, as the world planned it --
+  robot_path,          // robot, detail = the path it follows now (history/robot_path.hpp), value = its length [m]
 };
 
 std::string_view to_string(Kind kind);

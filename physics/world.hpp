@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hemuro::physics {
 
@@ -58,6 +59,14 @@ struct PathEstimate {
   std::string reason;  // unreachable only
 };
 
+// The path a robot follows now, as its backend planned it: its waypoints to the target (world frame [m]),
+// empty while it holds or stands. `revision` changes whenever the robot is given a new path: a command,
+// a replan around other robots, a detour out of another's way.
+struct FollowedPath {
+  std::uint64_t revision = 0;
+  std::vector<Vec3> points;
+};
+
 struct ContactCounts {
   // Contact events: a pair of bodies that starts touching counts once, however
   // many steps it stays in contact. Robot-floor contact is not counted.
@@ -92,6 +101,7 @@ public:
   virtual void step(double dt) = 0;
 
   virtual const RobotState& robot(RobotIndex robot) const = 0;
+  virtual FollowedPath followed_path(RobotIndex robot) const = 0;
   virtual ContactCounts contacts() const = 0;
   virtual double time() const = 0; // simulated seconds since creation
 

@@ -139,6 +139,19 @@ void BulletWorld::step(double dt) {
   }
 }
 
+FollowedPath BulletWorld::followed_path(RobotIndex index) const {
+  const BulletRobot& robot = at(index);
+  FollowedPath path;
+  path.revision = robot.follower.starts() + robot.flight.starts();
+  if (robot.activity == Activity::fly) {
+    const auto& legs = robot.flight.waypoints();
+    for (std::size_t i = robot.flight.next_waypoint(); i < legs.size(); ++i) path.points.push_back(legs[i]);
+  } else if (follows_path(robot)) {
+    for (const Vec2& p : robot.follower.points()) path.points.emplace_back(p.x(), p.y(), robot.ground_z);
+  }
+  return path;
+}
+
 RayHit BulletWorld::ray_test(const Vec3& from, const Vec3& to) const {
   RayHit hit;
   if ((to - from).norm() < 1e-12) return hit;

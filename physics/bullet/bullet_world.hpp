@@ -123,6 +123,7 @@ public:
   void command(RobotIndex robot, const MotionCommand& cmd) override;
   void step(double dt) override;
   const RobotState& robot(RobotIndex robot) const override { return at(robot).state; }
+  FollowedPath followed_path(RobotIndex robot) const override;
   ContactCounts contacts() const override { return contacts_.counts(); }
   double time() const override { return time_; }
   RayHit ray_test(const Vec3& from, const Vec3& to) const override;

@@ -45,6 +45,8 @@ struct KinematicRobot {
   MotionCommand command;
   Activity activity = Activity::none;
   Vec2 drive_goal = Vec2::Zero();  // navigate: world frame [m]
+  Vec3 drive_start = Vec3::Zero(); // navigate: where the command found it
+  std::uint64_t drives = 0;        // navigate commands so far
   DriveVelocity drive;             // last drive command
   FlightFollower flight;
   std::vector<Vec3> flight_plan;   // scratch reused by every flight command
@@ -103,6 +105,8 @@ public:
     switch (kind) {
     case MotionKind::navigate:
       robot.drive_goal = navigation_->route(navigation_->map_for(0, 0, 0), here.head<2>(), cmd.target.head<2>()).points.back();
+      robot.drive_start = here;
+      ++robot.drives;
       robot.activity = Activity::drive;
       return;
     case MotionKind::fly_to:
@@ -135,6 +139,20 @@ public:
   }
 
   const RobotState& robot(RobotIndex robot) const override { return at(robot).state; }
+
+  FollowedPath followed_path(RobotIndex index) const override {
+    const KinematicRobot& robot = at(index);
+    FollowedPath path;
+    path.revision = robot.drives + robot.flight.starts();
+    if (!motion_active(robot.state)) return path;
+    if (robot.activity == Activity::drive) {
+      path.points = {robot.drive_start, Vec3(robot.drive_goal.x(), robot.drive_goal.y(), robot.drive_start.z())};
+    } else if (robot.activity == Activity::fly) {
+      const auto& legs = robot.flight.waypoints();
+      for (std::size_t i = robot.flight.next_waypoint(); i < legs.size(); ++i) path.points.push_back(legs[i]);
+    }
+    return path;
+  }
   ContactCounts contacts() const override { return {}; }
   double time() const override { return time_; }
 

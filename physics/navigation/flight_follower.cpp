@@ -7,6 +7,7 @@
 namespace hemuro::physics {
 
 void FlightFollower::start(const std::vector<Vec3>& waypoints) {
+  ++starts_;
   waypoints_.assign(waypoints.begin(), waypoints.end());
   next_ = 0;
 }

@@ -5,6 +5,7 @@
 
 #include "physics/types.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace hemuro::physics {
@@ -21,10 +22,12 @@ public:
   bool done() const { return next_ >= waypoints_.size(); }
   const std::vector<Vec3>& waypoints() const { return waypoints_; }
   std::size_t next_waypoint() const { return next_; }
+  std::uint64_t starts() const { return starts_; } // flights it was given so far
 
 private:
   std::vector<Vec3> waypoints_;
   std::size_t next_ = 0;
+  std::uint64_t starts_ = 0;
 };
 
 // Length of the legs from `from` through `waypoints` [m].

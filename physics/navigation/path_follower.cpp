@@ -20,6 +20,7 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double& t) 
 } // namespace
 
 void PathFollower::start(const std::vector<Vec2>& points) {
+  ++starts_;
   points_.assign(points.begin(), points.end());
   cumulative_.assign(points_.size(), 0.0);
   sharp_.assign(points_.size(), 0);

@@ -6,6 +6,7 @@
 
 #include "physics/navigation/drive_controller.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace hemuro::physics {
@@ -30,6 +31,7 @@ public:
   double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); } // [m]
   double progress() const { return progress_; }                                     // [m] along the path
   std::size_t segment() const { return segment_; } // the robot is on points()[segment()] -> points()[segment() + 1]
+  std::uint64_t starts() const { return starts_; } // paths it was given so far
 
 private:
   Vec2 point_at(double arc) const;
@@ -41,6 +43,7 @@ private:
   std::size_t segment_ = 0;         // current segment: points_[segment_] -> points_[segment_ + 1]
   std::size_t stop_ = 0;            // index of the next stop vertex
   double progress_ = 0.0;           // [m]
+  std::uint64_t starts_ = 0;
 };
 
 } // namespace hemuro::physics

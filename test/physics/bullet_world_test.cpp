@@ -89,6 +89,27 @@ TEST(BulletWorld, DrivesThroughADoorWithoutTouchingTheWalls) {
   }
 }
 
+TEST(BulletWorld, TheFollowedPathBendsThroughTheDoorAndEndsWithTheMotion) {
+  auto world = make_bullet_world(two_rooms().build());
+  const RobotIndex robot = world->add_robot("r", rosbot_body(), pose_at(2, 5, -1.0));
+  const FollowedPath idle = world->followed_path(robot);
+  EXPECT_TRUE(idle.points.empty());
+  world->command(robot, make_command(MotionKind::navigate, Vec3(10, 5, 0)));
+  const FollowedPath path = world->followed_path(robot);
+  EXPECT_NE(path.revision, idle.revision);
+  ASSERT_GE(path.points.size(), 3u); // around the wall, not a straight line
+  EXPECT_NEAR(path.points.front().x(), 2.0, 0.1);
+  EXPECT_NEAR(path.points.back().x(), 10.0, 0.1);
+  const bool through_the_door = std::any_of(path.points.begin(), path.points.end(), [](const Vec3& p) {
+    return std::abs(p.x() - 6.0) < 0.3 && p.y() > 2.5 && p.y() < 3.5;
+  });
+  EXPECT_TRUE(through_the_door);
+  run_until_done(*world, robot, 200.0);
+  EXPECT_TRUE(world->followed_path(robot).points.empty());
+  world->command(robot, make_command(MotionKind::navigate, Vec3(2, 5, 0)));
+  EXPECT_NE(world->followed_path(robot).revision, path.revision);
+}
+
 TEST(BulletWorld, UnreachableGoalFailsAtOnceWithAReason) {
   auto world = make_bullet_world(two_rooms().wall_y(0, 6, 6.0).build()); // the door is walled up
   const RobotIndex robot = world->add_robot("r", rosbot_body(), pose_at(2, 3));

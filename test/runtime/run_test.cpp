@@ -1,6 +1,7 @@
 // Whole runs of the shipped scenarios: outcomes, output files, replay.
 
 #include "runtime/prepared_run.hpp"
+#include "history/robot_path.hpp"
 #include "runtime/run.hpp"
 #include "run_files.hpp"
 
@@ -130,6 +131,20 @@ TEST(Run, HospitalOnBulletCompletesWithoutContacts) {
   EXPECT_EQ(s.reallocations_by_reason.count("stuck"), 0u) << "a robot parked on a goal makes way";
   EXPECT_GT(s.robots.at("Thor").distance_m, 10.0);
   EXPECT_GT(s.robots.at("Afrodite").distance_m, 10.0);
+
+  // The history carries the paths the robots followed, around the walls, and says when each ended.
+  std::size_t paths = 0, bent = 0, ended = 0;
+  for (const auto& e : result.history) {
+    if (e.kind != history::Kind::robot_path) continue;
+    const auto points = history::path_of_detail(e.detail);
+    ASSERT_TRUE(points) << e.detail;
+    if (points->empty()) ++ended;
+    else ++paths;
+    if (points->size() > 2) ++bent;
+  }
+  EXPECT_GE(paths, 8u);
+  EXPECT_GT(bent, paths / 2) << "most paths in the hospital turn corners";
+  EXPECT_GT(ended, 0u);
 }
 
 TEST(Run, WarehouseUavFliesItsInspectionsAndTheUgvDelivers) {

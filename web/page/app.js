@@ -23,7 +23,7 @@ function freshState() {
   for (const st of scene.stations) for (const spot of st.spots) s.spots.set(spot.name, { ...spot, state: 'free', robot: '' });
   scene.robots.forEach((r, i) => s.robots.set(r.name, {
     name: r.name, model: r.model, category: r.category, colour: colours[i % colours.length],
-    x: null, y: null, battery: null, status: '', mission: '',
+    x: null, y: null, battery: null, status: '', mission: '', path: [], goal: '',
   }));
   return s;
 }
@@ -49,8 +49,14 @@ function apply(e) {
       }
       break;
     case 'robot_status': if (robot) robot.status = e.name || ''; break;
+    case 'robot_path':
+      if (robot) {
+        try { robot.path = e.detail ? JSON.parse(e.detail) : []; } catch (_) { robot.path = []; }
+      }
+      break;
+    case 'execution_step': if (robot && e.detail) robot.goal = e.detail; break;
     case 'execution_began':
-      if (robot) robot.mission = e.mission || '';
+      if (robot) { robot.mission = e.mission || ''; robot.goal = ''; }
       state.executions.push({ robot: e.robot, mission: e.mission, start: e.t, end: null, ok: null });
       break;
     case 'execution_ended': {
@@ -108,6 +114,27 @@ function svgElement(tag, attributes) {
 const px = (x) => (x - frame.x0) * frame.ppm;
 const py = (y) => (frame.y1 - y) * frame.ppm;
 
+// The robot's planned path from the waypoint it heads for now (the one after the nearest segment).
+function pathAhead(r) {
+  const path = r.path;
+  if (path.length < 2) return path;
+  let best = 0, bestDistance = Infinity;
+  for (let i = 0; i + 1 < path.length; ++i) {
+    const [ax, ay] = path[i], [bx, by] = path[i + 1];
+    const dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+    const t = l2 > 0 ? Math.max(0, Math.min(1, ((r.x - ax) * dx + (r.y - ay) * dy) / l2)) : 0;
+    const d = Math.hypot(r.x - (ax + t * dx), r.y - (ay + t * dy));
+    if (d < bestDistance) { bestDistance = d; best = i; }
+  }
+  return path.slice(best + 1);
+}
+
+// The mission's goals after the one the robot works towards now: legs not planned yet, drawn straight.
+function goalsAfter(m, r) {
+  const current = m.goals.findIndex((g) => g.name === r.goal);
+  return m.goals.slice(current + 1).map((g) => g.at);
+}
+
 function drawMap() {
   const overlay = document.querySelector('#map svg #overlay');
   if (!overlay || !frame) return;
@@ -123,9 +150,16 @@ function drawMap() {
   for (const r of state.robots.values()) {
     if (r.x === null) continue;
     const m = r.mission ? state.missions.get(r.mission) : null;
-    if (m && m.goals.length) {
-      const points = [[r.x, r.y], ...m.goals.map((g) => g.at)].map((p) => `${px(p[0])},${py(p[1])}`).join(' ');
+    const ahead = pathAhead(r);
+    if (ahead.length) {
+      const points = [[r.x, r.y], ...ahead].map((p) => `${px(p[0])},${py(p[1])}`).join(' ');
       overlay.append(svgElement('polyline', { class: 'planned', 'data-robot': r.name, points, stroke: r.colour }));
+    }
+    const later = m ? goalsAfter(m, r) : [];
+    if (later.length) {
+      const from = ahead.length ? ahead[ahead.length - 1] : [r.x, r.y];
+      const points = [from, ...later].map((p) => `${px(p[0])},${py(p[1])}`).join(' ');
+      overlay.append(svgElement('polyline', { class: 'goals-ahead', 'data-robot': r.name, points, stroke: r.colour }));
     }
     const g = svgElement('g', { class: 'robot-mark', 'data-robot': r.name, 'data-x': r.x.toFixed(2), 'data-y': r.y.toFixed(2),
                                 transform: `translate(${px(r.x).toFixed(1)},${py(r.y).toFixed(1)})` });

@@ -100,6 +100,8 @@ async function checkLive(browser) {
   await page.waitForFunction(() => document.querySelector('#run-state').textContent === 'running', null, within);
   await page.waitForFunction((b) => [...document.querySelectorAll('#map g.robot-mark')]
     .some((g, i) => g.getAttribute('transform') !== b[i]), before, within);
+  // A moving robot's planned path (the run's robot_path events) is on the map.
+  await page.waitForFunction(() => document.querySelectorAll('#map polyline.planned').length >= 1, null, within);
   await page.screenshot({ path: path.join(shots, 'live_running.png'), fullPage: true });
   await page.waitForFunction(() => document.querySelector('#missions tr[data-mission="W1"] td.status')?.textContent === 'completed',
                              null, within);
