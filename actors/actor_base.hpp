@@ -69,12 +69,20 @@ public:
     throw std::runtime_error("injected fault" + (f.reason.empty() ? std::string{} : ": " + f.reason));
   }
 
+  // Whether lines of `level` reach the event log (make costly lines only then).
+  bool logs(LogLevel level) const { return env_.run->log_level <= level; }
+
   // A line for the event log, as `[agent] text`.
-  void say(std::string text) { this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)}); }
+  void say(std::string text) {
+    if (logs(LogLevel::info)) this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)});
+  }
+  void say_debug(std::string text) {
+    if (logs(LogLevel::debug)) this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)});
+  }
 
   // An event for the run's history, stamped now.
   void trace(history::Event event) {
-    if (!env_.services.recorder) return;
+    if (!env_.services.recorder || !traced(env_.run->trace_level, event.kind)) return;
     event.time = now();
     this->send(env_.services.recorder, proto::Trace{std::move(event)});
   }

@@ -22,7 +22,7 @@ public:
 
 private:
   proto::BidEstimate refuse(const std::string& mission, std::string why) {
-    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0};
+    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0, {}};
   }
 
   caf::result<proto::BidEstimate> estimate(const proto::EstimateOffer& q) {
@@ -34,11 +34,12 @@ private:
     auto plan = std::make_shared<planning::Plan>(std::get<planning::Plan>(std::move(decomposed)));
     planning::StartState start{q.robot.position, q.robot.airborne, false, q.robot.battery};
     const auto legs = planning::motion_legs(*plan, start);
-    auto decide = [this, plan, start, offer](const std::vector<planning::LegLength>& lengths) {
+    const proto::Position end = legs.empty() ? start.position : legs.back().to;
+    auto decide = [this, plan, start, offer, end](const std::vector<planning::LegLength>& lengths) {
       const auto est = planning::estimate(*config_.robot.model, *plan, start, lengths);
       const auto d = planning::decide_bid(est, start.battery, offer.deadline, config_.params);
       if (!d.propose) return refuse(offer.mission, d.refusal);
-      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration};
+      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration, end};
     };
     if (legs.empty()) return decide({});
     proto::PlanLegs query{agent(), {}};

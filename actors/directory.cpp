@@ -1,5 +1,7 @@
 #include "actors/directory.hpp"
 
+#include "planning/candidate_index.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -43,7 +45,21 @@ public:
       [this](const proto::AgentStatus& s) {
         auto it = robots_.find(s.name);
         if (it == robots_.end() && s.entry.robot && add_robot(s.entry)) it = robots_.find(s.name);
-        if (it != robots_.end() && it->second.entry.robot == s.entry.robot) it->second.status = s;
+        if (it != robots_.end() && it->second.entry.robot == s.entry.robot) {
+          it->second.status = s;
+          index(it->second);
+        }
+      },
+      [this](const proto::FindCandidates& q) {
+        std::vector<proto::CandidateList> out;
+        out.reserve(q.queries.size());
+        for (const auto& c : q.queries) {
+          const planning::CandidateQuery query{c.near, c.categories, c.models, c.k, now()};
+          proto::CandidateList list{c.mission, {}, static_cast<std::uint32_t>(index_.capable(query))};
+          for (const auto& name : index_.candidates(query)) list.robots.push_back(robots_.at(name).entry);
+          out.push_back(std::move(list));
+        }
+        return out;
       },
       [this](const proto::FindRobots& q) {
         std::vector<proto::RobotEntry> out;
@@ -89,10 +105,17 @@ private:
   bool add_robot(const proto::RobotEntry& e) {
     if (auto it = robots_.find(e.name); it != robots_.end()) return it->second.entry.robot == e.robot;
     if (stations_.count(e.name)) return false;
-    robots_[e.name] = Robot{e, proto::AgentStatus{e.name, proto::RobotStatus::available, {}, 0, 0, "", now(), e}};
+    auto& r = robots_[e.name] = Robot{e, proto::AgentStatus{e.name, proto::RobotStatus::available, {}, 0, 0, "", now(), e}};
+    index(r);
     departed_.erase(e.name);
     monitor(e.robot);
     return true;
+  }
+
+  void index(const Robot& r) {
+    const auto& s = r.status;
+    index_.upsert({r.entry.name, r.entry.category, r.entry.model, s.position, s.status != proto::RobotStatus::failure,
+                   s.accepting && s.status != proto::RobotStatus::failure, s.free_at});
   }
 
   void on_down(const caf::down_msg& down) {
@@ -100,6 +123,7 @@ private:
       if (it->second.entry.robot.address() == down.source) {
         say("Robot " + it->first + " went down; removed from the directory");
         departed_[it->first] = it->second.status;
+        index_.erase(it->first);
         robots_.erase(it);
         return;
       }
@@ -117,6 +141,7 @@ private:
   }
 
   std::map<std::string, Robot> robots_;
+  planning::CandidateIndex index_;   // where the robots are and whether they take work, for FindCandidates
   std::map<std::string, proto::StationEntry> stations_;
   std::map<std::string, proto::OwnerEntry> owners_;
   std::map<std::string, proto::AgentStatus> departed_;  // last word of robots that went down

@@ -34,4 +34,17 @@ std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, ActorKi
   return z ^ (z >> 31);
 }
 
+bool traced(TraceLevel level, history::Kind kind) {
+  if (level == TraceLevel::everything) return true;
+  using K = history::Kind;
+  switch (kind) {
+    case K::execution_step:
+    case K::robot_status:
+    case K::robot_sample:
+    case K::step_opened:
+    case K::step_closed: return false;
+    default: return true;
+  }
+}
+
 } // namespace hemuro::actors

@@ -55,6 +55,14 @@ struct Sabotage {
   bool spot_never_frees = false;        // a spot keeps its reservation after charging
 };
 
+// How much of the event log is written: below the level, lines are not even made.
+enum class LogLevel : std::uint8_t { debug, info, off };
+
+// What the history keeps: everything, or (at scale) the missions' lifecycle, executions, charging,
+// supervision and faults, without robot statuses, samples, steps and the owners' bounded waits.
+enum class TraceLevel : std::uint8_t { everything, missions };
+bool traced(TraceLevel level, history::Kind kind);
+
 struct RunContext {
   double time_scale = 1.0;                  // simulated seconds per second of the actor clock
   caf::actor_clock::time_point origin{};    // actor-clock reading at simulated time 0
@@ -63,6 +71,8 @@ struct RunContext {
   std::shared_ptr<storage::JournalStore> journals;  // durable actors' journals; null: none are kept
   LinkFaults link_faults;
   bool trace_samples = true;                // robot samples in the history (positions, batteries)
+  TraceLevel trace_level = TraceLevel::everything;
+  LogLevel log_level = LogLevel::info;      // `say` lines are info, bids and other chatter debug
   Sabotage sabotage;
 };
 

@@ -65,14 +65,14 @@ public:
     return {
       [this](const proto::Proposal& p) {
         robots_[p.bidder_name] = caf::actor_cast<caf::actor>(p.bidder);
-        carry_out(book_.on_proposal({p.mission, p.auction, p.bidder_name, p.price, p.energy, p.duration}, now()));
+        carry_out(book_.on_proposal({p.mission, p.auction, p.bidder_name, p.price, p.energy, p.duration, p.wait}, now()));
       },
       [this](const proto::Refusal& r) {
         carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name, r.reason, now()));
       },
       [this](const proto::Confirm& c) {
         robots_[c.executor_name] = caf::actor_cast<caf::actor>(c.executor);
-        carry_out(book_.on_confirm(c.mission, c.auction, c.executor_name, c.duration, now()));
+        carry_out(book_.on_confirm(c.mission, c.auction, c.executor_name, c.duration, now(), c.wait));
       },
       [this](const proto::InformDone& d) {
         carry_out(book_.on_done(d.mission, d.auction, d.executor_name, d.execution_time, now()));
@@ -165,24 +165,30 @@ private:
 
   void act(const planning::FindCandidates& f) {
     const std::uint64_t round = f.round;
-    request(services().directory, after(config_.auction.bid_window), proto::FindRobots{})
+    proto::FindCandidates query;
+    query.queries.reserve(f.requests.size());
+    for (const auto& r : f.requests) query.queries.push_back({r.mission, r.near, r.categories, r.models, r.k});
+    request(services().directory, after(config_.auction.bid_window), std::move(query))
       .then(
-        [this, round](const std::vector<proto::RobotEntry>& robots) {
-          std::vector<planning::Candidate> candidates;
-          for (const auto& r : robots) {
-            robots_[r.name] = caf::actor_cast<caf::actor>(r.robot);
-            candidates.push_back({r.name, r.category, r.model});
+        [this, round](const std::vector<proto::CandidateList>& found) {
+          std::vector<planning::CallList> lists;
+          lists.reserve(found.size());
+          for (const auto& l : found) {
+            planning::CallList list{l.mission, {}, l.capable};
+            for (const auto& r : l.robots) {
+              robots_[r.name] = caf::actor_cast<caf::actor>(r.robot);
+              list.robots.push_back({r.name, r.category, r.model});
+            }
+            lists.push_back(std::move(list));
           }
-          carry_out(book_.on_candidates(round, candidates, now()));
+          carry_out(book_.on_candidates(round, lists, now()));
         },
         [this, round](const caf::error& err) { carry_out(book_.on_candidates_failed(round, to_string(err), now())); });
   }
 
-  const proto::MissionOffer* offer(const std::string& mission) {
-    auto s = book_.status(mission);
-    if (!s) return nullptr;
-    offers_[mission] = s->spec.offer;
-    return &offers_[mission];
+  const proto::MissionOffer* offer(const std::string& mission) const {
+    const auto* spec = book_.spec(mission);
+    return spec ? &spec->offer : nullptr;
   }
 
   void act(const planning::SendCall& c) {
@@ -197,7 +203,9 @@ private:
       tell(robot_handle(a.robot), proto::AcceptProposal{*o, a.auction, agent(), initiator()});
   }
   void act(const planning::SendReject& r) { tell(robot_handle(r.robot), proto::RejectProposal{r.mission, r.auction}); }
-  void act(const planning::SendStart& s) { tell(robot_handle(s.robot), proto::StartMission{s.mission, s.auction}); }
+  void act(const planning::SendStart& s) {
+    tell(robot_handle(s.robot), proto::StartMission{s.mission, s.auction, s.begin_by});
+  }
   void act(const planning::SendCancel& c) {
     with_robot(c.robot, [this, c](const proto::RobotPublic& r) { tell(r, proto::CancelMission{c.mission, c.auction, c.reason}); });
   }
@@ -300,7 +308,6 @@ private:
   OwnerConfig config_;
   planning::MissionBook book_;
   std::map<std::string, caf::actor> robots_;   // the latest handle of each robot, by name
-  std::map<std::string, proto::MissionOffer> offers_;
   std::shared_ptr<storage::Journal> journal_;
 };
 

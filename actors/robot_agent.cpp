@@ -1,6 +1,8 @@
 #include "actors/robot_agent.hpp"
 
+#include "planning/estimate.hpp"
 #include "planning/work_log.hpp"
+#include "planning/work_queue.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/task_module.hpp"
 #include "storage/journal.hpp"
@@ -135,7 +137,8 @@ public:
         if (!reserved_ || reserved_->offer.mission != mission || reserved_->auction != auction) return;
         say("No start for " + mission + " in time; available again");
         reserved_.reset();
-        set_status(proto::RobotStatus::available);
+        if (!running_) set_status(proto::RobotStatus::available);
+        else publish();
       },
       [this](report_atom, const std::string& mission, std::uint32_t auction) { report_again(mission, auction); },
     };
@@ -153,6 +156,27 @@ private:
     proto::ChargeAccept reservation; // charging only
     bool cancelled_by_owner = false;
     bool repeat = false;             // sabotage: the second run of a completed mission
+  };
+
+  // The estimates of a job the robot holds (what its queue and its bids are priced from).
+  struct Planned {
+    double duration = 0.0;         // [s]
+    double energy = 0.0;           // [battery %]
+    proto::Position end;           // [m] where it leaves the robot
+  };
+
+  struct Queued {
+    Job job;
+    Planned plan;
+    double begin_by = 0.0;         // [s] simulated
+  };
+
+  // A price for an offer, from where the robot's schedule ends.
+  struct Quote {
+    bool propose = false;
+    std::string refusal;
+    double price = 0.0, energy = 0.0, duration = 0.0, wait = 0.0;
+    Planned plan;
   };
 
   struct Outcome {
@@ -335,6 +359,8 @@ private:
 
   void publish() {
     snap_.time = now();
+    snap_.accepting = can_take_work();
+    snap_.free_at = now() + schedule_end().wait;
     send(reporter_, snap_);
   }
 
@@ -353,8 +379,117 @@ private:
     trace(std::move(e));
   }
 
+  bool holds_mission(const std::optional<Job>& job) const {
+    return job && job->kind != JobKind::charging && job->kind != JobKind::emergency;
+  }
+  std::size_t held() const {
+    return (reserved_ ? 1 : 0) + (holds_mission(running_) ? 1 : 0) + queue_.size();
+  }
   bool can_take_work() const {
-    return snap_.status == proto::RobotStatus::available && !snap_.charge_pending && !reserved_ && !running_ && !next_;
+    if (config_.queue <= 1)
+      return snap_.status == proto::RobotStatus::available && !snap_.charge_pending && !reserved_ && !running_ && !next_;
+    if (snap_.status == proto::RobotStatus::failure || snap_.status == proto::RobotStatus::charging) return false;
+    if (snap_.charge_pending || next_ || reserved_) return false;
+    if (running_ && running_->kind != JobKind::auctioned && running_->kind != JobKind::direct) return false;
+    return held() < static_cast<std::size_t>(config_.queue);
+  }
+
+  // Where, when and with what battery the robot will be free, by its estimates.
+  planning::ScheduleEnd schedule_end() const {
+    planning::RunningWork work;
+    if (holds_mission(running_)) {
+      work.busy = true;
+      work.until = running_since_ + running_plan_.duration;
+      work.energy_left = running_energy_left_;
+      work.end = running_plan_.end;
+    }
+    std::deque<planning::QueuedMission> queued;
+    for (const auto& q : queue_) queued.push_back({q.job.offer.mission, q.job.auction, q.plan.duration, q.plan.energy,
+                                                   q.plan.end, q.begin_by});
+    if (reserved_) queued.push_back({reserved_->offer.mission, reserved_->auction, reserved_plan_.duration,
+                                     reserved_plan_.energy, reserved_plan_.end, 0.0});
+    return planning::schedule_end(snap_.position, snap_.battery, now(), work, queued);
+  }
+
+  // The snapshot the estimates start from: the end of the robot's schedule.
+  proto::RobotSnapshot start_snapshot(const planning::ScheduleEnd& end) const {
+    proto::RobotSnapshot s = snap_;
+    if (held() > 0) {
+      s.position = end.position;
+      s.airborne = false;
+      s.battery = end.battery;
+    }
+    return s;
+  }
+
+  // Prices `offer` from the end of the schedule with the robot's path oracle; nothing when a leg
+  // needs the world (then the bidder asks it).
+  std::optional<Quote> quote(const proto::MissionOffer& offer) const {
+    const planning::RobotModel& model = *config_.robot.model;
+    const auto end = schedule_end();
+    const auto start_snap = start_snapshot(end);
+    Quote q;
+    q.wait = held() > 0 ? end.wait : 0.0;
+    if (auto why = planning::filter_refusal(model, {offer.categories, offer.models})) {
+      q.refusal = *why;
+      return q;
+    }
+    auto decomposed = planning::decompose(model, {offer.task, offer.goals}, config_.robot.base, start_snap.airborne);
+    if (auto* err = std::get_if<planning::DecompositionError>(&decomposed)) {
+      q.refusal = err->reason;
+      return q;
+    }
+    const auto& plan = std::get<planning::Plan>(decomposed);
+    const planning::StartState start{start_snap.position, start_snap.airborne, false, start_snap.battery};
+    const auto legs = planning::motion_legs(plan, start);
+    if (!config_.robot.oracle) return std::nullopt;
+    auto lengths = planning::oracle_lengths(*config_.robot.oracle, legs);
+    if (!lengths) return std::nullopt;
+    const auto est = planning::estimate(model, plan, start, *lengths);
+    return decide(est, end, offer.deadline, legs.empty() ? start.position : legs.back().to);
+  }
+
+  Quote decide(const planning::Estimate& est, const planning::ScheduleEnd& end, double deadline,
+               const proto::Position& finish) const {
+    Quote q;
+    q.wait = held() > 0 ? end.wait : 0.0;
+    const auto d = planning::decide_queued_bid(est, {end.position, held() > 0 ? end.battery : snap_.battery, q.wait},
+                                               deadline, config_.bid, held() > 0);
+    q.propose = d.propose;
+    q.refusal = d.refusal;
+    q.price = d.price;
+    q.energy = est.energy;
+    q.duration = est.duration;
+    q.plan = {est.duration, est.energy, finish};
+    return q;
+  }
+
+  // Prices `offer` and calls `then(quote)`: at once from the oracle, or after the bidder asked the world.
+  template <class Then>
+  void price(const proto::MissionOffer& offer, double bound, Then then) {
+    if (auto q = quote(offer)) return then(*q);
+    const auto end = schedule_end();
+    request(bidder_, after(bound), proto::EstimateOffer{offer, start_snapshot(end)})
+      .then(
+        [this, then, end, deadline = offer.deadline](const proto::BidEstimate& est) mutable {
+          Quote q;
+          q.wait = held() > 0 ? end.wait : 0.0;
+          if (!est.propose) {
+            q.refusal = est.refusal;
+            return then(q);
+          }
+          planning::Estimate e;
+          e.energy = est.energy;
+          e.duration = est.duration;
+          q = decide(e, end, deadline, end.position);
+          q.plan.end = est.end;
+          then(q);
+        },
+        [then](const caf::error& err) mutable {
+          Quote q;
+          q.refusal = "bidder unavailable: " + to_string(err);
+          then(q);
+        });
   }
 
   std::string busy_reason() const {
@@ -377,19 +512,15 @@ private:
   void on_cfp(const proto::CallForProposals& c) {
     const double latency = uniform(config_.bid_latency_min, config_.bid_latency_max);
     if (!can_take_work()) return refuse(c.owner_name, c.offer.mission, c.auction, busy_reason(), latency);
-    request(bidder_, after(0.5 * c.bid_window), proto::EstimateOffer{c.offer, snap_})
-      .then(
-        [this, c, latency](const proto::BidEstimate& est) {
-          if (!est.propose) return refuse(c.owner_name, c.offer.mission, c.auction, est.refusal, latency);
-          say("Bidding " + fmt(est.price) + " for " + c.offer.mission + " (" + fmt(est.energy) + " %, " +
-              fmt(est.duration) + " s)");
-          tell(c.owner,
-               proto::Proposal{c.offer.mission, c.auction, agent(), self_handle(), est.price, est.energy, est.duration},
-               latency);
-        },
-        [this, c, latency](const caf::error& err) {
-          refuse(c.owner_name, c.offer.mission, c.auction, "bidder unavailable: " + to_string(err), latency);
-        });
+    price(c.offer, 0.5 * c.bid_window, [this, c, latency](const Quote& q) {
+      if (!q.propose) return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency);
+      if (logs(LogLevel::debug))
+        say_debug("Bidding " + fmt(q.price) + " for " + c.offer.mission + " (" + fmt(q.energy) + " %, " +
+                  fmt(q.duration) + " s" + (q.wait > 0 ? ", after " + fmt(q.wait) + " s" : std::string{}) + ")");
+      tell(c.owner,
+           proto::Proposal{c.offer.mission, c.auction, agent(), self_handle(), q.price, q.energy, q.duration, q.wait},
+           latency);
+    });
   }
 
   void on_accept(const proto::AcceptProposal& a) {
@@ -399,20 +530,18 @@ private:
       return;
     }
     if (!can_take_work()) return refuse(a.owner_name, a.offer.mission, a.auction, busy_reason());
-    request(bidder_, after(0.5 * config_.award_window), proto::EstimateOffer{a.offer, snap_})
-      .then(
-        [this, a](const proto::BidEstimate& est) {
-          if (!can_take_work()) return refuse(a.owner_name, a.offer.mission, a.auction, busy_reason());
-          if (!est.propose) return refuse(a.owner_name, a.offer.mission, a.auction, est.refusal);
-          reserved_ = Job{JobKind::auctioned, a.offer, a.auction, a.owner_name, {}, false, false};
-          set_status(proto::RobotStatus::reserved);
-          say("I won " + a.offer.mission + "; confirming");
-          delayed_send(this, after(2.0 * config_.award_window), unlock_atom::value, a.offer.mission, a.auction);
-          tell(a.owner, proto::Confirm{a.offer.mission, a.auction, agent(), self_handle(), est.energy, est.duration});
-        },
-        [this, a](const caf::error& err) {
-          refuse(a.owner_name, a.offer.mission, a.auction, "bidder unavailable: " + to_string(err));
-        });
+    price(a.offer, 0.5 * config_.award_window, [this, a](const Quote& q) {
+      if (!can_take_work()) return refuse(a.owner_name, a.offer.mission, a.auction, busy_reason());
+      if (!q.propose) return refuse(a.owner_name, a.offer.mission, a.auction, q.refusal);
+      reserved_ = Job{JobKind::auctioned, a.offer, a.auction, a.owner_name, {}, false, false};
+      reserved_plan_ = q.plan;
+      if (!running_) set_status(proto::RobotStatus::reserved);
+      else publish();
+      say("I won " + a.offer.mission + "; confirming");
+      delayed_send(this, after(2.0 * config_.award_window), unlock_atom::value, a.offer.mission, a.auction);
+      tell(a.owner,
+           proto::Confirm{a.offer.mission, a.auction, agent(), self_handle(), q.energy, q.duration, q.wait});
+    });
   }
 
   void on_start(const proto::StartMission& s) {
@@ -426,15 +555,33 @@ private:
     }
     Job job = std::move(*reserved_);
     reserved_.reset();
-    run(std::move(job));
+    if (running_ || next_ || !queue_.empty()) {
+      // Behind what it holds: it begins by begin_by or reports a timeout (see run_next).
+      if (has_owner(job) && !job.repeat)
+        journal({planning::WorkRecord::Kind::running, job.offer.mission, job.auction, job.owner_name});
+      queue_.push_back(Queued{std::move(job), reserved_plan_, s.begin_by});
+      publish();
+      return;
+    }
+    run(std::move(job), reserved_plan_);
   }
 
   void on_cancel(const proto::CancelMission& c) {
     if (reserved_ && reserved_->offer.mission == c.mission && reserved_->auction == c.auction) {
       reserved_.reset();
-      set_status(proto::RobotStatus::available);
+      if (!running_) set_status(proto::RobotStatus::available);
+      else publish();
       return;
     }
+    for (auto it = queue_.begin(); it != queue_.end(); ++it)
+      if (it->job.offer.mission == c.mission && it->job.auction == c.auction) {
+        planning::WorkRecord r{planning::WorkRecord::Kind::ended, c.mission, c.auction, it->job.owner_name,
+                               false, c.reason, "cancelled by its owner before it began", 0.0};
+        journal(r);
+        queue_.erase(it);
+        publish();
+        return;
+      }
     if (running_ && running_->offer.mission == c.mission && running_->auction == c.auction) {
       running_->cancelled_by_owner = true;
       send(executor_, proto::AbortExecution{c.mission, c.reason, "cancelled by its owner"});
@@ -453,7 +600,10 @@ private:
   void on_query(const proto::QueryMission& q) {
     proto::MissionState answer{q.mission, q.auction, agent(), proto::ExecutionState::unknown, {}, 0.0};
     auto done = unacked_.find({q.mission, q.auction});
-    if (running_ && running_->offer.mission == q.mission && running_->auction == q.auction)
+    const bool queued = std::any_of(queue_.begin(), queue_.end(), [&](const Queued& x) {
+      return x.job.offer.mission == q.mission && x.job.auction == q.auction;
+    });
+    if ((running_ && running_->offer.mission == q.mission && running_->auction == q.auction) || queued)
       answer.state = proto::ExecutionState::running;
     else if (reserved_ && reserved_->offer.mission == q.mission && reserved_->auction == q.auction)
       answer.state = proto::ExecutionState::reserved;
@@ -471,19 +621,20 @@ private:
   caf::result<proto::TaskAck> on_add_task(const proto::AddTask& t) {
     if (!can_take_work()) return proto::TaskAck{t.offer.mission, false, busy_reason()};
     auto rp = make_response_promise<proto::TaskAck>();
-    request(bidder_, after(0.5 * config_.award_window), proto::EstimateOffer{t.offer, snap_})
-      .then(
-        [this, t, rp](const proto::BidEstimate& est) mutable {
-          if (!can_take_work() || !est.propose) {
-            rp.deliver(proto::TaskAck{t.offer.mission, false, est.propose ? busy_reason() : est.refusal});
-            return;
-          }
-          rp.deliver(proto::TaskAck{t.offer.mission, true, {}});
-          run(Job{JobKind::direct, t.offer, t.auction, t.owner_name, {}, false, false});
-        },
-        [t, rp](const caf::error& err) mutable {
-          rp.deliver(proto::TaskAck{t.offer.mission, false, "bidder unavailable: " + to_string(err)});
-        });
+    price(t.offer, 0.5 * config_.award_window, [this, t, rp](const Quote& q) mutable {
+      if (!can_take_work() || !q.propose) {
+        rp.deliver(proto::TaskAck{t.offer.mission, false, q.propose ? busy_reason() : q.refusal});
+        return;
+      }
+      rp.deliver(proto::TaskAck{t.offer.mission, true, {}});
+      Job job{JobKind::direct, t.offer, t.auction, t.owner_name, {}, false, false};
+      if (running_ || next_ || !queue_.empty()) {
+        journal({planning::WorkRecord::Kind::running, t.offer.mission, t.auction, t.owner_name});
+        queue_.push_back(Queued{std::move(job), q.plan, now() + 2.0 * q.wait + 30.0});
+        return publish();
+      }
+      run(std::move(job), q.plan);
+    });
     return rp;
   }
 
@@ -511,11 +662,15 @@ private:
 
   bool has_owner(const Job& job) const { return job.kind != JobKind::charging && !job.owner_name.empty(); }
 
-  void run(Job job) {
+  void run(Job job) { run(std::move(job), Planned{}, false); }
+  void run(Job job, Planned plan, bool journaled = false) {
     running_ = std::move(job);
+    running_plan_ = plan;
+    running_since_ = now();
+    running_energy_left_ = plan.energy;
     const bool charging = running_->kind == JobKind::charging;
     set_status(charging ? proto::RobotStatus::charging : proto::RobotStatus::executing);
-    if (has_owner(*running_) && !running_->repeat)
+    if (has_owner(*running_) && !running_->repeat && !journaled)
       journal({planning::WorkRecord::Kind::running, running_->offer.mission, running_->auction, running_->owner_name});
     history::Event e;
     e.kind = history::Kind::execution_began;
@@ -589,6 +744,7 @@ private:
       if (p.docking) send(battery_, proto::Docked{running_->reservation.request});
       return;
     }
+    running_energy_left_ = p.remaining_energy;
     send(battery_, proto::MissionEnergy{p.remaining_energy});
   }
 
@@ -619,10 +775,35 @@ private:
       }
     }
     set_status(proto::RobotStatus::available);
+    run_next();
+  }
+
+  // After a job: an emergency or the charging sequence first, then the queue in order; a queued
+  // mission that can no longer begin by its bound is reported as a timeout, never run late.
+  void run_next() {
     if (next_) {
       Job n = std::move(*next_);
       next_.reset();
-      run(std::move(n));
+      return run(std::move(n));
+    }
+    while (!queue_.empty()) {
+      Queued q = std::move(queue_.front());
+      queue_.pop_front();
+      if (now() > q.begin_by + 1e-9) {
+        report(q.job, false, proto::FailureReason::timeout, "could not begin it by " + fmt(q.begin_by) + " s", 0.0);
+        continue;
+      }
+      return run(std::move(q.job), q.plan, true);
+    }
+    if (reserved_) set_status(proto::RobotStatus::reserved);
+  }
+
+  // Gives back every mission queued behind the running one (its owners offer them again).
+  void return_queue(proto::FailureReason reason, const std::string& why) {
+    while (!queue_.empty()) {
+      Queued q = std::move(queue_.front());
+      queue_.pop_front();
+      report(q.job, false, reason, why, 0.0);
     }
   }
 
@@ -642,8 +823,9 @@ private:
     if (reserved_) {
       say("Dropping my reservation of " + reserved_->offer.mission + ": going to charge");
       reserved_.reset();
-      set_status(proto::RobotStatus::available);
+      if (!running_) set_status(proto::RobotStatus::available);
     }
+    return_queue(proto::FailureReason::low_battery, "battery " + fmt(snap_.battery) + " %: going to charge first");
     if (!running_ || (running_->kind != JobKind::auctioned && running_->kind != JobKind::direct)) return;
     say("Redirecting " + running_->offer.mission + ": battery " + fmt(snap_.battery) + " %, going to charge");
     send(executor_, proto::AbortExecution{running_->offer.mission, proto::FailureReason::low_battery,
@@ -654,6 +836,7 @@ private:
     say("Battery depleted: out of service");
     if (reserved_) reserved_.reset();
     next_.reset();
+    return_queue(proto::FailureReason::battery_depleted, "battery at 0 %");
     if (running_) send(executor_, proto::AbortExecution{running_->offer.mission, proto::FailureReason::battery_depleted,
                                                       "battery at 0 %"});
     set_status(proto::RobotStatus::failure);
@@ -684,6 +867,10 @@ private:
   std::optional<Job> reserved_;
   std::optional<Job> running_;
   std::optional<Job> next_;
+  std::deque<Queued> queue_;             // confirmed and started, behind the running job
+  Planned reserved_plan_, running_plan_;
+  double running_since_ = 0.0;           // [s] when the running job began
+  double running_energy_left_ = 0.0;     // [battery %] its latest estimate
   std::optional<proto::MotionUpdate> last_motion_;
   std::map<std::string, proto::MissionInitiator> owners_;  // latest handle of each owner, by name
   std::map<Key, Outcome> unacked_;

@@ -31,6 +31,7 @@ struct RobotAgentConfig {
   double bid_latency_min = 0.0;      // [s] proposals leave after uniform[min, max]
   double bid_latency_max = 0.0;
   double bid_window = 5.0;           // [s] used to bound the bidder
+  int queue = 1;                     // missions it may hold (running, reserved, queued); 1 = the thesis's rule
   double award_window = 2.0;         // [s] the reservation lapses after twice this without StartMission
   planning::BatteryRule battery_rule;
   double battery_check_period = 5.0; // [s]

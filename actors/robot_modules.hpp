@@ -22,6 +22,7 @@
 #include "actors/actor_base.hpp"
 #include "planning/bid_rules.hpp"
 #include "planning/battery_rule.hpp"
+#include "planning/path_oracle.hpp"
 #include "planning/robot_model.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/robot_modules.hpp"
@@ -35,6 +36,7 @@ struct RobotIdentity {
   std::string name;
   std::shared_ptr<const planning::RobotModel> model;
   planning::Position base;       // where goToBasis returns
+  std::shared_ptr<const planning::PathOracle> oracle;  // leg lengths without asking the world; null: ask it
 };
 
 struct BidderConfig {

@@ -23,7 +23,7 @@ public:
       [this](report_atom) {
         send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position,
                                                       snapshot_.yaw, snapshot_.battery, snapshot_.mission, now(),
-                                                      config_.entry});
+                                                      config_.entry, snapshot_.accepting, snapshot_.free_at});
         delayed_send(this, after(config_.period), report_atom::value);
       },
     };

@@ -86,6 +86,9 @@ struct AuctionParams {
   double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
   double bid_latency_max = 0.05;
   double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
+  std::uint32_t offer_to = 0;             // call the k best candidates (directory's ranking); 0: every robot
+  int queue = 1;                          // missions a robot may hold (running, reserved, queued); 1: the thesis
+  bool close_when_answered = false;       // a round closes once every robot called has answered
 };
 
 struct BatteryParams {

@@ -264,7 +264,8 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
-               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "expires_after"});
+               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "expires_after", "offer_to", "queue",
+               "close_when_answered"});
   if (auto v = e.find("bid_window")) a.bid_window = v->positive();
   if (auto v = e.find("award_window")) a.award_window = v->positive();
   if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->positive();
@@ -273,8 +274,15 @@ void read_auction(const Entry& e, AuctionParams& a) {
     a.allocator = v->as_string();
     const auto names = planning::allocator_names();
     if (std::find(names.begin(), names.end(), a.allocator) == names.end())
-      v->fail("unknown allocator '" + a.allocator + "' (known: contract_net, joint)");
+    {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      v->fail("unknown allocator '" + a.allocator + "' (known: " + known + ")");
+    }
   }
+  if (auto v = e.find("offer_to")) a.offer_to = static_cast<std::uint32_t>(v->in_range(0, 1000000));
+  if (auto v = e.find("queue")) a.queue = static_cast<int>(v->in_range(1, 100));
+  if (auto v = e.find("close_when_answered")) a.close_when_answered = v->as_bool();
   if (auto v = e.find("max_reallocations")) a.max_reallocations = static_cast<int>(v->in_range(0, 1000));
   if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->non_negative();
   if (auto v = e.find("bid_latency")) {

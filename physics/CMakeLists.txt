@@ -41,6 +41,7 @@ set(HEMURO_PHYSICS_BACKEND_SOURCES
   # -- the two backends behind World --
   compiled/compiled_world.cpp
   compiled/world_cache.cpp
+  compiled/route_oracle.cpp
   kinematic/kinematic_world.cpp
   bullet/bullet_flight.cpp
   bullet/bullet_ground_motion.cpp

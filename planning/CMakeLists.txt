@@ -9,6 +9,7 @@ hemuro_layer(hemuro_planning
     battery_pack.cpp
     battery_rule.cpp
     bid_rules.cpp
+    candidate_index.cpp
     book_fact.cpp
     charging.cpp
     charging_session.cpp
@@ -16,4 +17,7 @@ hemuro_layer(hemuro_planning
     estimate.cpp
     mission.cpp
     mission_book.cpp
-    work_log.cpp)
+    path_oracle.cpp
+    schedule_problem.cpp
+    work_log.cpp
+    work_queue.cpp)

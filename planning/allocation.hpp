@@ -19,6 +19,7 @@ struct Bid {
   double energy = 0.0;       // [battery %] estimated
   double duration = 0.0;     // [s] estimated
   std::uint64_t arrival = 0; // order of arrival at the owner: lower is earlier
+  double wait = 0.0;         // [s] before the bidder could begin (what it holds before)
 };
 
 // The missions whose bidding windows closed together, and all their bids.
@@ -26,6 +27,7 @@ struct AuctionRound {
   std::vector<std::string> missions;
   std::vector<Bid> bids;
   std::map<std::string, double> waiting;  // [s] since each mission was first offered (absent: 0)
+  std::map<std::string, std::uint32_t> capable;  // robots that may do each mission, busy or not (absent: unknown)
 };
 
 struct AllocatorOptions {

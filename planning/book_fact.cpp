@@ -97,6 +97,7 @@ std::string encode(const BookFact& f) {
   put(out, f.reason);
   put(out, f.detail);
   put(out, f.value);
+  if (f.kind == BookFact::Kind::started && f.begin_by > f.time) put(out, f.begin_by);
   if (f.kind != BookFact::Kind::submitted) return out;
   const MissionSpec& s = f.spec;
   put(out, s.offer.mission);
@@ -136,6 +137,7 @@ std::variant<BookFact, std::string> decode(std::string_view line) {
     f.reason = in.text("reason");
     f.detail = in.text("detail");
     f.value = in.number("value");
+    if (f.kind == BookFact::Kind::started) f.begin_by = in.done() ? 0.0 : in.number("begin_by");
     if (f.kind == BookFact::Kind::submitted) {
       MissionSpec& s = f.spec;
       s.offer.mission = in.text("offer mission");

@@ -17,7 +17,7 @@ struct BookFact {
     submitted,   // spec: a mission the owner now holds
     offered,     // auction: a call for proposals went out
     awarded,     // auction, robot, value = price: the award went out (not needed to recover)
-    started,     // auction, robot, value = estimate [s]: the robot confirmed and is told to start
+    started,     // auction, robot, value = estimate [s], begin_by: the robot confirmed and is told to start
     reallocated, // auction, robot, reason (FailureReason), detail: taken from its executor, to be offered again
     completed,   // auction, robot, value = execution time [s]
     failed,      // reason (absolute_deadline | retry_limit), detail: given up
@@ -32,6 +32,7 @@ struct BookFact {
   std::string reason;
   std::string detail;
   double value = 0.0;
+  double begin_by = 0.0;      // started only: [s] the robot begins it by then (after what it holds before)
   MissionSpec spec;           // submitted only
 
   // Facts that must reach stable storage before the owner acts on them: a

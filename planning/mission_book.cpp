@@ -82,11 +82,59 @@ void MissionBook::arm_expiry(Actions& out, const Mission& m) {
   if (m.spec.expires_at > 0) out.emplace_back(Timer{TimerKind::expiry, m.spec.expires_at, m.spec.offer.mission, 0, 0});
 }
 
+void MissionBook::make_waiting(Mission& m, double due) {
+  m.phase = Phase::waiting;
+  m.due = due;
+  due_.emplace(due, m.spec.offer.mission);
+}
+
 void MissionBook::wait_and_reoffer(Actions& out, Mission& m, double now, const std::string& why) {
   note(out, why + "; offering it again in " + seconds(settings_.reoffer_interval));
-  m.phase = Phase::waiting;
-  m.due = now + settings_.reoffer_interval;
+  make_waiting(m, now + settings_.reoffer_interval);
   schedule_announce(out, m.due, now);
+}
+
+std::uint32_t MissionBook::call_size(const Mission& m) const {
+  if (settings_.offer_to == 0) return 0;
+  constexpr std::uint32_t most = 1u << 20;
+  const std::uint64_t k = std::uint64_t{settings_.offer_to} << std::min<std::uint32_t>(m.widen, 20);
+  return static_cast<std::uint32_t>(std::min<std::uint64_t>(k, most));
+}
+
+void MissionBook::arm_award(Actions& out, const Mission& m, double now) {
+  const double at = now + settings_.award_window;
+  award_waits_.emplace(at, AwardWait{m.spec.offer.mission, m.auction, m.candidate});
+  if (award_timers_.insert(at).second) out.emplace_back(Timer{TimerKind::award_window, at, {}, 0, 0});
+}
+
+void MissionBook::awards_due(Actions& out, double now) {
+  award_timers_.erase(award_timers_.begin(), award_timers_.upper_bound(now + epsilon));
+  std::vector<AwardWait> due;
+  const auto end = award_waits_.upper_bound(now + epsilon);
+  for (auto it = award_waits_.begin(); it != end; ++it) due.push_back(std::move(it->second));
+  award_waits_.erase(award_waits_.begin(), end);
+  for (const auto& w : due) {
+    Mission* m = find(w.mission, w.auction, Phase::awarding);
+    if (!m || m->direct || m->candidate != w.candidate) continue;
+    note(out, w.mission + ": no confirmation from " + m->candidates[m->candidate].bidder + " within " +
+                seconds(settings_.award_window));
+    close_award(out, *m, "timeout");
+    ++m->candidate;
+    award_next(out, *m, now);
+  }
+}
+
+void MissionBook::answered(Actions& out, Mission& m, double now) {
+  if (!settings_.close_when_answered || m.answered < m.called) return;
+  auto members = round_members_.find(m.round);
+  if (members == round_members_.end()) return;
+  for (const auto& id : members->second) {
+    auto it = missions_.find(id);
+    if (it == missions_.end()) continue;
+    const Mission& other = it->second;
+    if (other.phase == Phase::announced && other.round == m.round && other.answered < other.called) return;
+  }
+  close_round(out, m.round, now);
 }
 
 void MissionBook::open_award(Actions& out, const Mission& m) {
@@ -125,7 +173,7 @@ std::variant<Actions, std::string> MissionBook::submit(const MissionSpec& spec, 
   Actions out;
   Mission& m = missions_[id];
   m.spec = spec;
-  m.due = spec.offer_at;
+  make_waiting(m, spec.offer_at);
   BookFact f = base_fact(BookFact::Kind::submitted, m, now);
   f.spec = spec;
   fact(out, std::move(f));
@@ -160,6 +208,7 @@ void MissionBook::apply(const BookFact& f) {
       m.executor = f.robot;
       m.executors[f.auction] = f.robot;
       m.started_at = f.time;
+      m.begin_by = std::max(f.time, f.begin_by);
       break;
     case K::reallocated:
       ++m.reallocations;
@@ -193,13 +242,12 @@ Actions MissionBook::restore(const std::vector<BookFact>& facts, double now) {
       m.reconciling = true;
       if (watched_[m.executor]++ == 0) out.emplace_back(Watch{m.executor});
       out.emplace_back(SendQuery{id, m.auction, m.executor});
-      const double watchdog = m.started_at + m.spec.offer.deadline + settings_.watchdog_grace;
+      const double watchdog = m.begin_by + m.spec.offer.deadline + settings_.watchdog_grace;
       out.emplace_back(Timer{TimerKind::watchdog, std::max(now, watchdog), id, m.auction, 0});
       continue;
     }
     // What was in flight is offered again at once, under a new auction number.
-    m.phase = Phase::waiting;
-    m.due = std::max(m.spec.offer_at, now);
+    make_waiting(m, std::max(m.spec.offer_at, now));
     schedule_announce(out, m.due, now);
   }
   note(out, "Restored " + std::to_string(missions_.size()) + " mission(s) from the journal: " +
@@ -217,16 +265,7 @@ Actions MissionBook::on_timer(const Timer& t, double now) {
       announce_due(out, now);
       break;
     case TimerKind::close_round: close_round(out, t.token, now); break;
-    case TimerKind::award_window: {
-      Mission* m = find(t.mission, t.auction, Phase::awarding);
-      if (!m || m->direct || m->candidate != t.token) break;
-      note(out, t.mission + ": no confirmation from " + m->candidates[m->candidate].bidder + " within " +
-                  seconds(settings_.award_window));
-      close_award(out, *m, "timeout");
-      ++m->candidate;
-      award_next(out, *m, now);
-      break;
-    }
+    case TimerKind::award_window: awards_due(out, now); break;
     case TimerKind::watchdog: {
       Mission* m = find(t.mission, t.auction, Phase::executing);
       if (!m) break;
@@ -247,8 +286,15 @@ Actions MissionBook::on_timer(const Timer& t, double now) {
 }
 
 void MissionBook::announce_due(Actions& out, double now) {
+  std::set<std::string> due_ids;  // by id, as the book has always offered them
+  const auto end = due_.upper_bound(now + epsilon);
+  for (auto it = due_.begin(); it != end; ++it) due_ids.insert(std::move(it->second));
+  due_.erase(due_.begin(), end);
   std::vector<Mission*> round;
-  for (auto& [id, m] : missions_) {
+  for (const auto& id : due_ids) {
+    auto found = missions_.find(id);
+    if (found == missions_.end()) continue;
+    Mission& m = found->second;
     if (m.phase != Phase::waiting || m.due > now + epsilon) continue;
     if (expired(m.spec, now)) {
       give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
@@ -271,6 +317,8 @@ void MissionBook::announce_due(Actions& out, double now) {
   }
   if (round.empty()) return;
   const std::uint64_t round_id = ++rounds_;
+  FindCandidates find{round_id, {}};
+  auto& members = round_members_[round_id];
   for (Mission* m : round) {
     ++m->auction;
     if (m->first_offered < 0) m->first_offered = now;
@@ -278,22 +326,47 @@ void MissionBook::announce_due(Actions& out, double now) {
     m->round = round_id;
     m->direct = false;
     m->bids.clear();
+    m->refused_by.clear();
     m->candidates.clear();
     m->candidate = 0;
+    m->called = m->answered = 0;
     m->executor.clear();
+    const MissionOffer& o = m->spec.offer;
+    members.push_back(o.mission);
+    find.requests.push_back({o.mission, o.goals.empty() ? Position{} : o.goals.front().position, o.categories,
+                             o.models, call_size(*m)});
   }
-  out.emplace_back(FindCandidates{round_id});
+  out.emplace_back(std::move(find));
 }
 
 Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now) {
+  std::vector<CallList> lists;
+  if (auto members = round_members_.find(round); members != round_members_.end())
+    for (const auto& id : members->second) lists.push_back({id, robots, static_cast<std::uint32_t>(robots.size())});
+  return on_candidates(round, lists, now);
+}
+
+Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<CallList>& lists, double now) {
   Actions out;
   bool any = false;
-  for (auto& [id, m] : missions_) {
+  auto members = round_members_.find(round);
+  if (members == round_members_.end()) return out;
+  std::map<std::string, const CallList*> by_mission;
+  for (const auto& l : lists) by_mission.emplace(l.mission, &l);
+  for (const auto& id : members->second) {
+    auto found = missions_.find(id);
+    if (found == missions_.end()) continue;
+    Mission& m = found->second;
     if (m.phase != Phase::announced || m.round != round) continue;
     any = true;
     SendCall call{id, m.auction, {}};
-    for (const auto& r : robots)
-      if (offer_admits(m.spec.offer, r)) call.robots.push_back(r.name);
+    if (auto l = by_mission.find(id); l != by_mission.end()) {
+      m.capable = l->second->capable;
+      for (const auto& r : l->second->robots)
+        if (offer_admits(m.spec.offer, r)) call.robots.push_back(r.name);
+    }
+    m.called = static_cast<std::uint32_t>(call.robots.size());
+    m.answered = 0;
     BookFact f = base_fact(BookFact::Kind::offered, m, now);
     f.value = static_cast<double>(call.robots.size());
     fact(out, std::move(f));
@@ -303,15 +376,39 @@ Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<Candid
     out.emplace_back(std::move(call));
     out.emplace_back(Step{true, step_id(id, m.auction, "bids"), "bids", id, m.auction, {}, settings_.bid_window, {}});
   }
-  if (any) out.emplace_back(Timer{TimerKind::close_round, now + settings_.bid_window, {}, 0, round});
+  if (!any) return out;
+  out.emplace_back(Timer{TimerKind::close_round, now + settings_.bid_window, {}, 0, round});
+  if (settings_.close_when_answered) {
+    // A round where nobody was called closes at once.
+    for (const auto& id : members->second) {
+      auto found = missions_.find(id);
+      if (found != missions_.end() && found->second.phase == Phase::announced && found->second.round == round) {
+        answered(out, found->second, now);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<MissionBook::Mission*> MissionBook::take_round(std::uint64_t round) {
+  std::vector<Mission*> out;
+  auto listed = round_members_.find(round);
+  if (listed == round_members_.end()) return out;
+  const std::vector<std::string> ids = std::move(listed->second);
+  round_members_.erase(listed);
+  for (const auto& id : ids)
+    if (auto found = missions_.find(id);
+        found != missions_.end() && found->second.phase == Phase::announced && found->second.round == round)
+      out.push_back(&found->second);
   return out;
 }
 
 Actions MissionBook::on_candidates_failed(std::uint64_t round, const std::string& why, double now) {
   Actions out;
   note(out, "The directory did not answer (" + why + ")");
-  for (auto& [id, m] : missions_)
-    if (m.phase == Phase::announced && m.round == round) wait_and_reoffer(out, m, now, "Mission " + id + " not offered");
+  for (Mission* m : take_round(round))
+    wait_and_reoffer(out, *m, now, "Mission " + m->spec.offer.mission + " not offered");
   return out;
 }
 
@@ -324,15 +421,21 @@ Actions MissionBook::on_proposal(const Proposal& p, double now) {
     out.emplace_back(SendReject{p.mission, p.auction, p.robot});
     return out;
   }
-  m->bids.push_back(Bid{p.mission, p.robot, p.price, p.energy, p.duration, arrivals_++});
+  const bool first = std::none_of(m->bids.begin(), m->bids.end(), [&](const Bid& b) { return b.bidder == p.robot; });
+  m->bids.push_back(Bid{p.mission, p.robot, p.price, p.energy, p.duration, arrivals_++, p.wait});
+  if (first) {
+    ++m->answered;
+    answered(out, *m, now);
+  }
   return out;
 }
 
 void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) {
   AuctionRound round;
   std::vector<Mission*> members;
-  for (auto& [id, m] : missions_) {
-    if (m.phase != Phase::announced || m.round != round_id) continue;
+  for (Mission* open : take_round(round_id)) {
+    Mission& m = *open;
+    const std::string& id = m.spec.offer.mission;
     if (expired(m.spec, now)) {
       give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
       continue;
@@ -341,6 +444,7 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
     members.push_back(&m);
     round.missions.push_back(id);
     round.waiting[id] = now - m.first_offered;
+    round.capable[id] = m.capable;
     round.bids.insert(round.bids.end(), m.bids.begin(), m.bids.end());
   }
   if (members.empty()) return;
@@ -349,6 +453,7 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
     const std::string& id = m->spec.offer.mission;
     m->candidates = ranking.at(id);
     m->candidate = 0;
+    if (m->bids.empty() && settings_.offer_to > 0 && m->widen < 20) ++m->widen;
     if (m->candidates.empty()) {
       wait_and_reoffer(out, *m, now,
                        m->bids.empty() ? "No bids for mission " + id
@@ -373,12 +478,20 @@ void MissionBook::award_next(Actions& out, Mission& m, double now) {
   fact(out, std::move(f));
   out.emplace_back(SendAward{id, m.auction, bid.bidder});
   open_award(out, m);
-  out.emplace_back(Timer{TimerKind::award_window, now + settings_.award_window, id, m.auction, m.candidate});
+  arm_award(out, m, now);
 }
 
 Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
                                 const std::string& reason, double now) {
   Actions out;
+  if (Mission* called = find(mission, auction, Phase::announced)) {
+    if (!called->refused_by.insert(robot).second ||
+        std::any_of(called->bids.begin(), called->bids.end(), [&](const Bid& b) { return b.bidder == robot; }))
+      return out;
+    ++called->answered;
+    answered(out, *called, now);
+    return out;
+  }
   Mission* m = find(mission, auction, Phase::awarding);
   if (!m || m->direct || m->candidates[m->candidate].bidder != robot) return out;
   note(out, mission + ": " + robot + " declined the award (" + reason + ")");
@@ -389,7 +502,7 @@ Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auctio
 }
 
 Actions MissionBook::on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot,
-                                double estimate, double now) {
+                                double estimate, double now, double wait) {
   Actions out;
   Mission* m = find(mission, auction, Phase::awarding);
   if (!m || m->direct || m->candidates[m->candidate].bidder != robot) {
@@ -401,8 +514,9 @@ Actions MissionBook::on_confirm(const std::string& mission, std::uint32_t auctio
   for (const auto& bid : m->bids)
     if (bid.bidder != robot) others.insert(bid.bidder);
   for (const auto& other : others) out.emplace_back(SendReject{mission, auction, other});
+  m->begin_by = wait > 0 ? now + 2.0 * wait + settings_.queue_slack : now;
   start(out, *m, robot, estimate, now, false);
-  out.emplace_back(SendStart{mission, auction, robot});
+  out.emplace_back(SendStart{mission, auction, robot, m->begin_by});
   return out;
 }
 
@@ -412,15 +526,18 @@ void MissionBook::start(Actions& out, Mission& m, const std::string& robot, doub
   m.executor = robot;
   m.executors[m.auction] = robot;
   m.started_at = now;
+  m.begin_by = std::max(now, m.begin_by);
   m.reconciling = false;
+  m.widen = 0;
   if (watched_[robot]++ == 0) out.emplace_back(Watch{robot});
   BookFact f = base_fact(BookFact::Kind::started, m, now);
   f.robot = robot;
   f.value = estimate;
+  if (m.begin_by > now) f.begin_by = m.begin_by;
   fact(out, std::move(f));
   note(out, "Mission " + m.spec.offer.mission + (emergency ? " runs as an emergency on " : " starts on ") + robot +
               (estimate > 0 ? " (estimated " + fmt(estimate, "%.1f") + " s)" : ""));
-  out.emplace_back(Timer{TimerKind::watchdog, now + m.spec.offer.deadline + settings_.watchdog_grace,
+  out.emplace_back(Timer{TimerKind::watchdog, m.begin_by + m.spec.offer.deadline + settings_.watchdog_grace,
                          m.spec.offer.mission, m.auction, 0});
 }
 
@@ -432,13 +549,13 @@ Actions MissionBook::on_assign_answer(const std::string& mission, std::uint32_t 
   Mission* m = find(mission, auction, Phase::awarding);
   if (!m || !m->direct) return out;
   if (accepted) {
+    m->begin_by = now;
     start(out, *m, m->spec.assign, 0.0, now, m->spec.emergency);
     return out;
   }
   note(out, mission + ": " + m->spec.assign + " cannot take it (" + reason + "); auctioning it instead");
   m->assign_tried = true;
-  m->phase = Phase::waiting;
-  m->due = now;
+  make_waiting(*m, now);
   schedule_announce(out, now, now);
   return out;
 }
@@ -533,7 +650,7 @@ Actions MissionBook::on_query_answer(const QueryAnswer& a, double now) {
     case ExecutorState::running: note(out, a.mission + ": " + a.robot + " is still running it"); break;
     case ExecutorState::reserved:
       note(out, a.mission + ": " + a.robot + " was never told to start; starting it");
-      out.emplace_back(SendStart{a.mission, a.auction, a.robot});
+      out.emplace_back(SendStart{a.mission, a.auction, a.robot, m->begin_by});
       break;
     case ExecutorState::succeeded: complete(out, *m, a.auction, a.robot, a.execution_time, now); break;
     case ExecutorState::failed: reallocate(out, *m, a.reason, "reported when the owner asked after its restart", now); break;
@@ -553,13 +670,14 @@ void MissionBook::reallocate(Actions& out, Mission& m, FailureReason reason, con
   f.detail = detail;
   fact(out, std::move(f));
   m.phase = Phase::waiting;  // before give_up: nobody runs it any more
+  m.begin_by = 0.0;
   if (m.reallocations > settings_.max_reallocations)
     return give_up(out, m, retry_limit, "more than " + std::to_string(settings_.max_reallocations) + " reallocations",
                    now);
   if (expired(m.spec, now))
     return give_up(out, m, absolute_deadline, "past its absolute deadline at " + seconds(m.spec.expires_at), now);
   note(out, "Offering mission " + m.spec.offer.mission + " again (reallocation " + std::to_string(m.reallocations) + ")");
-  m.due = now;
+  make_waiting(m, now);
   schedule_announce(out, now, now);
 }
 
@@ -609,6 +727,11 @@ std::optional<MissionStatus> MissionBook::status(const std::string& mission) con
   if (it == missions_.end()) return std::nullopt;
   const Mission& m = it->second;
   return MissionStatus{m.spec, m.phase, m.auction, m.executor, m.reallocations, m.end_reason};
+}
+
+const MissionSpec* MissionBook::spec(const std::string& mission) const {
+  auto it = missions_.find(mission);
+  return it == missions_.end() ? nullptr : &it->second.spec;
 }
 
 std::vector<MissionStatus> MissionBook::missions() const {

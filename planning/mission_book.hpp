@@ -9,7 +9,8 @@
 //
 // Per mission:
 //   waiting --due--> announced --round closes, bids--> awarding --Confirm--> executing --InformDone--> completed
-//   announced --no bid / no bidder left--> waiting (offered again after the re-offer interval)
+//   announced --no bid / no bidder left--> waiting (offered again after the re-offer interval, to twice
+//                as many candidates when nobody bid)
 //   awarding --Refusal | award window passes--> next candidate; none left --> waiting
 //   executing --Failure | watchdog | executor down--> waiting (a reallocation)
 //   any open state --absolute deadline--> failed(absolute_deadline);
@@ -38,25 +39,38 @@ struct BookSettings {
   double reoffer_interval = 5.0;   // [s] before a mission without bids is offered again
   int max_reallocations = 20;      // retry limit: then the mission fails
   double watchdog_grace = 10.0;    // [s] past the relative deadline before the executor is given up
+  std::uint32_t offer_to = 0;      // call the k best candidates (the directory's ranking); 0: every robot
+  bool close_when_answered = false; // close a round once every robot called has answered (else: the bid window)
+  double queue_slack = 30.0;       // [s] a mission queued behind others must begin by start + 2 x wait + this
 };
 
 // -- actions: what the owner actor does for the book --
 
 enum class TimerKind : std::uint8_t { announce, close_round, award_window, watchdog, expiry };
 
+// One timer serves every wait that ends at the same instant: announce and award_window timers carry
+// no mission (the book knows which waits end then).
 struct Timer {
   TimerKind kind = TimerKind::announce;
   double at = 0.0;                  // [s] simulated
-  std::string mission;              // award_window, watchdog, expiry
-  std::uint32_t auction = 0;        // award_window, watchdog
-  std::uint64_t token = 0;          // close_round: the round; award_window: the candidate index
+  std::string mission;              // watchdog, expiry
+  std::uint32_t auction = 0;        // watchdog
+  std::uint64_t token = 0;          // close_round: the round
 };
 
-struct FindCandidates { std::uint64_t round = 0; };  // ask who may bid; answer with on_candidates
+// Whom to call for one mission: the k best (0: every robot) that pass its filters, near its first goal.
+struct CandidateRequest {
+  std::string mission;
+  Position near;
+  std::vector<Category> categories;
+  std::vector<std::string> models;
+  std::uint32_t k = 0;
+};
+struct FindCandidates { std::uint64_t round = 0; std::vector<CandidateRequest> requests; };  // answer: on_candidates
 struct SendCall { std::string mission; std::uint32_t auction = 0; std::vector<std::string> robots; };
 struct SendAward { std::string mission; std::uint32_t auction = 0; std::string robot; };
 struct SendReject { std::string mission; std::uint32_t auction = 0; std::string robot; };
-struct SendStart { std::string mission; std::uint32_t auction = 0; std::string robot; };
+struct SendStart { std::string mission; std::uint32_t auction = 0; std::string robot; double begin_by = 0.0; };
 struct SendCancel { std::string mission; std::uint32_t auction = 0; std::string robot; FailureReason reason{}; };
 struct SendAck { std::string mission; std::uint32_t auction = 0; std::string robot; };   // the outcome was booked
 struct SendAssign { std::string mission; std::uint32_t auction = 0; std::string robot; bool emergency = false; };
@@ -90,6 +104,7 @@ struct Proposal {
   double price = 0.0;
   double energy = 0.0;    // [battery %]
   double duration = 0.0;  // [s]
+  double wait = 0.0;      // [s] before it could begin
 };
 
 // A robot's answer to SendQuery.
@@ -102,6 +117,13 @@ struct QueryAnswer {
   ExecutorState state = ExecutorState::unknown;
   FailureReason reason = FailureReason::failure;   // failed
   double execution_time = 0.0;                     // succeeded
+};
+
+// The directory's answer for one mission of a round.
+struct CallList {
+  std::string mission;
+  std::vector<Candidate> robots;   // whom to call
+  std::uint32_t capable = 0;       // robots that pass its filters, busy or not
 };
 
 enum class Phase : std::uint8_t { waiting, announced, awarding, executing, completed, failed, cancelled };
@@ -130,13 +152,16 @@ public:
   Actions restore(const std::vector<BookFact>& facts, double now);
 
   Actions on_timer(const Timer& timer, double now);
+  Actions on_candidates(std::uint64_t round, const std::vector<CallList>& lists, double now);
+  // Every mission of the round is offered to the robots of `robots` that its filters admit.
   Actions on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now);
   Actions on_candidates_failed(std::uint64_t round, const std::string& why, double now);
   Actions on_proposal(const Proposal& proposal, double now);
   Actions on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
                      const std::string& reason, double now);
+  // wait: [s] until the robot can begin it (what it holds before it); 0: at once.
   Actions on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot, double estimate,
-                     double now);
+                     double now, double wait = 0.0);
   Actions on_done(const std::string& mission, std::uint32_t auction, const std::string& robot, double execution_time,
                   double now);
   Actions on_failure(const std::string& mission, std::uint32_t auction, const std::string& robot,
@@ -149,6 +174,7 @@ public:
   std::variant<Actions, std::string> cancel(const std::string& mission, const std::string& why, double now);
 
   std::optional<MissionStatus> status(const std::string& mission) const;
+  const MissionSpec* spec(const std::string& mission) const;   // null when not booked
   std::vector<MissionStatus> missions() const;   // by id
   std::size_t open_count() const;                // not completed, failed or cancelled
 
@@ -160,6 +186,11 @@ private:
     std::uint32_t auction = 0;
     double first_offered = -1.0;
     double started_at = 0.0;
+    double begin_by = 0.0;            // the executor begins it by then (started_at when it runs at once)
+    std::uint32_t widen = 0;          // rounds in a row without a bid: calls go to offer_to << widen robots
+    std::uint32_t called = 0, answered = 0;  // robots called in this auction, answers (bids, refusals) so far
+    std::uint32_t capable = 0;        // robots that pass its filters, as the directory counted them
+    std::set<std::string> refused_by; // robots that declined the call of this auction
     int reallocations = 0;
     bool direct = false;              // the current attempt is addTask / addEmergency
     bool assign_tried = false;        // the direct robot declined once: auction from now on
@@ -194,12 +225,23 @@ private:
   void close_bids(Actions& out, const Mission& m, const std::string& outcome);
   void apply(const BookFact& f);
   void arm_expiry(Actions& out, const Mission& m);
+  void make_waiting(Mission& m, double due);
+  void arm_award(Actions& out, const Mission& m, double now);
+  void awards_due(Actions& out, double now);
+  void answered(Actions& out, Mission& m, double now);
+  std::vector<Mission*> take_round(std::uint64_t round);  // its missions still announced; the round is closed
+  std::uint32_t call_size(const Mission& m) const;
 
   std::string owner_;
   BookSettings settings_;
   std::shared_ptr<const Allocator> allocator_;
   std::map<std::string, Mission> missions_;
   std::set<double> scheduled_;             // announce timers armed
+  std::multimap<double, std::string> due_; // waiting missions by due time (stale entries skipped)
+  std::map<std::uint64_t, std::vector<std::string>> round_members_;  // open rounds
+  std::set<double> award_timers_;          // award-window timers armed
+  struct AwardWait { std::string mission; std::uint32_t auction = 0; std::uint32_t candidate = 0; };
+  std::multimap<double, AwardWait> award_waits_;  // open award windows by their end
   std::map<std::string, int> watched_;     // robot -> executing missions it holds
   std::uint64_t arrivals_ = 0;
   std::uint64_t rounds_ = 0;

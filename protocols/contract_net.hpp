@@ -21,6 +21,10 @@
 // its state diagram); the robot's, the robot agent:
 //   available --AcceptProposal, re-check ok--> reserved --StartMission--> executing --> available
 //   reserved --no StartMission within twice the award window--> available
+// A robot may hold a queue of missions (the scenario's `queue`, 1 = the thesis's rule): it then bids
+// while it works, Confirm says how long until it can begin (`wait`), and StartMission says by when it
+// must begin (`begin_by`); one it cannot begin by then it reports as Failure(timeout) without running
+// it, so the owner's watchdog (begin_by + deadline + grace) never gives away a mission that runs.
 //   executing stops at the mission's relative deadline on its own clock: the owner's watchdog,
 //   deadline + grace after the start, never gives the mission to another robot while it runs.
 // Every message names the mission and its auction number: a message of an
@@ -76,6 +80,7 @@ struct Proposal {
   double price = 0.0;          // alpha * energy + (1 - alpha) * duration / deadline
   double energy = 0.0;         // [battery %] estimated
   double duration = 0.0;       // [s] estimated
+  double wait = 0.0;           // [s] before it could begin: what it holds before (0 with queue 1)
 };
 
 // Declines a call for proposals or an award.
@@ -106,11 +111,13 @@ struct Confirm {
   MissionParticipant executor;
   double energy = 0.0;         // [battery %] re-estimated from where the robot is now
   double duration = 0.0;       // [s]
+  double wait = 0.0;           // [s] until it can begin (the missions it holds before this one); 0: at once
 };
 
 struct StartMission {
   std::string mission;
   std::uint32_t auction = 0;
+  double begin_by = 0.0;       // [s] simulated: the robot begins it by then or reports Failure(timeout)
 };
 
 struct InformDone {
@@ -165,7 +172,7 @@ typename Inspector::result_type inspect(Inspector& f, CallForProposals& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Proposal& x) {
   return f(caf::meta::type_name("Proposal"), x.mission, x.auction, x.bidder_name, x.bidder, x.price, x.energy,
-           x.duration);
+           x.duration, x.wait);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Refusal& x) {
@@ -181,11 +188,12 @@ typename Inspector::result_type inspect(Inspector& f, RejectProposal& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Confirm& x) {
-  return f(caf::meta::type_name("Confirm"), x.mission, x.auction, x.executor_name, x.executor, x.energy, x.duration);
+  return f(caf::meta::type_name("Confirm"), x.mission, x.auction, x.executor_name, x.executor, x.energy, x.duration,
+           x.wait);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, StartMission& x) {
-  return f(caf::meta::type_name("StartMission"), x.mission, x.auction);
+  return f(caf::meta::type_name("StartMission"), x.mission, x.auction, x.begin_by);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, InformDone& x) {

@@ -8,6 +8,10 @@
 //   robot   --AgentStatus--------> directory   every status period (1 s): status, pose, battery, mission,
 //                                               and its entry, so that a restarted directory learns it again
 //   owner   --FindRobots---------> directory   reply RobotEntries: alive and not in failure, by category
+//   owner   --FindCandidates-----> directory   reply one CandidateList per query: the k best robots for a
+//                                               mission (capable by its filters, accepting work, nearest
+//                                               by distance plus wait), from a spatial index of the
+//                                               statuses; k = 0: every live robot that passes the filters
 //   robot   --FindStations-------> directory   reply StationEntries
 //   robot   --FindOwner----------> directory   reply the owner of that name (empty when unknown): where a
 //                                               robot reports an outcome once its owner has restarted
@@ -64,6 +68,8 @@ struct AgentStatus {
   std::string mission;      // "" when none
   double time = 0.0;        // [s] simulated, when the robot reported it
   RobotEntry entry;         // who reports: registers it again after a restart of the directory
+  bool accepting = true;    // it takes new work now, or into its queue
+  double free_at = 0.0;     // [s] when it expects to have done the missions it holds
 };
 
 struct FindRobots {
@@ -71,6 +77,25 @@ struct FindRobots {
 };
 
 struct FindStations {};
+
+// One mission's call: whom to offer it to.
+struct CandidateQuery {
+  std::string mission;
+  Position near;                       // its first goal [m]
+  std::vector<Category> categories;    // its filters; empty: any
+  std::vector<std::string> models;
+  std::uint32_t k = 0;                 // 0: every live robot that passes the filters
+};
+
+struct FindCandidates {
+  std::vector<CandidateQuery> queries;
+};
+
+struct CandidateList {
+  std::string mission;
+  std::vector<RobotEntry> robots;      // best first (k > 0), by name (k = 0)
+  std::uint32_t capable = 0;           // live robots that pass the filters, accepting or not
+};
 
 struct DirectorySnapshot {};
 
@@ -87,6 +112,7 @@ using Directory = caf::typed_actor<
   caf::replies_to<RegisterOwner>::with<bool>, caf::replies_to<FindOwner>::with<std::vector<OwnerEntry>>,
   caf::reacts_to<AgentStatus>, caf::replies_to<FindRobots>::with<std::vector<RobotEntry>>,
   caf::replies_to<FindStations>::with<std::vector<StationEntry>>,
+  caf::replies_to<FindCandidates>::with<std::vector<CandidateList>>,
   caf::replies_to<DirectorySnapshot>::with<std::vector<AgentStatus>>,
   caf::replies_to<LastStatus>::with<std::vector<AgentStatus>>>;
 
@@ -121,7 +147,19 @@ typename Inspector::result_type inspect(Inspector& f, RegisterStation& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AgentStatus& x) {
   return f(caf::meta::type_name("AgentStatus"), x.name, x.status, x.position, x.yaw, x.battery, x.mission, x.time,
-           x.entry);
+           x.entry, x.accepting, x.free_at);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, CandidateQuery& x) {
+  return f(caf::meta::type_name("CandidateQuery"), x.mission, x.near, x.categories, x.models, x.k);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, FindCandidates& x) {
+  return f(caf::meta::type_name("FindCandidates"), x.queries);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, CandidateList& x) {
+  return f(caf::meta::type_name("CandidateList"), x.mission, x.robots, x.capable);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, FindRobots& x) {

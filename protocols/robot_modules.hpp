@@ -2,7 +2,9 @@
 // Inside one robot: the agent (the robot's public face, its blackboard and
 // the supervisor of its modules) and the modules it runs as actors.
 //
-//   agent    --EstimateOffer(offer, snapshot)--> bidder     reply BidEstimate (bounded request)
+//   agent    --EstimateOffer(offer, snapshot)--> bidder     reply BidEstimate (bounded request), only for
+//                                                            legs the robot's path oracle cannot price
+//                                                            (the agent prices the others itself)
 //   agent    --ExecuteMission------------------> executor
 //   executor --ExecutionProgress---------------> agent      at each step: remaining energy estimate
 //   executor --DrainBattery--------------------> world      fixed cost of a step (protocols/world.hpp)
@@ -42,6 +44,8 @@ struct RobotSnapshot {
   std::string mission;         // running or reserved mission, "" when none
   bool charge_pending = false; // a charging auction runs: no new bids
   double time = 0.0;           // [s] simulated, of the last change
+  bool accepting = true;       // it takes new work now, or into its queue
+  double free_at = 0.0;        // [s] simulated: when it expects to have done the missions it holds
 };
 
 struct EstimateOffer {
@@ -56,6 +60,7 @@ struct BidEstimate {
   double price = 0.0;
   double energy = 0.0;         // [battery %]
   double duration = 0.0;       // [s]
+  Position end;                // [m] where the plan leaves the robot
 };
 
 struct ExecuteMission {
@@ -154,7 +159,7 @@ typename Inspector::result_type inspect(Inspector& f, EstimateOffer& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BidEstimate& x) {
-  return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration);
+  return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration, x.end);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecuteMission& x) {

@@ -1,6 +1,8 @@
 #include "runtime/fleet_setup.hpp"
 
+#include "physics/route_oracle.hpp"
 #include "physics/world.hpp"
+#include "planning/path_oracle.hpp"
 
 #include <map>
 
@@ -25,6 +27,20 @@ planning::MissionSpec spec_of(const config::MissionSpec& m, double expires_after
   return planning::MissionSpec{offer_of(m), m.offer_at, m.assign, m.emergency, expires};
 }
 
+// A robot body's route oracle as the planning core asks it.
+class BodyPathOracle final : public planning::PathOracle {
+public:
+  explicit BodyPathOracle(std::shared_ptr<const physics::RouteOracle> routes) : routes_(std::move(routes)) {}
+  std::optional<planning::LegLength> length(const planning::Leg& leg) const override {
+    const auto e = routes_->estimate({leg.from.x, leg.from.y, leg.from.z}, {leg.to.x, leg.to.y, leg.to.z}, leg.airborne);
+    if (!e) return std::nullopt;
+    return planning::LegLength{e->reachable, e->length, e->reason};
+  }
+
+private:
+  std::shared_ptr<const physics::RouteOracle> routes_;
+};
+
 actors::Intensity intensity(const config::SupervisionParams::Intensity& i) { return {i.restarts, i.period}; }
 
 } // namespace
@@ -42,10 +58,14 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     c.charge_tick = s.battery.charge_tick;
     fleet.stations.push_back(std::move(c));
   }
+  std::map<std::string, std::shared_ptr<const planning::PathOracle>> oracles;  // by model: one body each
+  const auto backend = run.backend == "bullet" ? physics::Backend::bullet : physics::Backend::kinematic;
+  for (const auto& [name, body] : run.bodies)
+    oracles[name] = std::make_shared<BodyPathOracle>(physics::make_route_oracle(run.compiled, body, backend));
   for (const auto& r : s.robots) {
     const auto& model = run.models.at(r.model);
     actors::RobotAgentConfig c;
-    c.robot = actors::RobotIdentity{r.name, model, r.base ? r.base->value : r.start.value};
+    c.robot = actors::RobotIdentity{r.name, model, r.base ? r.base->value : r.start.value, oracles.at(r.model)};
     c.initial.name = r.name;
     c.initial.model = model->name;
     c.initial.category = model->category;
@@ -56,6 +76,7 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     c.bid_latency_min = s.auction.bid_latency_min;
     c.bid_latency_max = s.auction.bid_latency_max;
     c.bid_window = s.auction.bid_window;
+    c.queue = s.auction.queue;
     c.award_window = s.auction.award_window;
     c.battery_rule = planning::BatteryRule{s.battery.low_threshold};
     c.battery_check_period = s.battery.check_period;
@@ -73,8 +94,10 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     auto& o = owners[m.owner];
     o.name = m.owner;
     o.allocator = allocator;
-    o.auction = planning::BookSettings{s.auction.bid_window, s.auction.award_window, s.auction.reoffer_interval,
-                                       s.auction.max_reallocations, s.auction.watchdog_grace};
+    o.auction = planning::BookSettings{s.auction.bid_window,       s.auction.award_window,
+                                       s.auction.reoffer_interval, s.auction.max_reallocations,
+                                       s.auction.watchdog_grace,   s.auction.offer_to,
+                                       s.auction.close_when_answered};
     o.missions.push_back(spec_of(m, s.auction.expires_after > 0 ? s.auction.expires_after : expires_after));
   }
   for (auto& [name, o] : owners) fleet.owners.push_back(std::move(o));

@@ -72,7 +72,10 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   context->seed = seed;
   context->time_scale = virtual_time ? 1.0 : options.realtime;
   context->link_faults = {faults.link.drop, faults.link.delay, faults.link.duplicate, faults.link.reorder};
-  context->trace_samples = options.trace_samples;
+  context->trace_samples = options.trace_samples && options.trace_level == actors::TraceLevel::everything;
+  context->trace_level = options.trace_level;
+  // Without a sink nobody reads the event lines: they are not made.
+  context->log_level = spawn.sinks.events || spawn.sinks.terminal ? options.log_level : actors::LogLevel::off;
   context->sabotage = options.sabotage;
 
   caf::actor_system_config cfg;

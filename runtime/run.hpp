@@ -45,6 +45,8 @@ struct RunOptions {
   config::FaultSchedule faults;                 // added to the scenario's (link faults: these win when set)
   bool journal_sync = true;                     // wait for the disk at the journals' sync points
   bool trace_samples = true;                    // robot positions and batteries in the history
+  actors::TraceLevel trace_level = actors::TraceLevel::everything;  // missions: the lifecycle only (at scale)
+  actors::LogLevel log_level = actors::LogLevel::info;  // debug: also every bid; off: no event lines made
   double expires_after = 0.0;                   // [s] > 0: absolute deadline for missions the scenario leaves without
   actors::Sabotage sabotage;                    // tests only: deliberate bugs
 };

@@ -465,3 +465,68 @@ TEST(BookFacts, GarbageIsRefusedWithAReason) {
   EXPECT_THAT(std::get<std::string>(decode("submitted\t0\tM\t0\t\t\t\t0\tM\tt\t999999999")),
               ::testing::HasSubstr("bad goal count"));
 }
+
+// -- offers that scale: the k best candidates, widening, one timer per instant --
+
+TEST_F(BookTest, KBestCallsAskTheDirectoryPerMissionAndWidenWhenNobodyBids) {
+  settings.offer_to = 3;
+  MissionBook scaled{"Owner", settings, allocator};
+  MissionSpec s = spec("M1");
+  s.offer.categories = {Category::ugv};
+  ASSERT_TRUE(std::holds_alternative<Actions>(scaled.submit(s, 0.0)));
+  auto find = only<FindCandidates>(scaled.on_timer(announce_at(0.0), 0.0));
+  ASSERT_EQ(find.requests.size(), 1u);
+  EXPECT_EQ(find.requests[0].mission, "M1");
+  EXPECT_EQ(find.requests[0].k, 3u);
+  EXPECT_EQ(find.requests[0].near.x, 10.0) << "near its first goal";
+  EXPECT_EQ(find.requests[0].categories, std::vector<Category>{Category::ugv});
+  const auto out = scaled.on_candidates(find.round, std::vector<CallList>{{"M1", {robot("A"), robot("B")}, 9}}, 0.0);
+  EXPECT_THAT(only<SendCall>(out).robots, ElementsAre("A", "B"));
+  // Nobody bids: the next offer goes to twice as many, then four times.
+  const auto none = scaled.on_timer(Timer{TimerKind::close_round, 5.0, {}, 0, find.round}, 5.0);
+  find = only<FindCandidates>(scaled.on_timer(only<Timer>(none), 10.0));
+  EXPECT_EQ(find.requests[0].k, 6u);
+  scaled.on_candidates(find.round, std::vector<CallList>{{"M1", {robot("A")}, 9}}, 10.0);
+  const auto again = scaled.on_timer(Timer{TimerKind::close_round, 15.0, {}, 0, find.round}, 15.0);
+  find = only<FindCandidates>(scaled.on_timer(only<Timer>(again), 20.0));
+  EXPECT_EQ(find.requests[0].k, 12u);
+  // A bid resets nothing until the mission starts; then the next offer of another is narrow again.
+  scaled.on_candidates(find.round, std::vector<CallList>{{"M1", {robot("A")}, 9}}, 20.0);
+  scaled.on_proposal({"M1", 3, "A", 1.0, 1.0, 1.0}, 20.1);
+  EXPECT_EQ(only<SendAward>(scaled.on_timer(Timer{TimerKind::close_round, 25.0, {}, 0, find.round}, 25.0)).robot, "A");
+}
+
+TEST_F(BookTest, BroadcastAsksForEveryRobot) {
+  submit(spec("M1"));
+  const auto find = only<FindCandidates>(book.on_timer(announce_at(0.0), 0.0));
+  ASSERT_EQ(find.requests.size(), 1u);
+  EXPECT_EQ(find.requests[0].k, 0u) << "offer_to 0: the thesis's broadcast";
+}
+
+TEST_F(BookTest, AwardWindowsEndingTogetherShareOneTimer) {
+  submit(spec("M1"));
+  submit(spec("M2"));
+  keep(book.on_timer(announce_at(0.0), 0.0));
+  keep(book.on_candidates(1, {robot("A"), robot("B")}, 0.0));
+  keep(book.on_proposal({"M1", 1, "A", 1.0, 1.0, 1.0}, 0.1));
+  keep(book.on_proposal({"M2", 1, "B", 1.0, 1.0, 1.0}, 0.1));
+  const auto out = close();
+  EXPECT_EQ(all<SendAward>(out).size(), 2u);
+  EXPECT_EQ(all<Timer>(out).size(), 1u) << "one timer for both windows";
+  const auto lapsed = book.on_timer(only<Timer>(out), 7.0);
+  EXPECT_EQ(all<SendAward>(lapsed).size(), 0u) << "nobody else bid";
+  EXPECT_EQ(phase("M1"), Phase::waiting);
+  EXPECT_EQ(phase("M2"), Phase::waiting);
+}
+
+TEST_F(BookTest, ARoundMayCloseOnceEveryRobotCalledHasAnswered) {
+  settings.close_when_answered = true;
+  MissionBook quick{"Owner", settings, allocator};
+  ASSERT_TRUE(std::holds_alternative<Actions>(quick.submit(spec("M1"), 0.0)));
+  quick.on_timer(announce_at(0.0), 0.0);
+  quick.on_candidates(1, {robot("A"), robot("B")}, 0.0);
+  EXPECT_TRUE(all<SendAward>(quick.on_proposal({"M1", 1, "A", 2.0, 1.0, 1.0}, 0.1)).empty());
+  EXPECT_TRUE(quick.on_refusal("M1", 1, "A", "again", 0.15).empty()) << "one answer per robot";
+  EXPECT_EQ(only<SendAward>(quick.on_refusal("M1", 1, "B", "busy", 0.2)).robot, "A")
+    << "closed before the bid window";
+}
