@@ -40,6 +40,7 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 add_subdirectory(planning)
+add_subdirectory(optimize)
 add_subdirectory(history)
 add_subdirectory(storage)
 add_subdirectory(physics)
@@ -51,7 +52,7 @@ add_subdirectory(report)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_planning hemuro_optimize hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
 add_library(hemuro::hemuro ALIAS hemuro)
 

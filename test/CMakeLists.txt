@@ -18,6 +18,7 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 add_subdirectory(planning)
+add_subdirectory(optimize)
 add_subdirectory(history)
 add_subdirectory(storage)
 add_subdirectory(config)
