@@ -6,6 +6,8 @@
 // one owner to the k best candidates (offer_to). Each case runs in a child
 // process of its own (so that its peak memory is its own) and prints:
 //   <backend>_<robots>x<missions>_wall_s                 wall time of the run
+//   <backend>_<robots>x<missions>_cpu_s                  its CPU time (user + system): on a shared
+//                                                         machine, what the wall time would be alone
 //   <backend>_<robots>x<missions>_peak_rss_mb            VmHWM of the child
 //   <backend>_<robots>x<missions>_messages_per_mission   actor messages / allocated mission
 //   <backend>_<robots>x<missions>_missions_completed     of the missions declared
@@ -22,6 +24,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,6 +48,14 @@ constexpr double kArrivals = 900.0;    // [s] missions arrive uniformly over thi
 struct Case {
   std::size_t robots = 0, missions = 0;
 };
+
+// [s] user + system CPU time of this process: the wall time's share that is ours on a shared machine.
+double cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 double peak_rss_mb() {
   std::ifstream status("/proc/self/status");
@@ -186,6 +197,7 @@ void run_case(const Case& c, const std::string& backend, const std::string& allo
   for (const auto& m : result.missions) allocated += m.allocated >= 0;
   const std::string key = backend + "_" + std::to_string(c.robots) + "x" + std::to_string(c.missions);
   std::printf("%s_wall_s %.2f s\n", key.c_str(), s.wall_s);
+  std::printf("%s_cpu_s %.2f s\n", key.c_str(), cpu_s());
   std::printf("%s_peak_rss_mb %.0f MB\n", key.c_str(), peak_rss_mb());
   std::printf("%s_messages_per_mission %.1f messages\n", key.c_str(),
               allocated ? static_cast<double>(s.messages) / static_cast<double>(allocated) : 0.0);

@@ -46,6 +46,18 @@ struct BatchArgs {
 
 int run_command(const RunArgs& args);
 
+struct CompareArgs {
+  std::string scenario;
+  std::string allocators = "contract_net,joint";  // a,b,c
+  std::string seeds;           // "" = the scenario's seed
+  Settings settings;           // --set name=value
+  unsigned jobs = 0;
+  std::string out;             // "" = out/compare
+  double milp_time_limit = 20.0;  // [s]
+};
+// A table per allocator beside the exact baseline (runtime/compare.hpp).
+int compare_command(const CompareArgs& args);
+
 struct ChaosArgs {
   std::string scenario;
   std::size_t runs = 100;

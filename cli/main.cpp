@@ -70,6 +70,18 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--out", batch.out, "Output folder (default: out/batch)");
   batch_cmd->add_flag("--quiet", batch.quiet, "Print only the summary, no progress bar");
 
+  CompareArgs compare;
+  auto* compare_cmd = app.add_subcommand("compare", "Run a scenario under several allocators and seeds and compare "
+                                                     "them with the exact optimum or a proven lower bound");
+  compare_cmd->add_option("SCENARIO", compare.scenario, "Scenario file (YAML)")->required();
+  compare_cmd->add_option("--allocators", compare.allocators, "Allocators: a,b,c (default: contract_net,joint)");
+  compare_cmd->add_option("--seeds", compare.seeds, "Seeds: 1-5, 1,3,7 (default: the scenario's seed)");
+  compare_cmd->add_option("--set", compare.settings, "Set a scenario parameter: name=value (repeatable)");
+  compare_cmd->add_option("--jobs", compare.jobs, "Runs at once (default: the number of cores)");
+  compare_cmd->add_option("--out", compare.out, "Output folder for the runs (default: out/compare)");
+  compare_cmd->add_option("--milp-time", compare.milp_time_limit, "Time limit of the exact baseline [s] (default 20)")
+    ->check(CLI::Range(0.01, 3600.0));
+
   std::string check_file;
   Settings check_settings;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
@@ -107,6 +119,7 @@ int main(int argc, char** argv) {
     }
     if (*chaos_cmd) return chaos_command(chaos);
     if (*batch_cmd) return batch_command(batch);
+    if (*compare_cmd) return compare_command(compare);
     if (*check_cmd) return check_scenario_command(check_file, check_settings);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
