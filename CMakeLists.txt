@@ -16,18 +16,40 @@ option(HEMURO_WERROR "Treat warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HemuroDependencies)
 include(HemuroWarnings)
+include(HemuroSanitizers)
 
 # Each folder is one layer, built as an object library with only the
 # dependencies that layer may use; `hemuro` is the one library they make up.
 #   planning  : pure C++ (tasks, decomposition, estimates, allocation, battery rules)
+#   input     : files that may be hostile, read within limits (YAML checked before it is built)
 #   physics   : Bullet, urdfdom, assimp, sdformat; never CAF
 #   config    : YAML -> validated scenario and model descriptions
 #   protocols : CAF message types and typed actor interfaces
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
+
+# The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
+option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
+if(HEMURO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEMURO_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(planning)
+  add_subdirectory(input)
+  add_subdirectory(physics)
+  add_subdirectory(config)
+  enable_testing()
+  add_subdirectory(test/fuzz)
+  return()
+endif()
+
 option(HEMURO_PHYSICS_ONLY "Build only the physics layer, its tests and bench_physics" OFF)
 if(HEMURO_PHYSICS_ONLY)
+  add_subdirectory(input)
   add_subdirectory(physics)
   if(HEMURO_BUILD_BENCH)
     add_subdirectory(bench)
@@ -41,6 +63,7 @@ endif()
 
 add_subdirectory(planning)
 add_subdirectory(optimize)
+add_subdirectory(input)
 add_subdirectory(history)
 add_subdirectory(storage)
 add_subdirectory(physics)
@@ -52,7 +75,7 @@ add_subdirectory(report)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_optimize hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime hemuro_report)
 add_library(hemuro::hemuro ALIAS hemuro)
 

@@ -1,5 +1,6 @@
 // hemuro: the command-line entry point.
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,34 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+
+namespace {
+
+constexpr const char* exit_codes_help =
+  "Exit codes:\n"
+  "  0  success (run: every mission reached an end, completed or given up)\n"
+  "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
+  "  2  run, batch: some missions were still open or lost when a run stopped\n"
+  "  3  run: an invariant of the run was broken; chaos: some schedule broke one";
+
+// A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7F) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02X", u);
+      out += code;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
   using namespace hemuro::cli;
@@ -16,18 +45,23 @@ int main(int argc, char** argv) {
   CLI::App app{"hemuro: heterogeneous multi-robot missions, decomposed, auctioned and run in simulated time"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hemuro 0.1.0");
+  app.footer(exit_codes_help);
 
   RunArgs run;
-  std::string realtime;
+  std::string seed, realtime;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario and write events.log, missions.csv and summary.json");
+  run_cmd->footer(exit_codes_help);
   run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)")->required();
-  run_cmd->add_option("--seed", run.seed, "Random seed (default: the scenario's)");
+  auto* seed_opt = run_cmd->add_option("--seed", seed, "Random seed, 0 to 2^64-1 (default: the scenario's)");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
   auto* realtime_opt =
-    run_cmd->add_option("--realtime", realtime, "Run against the wall clock, F simulated seconds per second (default 1)")
+    run_cmd
+      ->add_option("--realtime", realtime,
+                   "Run against the wall clock, F simulated seconds per second (default 1; at most 100 with "
+                   "physics at 20 Hz)")
       ->expected(0, 1);
   run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
-  run_cmd->add_flag("--quiet", run.quiet, "Print only the summary, not the event lines");
+  run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
   run_cmd->add_option("--fault", run.faults.faults,
                       "Inject a fault (repeatable): 'crash|kill TARGET at T', 'crash-owner|kill-owner AGENT at T', "
                       "'mute ROBOT at T [for D]', 'stall ROBOT at T for D', 'drain ROBOT at T by P'");
@@ -50,7 +84,8 @@ int main(int argc, char** argv) {
   chaos_cmd->add_option("--set", chaos.settings, "Set a scenario parameter: name=value (repeatable)");
   chaos_cmd->add_option("--runs", chaos.runs, "Number of random fault schedules (default 100)")->check(CLI::Range(1, 10000000));
   chaos_cmd->add_option("--jobs", chaos.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(0, 1024));
-  chaos_cmd->add_option("--seed", chaos.seed, "The campaign's seed (default 1)");
+  std::string chaos_seed;
+  auto* chaos_seed_opt = chaos_cmd->add_option("--seed", chaos_seed, "The campaign's seed, 0 to 2^64-1 (default 1)");
   chaos_cmd->add_option("--max-faults", chaos.max_faults, "At most this many faults per schedule (default 4)")
     ->check(CLI::Range(1, 100));
   chaos_cmd->add_option("--out", chaos.out, "Where failing runs are kept (default: out/chaos-<scenario name>)");
@@ -106,25 +141,29 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 1;  // --help and --version exit 0, every usage error 1
   }
 
   try {
     if (*run_cmd) {
-      if (realtime_opt->count() > 0) {
-        run.realtime = realtime.empty() ? 1.0 : std::stod(realtime);
-        if (!(run.realtime > 0)) throw std::invalid_argument("--realtime needs a factor > 0, got '" + realtime + "'");
-      }
+      if (seed_opt->count() > 0) run.seed = parse_seed(seed);
+      if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
       return run_command(run);
     }
-    if (*chaos_cmd) return chaos_command(chaos);
+    if (*chaos_cmd) {
+      if (chaos_seed_opt->count() > 0) chaos.seed = parse_seed(chaos_seed);
+      return chaos_command(chaos);
+    }
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
     if (*check_cmd) return check_scenario_command(check_file, check_settings);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hemuro: error: %s\n", e.what());
+    std::fprintf(stderr, "hemuro: error: %s\n", printable(e.what()).c_str());
     return 1;
   }
   return 1;

@@ -1,1 +1,2 @@
-hemuro_test(config_test SOURCES parameters_test.cpp scenario_file_test.cpp sweep_test.cpp LIBS hemuro)
+hemuro_test(config_test SOURCES hostile_files_test.cpp parameters_test.cpp scenario_file_test.cpp sweep_test.cpp
+            LIBS hemuro)
