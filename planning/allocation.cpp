@@ -106,14 +106,51 @@ private:
   AllocatorOptions options_;
 };
 
+// Sequential single-item auction: the round's missions one at a time, the scarcest first (fewest
+// robots capable of it, then fewest bids, then the longest waiting), each to the bidder that would
+// finish it first, counting what it holds (Bid::wait) and what it won earlier in the round: the cost
+// of appending the mission to that robot's schedule.
+class SsiAllocator final : public Allocator {
+public:
+  std::string_view name() const override { return "ssi"; }
+
+  Ranking rank(const AuctionRound& round) const override {
+    Ranking ranking = bids_by_mission(round);
+    auto get = [](const auto& map, const std::string& key, auto fallback) {
+      auto it = map.find(key);
+      return it == map.end() ? fallback : it->second;
+    };
+    std::vector<std::string> order;
+    for (const auto& [mission, bids] : ranking) order.push_back(mission);
+    std::stable_sort(order.begin(), order.end(), [&](const std::string& a, const std::string& b) {
+      const auto ca = get(round.capable, a, std::uint32_t{0}), cb = get(round.capable, b, std::uint32_t{0});
+      if (ca != cb && ca > 0 && cb > 0) return ca < cb;
+      if (ranking[a].size() != ranking[b].size()) return ranking[a].size() < ranking[b].size();
+      return get(round.waiting, a, 0.0) > get(round.waiting, b, 0.0);
+    });
+    std::map<std::string, double> won;  // bidder -> [s] of missions it won earlier in the round
+    for (const auto& mission : order) {
+      auto& bids = ranking[mission];
+      auto finish = [&](const Bid& bid) { return bid.wait + get(won, bid.bidder, 0.0) + bid.duration; };
+      std::stable_sort(bids.begin(), bids.end(), [&](const Bid& a, const Bid& b) {
+        const double fa = finish(a), fb = finish(b);
+        return fa != fb ? fa < fb : better_bid(a, b);
+      });
+      if (!bids.empty()) won[bids.front().bidder] += bids.front().duration;
+    }
+    return ranking;
+  }
+};
+
 } // namespace
 
 std::unique_ptr<Allocator> make_allocator(std::string_view name, AllocatorOptions options) {
   if (name == "contract_net") return std::make_unique<ContractNetAllocator>();
   if (name == "joint") return std::make_unique<JointAllocator>(options);
-  throw std::invalid_argument("unknown allocator '" + std::string{name} + "' (known: contract_net, joint)");
+  if (name == "ssi") return std::make_unique<SsiAllocator>();
+  throw std::invalid_argument("unknown allocator '" + std::string{name} + "' (known: contract_net, joint, ssi)");
 }
 
-std::vector<std::string> allocator_names() { return {"contract_net", "joint"}; }
+std::vector<std::string> allocator_names() { return {"contract_net", "joint", "ssi"}; }
 
 } // namespace hemuro::planning

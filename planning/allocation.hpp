@@ -53,6 +53,10 @@ public:
 //   starts with its assigned robot, then by price the bidders that no other
 //   mission of the round was assigned (never a robot that is about to be
 //   busy). Solves the thesis's mission1/mission2 example.
+// "ssi": a sequential single-item auction over the round, the scarcest mission first (fewest
+//   capable robots), each to the bidder that would finish it first, counting what the bidder holds
+//   (Bid::wait, with a queue) and what it won earlier in the round (its insertion cost at the end of
+//   its schedule); then the others by that finish time.
 std::unique_ptr<Allocator> make_allocator(std::string_view name, AllocatorOptions options = {}); // throws std::invalid_argument
 std::vector<std::string> allocator_names();
 

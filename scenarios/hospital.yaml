@@ -17,7 +17,9 @@ parameters:
   robots: {type: int, default: 2, min: 1, max: 4, help: "robots in the fleet, the first N of the list below (Table 14: 2 or 4)"}
   rounds: {type: int, default: 1, min: 1, max: 1000, help: "rounds of Table 10's eight missions (Table 14: 1, 2, 4)"}
   battery: {type: number, default: 60, min: 0, max: 100, help: "every robot's battery at the start [%]"}
-  allocator: {type: choice, default: joint, options: [joint, contract_net], help: "contract_net: the thesis's rule"}
+  allocator: {type: choice, default: joint, options: [joint, contract_net, ssi], help: "contract_net: the thesis's rule; ssi: sequential single-item, scarce missions first"}
+  queue: {type: int, default: 1, min: 1, max: 10, help: "missions a robot may hold (running and queued); 1: the thesis's rule"}
+  offer_to: {type: int, default: 0, min: 0, max: 100, help: "calls go to the k best candidates; 0: to every robot (the thesis)"}
   alpha: {type: number, default: 0.5, min: 0, max: 1, help: "energy weight in a bid's price"}
   deadlines:
     type: choice
@@ -71,6 +73,8 @@ missions:
 
 auction:
   allocator: $allocator
+  queue: $queue
+  offer_to: $offer_to
   alpha: $alpha
 battery:
   low_threshold: 30

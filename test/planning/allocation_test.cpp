@@ -151,3 +151,39 @@ TEST(Joint, NeverCostsMoreThanContractNetOnConflictFreeRounds) {
   }
   EXPECT_GT(compared, 10);
 }
+
+// -- ssi --
+
+namespace {
+Bid timed(std::string mission, std::string bidder, double duration, double wait, std::uint64_t arrival) {
+  Bid b{std::move(mission), std::move(bidder), 0.5, 0, duration, arrival, wait};
+  return b;
+}
+} // namespace
+
+TEST(Ssi, TheScarceMissionChoosesFirstAndEachBidderCarriesWhatItWon) {
+  auto alloc = make_allocator("ssi");
+  EXPECT_EQ(alloc->name(), "ssi");
+  AuctionRound round;
+  round.missions = {"Anyone", "OnlyP3dx"};
+  // P3DX is quicker at both; only a P3DX can carry the big sample.
+  round.bids = {timed("Anyone", "P3dx", 30, 0, 0), timed("Anyone", "Rosbot", 40, 0, 1),
+                timed("OnlyP3dx", "P3dx", 50, 0, 2)};
+  round.capable = {{"Anyone", 2}, {"OnlyP3dx", 1}};
+  const auto r = alloc->rank(round);
+  EXPECT_EQ(bidders(r.at("OnlyP3dx")), (std::vector<std::string>{"P3dx"}));
+  EXPECT_EQ(bidders(r.at("Anyone")), (std::vector<std::string>{"Rosbot", "P3dx"}))
+    << "P3dx would finish it at 80 s behind the big sample, Rosbot at 40 s";
+  // contract_net (lowest price first, equal prices: earliest) gives P3dx both.
+  EXPECT_EQ(make_allocator("contract_net")->rank(round).at("Anyone").front().bidder, "P3dx");
+}
+
+TEST(Ssi, WhatARobotHoldsCountsAgainstItsBid) {
+  auto alloc = make_allocator("ssi");
+  AuctionRound round;
+  round.missions = {"M"};
+  round.bids = {timed("M", "Busy", 10, 100, 0), timed("M", "Free", 50, 0, 1)};
+  EXPECT_EQ(bidders(alloc->rank(round).at("M")), (std::vector<std::string>{"Free", "Busy"}));
+  round.bids[0].wait = 20;
+  EXPECT_EQ(bidders(alloc->rank(round).at("M")), (std::vector<std::string>{"Busy", "Free"}));
+}
