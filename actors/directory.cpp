@@ -140,6 +140,13 @@ private:
       }
   }
 
+  void release_handles() override {
+    robots_.clear();
+    stations_.clear();
+    owners_.clear();
+    departed_.clear();
+  }
+
   std::map<std::string, Robot> robots_;
   planning::CandidateIndex index_;   // where the robots are and whether they take work, for FindCandidates
   std::map<std::string, proto::StationEntry> stations_;
