@@ -35,6 +35,8 @@ if(NOT TARGET GLPK::glpk)
   add_library(GLPK::glpk UNKNOWN IMPORTED)
   set_target_properties(GLPK::glpk PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${GLPK_INCLUDE_DIR})
 endif()
+# The dashboard's web server (web/): Debian builds cpp-httplib as a shared library.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 if(HEMURO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -21,6 +21,7 @@
 #include "history/missions.hpp"
 #include "runtime/clock_driver.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/run_control.hpp"
 #include "runtime/run_summary.hpp"
 
 #include <cstdint>
@@ -49,6 +50,11 @@ struct RunOptions {
   actors::LogLevel log_level = actors::LogLevel::info;  // debug: also every bid; off: no event lines made
   double expires_after = 0.0;                   // [s] > 0: absolute deadline for missions the scenario leaves without
   actors::Sabotage sabotage;                    // tests only: deliberate bugs
+  // Watching and steering the run from other threads (the dashboard): every recorded event is published
+  // to live_feed (closed at the run's end); control's requests enter the run on the driving thread, its
+  // pause holds virtual time (closed at the run's end: later requests fail with RunEnded).
+  std::shared_ptr<history::LiveFeed> live_feed;
+  std::shared_ptr<RunControl> control;
 };
 
 struct RunResult {

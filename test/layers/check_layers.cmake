@@ -34,6 +34,7 @@ set(library_json     nlohmann/)
 set(library_cli11    CLI/)
 set(library_glpk     glpk.h)
 set(library_posix    unistd.h fcntl.h poll.h signal.h sys/ netinet/ arpa/)
+set(library_httplib  httplib.h)
 
 # -- Layers, lowest first: what each may use besides its own folder and the standard library --
 macro(layer name)
@@ -56,7 +57,8 @@ layer(protocols planning history caf)
 layer(actors    planning history storage physics protocols caf spdlog fmt)
 layer(runtime   planning optimize input history storage physics config protocols actors caf spdlog fmt json)
 layer(report    planning history config physics runtime eigen)
-layer(cli       planning input history physics config runtime report cli11 spdlog fmt posix)
+layer(web       planning history config physics runtime report httplib json spdlog fmt posix)
+layer(cli       planning input history physics config runtime report web cli11 spdlog fmt posix)
 
 # Top-level folders of C++ that are not layers: they may include anything.
 set(not_layers bench test tools)
