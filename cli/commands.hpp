@@ -38,6 +38,7 @@ struct RunArgs {
   std::string out;            // "" = out/<scenario name>
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
+  std::string log_level = "info"; // of the event lines: debug (also every bid), info, off
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
       ->expected(0, 1);
   run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
+  run_cmd->add_option("--log-level", run.log_level,
+                      "Event lines in events.log and on the terminal: debug (also every bid), info (default), off")
+    ->check(CLI::IsMember({"debug", "info", "off"}));
   run_cmd->add_option("--fault", run.faults.faults,
                       "Inject a fault (repeatable): 'crash|kill TARGET at T', 'crash-owner|kill-owner AGENT at T', "
                       "'mute ROBOT at T [for D]', 'stall ROBOT at T for D', 'drain ROBOT at T by P'");

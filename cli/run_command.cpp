@@ -108,6 +108,9 @@ int run_command(const RunArgs& args) {
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
   options.faults = faults;
   options.expires_after = args.expires_after;
+  options.log_level = args.log_level == "debug" ? actors::LogLevel::debug
+                      : args.log_level == "off" ? actors::LogLevel::off
+                                                : actors::LogLevel::info;
   options.drive.pace = args.pace;
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   std::optional<DashboardSession> dashboard;

@@ -49,6 +49,16 @@ add_test(NAME cli.run_quiet COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --qui
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_quiet PROPERTIES PASS_REGULAR_EXPRESSION "missions +4 offered"
                      FAIL_REGULAR_EXPRESSION "Robo0|Robo1|distance_m|\\[CStation1\\]" TIMEOUT 120)
+# --log-level: every bid is an event line at debug only.
+hemuro_cli_test(run_log_debug ARGS run scenarios/empty.yaml --log-level debug --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_debug
+                EXPECT "Bidding [0-9.]+ for M0")
+add_test(NAME cli.run_log_info COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_info
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_log_info PROPERTIES PASS_REGULAR_EXPRESSION "Mission M01" FAIL_REGULAR_EXPRESSION "Bidding" TIMEOUT 120)
+add_test(NAME cli.run_log_off COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --log-level off --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_off
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_log_off PROPERTIES PASS_REGULAR_EXPRESSION "4 offered, 4 completed" FAIL_REGULAR_EXPRESSION "Mission M01" TIMEOUT 120)
+hemuro_cli_test(run_log_bad FAILS ARGS run scenarios/empty.yaml --log-level chatty EXPECT "--log-level: chatty not in")
 hemuro_cli_test(batch_seeds ARGS batch scenarios/empty.yaml --seeds 1-3 --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_batch
                 EXPECT "Batch: 3 runs, 1 configurations, 2 jobs.*empty .* 3 .* 12/0/0/0 of 12")
 # A run of a batch gives what `hemuro run` gives with the same parameters and seed.
