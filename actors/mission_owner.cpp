@@ -337,7 +337,6 @@ private:
 
   void release_handles() override {
     robots_.clear();
-    offers_.clear();
     pending_lookups_.clear();
   }
 
