@@ -38,6 +38,7 @@ struct RunArgs {
   std::string out;            // "" = out/<scenario name>
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
+  std::string log_level = "info"; // of the event lines: debug (also every bid), info, off
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
@@ -55,6 +56,18 @@ struct BatchArgs {
 };
 
 int run_command(const RunArgs& args);
+
+struct CompareArgs {
+  std::string scenario;
+  std::string allocators = "contract_net,joint";  // a,b,c
+  std::string seeds;           // "" = the scenario's seed
+  Settings settings;           // --set name=value
+  unsigned jobs = 0;
+  std::string out;             // "" = out/compare
+  double milp_time_limit = 20.0;  // [s]
+};
+// A table per allocator beside the exact baseline (runtime/compare.hpp).
+int compare_command(const CompareArgs& args);
 
 struct ChaosArgs {
   std::string scenario;

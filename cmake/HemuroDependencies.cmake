@@ -28,6 +28,13 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# GLPK (libglpk-dev) ships neither a CMake config nor a .pc file: the exact allocation baseline (optimize/).
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+if(NOT TARGET GLPK::glpk)
+  add_library(GLPK::glpk UNKNOWN IMPORTED)
+  set_target_properties(GLPK::glpk PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${GLPK_INCLUDE_DIR})
+endif()
 # The dashboard's web server (web/): Debian builds cpp-httplib as a shared library.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 if(HEMURO_BUILD_TESTS)

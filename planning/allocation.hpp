@@ -19,6 +19,7 @@ struct Bid {
   double energy = 0.0;       // [battery %] estimated
   double duration = 0.0;     // [s] estimated
   std::uint64_t arrival = 0; // order of arrival at the owner: lower is earlier
+  double wait = 0.0;         // [s] before the bidder could begin (what it holds before)
 };
 
 // The missions whose bidding windows closed together, and all their bids.
@@ -26,6 +27,7 @@ struct AuctionRound {
   std::vector<std::string> missions;
   std::vector<Bid> bids;
   std::map<std::string, double> waiting;  // [s] since each mission was first offered (absent: 0)
+  std::map<std::string, std::uint32_t> capable;  // robots that may do each mission, busy or not (absent: unknown)
 };
 
 struct AllocatorOptions {
@@ -51,6 +53,10 @@ public:
 //   starts with its assigned robot, then by price the bidders that no other
 //   mission of the round was assigned (never a robot that is about to be
 //   busy). Solves the thesis's mission1/mission2 example.
+// "ssi": a sequential single-item auction over the round, the scarcest mission first (fewest
+//   capable robots), each to the bidder that would finish it first, counting what the bidder holds
+//   (Bid::wait, with a queue) and what it won earlier in the round (its insertion cost at the end of
+//   its schedule); then the others by that finish time.
 std::unique_ptr<Allocator> make_allocator(std::string_view name, AllocatorOptions options = {}); // throws std::invalid_argument
 std::vector<std::string> allocator_names();
 
