@@ -50,6 +50,7 @@ bool traced(TraceLevel level, history::Kind kind) {
     case K::execution_step:
     case K::robot_status:
     case K::robot_sample:
+    case K::robot_path:
     case K::step_opened:
     case K::step_closed: return false;
     default: return true;

@@ -198,7 +198,7 @@ private:
 
   // A robot_path event when robot i got a new path or stopped following one.
   void trace_path(std::size_t i) {
-    if (!run_context().trace_samples) return;
+    if (!run_context().trace_samples || !traced(run_context().trace_level, history::Kind::robot_path)) return;
     Robot& r = robots_[i];
     const physics::FollowedPath path = config_.world->followed_path(i);
     const bool follows = !path.points.empty();
