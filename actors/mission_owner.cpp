@@ -71,7 +71,7 @@ public:
         carry_out(book_.on_proposal({p.mission, p.auction, p.bidder_name, p.price, p.energy, p.duration, p.wait}, now()));
       },
       [this](const proto::Refusal& r) {
-        carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name, r.reason, now()));
+        carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name, r.reason, now(), r.incapable));
       },
       [this](const proto::Confirm& c) {
         robots_[c.executor_name] = caf::actor_cast<caf::actor>(c.executor);

@@ -175,6 +175,7 @@ private:
   struct Quote {
     bool propose = false;
     std::string refusal;
+    bool incapable = false;  // the refusal holds for good: this robot can never do the offer
     double price = 0.0, energy = 0.0, duration = 0.0, wait = 0.0;
     Planned plan;
   };
@@ -414,6 +415,14 @@ private:
     return s;
   }
 
+  // Why this robot can never do `offer` (its filters exclude the robot, or its model lacks the task), or nothing.
+  std::optional<std::string> incapable_of(const proto::MissionOffer& offer) const {
+    const planning::RobotModel& model = *config_.robot.model;
+    if (auto why = planning::filter_refusal(model, {offer.categories, offer.models})) return why;
+    if (!model.can_do(offer.task)) return "model '" + model.name + "' cannot do task '" + offer.task + "'";
+    return std::nullopt;
+  }
+
   // Prices `offer` from the end of the schedule with the robot's path oracle; nothing when a leg
   // needs the world (then the bidder asks it).
   std::optional<Quote> quote(const proto::MissionOffer& offer) const {
@@ -422,8 +431,9 @@ private:
     const auto start_snap = start_snapshot(end);
     Quote q;
     q.wait = held() > 0 ? end.wait : 0.0;
-    if (auto why = planning::filter_refusal(model, {offer.categories, offer.models})) {
+    if (auto why = incapable_of(offer)) {
       q.refusal = *why;
+      q.incapable = true;
       return q;
     }
     auto decomposed = planning::decompose(model, {offer.task, offer.goals}, config_.robot.base, start_snap.airborne);
@@ -495,17 +505,18 @@ private:
   }
 
   void refuse(const std::string& owner_name, const std::string& mission, std::uint32_t auction, std::string why,
-              double delay = 0.0) {
-    tell(owner(owner_name), proto::Refusal{mission, auction, agent(), self_handle(), std::move(why)}, delay);
+              double delay = 0.0, bool incapable = false) {
+    tell(owner(owner_name), proto::Refusal{mission, auction, agent(), self_handle(), std::move(why), incapable}, delay);
   }
 
   // -- Contract-Net --
 
   void on_cfp(const proto::CallForProposals& c) {
     const double latency = uniform(config_.bid_latency_min, config_.bid_latency_max);
+    if (auto why = incapable_of(c.offer)) return refuse(c.owner_name, c.offer.mission, c.auction, *why, latency, true);
     if (!can_take_work()) return refuse(c.owner_name, c.offer.mission, c.auction, busy_reason(), latency);
     price(c.offer, 0.5 * c.bid_window, [this, c, latency](const Quote& q) {
-      if (!q.propose) return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency);
+      if (!q.propose) return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency, q.incapable);
       if (logs(LogLevel::debug))
         say_debug("Bidding " + fmt(q.price) + " for " + c.offer.mission + " (" + fmt(q.energy) + " %, " +
                   fmt(q.duration) + " s" + (q.wait > 0 ? ", after " + fmt(q.wait) + " s" : std::string{}) + ")");

@@ -80,6 +80,7 @@ struct AuctionParams {
   double alpha = 0.5;                     // energy weight in the price
   std::string allocator = "joint";        // planning::make_allocator name
   double aging = 0.1;                     // joint: price units per second a mission has waited
+  double scarcity = 1.0;                  // joint: planning::AllocatorOptions::scarcity
   int max_reallocations = 20;             // then the mission is failed
   double watchdog_grace = 10.0;           // [s] past the relative deadline before the owner gives up on an executor
   double expires_after = 0.0;             // [s] absolute deadline of every mission, from its offer time; 0 = none

@@ -292,7 +292,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
-               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "expires_after", "offer_to", "queue",
+               "watchdog_grace", "bid_latency", "battery_reserve", "aging", "scarcity", "expires_after", "offer_to", "queue",
                "close_when_answered"});
   if (auto v = e.find("bid_window")) a.bid_window = v->duration();
   if (auto v = e.find("award_window")) a.award_window = v->duration();
@@ -322,6 +322,7 @@ void read_auction(const Entry& e, AuctionParams& a) {
   }
   if (auto v = e.find("battery_reserve")) a.battery_reserve = v->in_range(0, 100);
   if (auto v = e.find("aging")) a.aging = v->in_range(0, 1e3);
+  if (auto v = e.find("scarcity")) a.scarcity = v->in_range(0, 1e3);
   if (auto v = e.find("expires_after")) a.expires_after = v->duration();
 }
 

@@ -61,7 +61,14 @@ public:
     double max_price = 0.0, max_bonus = 0.0;
     for (const auto& bid : round.bids) max_price = std::max(max_price, bid.price);
     for (const auto& m : missions) max_bonus = std::max(max_bonus, options_.aging * waited(m));
-    max_price += max_bonus;
+    std::set<std::string> needed_elsewhere;  // bidders of a scarce mission
+    for (const auto& bid : round.bids)
+      if (round.scarce.count(bid.mission)) needed_elsewhere.insert(bid.bidder);
+    const double spare = options_.scarcity * max_price;
+    auto sparing = [&](const Bid& bid) {
+      return !round.scarce.count(bid.mission) && needed_elsewhere.count(bid.bidder) ? spare : 0.0;
+    };
+    max_price += max_bonus + spare;
     // A missing bid costs more than any assignment of real bids: cardinality first.
     const double missing = (max_price + 1.0) * static_cast<double>(rows + 1) * 4.0;
     std::vector<double> cost(rows * cols, missing);
@@ -73,7 +80,7 @@ public:
         if (bid_at[m][b] && !better_bid(bid, *bid_at[m][b])) continue;
         bid_at[m][b] = &bid;
         // Ties between equal prices go to the earliest bid.
-        const double c = bid.price + max_bonus - options_.aging * waited(missions[m]) +
+        const double c = bid.price + sparing(bid) + max_bonus - options_.aging * waited(missions[m]) +
                          1e-9 * static_cast<double>(bid.arrival);
         if (missions_are_rows) cost[m * cols + b] = c;
         else cost[b * cols + m] = c;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -28,10 +29,14 @@ struct AuctionRound {
   std::vector<Bid> bids;
   std::map<std::string, double> waiting;  // [s] since each mission was first offered (absent: 0)
   std::map<std::string, std::uint32_t> capable;  // robots that may do each mission, busy or not (absent: unknown)
+  std::set<std::string> scarce;  // missions some robot of the fleet can never do (it said so)
 };
 
 struct AllocatorOptions {
   double aging = 0.1;  // joint: price units a mission gains per second it has waited, so that none starves
+  // joint: a robot that bid for a scarce mission of the round pays this many times the round's highest
+  // price on the others, so that what only few can do does not wait behind what anyone can; 0: off.
+  double scarcity = 1.0;
 };
 
 // mission -> candidates, best first (missions without bids map to an empty list).
@@ -52,7 +57,8 @@ public:
 //   method), so that cheap new missions do not starve old ones; each mission's list
 //   starts with its assigned robot, then by price the bidders that no other
 //   mission of the round was assigned (never a robot that is about to be
-//   busy). Solves the thesis's mission1/mission2 example.
+//   busy). Solves the thesis's mission1/mission2 example. A robot that bid for a scarce mission
+//   (AuctionRound::scarce) takes one of those before any other (AllocatorOptions::scarcity).
 // "ssi": a sequential single-item auction over the round, the scarcest mission first (fewest
 //   capable robots), each to the bidder that would finish it first, counting what the bidder holds
 //   (Bid::wait, with a queue) and what it won earlier in the round (its insertion cost at the end of

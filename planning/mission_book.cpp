@@ -11,6 +11,14 @@ namespace {
 
 std::string seconds(double v) { return number_text(v, "%g") + " s"; }
 
+// Missions of one kind are those a robot can do or not alike: the same task and filters.
+std::string kind_of(const MissionSpec& spec) {
+  std::string kind = spec.offer.task;
+  for (auto c : spec.offer.categories) kind += std::string{"|"} + std::string{to_string(c)};
+  for (const auto& m : spec.offer.models) kind += "|" + m;
+  return kind;
+}
+
 std::string describe(const MissionOffer& o) {
   std::string goals;
   for (const auto& g : o.goals) goals += (goals.empty() ? "" : " -> ") + (g.name.empty() ? std::string{"(x,y)"} : g.name);
@@ -441,6 +449,7 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
     round.missions.push_back(id);
     round.waiting[id] = now - m.first_offered;
     round.capable[id] = m.capable;
+    if (auto it = incapable_.find(kind_of(m.spec)); it != incapable_.end() && !it->second.empty()) round.scarce.insert(id);
     round.bids.insert(round.bids.end(), m.bids.begin(), m.bids.end());
   }
   if (members.empty()) return;
@@ -478,8 +487,10 @@ void MissionBook::award_next(Actions& out, Mission& m, double now) {
 }
 
 Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
-                                const std::string& reason, double now) {
+                                const std::string& reason, double now, bool incapable) {
   Actions out;
+  if (incapable)
+    if (auto it = missions_.find(mission); it != missions_.end()) incapable_[kind_of(it->second.spec)].insert(robot);
   if (Mission* called = find(mission, auction, Phase::announced)) {
     if (!called->refused_by.insert(robot).second ||
         std::any_of(called->bids.begin(), called->bids.end(), [&](const Bid& b) { return b.bidder == robot; }))

@@ -157,8 +157,9 @@ public:
   Actions on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now);
   Actions on_candidates_failed(std::uint64_t round, const std::string& why, double now);
   Actions on_proposal(const Proposal& proposal, double now);
+  // incapable: the robot can never do the mission (the book then counts missions like it scarce).
   Actions on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
-                     const std::string& reason, double now);
+                     const std::string& reason, double now, bool incapable = false);
   // wait: [s] until the robot can begin it (what it holds before it); 0: at once.
   Actions on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot, double estimate,
                      double now, double wait = 0.0);
@@ -244,6 +245,8 @@ private:
   std::multimap<double, AwardWait> award_waits_;  // open award windows by their end
   std::map<std::string, int> watched_;     // robot -> executing missions it holds
   std::uint64_t arrivals_ = 0;
+  // Robots that said they can never do missions of a kind (task and filters), learnt from refusals.
+  std::map<std::string, std::set<std::string>> incapable_;
   std::uint64_t rounds_ = 0;
 };
 

@@ -24,7 +24,7 @@ struct WorkRecord {
   std::string owner;
   bool ok = false;
   FailureReason reason = FailureReason::failure;
-  std::string detail;
+  std::string detail{};
   double execution_time = 0.0;  // [s]
 
   // An outcome must survive a power loss: the owner waits for it.

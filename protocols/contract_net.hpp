@@ -90,6 +90,7 @@ struct Refusal {
   std::string bidder_name;
   MissionParticipant bidder;
   std::string reason;          // e.g. "busy", "needs 42.00 % of battery, has 35.10 %"
+  bool incapable = false;      // never: its model lacks the task, or the offer's filters exclude it
 };
 
 struct AcceptProposal {
@@ -176,7 +177,7 @@ typename Inspector::result_type inspect(Inspector& f, Proposal& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Refusal& x) {
-  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason);
+  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason, x.incapable);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AcceptProposal& x) {

@@ -88,7 +88,7 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     fleet.robots.push_back(std::move(c));
   }
   std::shared_ptr<const planning::Allocator> allocator =
-    planning::make_allocator(s.auction.allocator, planning::AllocatorOptions{s.auction.aging});
+    planning::make_allocator(s.auction.allocator, planning::AllocatorOptions{s.auction.aging, s.auction.scarcity});
   std::map<std::string, actors::OwnerConfig> owners;
   for (const auto& m : s.missions) {
     auto& o = owners[m.owner];

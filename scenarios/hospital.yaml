@@ -21,6 +21,15 @@ parameters:
   queue: {type: int, default: 1, min: 1, max: 10, help: "missions a robot may hold (running and queued); 1: the thesis's rule"}
   offer_to: {type: int, default: 0, min: 0, max: 100, help: "calls go to the k best candidates; 0: to every robot (the thesis)"}
   alpha: {type: number, default: 0.5, min: 0, max: 1, help: "energy weight in a bid's price"}
+  auction_pace:
+    type: choice
+    default: thesis
+    help: "thesis: a mission nobody took is offered again after 5 s and every bid window runs its full 5 s; responsive: again after 1 s, and a round closes once every robot called has answered"
+    options:
+      thesis: {reoffer_interval: 5, close_when_answered: false}
+      responsive: {reoffer_interval: 1, close_when_answered: true}
+  reoffer_interval: {type: number, default: 5, min: 0.1, max: 600, help: "seconds before a mission nobody took is offered again"}
+  close_when_answered: {type: bool, default: false, help: "close a round once every robot called has answered"}
   deadlines:
     type: choice
     default: original
@@ -76,6 +85,8 @@ auction:
   queue: $queue
   offer_to: $offer_to
   alpha: $alpha
+  reoffer_interval: $reoffer_interval
+  close_when_answered: $close_when_answered
 battery:
   low_threshold: 30
 

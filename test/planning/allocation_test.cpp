@@ -97,6 +97,22 @@ TEST(Joint, AgingServesAMissionThatHasWaitedBeforeACheaperNewOne) {
   EXPECT_TRUE(aged.at("new").empty());
 }
 
+TEST(Joint, ARobotThatCanDoAScarceMissionTakesItBeforeOneAnyoneCanDo) {
+  // A P3DX, free alone, bids for a cheap inspection anyone can do and a big delivery only P3DXs can.
+  AuctionRound round{{"Inspect", "Big"}, {bid("Inspect", "P3dx", 1.0, 1), bid("Big", "P3dx", 4.0, 2)}};
+  EXPECT_EQ(make_allocator("joint")->rank(round).at("Inspect").front().bidder, "P3dx") << "nothing scarce: cheapest";
+  round.scarce = {"Big"};
+  const Ranking r = make_allocator("joint")->rank(round);
+  EXPECT_EQ(bidders(r.at("Big")), (std::vector<std::string>{"P3dx"}));
+  EXPECT_TRUE(r.at("Inspect").empty());
+  EXPECT_EQ(make_allocator("joint", {0.1, 0.0})->rank(round).at("Inspect").front().bidder, "P3dx") << "scarcity off";
+  // Cardinality still comes first: with a second robot for the inspection, both are assigned.
+  round.bids.push_back(bid("Inspect", "Rosbot", 2.5, 3));
+  const Ranking both = make_allocator("joint")->rank(round);
+  EXPECT_EQ(both.at("Big").front().bidder, "P3dx");
+  EXPECT_EQ(both.at("Inspect").front().bidder, "Rosbot");
+}
+
 TEST(Allocators, UnknownNameIsAnError) { EXPECT_THROW(make_allocator("greedy"), std::invalid_argument); }
 
 TEST(Assignment, MatchesBruteForceOnRandomMatrices) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 using namespace hemuro::planning;
 using ::testing::ElementsAre;
@@ -529,4 +530,35 @@ TEST_F(BookTest, ARoundMayCloseOnceEveryRobotCalledHasAnswered) {
   EXPECT_TRUE(quick.on_refusal("M1", 1, "A", "again", 0.15).empty()) << "one answer per robot";
   EXPECT_EQ(only<SendAward>(quick.on_refusal("M1", 1, "B", "busy", 0.2)).robot, "A")
     << "closed before the bid window";
+}
+
+// -- scarcity: what some robot can never do --
+
+namespace {
+struct SpyAllocator final : Allocator {
+  mutable std::vector<AuctionRound> rounds;
+  std::string_view name() const override { return "spy"; }
+  Ranking rank(const AuctionRound& round) const override {
+    rounds.push_back(round);
+    return make_allocator("contract_net")->rank(round);
+  }
+};
+} // namespace
+
+TEST(BookScarcity, AKindOfMissionThatARobotCannotDoIsScarceInTheRound) {
+  auto spy = std::make_shared<SpyAllocator>();
+  MissionBook book{"Owner", BookSettings{}, spy};
+  MissionSpec big = spec("Big1");
+  big.offer.task = "deliverBigSample";
+  book.submit(big, 0.0);
+  book.submit(spec("Any1"), 0.0);
+  book.on_timer(announce_at(0.0), 0.0);
+  book.on_candidates(1, {robot("P3dx"), robot("Rosbot")}, 0.0);
+  book.on_refusal("Big1", 1, "Rosbot", "model 'rosbot2' cannot do task 'deliverBigSample'", 0.1, true);
+  book.on_refusal("Any1", 1, "P3dx", "busy", 0.1);  // a passing refusal makes nothing scarce
+  book.on_proposal({"Big1", 1, "P3dx", 3.0, 1.0, 1.0}, 0.1);
+  book.on_proposal({"Any1", 1, "Rosbot", 1.0, 1.0, 1.0}, 0.1);
+  book.on_timer(Timer{TimerKind::close_round, 5.0, {}, 0, 1}, 5.0);
+  ASSERT_EQ(spy->rounds.size(), 1u);
+  EXPECT_EQ(spy->rounds.front().scarce, (std::set<std::string>{"Big1"}));
 }
