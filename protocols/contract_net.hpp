@@ -4,7 +4,7 @@
 //
 //   owner                                       robot
 //     |--- CallForProposals(mission, auction) ---->|   bid window (5 s), owner's timer
-//     |<-- Proposal(price, energy, duration) ------|   or Refusal(reason)
+//     |<-- Proposal(price, energy, duration) ------|   or Refusal(reason, incapable: never this kind)
 //     |        window closes: the allocator ranks the bids of the round
 //     |--- AcceptProposal ------------------------>|   award window (2 s), owner's timer
 //     |<-- Confirm --------------------------------|   re-checked and locked; or Refusal
