@@ -4,7 +4,7 @@
 //
 //   owner                                       robot
 //     |--- CallForProposals(mission, auction) ---->|   bid window (5 s), owner's timer
-//     |<-- Proposal(price, energy, duration) ------|   or Refusal(reason)
+//     |<-- Proposal(price, energy, duration) ------|   or Refusal(reason, incapable: never this kind)
 //     |        window closes: the allocator ranks the bids of the round
 //     |--- AcceptProposal ------------------------>|   award window (2 s), owner's timer
 //     |<-- Confirm --------------------------------|   re-checked and locked; or Refusal
@@ -90,6 +90,7 @@ struct Refusal {
   std::string bidder_name;
   MissionParticipant bidder;
   std::string reason;          // e.g. "busy", "needs 42.00 % of battery, has 35.10 %"
+  bool incapable = false;      // never: its model lacks the task, or the offer's filters exclude it
 };
 
 struct AcceptProposal {
@@ -176,7 +177,7 @@ typename Inspector::result_type inspect(Inspector& f, Proposal& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Refusal& x) {
-  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason);
+  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason, x.incapable);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AcceptProposal& x) {
