@@ -64,6 +64,7 @@ if(HEMURO_PHYSICS_ONLY)
 endif()
 
 add_subdirectory(planning)
+add_subdirectory(optimize)
 add_subdirectory(input)
 add_subdirectory(history)
 add_subdirectory(storage)
@@ -78,7 +79,7 @@ add_subdirectory(ros)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web hemuro_ros)
 add_library(hemuro::hemuro ALIAS hemuro)
 

@@ -80,12 +80,16 @@ struct AuctionParams {
   double alpha = 0.5;                     // energy weight in the price
   std::string allocator = "joint";        // planning::make_allocator name
   double aging = 0.1;                     // joint: price units per second a mission has waited
+  double scarcity = 1.0;                  // joint: planning::AllocatorOptions::scarcity
   int max_reallocations = 20;             // then the mission is failed
   double watchdog_grace = 10.0;           // [s] past the relative deadline before the owner gives up on an executor
   double expires_after = 0.0;             // [s] absolute deadline of every mission, from its offer time; 0 = none
   double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
   double bid_latency_max = 0.05;
   double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
+  std::uint32_t offer_to = 0;             // call the k best candidates (directory's ranking); 0: every robot
+  int queue = 1;                          // missions a robot may hold (running, reserved, queued); 1: the thesis
+  bool close_when_answered = false;       // a round closes once every robot called has answered
 };
 
 struct BatteryParams {
