@@ -1,6 +1,7 @@
 #include "ros/ros_world.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -54,6 +55,7 @@ public:
   void command(physics::RobotIndex i, const physics::MotionCommand& cmd) override {
     Robot& r = robots_.at(i);
     r.command = cmd;
+    ++r.commands;
     r.state.motion = {MotionPhase::active, {}, 0.0, 0.0};
     switch (cmd.kind) {
       case MotionKind::navigate:
@@ -97,6 +99,13 @@ public:
   }
 
   const physics::RobotState& robot(physics::RobotIndex i) const override { return robots_.at(i).state; }
+  // move_base plans its own path, which hemuro does not hear: the line to the goal stands for it.
+  physics::FollowedPath followed_path(physics::RobotIndex i) const override {
+    const Robot& r = robots_.at(i);
+    if (r.state.motion.phase != MotionPhase::active || r.command.kind != MotionKind::navigate) return {r.commands, {}};
+    const physics::Vec3& at = r.state.pose.position;
+    return {r.commands, {at, physics::Vec3(r.command.target.x(), r.command.target.y(), at.z())}};
+  }
   physics::ContactCounts contacts() const override { return {}; }
   double time() const override { return time_; }
   physics::RayHit ray_test(const physics::Vec3& from, const physics::Vec3& to) const override {
@@ -115,6 +124,7 @@ private:
     physics::MotionCommand command;
     Goal goal = Goal::none;
     double waited = 0.0;       // [s] for the action server
+    std::uint64_t commands = 0;  // given so far: the followed path's revision
     bool has_reading = false;  // a pose came from the robot (before: the scenario's start)
   };
 

@@ -105,6 +105,17 @@ TEST_F(RosWorldTest, ANavigationGoalSucceedsWhenTheServerSaysSo) {
   EXPECT_NEAR(world->time(), 0.3, 1e-12);
 }
 
+TEST_F(RosWorldTest, TheFollowedPathIsTheLineToTheGoalWhileNavigating) {
+  EXPECT_TRUE(world->followed_path(robot).points.empty());
+  navigate_to(5, 2);
+  const auto path = world->followed_path(robot);
+  ASSERT_EQ(path.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(path.points[1].x(), 5);
+  world->command(robot, physics::MotionCommand{});
+  EXPECT_TRUE(world->followed_path(robot).points.empty());
+  EXPECT_NE(world->followed_path(robot).revision, 0u);
+}
+
 TEST_F(RosWorldTest, AnAbortedGoalFailsTheMotionWithTheServersWords) {
   navigate_to(5, 2);
   r().status = {GoalPhase::aborted, "no valid plan"};
@@ -233,6 +244,7 @@ public:
     ++steps;
   }
   const physics::RobotState& robot(physics::RobotIndex i) const override { return inner_->robot(i); }
+  physics::FollowedPath followed_path(physics::RobotIndex i) const override { return inner_->followed_path(i); }
   physics::ContactCounts contacts() const override { return inner_->contacts(); }
   double time() const override { return inner_->time(); }
   physics::RayHit ray_test(const physics::Vec3& a, const physics::Vec3& b) const override { return inner_->ray_test(a, b); }
