@@ -102,7 +102,7 @@ TEST_F(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
   // (waiting for hemuro's subscription, as rostopic pub does) before the run starts.
   auto answers = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/answers"}, "answers.log");
   auto agents = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/agents"}, "agents.log");
-  auto missions = graph.tool({ROSTOPIC, "echo", "-n", "3", "/hemuro/missions"}, "missions.log");
+  auto missions = graph.tool({ROSTOPIC, "echo", "/hemuro/missions"}, "missions.log");  // every one, until stopped
   auto add = graph.tool({ROSTOPIC, "pub", "-1", "/hemuro/add_mission", "std_msgs/String",
                          R"(data: '{"task": "inspectPlace", "goals": ["BigRoom03"], "deadline": 80, "owner": "CStation1", "id": "ros_extra"}')"},
                         "add.log");
@@ -112,12 +112,9 @@ TEST_F(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
   EXPECT_EQ(result.summary.missions_completed, 5u);
   EXPECT_TRUE(std::any_of(result.missions.begin(), result.missions.end(),
                           [](const auto& r) { return r.id == "ros_extra" && r.status == "Complete"; }));
-  EXPECT_TRUE(answers->wait(10));
-  EXPECT_NE(graph.read("answers.log").find("ros_extra"), std::string::npos) << graph.read("answers.log");
-  EXPECT_TRUE(agents->wait(10));
-  EXPECT_NE(graph.read("agents.log").find("Robo1"), std::string::npos) << graph.read("agents.log");
-  EXPECT_TRUE(missions->wait(10));
-  EXPECT_NE(graph.read("missions.log").find("ros_extra"), std::string::npos) << graph.read("missions.log");
+  EXPECT_TRUE(graph.wait_for_text("answers.log", "ros_extra")) << graph.read("answers.log");
+  EXPECT_TRUE(graph.wait_for_text("agents.log", "Robo1")) << graph.read("agents.log");
+  EXPECT_TRUE(graph.wait_for_text("missions.log", "ros_extra")) << graph.read("missions.log");
 }
 
 TEST_F(RosBackend, ARobotWithoutActionServerFailsItsGoalClearly) {

@@ -65,6 +65,7 @@ public:
     setenv("ROS_HOSTNAME", "127.0.0.1", 1);
     setenv("ROS_HOME", folder_.c_str(), 1);
     setenv("ROS_LOG_DIR", (folder_ / "log").c_str(), 1);
+    setenv("PYTHONUNBUFFERED", "1", 1);  // rostopic's output reaches its log as it comes
     port_ = std::to_string(port);
     start_roscore();
   }
@@ -119,6 +120,15 @@ public:
   // A ROS command-line tool (rostopic ...) in the graph, its output in the test's folder.
   std::unique_ptr<ChildProcess> tool(std::vector<std::string> argv, const std::string& log) {
     return std::make_unique<ChildProcess>(argv, (folder_ / log).string());
+  }
+  // Until `log` holds `text` (at most `seconds`).
+  bool wait_for_text(const std::string& log, const std::string& text, double seconds = 10.0) const {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (read(log).find(text) == std::string::npos) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return true;
   }
   std::string read(const std::string& log) const {
     std::ifstream in(folder_ / log);
