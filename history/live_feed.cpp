@@ -14,6 +14,7 @@ LiveFeed::LiveFeed(std::size_t capacity, Overflow policy) : ring_(capacity), pol
 }
 
 void LiveFeed::publish(std::uint64_t index, const Event& event) {
+  bool wake = false;
   {
     std::lock_guard lock(mutex_);
     ++counters_.published;
@@ -31,8 +32,9 @@ void LiveFeed::publish(std::uint64_t index, const Event& event) {
     slot.index = index;
     slot.event = event;
     ++size_;
+    wake = waiting_ > 0;
   }
-  ready_.notify_one();
+  if (wake) ready_.notify_one();  // a wake-up is a system call: none while the consumer is busy
 }
 
 void LiveFeed::close() {
@@ -45,7 +47,11 @@ void LiveFeed::close() {
 
 std::size_t LiveFeed::take(std::vector<FedEvent>& out, std::size_t max, std::chrono::milliseconds wait) {
   std::unique_lock lock(mutex_);
-  if (size_ == 0 && !closed_) ready_.wait_for(lock, wait, [this] { return size_ > 0 || closed_; });
+  if (size_ == 0 && !closed_) {
+    ++waiting_;
+    ready_.wait_for(lock, wait, [this] { return size_ > 0 || closed_; });
+    --waiting_;
+  }
   const std::size_t n = std::min(max, size_);
   for (std::size_t i = 0; i < n; ++i) {
     out.push_back(std::move(ring_[head_]));

@@ -62,6 +62,7 @@ private:
   std::size_t head_ = 0;
   std::size_t size_ = 0;
   bool closed_ = false;
+  std::size_t waiting_ = 0;      // consumers blocked in take(): only they need a wake-up
   Overflow policy_;
   FeedCounters counters_;
 };

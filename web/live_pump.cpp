@@ -2,7 +2,13 @@
 
 #include "history/jsonl.hpp"
 
+#include <thread>
+
 namespace hemuro::web {
+
+namespace {
+constexpr auto batch_interval = std::chrono::milliseconds(20);
+}
 
 LivePump::LivePump(std::shared_ptr<history::LiveFeed> feed, std::shared_ptr<EventLog> log)
   : feed_(std::move(feed)), log_(std::move(log)), thread_([this] { pump(); }) {}
@@ -28,6 +34,9 @@ void LivePump::pump() {
       lines.push_back(history::to_json_line(fed.event));
     }
     log_->append(std::move(lines));
+    // Collect for a moment before the next take: the run then publishes without waking this thread
+    // for every event (clients get at most one message per 100 ms anyway).
+    if (taken.size() < 4096) std::this_thread::sleep_for(batch_interval);
   }
   log_->finish();
 }
