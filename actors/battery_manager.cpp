@@ -49,7 +49,13 @@ public:
         set_level(u.battery);
       },
       [](const proto::InjectFault& f) { crash(f); },
-      [this](const proto::MissionEnergy& m) { remaining_ = m.remaining; },
+      [this](const proto::MissionEnergy& m) {
+        remaining_ = m.remaining;
+        if (m.wanted > 0.0) {
+          wanted_ = m.wanted;
+          check();
+        }
+      },
       [this](const proto::Docked& d) {
         const double model_rate = config_.robot.model->battery.charge_rate;
         const double limit = session_.reservation().max_rate;
@@ -231,11 +237,17 @@ private:
   void decide(double reach) {
     checking_ = false;
     if (level_ <= 0.0) return;  // an empty robot cannot reach a spot: it is out of service
-    const auto verdict = planning::check_battery(level_, reach, remaining_, config_.rule);
+    const auto verdict = planning::check_battery(level_, reach, remaining_, config_.rule, wanted_);
+    const double wanted = wanted_;
+    wanted_ = 0.0;  // one check answers a shortage
     if (verdict == planning::BatteryVerdict::ok) return;
     reason_ = std::string{planning::to_string(verdict)};
-    say("Battery " + fmt(level_) + " % (" + reason_ + ": reach " + fmt(reach) + " %, mission " + fmt(remaining_) +
-        " %); requesting a charging spot");
+    if (verdict == planning::BatteryVerdict::short_for_work)
+      say("Battery " + fmt(level_) + " % (" + reason_ + ": declined work needing " + fmt(wanted) +
+          " %); charging between missions");
+    else
+      say("Battery " + fmt(level_) + " % (" + reason_ + ": reach " + fmt(reach) + " %, mission " + fmt(remaining_) +
+          " %); requesting a charging spot");
     carry_out(session_.begin(reason_, now()));
     report();
   }
@@ -257,6 +269,7 @@ private:
   double level_;
   proto::Position position_;
   double remaining_ = 0.0;
+  double wanted_ = 0.0;  // [%] work declined for the battery, for the next check
   bool checking_ = false;
   std::string reason_;
   Session session_;

@@ -22,7 +22,7 @@ public:
 
 private:
   proto::BidEstimate refuse(const std::string& mission, std::string why) {
-    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0, {}};
+    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0, {}, 0};
   }
 
   caf::result<proto::BidEstimate> estimate(const proto::EstimateOffer& q) {
@@ -38,8 +38,12 @@ private:
     auto decide = [this, plan, start, offer, end](const std::vector<planning::LegLength>& lengths) {
       const auto est = planning::estimate(*config_.robot.model, *plan, start, lengths);
       const auto d = planning::decide_bid(est, start.battery, offer.deadline, config_.params);
-      if (!d.propose) return refuse(offer.mission, d.refusal);
-      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration, end};
+      if (!d.propose) {
+        auto r = refuse(offer.mission, d.refusal);
+        r.short_of_battery = d.short_of_battery;
+        return r;
+      }
+      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration, end, 0};
     };
     if (legs.empty()) return decide({});
     proto::PlanLegs query{agent(), {}};

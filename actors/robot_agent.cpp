@@ -23,9 +23,11 @@ namespace {
 
 using unlock_atom = caf::atom_constant<caf::atom("unlock")>;
 using report_atom = caf::atom_constant<caf::atom("report")>;
+using shortage_atom = caf::atom_constant<caf::atom("shortage")>;
 
 using AgentIface = proto::RobotPublic::extend_with<proto::ModuleHost>::extend<
-  caf::reacts_to<unlock_atom, std::string, std::uint32_t>, caf::reacts_to<report_atom, std::string, std::uint32_t>>;
+  caf::reacts_to<unlock_atom, std::string, std::uint32_t>, caf::reacts_to<report_atom, std::string, std::uint32_t>,
+  caf::reacts_to<shortage_atom>>;
 
 std::string fmt(double v) {
   char buf[32];
@@ -141,6 +143,7 @@ public:
         else publish();
       },
       [this](report_atom, const std::string& mission, std::uint32_t auction) { report_again(mission, auction); },
+      [this](shortage_atom) { on_shortage(); },
     };
   }
 
@@ -177,6 +180,7 @@ private:
     std::string refusal;
     bool incapable = false;  // the refusal holds for good: this robot can never do the offer
     double price = 0.0, energy = 0.0, duration = 0.0, wait = 0.0;
+    double short_of_battery = 0.0;  // [%] refused for the battery: what the offer needs
     Planned plan;
   };
 
@@ -460,6 +464,7 @@ private:
     q.propose = d.propose;
     q.refusal = d.refusal;
     q.price = d.price;
+    q.short_of_battery = d.short_of_battery;
     q.energy = est.energy;
     q.duration = est.duration;
     q.plan = {est.duration, est.energy, finish};
@@ -478,6 +483,7 @@ private:
           q.wait = held() > 0 ? end.wait : 0.0;
           if (!est.propose) {
             q.refusal = est.refusal;
+            q.short_of_battery = est.short_of_battery;
             return then(q);
           }
           planning::Estimate e;
@@ -516,7 +522,11 @@ private:
     if (auto why = incapable_of(c.offer)) return refuse(c.owner_name, c.offer.mission, c.auction, *why, latency, true);
     if (!can_take_work()) return refuse(c.owner_name, c.offer.mission, c.auction, busy_reason(), latency);
     price(c.offer, 0.5 * c.bid_window, [this, c, latency](const Quote& q) {
-      if (!q.propose) return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency, q.incapable);
+      if (!q.propose) {
+        note_shortage(q);
+        return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency, q.incapable);
+      }
+      bid_at_ = now();
       if (logs(LogLevel::debug))
         say_debug("Bidding " + fmt(q.price) + " for " + c.offer.mission + " (" + fmt(q.energy) + " %, " +
                   fmt(q.duration) + " s" + (q.wait > 0 ? ", after " + fmt(q.wait) + " s" : std::string{}) + ")");
@@ -524,6 +534,25 @@ private:
            proto::Proposal{c.offer.mission, c.auction, agent(), self_handle(), q.price, q.energy, q.duration, q.wait},
            latency);
     });
+  }
+
+  // Calibrated estimates: an idle robot that declines work for its battery, and bids for nothing
+  // else within a bid window, asks its battery to charge now, between missions.
+  void note_shortage(const Quote& q) {
+    if (q.short_of_battery <= 0.0 || !config_.bid.finish_above_low || held() > 0) return;
+    shortage_ = shortage_ > 0.0 ? std::min(shortage_, q.short_of_battery) : q.short_of_battery;
+    short_at_ = now();
+    if (shortage_pending_) return;
+    shortage_pending_ = true;
+    delayed_send(this, after(config_.bid_window), shortage_atom::value);
+  }
+
+  void on_shortage() {
+    shortage_pending_ = false;
+    const double wanted = shortage_;
+    shortage_ = 0.0;
+    if (bid_at_ >= short_at_ || held() > 0 || !can_take_work()) return;
+    send(battery_, proto::MissionEnergy{0.0, wanted});
   }
 
   void on_accept(const proto::AcceptProposal& a) {
@@ -888,6 +917,10 @@ private:
   Planned reserved_plan_, running_plan_;
   double running_since_ = 0.0;           // [s] when the running job began
   double running_energy_left_ = 0.0;     // [battery %] its latest estimate
+  double bid_at_ = -1.0;                 // [s] the robot's latest proposal
+  double shortage_ = 0.0;                // [%] the least work declined for the battery since the last ask
+  double short_at_ = -1.0;               // [s] when it last declined for the battery
+  bool shortage_pending_ = false;
   std::optional<proto::MotionUpdate> last_motion_;
   std::map<std::string, proto::MissionInitiator> owners_;  // latest handle of each owner, by name
   std::map<Key, Outcome> unacked_;

@@ -2,6 +2,9 @@
 
 #include "cli/settings.hpp"
 #include "config/sweep.hpp"
+#include "report/compare_report.hpp"
+#include "report/run_report.hpp"
+#include "runtime/batch_table.hpp"
 #include "runtime/compare.hpp"
 
 #include <cstdio>
@@ -21,9 +24,15 @@ int compare_command(const CompareArgs& args) {
   options.out_dir = args.out.empty() ? std::filesystem::path("out") / "compare" : std::filesystem::path(args.out);
   options.milp_time_limit_s = args.milp_time_limit;
   std::filesystem::create_directories(options.out_dir);
+  options.after_run = [&options](const runtime::BatchRunResult& r) {
+    report::write_run_report(options.out_dir / r.folder, {r.prepared->scenario, r.result, r.result.history, *r.prepared->world});
+  };
   const auto result = runtime::compare_allocators(args.scenario, options);
+  runtime::write_csv(options.out_dir / "table.csv", runtime::batch_table(result.batch));
+  report::write_compare_report(options.out_dir, result);
   const auto& exact = result.exact;
-  std::printf("Exact baseline (MILP, %zu robots x %zu missions, at driving speeds, without charging): ",
+  std::printf("Exact baseline (MILP, %zu robots x %zu missions; approaches from each robot's start or previous "
+              "mission, charging the drain forces): ",
               result.batch.runs.front().prepared->scenario.robots.size(),
               result.batch.runs.front().prepared->scenario.missions.size());
   if (exact.optimal) std::printf("optimum %.1f s\n", exact.best.makespan);
@@ -34,7 +43,7 @@ int compare_command(const CompareArgs& args) {
     std::printf("%-14s %2zu/%-2zu %9.1f %9.1f %9.1f %10.1f %6.0f%% %13.1f %10.0f %8.2fx\n", r.allocator.c_str(),
                 r.complete_runs, r.runs, r.makespan_min, r.makespan_median, r.makespan_max, r.energy_median,
                 100.0 * r.idle_share, r.redirections, r.messages_median, r.gap);
-  std::printf("runs: complete/all; gap: median makespan / %s; runs' outputs in %s\n",
+  std::printf("runs: complete/all; gap: median makespan / %s; report.html, compare.md, table.csv and runs/ in %s\n",
               exact.optimal ? "the optimum" : "the lower bound", options.out_dir.string().c_str());
   return 0;
 }

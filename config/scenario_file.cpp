@@ -294,7 +294,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
                "watchdog_grace", "bid_latency", "battery_reserve", "aging", "scarcity", "expires_after", "offer_to", "queue",
-               "close_when_answered"});
+               "close_when_answered", "estimates"});
   if (auto v = e.find("bid_window")) a.bid_window = v->duration();
   if (auto v = e.find("award_window")) a.award_window = v->duration();
   if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->duration();
@@ -312,6 +312,11 @@ void read_auction(const Entry& e, AuctionParams& a) {
   if (auto v = e.find("offer_to")) a.offer_to = static_cast<std::uint32_t>(v->in_range(0, 1000000));
   if (auto v = e.find("queue")) a.queue = static_cast<int>(v->in_range(1, 100));
   if (auto v = e.find("close_when_answered")) a.close_when_answered = v->as_bool();
+  if (auto v = e.find("estimates")) {
+    const auto name = v->as_string();
+    if (name != "thesis" && name != "calibrated") v->fail("unknown estimates '" + name + "' (known: thesis, calibrated)");
+    a.calibrated_estimates = name == "calibrated";
+  }
   if (auto v = e.find("max_reallocations")) a.max_reallocations = static_cast<int>(v->in_range(0, 1000));
   if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->instant();
   if (auto v = e.find("bid_latency")) {

@@ -42,7 +42,7 @@ enum class Kind : std::uint8_t {
   robot_sample,        // robot, position, yaw, battery [%]: at every status period while it moves
                        // and at every battery change
   // -- charging --
-  charge_requested,    // robot, name = request, reason = low | cannot_finish, battery
+  charge_requested,    // robot, name = request, reason = low | cannot_finish | short_for_work, battery
   spot_reserved,       // robot, name = request, station = "Station/Spot", value = expiry [s]
   spot_occupied,       // robot, name = request, station = "Station/Spot", battery
   spot_released,       // robot, name = request, station = "Station/Spot", reason

@@ -22,8 +22,14 @@ BidDecision decide_bid(const Estimate& estimate, double battery, double deadline
   if (!estimate.feasible) return {false, estimate.reason, 0.0};
   if (battery <= params.low_battery)
     return {false, "battery " + number_text(battery) + " % is at or below the low threshold " + number_text(params.low_battery) + " %", 0.0};
+  const double need = std::max(estimate.energy, 1e-9);
   if (estimate.energy + params.battery_reserve > battery)
-    return {false, "needs " + number_text(estimate.energy) + " % of battery, has " + number_text(battery) + " %", 0.0};
+    return {false, "needs " + number_text(estimate.energy) + " % of battery, has " + number_text(battery) + " %", 0.0, need};
+  if (params.finish_above_low && battery - estimate.energy <= params.low_battery)
+    return {false, "needs " + number_text(estimate.energy) + " % of battery: it would end at " +
+                     number_text(battery - estimate.energy) + " %, at or below the low threshold " +
+                     number_text(params.low_battery) + " %",
+            0.0, need};
   if (estimate.duration > deadline)
     return {false, "needs " + number_text(estimate.duration) + " s, deadline " + number_text(deadline) + " s", 0.0};
   return {true, {}, price(estimate.energy, estimate.duration, deadline, params.alpha)};

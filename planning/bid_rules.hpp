@@ -21,12 +21,14 @@ struct BidParams {
   double alpha = 0.5;           // weight of energy against time in the price
   double battery_reserve = 0.0; // [%] kept aside: bid only if energy + reserve <= battery
   double low_battery = 0.0;     // [%] at or below this level a robot takes no new mission (it must charge)
+  bool finish_above_low = false; // calibrated estimates: bid only if the mission ends above low_battery
 };
 
 struct BidDecision {
   bool propose = false;
   std::string refusal;  // why not, when !propose
   double price = 0.0;
+  double short_of_battery = 0.0;  // [%] refused for its battery: the energy the mission needs; else 0
 };
 
 // Filters that need no estimate; returns the refusal reason.

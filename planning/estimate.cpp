@@ -132,4 +132,18 @@ Estimate estimate(const RobotModel& model, const Plan& plan, const StartState& s
   return est;
 }
 
+RobotModel calibrated_estimates(RobotModel model) {
+  const double speed = model.motion.max_speed;
+  if (speed <= 0.0) return model;
+  const auto& b = model.battery;
+  const double per_m = (b.drive_drain_per_m < 0 ? drive_cost_per_m(model) : b.drive_drain_per_m) + b.drive_drain_per_s / speed;
+  model.battery.drive_drain_per_m = b.drive_drain_per_m < 0 ? drive_cost_per_m(model) : b.drive_drain_per_m;
+  for (auto& [name, spec] : model.atomic_tasks)
+    if (spec.action == ActionKind::drive || spec.action == ActionKind::drive_home) {
+      spec.estimate_speed = speed;
+      spec.cost_per_m = per_m;
+    }
+  return model;
+}
+
 } // namespace hemuro::planning

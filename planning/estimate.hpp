@@ -55,6 +55,11 @@ std::vector<Leg> motion_legs(const Plan& plan, const StartState& start);
 // Straight-line lengths, the oracle of a world without obstacles.
 std::vector<LegLength> straight_line_lengths(const std::vector<Leg>& legs);
 
+// The model with estimates calibrated on its own physics: ground travel at the controller's speed
+// limit and its energy from the battery's drain (per metre, and per second at that speed) instead
+// of the model's estimate_speed and cost_per_m (the thesis's figures, wrong by design).
+RobotModel calibrated_estimates(RobotModel model);
+
 // `lengths` holds one entry per leg of motion_legs(plan, start).
 Estimate estimate(const RobotModel& model, const Plan& plan, const StartState& start,
                   const std::vector<LegLength>& lengths);

@@ -12,7 +12,9 @@
 //   agent    --AbortExecution------------------> executor   stops motion; ExecutionEnded follows
 //   agent    --ChargingDone--------------------> executor   the spot reported the end of charging
 //   agent    --MotionUpdate, Charge*-----------> battery    forwarded from the world and the stations
-//   agent    --MissionEnergy-------------------> battery    what the running mission still needs
+//   agent    --MissionEnergy-------------------> battery    what the running mission still needs; or, idle,
+//                                                            the work it declined for its battery (the
+//                                                            battery then charges between missions)
 //   agent    --Docked--------------------------> battery    the executor reached the reserved spot: start charging
 //   agent    --CancelCharge--------------------> battery    the charging sequence ended early: free the spot
 //   battery  --BatteryLevel--------------------> agent      after every change; charge_pending turning true
@@ -61,6 +63,7 @@ struct BidEstimate {
   double energy = 0.0;         // [battery %]
   double duration = 0.0;       // [s]
   Position end;                // [m] where the plan leaves the robot
+  double short_of_battery = 0.0;  // [battery %] refused for the battery: what the offer needs; else 0
 };
 
 struct ExecuteMission {
@@ -103,6 +106,9 @@ struct ChargingDone {
 
 struct MissionEnergy {
   double remaining = 0.0;      // [battery %]
+  // [battery %] calibrated estimates: the least work an idle robot declined because it would have
+  // ended at or below the low threshold, and it bid for nothing else meanwhile; 0: none.
+  double wanted = 0.0;
 };
 
 struct BatteryLevel {
@@ -159,7 +165,8 @@ typename Inspector::result_type inspect(Inspector& f, EstimateOffer& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BidEstimate& x) {
-  return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration, x.end);
+  return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration, x.end,
+           x.short_of_battery);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecuteMission& x) {
@@ -184,7 +191,7 @@ typename Inspector::result_type inspect(Inspector& f, ChargingDone& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, MissionEnergy& x) {
-  return f(caf::meta::type_name("MissionEnergy"), x.remaining);
+  return f(caf::meta::type_name("MissionEnergy"), x.remaining, x.wanted);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BatteryLevel& x) {

@@ -145,7 +145,7 @@ std::string makespan_svg(const runtime::BatchResult& batch) {
 
 namespace {
 
-std::string html_of(const runtime::BatchResult& batch, const std::string& chart) {
+std::string html_of(const runtime::BatchResult& batch, const std::string& chart, const std::string& section) {
   const auto configurations = runtime::batch_configurations(batch);
   std::string body = "<h1>Batch report</h1>\n<table class=\"facts\">\n";
   body += row("runs", std::to_string(batch.runs.size()) + " in " + std::to_string(configurations.size()) +
@@ -154,7 +154,8 @@ std::string html_of(const runtime::BatchResult& batch, const std::string& chart)
                              " s loading and checking, " + num(batch.wall_s) + " s running)");
   body += row("loaded once", std::to_string(batch.world_loads) + " world(s), " + std::to_string(batch.urdf_loads) +
                                " URDF(s)");
-  body += "</table>\n<h2>Makespan</h2>\n<p class=\"how\">For every configuration, the time from the start until "
+  body += "</table>\n" + section;
+  body += "<h2>Makespan</h2>\n<p class=\"how\">For every configuration, the time from the start until "
           "the last mission ended, in simulated seconds: the line spans the fastest and the slowest seed, the dot "
           "is the median; one colour per allocator. A black diamond is the published result for that "
           "configuration (the thesis ran each once, in Gazebo, in real time).</p>\n<div class=\"chart\">" +
@@ -195,7 +196,7 @@ std::string html_of(const runtime::BatchResult& batch, const std::string& chart)
 
 } // namespace
 
-std::string batch_report_html(const runtime::BatchResult& batch) { return html_of(batch, makespan_svg(batch)); }
+std::string batch_report_html(const runtime::BatchResult& batch) { return html_of(batch, makespan_svg(batch), {}); }
 
 std::string configurations_markdown(const runtime::BatchResult& batch) {
   const auto configurations = runtime::batch_configurations(batch);
@@ -242,12 +243,13 @@ std::string configurations_markdown(const runtime::BatchResult& batch) {
   return out;
 }
 
-void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch) {
+void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch,
+                        const std::string& section) {
   const std::string chart = makespan_svg(batch);
   std::filesystem::create_directories(dir);
   write_file(dir / "makespan.svg", chart);
   write_file(dir / "summary.md", configurations_markdown(batch));
-  write_file(dir / "report.html", html_of(batch, chart));
+  write_file(dir / "report.html", html_of(batch, chart, section));
 }
 
 } // namespace hemuro::report

@@ -22,6 +22,8 @@ std::string batch_report_html(const runtime::BatchResult& batch);
 std::string configurations_markdown(const runtime::BatchResult& batch);
 
 // Writes report.html, makespan.svg and summary.md into `dir` (the batch's folder; run folders are relative to it).
-void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch);
+// `section`, HTML, goes into report.html after the batch's facts (compare_report.hpp's table).
+void write_batch_report(const std::filesystem::path& dir, const runtime::BatchResult& batch,
+                        const std::string& section = {});
 
 } // namespace hemuro::report

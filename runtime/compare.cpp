@@ -43,6 +43,7 @@ CompareResult compare_allocators(const std::string& scenario_file, const Compare
   BatchOptions batch_options;
   batch_options.jobs = options.jobs;
   batch_options.out_dir = options.out_dir;
+  batch_options.after_run = options.after_run;
   CompareResult out;
   out.batch = run_batch(plan, batch_options);
   const auto problem = schedule_problem(*out.batch.runs.front().prepared);

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct CompareOptions {
   unsigned jobs = 0;
   std::filesystem::path out_dir;                 // the batch's runs (energy needs their histories)
   double milp_time_limit_s = 20.0;
+  std::function<void(const BatchRunResult&)> after_run;  // as BatchOptions::after_run (a run's own report)
 };
 
 struct CompareRow {

@@ -2,6 +2,7 @@
 
 #include "physics/route_oracle.hpp"
 #include "physics/world.hpp"
+#include "planning/estimate.hpp"
 #include "planning/path_oracle.hpp"
 
 #include <map>
@@ -63,8 +64,14 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
   const auto backend = run.backend == "bullet" ? physics::Backend::bullet : physics::Backend::kinematic;
   for (const auto& [name, body] : run.bodies)
     oracles[name] = std::make_shared<BodyPathOracle>(physics::make_route_oracle(run.compiled, body, backend));
+  // Calibrated estimates: each robot reasons on a copy of its model; the world keeps the original.
+  std::map<std::string, std::shared_ptr<const planning::RobotModel>> estimate_models;
+  for (const auto& [name, model] : run.models)
+    estimate_models[name] = s.auction.calibrated_estimates
+                              ? std::make_shared<const planning::RobotModel>(planning::calibrated_estimates(*model))
+                              : model;
   for (const auto& r : s.robots) {
-    const auto& model = run.models.at(r.model);
+    const auto& model = estimate_models.at(r.model);
     actors::RobotAgentConfig c;
     c.robot = actors::RobotIdentity{r.name, model, r.base ? r.base->value : r.start.value, oracles.at(r.model)};
     c.initial.name = r.name;
@@ -73,7 +80,8 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     c.initial.position = r.start.value;
     c.initial.yaw = r.yaw;
     c.initial.battery = r.battery;
-    c.bid = planning::BidParams{s.auction.alpha, s.auction.battery_reserve, s.battery.low_threshold};
+    c.bid = planning::BidParams{s.auction.alpha, s.auction.battery_reserve, s.battery.low_threshold,
+                                s.auction.calibrated_estimates};
     c.bid_latency_min = s.auction.bid_latency_min;
     c.bid_latency_max = s.auction.bid_latency_max;
     c.bid_window = s.auction.bid_window;

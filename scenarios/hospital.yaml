@@ -30,6 +30,7 @@ parameters:
       responsive: {reoffer_interval: 1, close_when_answered: true}
   reoffer_interval: {type: number, default: 5, min: 0.1, max: 600, help: "seconds before a mission nobody took is offered again"}
   close_when_answered: {type: bool, default: false, help: "close a round once every robot called has answered"}
+  estimates: {type: choice, default: thesis, options: [thesis, calibrated], help: "thesis: the models' estimate speeds and energy costs (wrong by design); calibrated: the speed limits and the batteries' drain, and charging between missions"}
   deadlines:
     type: choice
     default: original
@@ -87,6 +88,7 @@ auction:
   alpha: $alpha
   reoffer_interval: $reoffer_interval
   close_when_answered: $close_when_answered
+  estimates: $estimates
 battery:
   low_threshold: 30
 

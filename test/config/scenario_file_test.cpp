@@ -125,6 +125,14 @@ TEST(ScenarioErrors, BatteryOutOfRange) {
   EXPECT_THAT(e.message(), HasSubstr("between 0 and 100 (got 140)"));
 }
 
+TEST(ScenarioFile, EstimatesAreTheThesisUnlessCalibrated) {
+  EXPECT_FALSE(load_scenario(fixtures + "base.yaml").auction.calibrated_estimates);
+  EXPECT_TRUE(load_scenario(fixtures + "calibrated_estimates.yaml").auction.calibrated_estimates);
+  const ConfigError e = error_of("unknown_estimates.yaml");
+  EXPECT_EQ(e.entry(), "auction.estimates");
+  EXPECT_THAT(e.message(), HasSubstr("unknown estimates 'exact' (known: thesis, calibrated)"));
+}
+
 TEST(ScenarioErrors, MissingModelFileNamesTheListEntry) {
   const ConfigError e = error_of("missing_model_file.yaml");
   EXPECT_EQ(e.entry(), "models[0]");

@@ -18,6 +18,15 @@ TEST(BatteryRule, ReachPlusRemainingMissionAboveLevelMeansGoNow) {
   EXPECT_EQ(check_battery(50.0, 51.0, 0.0, rule), BatteryVerdict::cannot_finish) << "idle but too far from any charger";
 }
 
+TEST(BatteryRule, AnIdleRobotShortForTheWorkItDeclinedChargesBetweenMissions) {
+  const BatteryRule rule{30.0};
+  EXPECT_EQ(check_battery(45.0, 2.0, 0.0, rule, 15.0), BatteryVerdict::short_for_work) << "45 - 15 ends at the threshold";
+  EXPECT_EQ(check_battery(45.0, 2.0, 0.0, rule, 14.0), BatteryVerdict::ok);
+  EXPECT_EQ(check_battery(45.0, 2.0, 0.0, rule), BatteryVerdict::ok) << "nothing declined";
+  EXPECT_EQ(check_battery(45.0, 2.0, 5.0, rule, 20.0), BatteryVerdict::ok) << "busy: the running mission decides";
+  EXPECT_EQ(to_string(BatteryVerdict::short_for_work), "short_for_work");
+}
+
 TEST(Charging, SpotCompatibilityByCategoryAndModel) {
   SpotSpec ugv_spot{"S1", {}, {Category::ugv}, {}, 0};
   SpotSpec p3dx_only{"S2", {}, {Category::ugv}, {"p3dx"}, 0};

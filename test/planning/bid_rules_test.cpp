@@ -34,7 +34,22 @@ TEST(BidRules, RefusesWhenBatteryOrDeadlineIsShort) {
   EXPECT_FALSE(decide_bid(est, 10.0, 100.0, {0.5, 5.0}).propose) << "reserve counts against the level";
   EXPECT_THAT(decide_bid(est, 30.0, 100.0, {0.5, 0.0, 30.0}).refusal, HasSubstr("at or below the low threshold"));
   EXPECT_TRUE(decide_bid(est, 30.5, 100.0, {0.5, 0.0, 30.0}).propose);
+  EXPECT_DOUBLE_EQ(decide_bid(est, 5.0, 100.0, {}).short_of_battery, 6.0) << "refused for the battery";
+  EXPECT_DOUBLE_EQ(decide_bid(est, 60.0, 19.0, {}).short_of_battery, 0.0) << "refused for the deadline";
   est.feasible = false;
   est.reason = "cannot reach";
   EXPECT_EQ(decide_bid(est, 60.0, 100.0, {}).refusal, "cannot reach");
+}
+
+TEST(BidRules, CalibratedRobotsBidOnlyForWorkThatEndsAboveTheLowThreshold) {
+  Estimate est;
+  est.energy = 6.0;
+  est.duration = 20.0;
+  const BidParams thesis{0.5, 0.0, 30.0, false}, calibrated{0.5, 0.0, 30.0, true};
+  EXPECT_TRUE(decide_bid(est, 35.0, 100.0, thesis).propose) << "the thesis's rule looks at the level only";
+  const auto d = decide_bid(est, 35.0, 100.0, calibrated);
+  EXPECT_FALSE(d.propose);
+  EXPECT_THAT(d.refusal, HasSubstr("it would end at 29.00 %, at or below the low threshold 30.00 %"));
+  EXPECT_DOUBLE_EQ(d.short_of_battery, 6.0);
+  EXPECT_TRUE(decide_bid(est, 36.5, 100.0, calibrated).propose);
 }

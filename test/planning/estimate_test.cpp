@@ -32,6 +32,25 @@ TEST(Estimate, GenericDeliveryIsDistanceTimesCostFactorPlusTable2) {
   EXPECT_NEAR(est.energy_from(2), 6 * 0.39683 + 1.0, 1e-9);
 }
 
+TEST(Estimate, CalibratedEstimatesTravelAtTheSpeedLimitAndDrainAsTheBattery) {
+  RobotModel model = fixtures::generic_robot();
+  model.motion.max_speed = 0.5;
+  model.battery.drive_drain_per_m = 0.0;
+  model.battery.drive_drain_per_s = 0.2;
+  const RobotModel calibrated = calibrated_estimates(model);
+  const Plan plan = plan_of(calibrated, {"deliverSmallSample", {{"A", {3, 4, 0}}, {"B", {3, 10, 0}}}});
+  const StartState start{{0, 0, 0}};
+  const Estimate est = estimate(calibrated, plan, start, straight_line_lengths(motion_legs(plan, start)));
+  // 11 m at 0.5 m/s draining 0.2 %/s, plus pickUp and dropOff (1 % and 2 s each).
+  EXPECT_NEAR(est.duration, 22.0 + 4.0, 1e-9);
+  EXPECT_NEAR(est.energy, 22.0 * 0.2 + 2.0, 1e-9);
+  // A drain per metre left to the drive task's cost is kept as it is, and added to.
+  model.battery.drive_drain_per_m = -1.0;
+  const RobotModel per_m = calibrated_estimates(model);
+  EXPECT_NEAR(drive_cost_per_m(per_m), 0.39683 + 0.2 / 0.5, 1e-9);
+  EXPECT_NEAR(per_m.battery.drive_drain_per_m, 0.39683, 1e-9) << "the battery's own drain stays pinned";
+}
+
 TEST(Estimate, PlannedPathLengthsReplaceTheStraightLine) {
   const RobotModel model = fixtures::generic_robot();
   const Plan plan = plan_of(model, {"inspectPlace", {{"A", {10, 0, 0}}}});

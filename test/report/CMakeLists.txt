@@ -1,4 +1,4 @@
-hemuro_test(report_test SOURCES report_test.cpp LIBS hemuro)
+hemuro_test(report_test SOURCES report_test.cpp compare_report_test.cpp LIBS hemuro)
 # report.html of a hospital run and of a batch in headless Chromium (skipped without chromium or node).
 add_test(NAME report.pages_open_in_chromium_and_hold_the_data
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_check.sh $<TARGET_FILE:hemuro_cli> ${PROJECT_SOURCE_DIR}

@@ -24,6 +24,9 @@ TEST(Compare, RowsPerAllocatorAboveTheExactBaseline) {
   EXPECT_EQ(result.batch.runs.size(), 4u);
   EXPECT_LE(result.exact.lower_bound, result.exact.best.makespan + 1e-9);
   EXPECT_GT(result.exact.lower_bound, 0.0);
+  const double bound = result.exact.optimal ? result.exact.best.makespan : result.exact.lower_bound;
+  for (const auto& r : result.batch.runs)
+    EXPECT_GE(r.result.summary.makespan_s, bound) << "no run is shorter than the baseline: run " << r.index;
   for (std::size_t i = 0; i < result.rows.size(); ++i) {
     const auto& row = result.rows[i];
     SCOPED_TRACE(row.allocator);

@@ -100,6 +100,21 @@ TEST(Run, ThirtyTwoMissionsChargeAndRedirect) {
   EXPECT_GE(s.reallocations_by_reason.at("low_battery"), 1u) << "a robot going low mid-mission redirects it";
 }
 
+TEST(Run, CalibratedRobotsChargeBetweenMissionsInsteadOfRedirectingThem) {
+  auto prepared = runtime::prepare_run(source + "/scenarios/empty_32.yaml");
+  prepared.scenario.auction.calibrated_estimates = true;
+  const auto result = runtime::run_scenario(prepared, {});
+  const auto& s = result.summary;
+  EXPECT_EQ(s.missions_completed, 32u);
+  EXPECT_EQ(s.missions_lost, 0u);
+  EXPECT_EQ(s.reallocations_by_reason.count("low_battery"), 0u) << "nobody runs low in the middle of a mission";
+  std::size_t between = 0;
+  for (const auto& e : result.history)
+    between += e.kind == history::Kind::charge_requested && e.reason == "short_for_work";
+  EXPECT_GE(between, 1u) << "robots charge when they decline work for their battery";
+  EXPECT_GE(s.charging_completed, 1u);
+}
+
 TEST(Run, SameSeedReplaysIdenticallyAndAnotherSeedDiffers) {
   const auto a = scratch("replay_a"), b = scratch("replay_b"), c = scratch("replay_c");
   run("empty_32.yaml", a);
