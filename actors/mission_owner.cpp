@@ -200,7 +200,7 @@ private:
   void act(const planning::SendCall& c) {
     const auto* o = offer(c.mission);
     if (!o) return;
-    const proto::CallForProposals cfp{*o, c.auction, agent(), initiator(), config_.auction.bid_window};
+    const proto::CallForProposals cfp{*o, c.auction, agent(), initiator(), config_.auction.bid_window, c.scarce};
     for (const auto& robot : c.robots) tell(robot_handle(robot), cfp);
   }
 

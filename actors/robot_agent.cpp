@@ -383,6 +383,7 @@ private:
     return (reserved_ ? 1 : 0) + (holds_mission(running_) ? 1 : 0) + queue_.size();
   }
   bool can_take_work() const {
+    if (saving_for_scarce_ && !snap_.charge_pending) return false;
     if (config_.queue <= 1)
       return snap_.status == proto::RobotStatus::available && !snap_.charge_pending && !reserved_ && !running_ && !next_;
     if (snap_.status == proto::RobotStatus::failure || snap_.status == proto::RobotStatus::charging) return false;
@@ -523,7 +524,7 @@ private:
     if (!can_take_work()) return refuse(c.owner_name, c.offer.mission, c.auction, busy_reason(), latency);
     price(c.offer, 0.5 * c.bid_window, [this, c, latency](const Quote& q) {
       if (!q.propose) {
-        note_shortage(q);
+        note_shortage(q, c.scarce, c.offer.mission);
         return refuse(c.owner_name, c.offer.mission, c.auction, q.refusal, latency, q.incapable);
       }
       bid_at_ = now();
@@ -537,9 +538,16 @@ private:
   }
 
   // Calibrated estimates: an idle robot that declines work for its battery, and bids for nothing
-  // else within a bid window, asks its battery to charge now, between missions.
-  void note_shortage(const Quote& q) {
+  // else within a bid window, asks its battery to charge now, between missions. Short for a scarce
+  // mission, it asks at once and takes no other work until the charge is under way: few robots can
+  // do that one.
+  void note_shortage(const Quote& q, bool scarce, const std::string& mission) {
     if (q.short_of_battery <= 0.0 || !config_.bid.finish_above_low || held() > 0) return;
+    if (scarce && !saving_for_scarce_) {
+      saving_for_scarce_ = true;
+      say("Short of battery for " + mission + ", which few robots can do: charging before other work");
+      send(battery_, proto::MissionEnergy{0.0, q.short_of_battery});
+    }
     shortage_ = shortage_ > 0.0 ? std::min(shortage_, q.short_of_battery) : q.short_of_battery;
     short_at_ = now();
     if (shortage_pending_) return;
@@ -549,6 +557,7 @@ private:
 
   void on_shortage() {
     shortage_pending_ = false;
+    saving_for_scarce_ = false;
     const double wanted = shortage_;
     shortage_ = 0.0;
     if (bid_at_ >= short_at_ || held() > 0 || !can_take_work()) return;
@@ -921,6 +930,7 @@ private:
   double shortage_ = 0.0;                // [%] the least work declined for the battery since the last ask
   double short_at_ = -1.0;               // [s] when it last declined for the battery
   bool shortage_pending_ = false;
+  bool saving_for_scarce_ = false;       // short for a scarce mission: no other work until it charges
   std::optional<proto::MotionUpdate> last_motion_;
   std::map<std::string, proto::MissionInitiator> owners_;  // latest handle of each owner, by name
   std::map<Key, Outcome> unacked_;

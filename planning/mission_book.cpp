@@ -363,7 +363,8 @@ Actions MissionBook::on_candidates(std::uint64_t round, const std::vector<CallLi
     Mission& m = found->second;
     if (m.phase != Phase::announced || m.round != round) continue;
     any = true;
-    SendCall call{id, m.auction, {}};
+    SendCall call{id, m.auction, {}, false};
+    if (auto it = incapable_.find(kind_of(m.spec)); it != incapable_.end() && !it->second.empty()) call.scarce = true;
     if (auto l = by_mission.find(id); l != by_mission.end()) {
       m.capable = l->second->capable;
       for (const auto& r : l->second->robots)

@@ -67,7 +67,8 @@ struct CandidateRequest {
   std::uint32_t k = 0;
 };
 struct FindCandidates { std::uint64_t round = 0; std::vector<CandidateRequest> requests; };  // answer: on_candidates
-struct SendCall { std::string mission; std::uint32_t auction = 0; std::vector<std::string> robots; };
+// scarce: some robot of the fleet can never do this kind of mission (AuctionRound::scarce).
+struct SendCall { std::string mission; std::uint32_t auction = 0; std::vector<std::string> robots; bool scarce = false; };
 struct SendAward { std::string mission; std::uint32_t auction = 0; std::string robot; };
 struct SendReject { std::string mission; std::uint32_t auction = 0; std::string robot; };
 struct SendStart { std::string mission; std::uint32_t auction = 0; std::string robot; double begin_by = 0.0; };

@@ -70,6 +70,9 @@ struct CallForProposals {
   std::string owner_name;
   MissionInitiator owner;
   double bid_window = 0.0;     // [s] proposals arriving later are not considered
+  // Some robot of the fleet can never do this kind of mission: a capable robot short of battery for it
+  // (calibrated estimates) charges at once rather than take other work meanwhile.
+  bool scarce = false;
 };
 
 struct Proposal {
@@ -168,7 +171,8 @@ struct MissionState {
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, CallForProposals& x) {
-  return f(caf::meta::type_name("CallForProposals"), x.offer, x.auction, x.owner_name, x.owner, x.bid_window);
+  return f(caf::meta::type_name("CallForProposals"), x.offer, x.auction, x.owner_name, x.owner, x.bid_window,
+           x.scarce);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Proposal& x) {
