@@ -259,8 +259,10 @@ private:
       } else if (e.kind == Kind::charge_ended) requests.erase(e.name);
       else if (e.kind == Kind::spot_occupied || e.kind == Kind::spot_released) reservations.erase(e.station + " " + e.name);
       else if (e.kind == Kind::actor_down) {
+        // A robot's charging auction lives in its battery manager: it ends with the robot or that module.
         for (auto it = requests.begin(); it != requests.end();)
-          it = it->second->robot == e.name ? requests.erase(it) : std::next(it);
+          it = it->second->robot == e.name || it->second->robot + "/battery" == e.name ? requests.erase(it)
+                                                                                      : std::next(it);
         // A station that went down took its spots, and their reservations, with it.
         for (auto it = reservations.begin(); it != reservations.end();)
           it = it->second->station.rfind(e.name + "/", 0) == 0 ? reservations.erase(it) : std::next(it);

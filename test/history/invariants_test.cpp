@@ -168,6 +168,20 @@ TEST(Invariants, ABoundedStepLeftOpenIsCaught) {
   EXPECT_THAT(joined(owner_restarted), ::testing::Not(HasSubstr("steps_bounded"))) << "the owner's steps ended with it";
 }
 
+TEST(Invariants, AChargingRequestThatNeverEndsIsCaughtUnlessItsBatteryManagerWentDown) {
+  auto h = good();
+  h.back().time = 200;  // the run went on long after the request
+  Event request = spot(1, Kind::charge_requested, "A", "A#1", {});
+  h.insert(h.end() - 1, request);
+  EXPECT_THAT(joined(h), HasSubstr("steps_bounded: charging request A#1 of A never ended"));
+  auto crashed = h;
+  crashed.insert(crashed.end() - 1, named(2, Kind::actor_down, "A/battery", "crash"));
+  EXPECT_THAT(joined(crashed), ::testing::Not(HasSubstr("charging request"))) << "the auction ended with its module";
+  auto other = h;
+  other.insert(other.end() - 1, named(2, Kind::actor_down, "A/executor", "crash"));
+  EXPECT_THAT(joined(other), HasSubstr("charging request A#1 of A never ended")) << "another module holds no auction";
+}
+
 TEST(Invariants, AnExecutionPastItsDeadlineAndAStartNobodyEndsAreCaught) {
   auto h = good();
   h[5].time = 80;  // A ran from 5 to 80 against a 50 s deadline

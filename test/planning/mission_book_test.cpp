@@ -562,3 +562,22 @@ TEST(BookScarcity, AKindOfMissionThatARobotCannotDoIsScarceInTheRound) {
   ASSERT_EQ(spy->rounds.size(), 1u);
   EXPECT_EQ(spy->rounds.front().scarce, (std::set<std::string>{"Big1"}));
 }
+
+TEST(BookScarcity, CallsForAScarceKindOfMissionSaySo) {
+  MissionBook book{"Owner", BookSettings{}, make_allocator("joint")};
+  MissionSpec big = spec("Big1");
+  big.offer.task = "deliverBigSample";
+  book.submit(big, 0.0);
+  book.on_timer(announce_at(0.0), 0.0);
+  for (const auto& call : all<SendCall>(book.on_candidates(1, {robot("P3dx"), robot("Rosbot")}, 0.0)))
+    EXPECT_FALSE(call.scarce) << "nobody has refused anything yet";
+  book.on_refusal("Big1", 1, "Rosbot", "model 'rosbot2' cannot do task 'deliverBigSample'", 0.1, true);
+  MissionSpec big2 = spec("Big2");
+  big2.offer.task = "deliverBigSample";
+  book.submit(big2, 1.0);
+  book.submit(spec("Any2"), 1.0);
+  book.on_timer(announce_at(1.0), 1.0);
+  const auto calls = all<SendCall>(book.on_candidates(2, {robot("P3dx"), robot("Rosbot")}, 1.0));
+  ASSERT_EQ(calls.size(), 2u);
+  for (const auto& call : calls) EXPECT_EQ(call.scarce, call.mission == "Big2") << call.mission;
+}
