@@ -29,6 +29,7 @@ include(HemuroSanitizers)
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
 #   web       : the live dashboard and replays (cpp-httplib)
+#   cluster   : distributed runs over CAF's networking (nodes, their hub, the local launcher)
 #   ros       : the ros backend (robots behind a middleware; ROS 1 in ros/ros1, optional) and hemuro's ROS face
 
 # The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
@@ -76,11 +77,12 @@ add_subdirectory(runtime)
 add_subdirectory(report)
 add_subdirectory(web)
 add_subdirectory(ros)
+add_subdirectory(cluster)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
   hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
-  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web hemuro_ros)
+  hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web hemuro_ros hemuro_cluster)
 add_library(hemuro::hemuro ALIAS hemuro)
 
 add_subdirectory(cli)

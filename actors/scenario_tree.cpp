@@ -25,7 +25,21 @@ ChildSpec supervisor_child(Environment env, SupervisorSpec s) {
           }};
 }
 
+SupervisorSpec fleet_spec(Environment env, const std::vector<RobotAgentConfig>& robots, const SupervisionConfig& sv) {
+  SupervisorSpec fleet = spec("fleet", sv.fleet, sv.restart_delay);
+  for (const auto& r : robots)
+    fleet.children.push_back({r.robot.name, Restart::permanent, false, [env, r](caf::actor_system& s, std::uint32_t) {
+                                return caf::actor_cast<caf::actor>(spawn_robot_agent(s, env, r));
+                              }});
+  return fleet;
+}
+
 } // namespace
+
+Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
+                                  const SupervisionConfig& supervision) {
+  return spawn_supervisor(sys, env, fleet_spec(env, robots, supervision));
+}
 
 Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, ScenarioTree tree) {
   const double delay = tree.supervision.restart_delay;
@@ -54,11 +68,7 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
                                    return caf::actor_cast<caf::actor>(spawn_charging_station(s, env, st));
                                  }});
 
-  SupervisorSpec fleet = spec("fleet", tree.supervision.fleet, delay);
-  for (const auto& r : tree.robots)
-    fleet.children.push_back({r.robot.name, Restart::permanent, false, [env, r](caf::actor_system& s, std::uint32_t) {
-                                return caf::actor_cast<caf::actor>(spawn_robot_agent(s, env, r));
-                              }});
+  SupervisorSpec fleet = fleet_spec(env, tree.robots, tree.supervision);
 
   SupervisorSpec owners = spec("owners", tree.supervision.owners, delay);
   for (const auto& o : tree.owners)

@@ -46,4 +46,9 @@ struct ScenarioTree {
 
 Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, ScenarioTree tree);
 
+// A fleet supervisor on its own, the root of a robots node (cluster/robots_node.hpp): the same robot
+// agents under the same one-for-one supervision as in the scenario tree; when it gives up, it ends.
+Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
+                                  const SupervisionConfig& supervision);
+
 } // namespace hemuro::actors

@@ -43,6 +43,8 @@ struct RunArgs {
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
   WebArgs web;
+  unsigned nodes = 1;         // > 1: that many local node processes (cluster/launcher.hpp)
+  std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10'
 };
 
 struct BatchArgs {
@@ -56,6 +58,23 @@ struct BatchArgs {
 };
 
 int run_command(const RunArgs& args);
+
+// `hemuro node`: a part of a distributed run (cluster/): the world node (--listen) or a robots node (--join).
+struct NodeArgs {
+  std::string scenario;
+  Settings settings;
+  std::string listen;         // world node: [HOST:]PORT
+  std::string join;           // robots node: HOST:PORT of the world node
+  std::string role;           // "" (from --listen / --join), world, robots
+  std::string robots;         // A,B: the robots it hosts
+  std::string name;           // robots node: its name in the run ("" = <host>-<pid>)
+  double join_timeout = 30.0; // [s] world: for every robot to have a node; robots: to reach the world node
+  std::string port_file;      // world: where its port is written once it listens
+  // The world node's own, as for `hemuro run`:
+  RunArgs run;
+  std::vector<std::string> world_only;  // the world-only options that were given (errors on a robots node)
+};
+int node_command(const NodeArgs& args);
 
 struct CompareArgs {
   std::string scenario;

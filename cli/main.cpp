@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -17,7 +18,8 @@ constexpr const char* exit_codes_help =
   "  0  success (run: every mission reached an end, completed or given up)\n"
   "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
   "  2  run, batch: some missions were still open or lost when a run stopped\n"
-  "  3  run: an invariant of the run was broken; chaos: some schedule broke one";
+  "  3  run: an invariant of the run was broken; chaos: some schedule broke one\n"
+  "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)";
 
 // A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
 std::string printable(const std::string& text) {
@@ -92,6 +94,55 @@ int main(int argc, char** argv) {
   };
   add_web(run_cmd, run.web);
   run_cmd->add_flag("--paused", run.web.paused, "With --web: hold the clock at 0 until the page resumes it");
+  run_cmd->add_option("--nodes", run.nodes,
+                      "Run on N local node processes: the world node and N-1 robots nodes, over CAF's networking on "
+                      "loopback (needs --realtime)")
+    ->check(CLI::Range(1, 64));
+  run_cmd->add_option("--node-fault", run.node_faults,
+                      "With --nodes: 'kill NODE at T' (SIGKILL) or 'stop NODE at T [for D]' (SIGSTOP) of a robots "
+                      "node, node1 to nodeN-1 (repeatable)");
+
+  NodeArgs node;
+  std::string node_seed, node_realtime;
+  auto* node_cmd = app.add_subcommand("node", "Host a part of a distributed run: the world node (--listen) or a "
+                                               "robots node (--join)");
+  node_cmd->footer(exit_codes_help);
+  node_cmd->add_option("SCENARIO", node.scenario, "Scenario file (YAML), the same on every node")->required();
+  node_cmd->add_option("--set", node.settings, "Set a scenario parameter: name=value (repeatable; the same on every node)");
+  node_cmd->add_option("--listen", node.listen, "The world node: listen on [HOST:]PORT (host 127.0.0.1 when not given; port 0: any free port)");
+  node_cmd->add_option("--join", node.join, "A robots node: join the world node at HOST:PORT");
+  node_cmd->add_option("--role", node.role, "world (with --listen) or robots (with --join)")
+    ->check(CLI::IsMember({"world", "robots"}));
+  node_cmd->add_option("--robots", node.robots, "The robots this node hosts: A,B (a robots node needs some; the world "
+                                                "node hosts none unless given)");
+  node_cmd->add_option("--name", node.name, "A robots node's name in the run (default: <host>-<pid>)");
+  node_cmd->add_option("--join-timeout", node.join_timeout,
+                       "Seconds the world node waits for every robot to have a node, and a robots node for the world "
+                       "node to answer (default 30)")
+    ->check(CLI::Range(0.1, 3600.0));
+  node_cmd->add_flag("--quiet", node.run.quiet, "Print only the summary");
+  struct WorldOnly {
+    CLI::Option* option;
+    std::string name;
+  };
+  std::vector<WorldOnly> world_only = {
+    {node_cmd->add_option("--port-file", node.port_file, "The world node writes its port there once it listens"), "--port-file"},
+    {node_cmd->add_option("--out", node.run.out, "The world node's output folder (default: out/<scenario name>)"), "--out"},
+    {node_cmd->add_option("--seed", node_seed, "The run's seed (world node)"), "--seed"},
+    {node_cmd->add_option("--realtime", node_realtime, "F simulated seconds per second (world node; default 1)")->expected(0, 1),
+     "--realtime"},
+    {node_cmd->add_option("--log-level", node.run.log_level, "Event lines: debug, info (default), off (world node)")
+       ->check(CLI::IsMember({"debug", "info", "off"})), "--log-level"},
+    {node_cmd->add_option("--fault", node.run.faults.faults, "Inject a fault into the world node's actors (repeatable)"), "--fault"},
+    {node_cmd->add_option("--node-fault", node.run.node_faults, "'kill NODE at T' or 'stop NODE at T [for D]' (world node)"),
+     "--node-fault"},
+    {node_cmd->add_option("--drop", node.run.faults.drop, "Link faults between the world node's agents")->check(CLI::Range(0.0, 1.0)), "--drop"},
+    {node_cmd->add_option("--delay", node.run.faults.delay, "Link faults between the world node's agents")->check(CLI::Range(0.0, 60.0)), "--delay"},
+    {node_cmd->add_option("--duplicate", node.run.faults.duplicate, "Link faults between the world node's agents")->check(CLI::Range(0.0, 1.0)), "--duplicate"},
+    {node_cmd->add_option("--reorder", node.run.faults.reorder, "Link faults between the world node's agents")->check(CLI::Range(0.0, 1.0)), "--reorder"},
+    {node_cmd->add_option("--expires-after", node.run.expires_after, "Absolute deadline [s] of missions without one (world node)")
+       ->check(CLI::Range(1.0, 1e9)), "--expires-after"},
+  };
 
   std::string serve_dir;
   WebArgs serve_web;
@@ -171,6 +222,17 @@ int main(int argc, char** argv) {
       if (seed_opt->count() > 0) run.seed = parse_seed(seed);
       if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
       return run_command(run);
+    }
+    if (*node_cmd) {
+      for (const auto& w : world_only)
+        if (w.option->count() > 0) node.world_only.push_back(w.name);
+      node.run.scenario = node.scenario;
+      node.run.settings = node.settings;
+      node.run.realtime = 1.0;
+      if (!node_seed.empty()) node.run.seed = parse_seed(node_seed);
+      if (std::find(node.world_only.begin(), node.world_only.end(), "--realtime") != node.world_only.end())
+        node.run.realtime = parse_realtime(node_realtime);
+      return node_command(node);
     }
     if (*serve_cmd) return serve_command(serve_dir, serve_web);
     if (*chaos_cmd) {

@@ -4,6 +4,10 @@
 #include "cli/dashboard_session.hpp"
 #include "cli/settings.hpp"
 #include "cli/terminal.hpp"
+#include "cluster/launcher.hpp"
+#include "cluster/node_faults.hpp"
+#include "cluster/robots_node.hpp"
+#include "cluster/world_node.hpp"
 #include "config/scenario_faults.hpp"
 #include "history/jsonl.hpp"
 #include "report/run_report.hpp"
@@ -13,6 +17,8 @@
 #include "web/scene.hpp"
 
 #include <unistd.h>
+
+#include <vector>
 
 #include <cstdio>
 #include <filesystem>
@@ -85,8 +91,9 @@ config::FaultSchedule fault_schedule(const FaultArgs& args, const config::Scenar
   return s;
 }
 
-int run_command(const RunArgs& args) {
-  const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+namespace {
+
+void check_realtime(const RunArgs& args, const runtime::PreparedRun& run) {
   if (args.realtime > max_realtime(run.scenario.control_rate)) {
     char text[400];
     std::snprintf(text, sizeof text,
@@ -96,23 +103,125 @@ int run_command(const RunArgs& args) {
                   max_realtime(run.scenario.control_rate), run.scenario.control_rate);
     throw UsageError(text);
   }
-  const config::FaultSchedule faults = fault_schedule(args.faults, run.scenario);
-  const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
-  const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
-  auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
-  terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
+}
+
+runtime::RunOptions run_options(const RunArgs& args, const runtime::PreparedRun& run, const std::shared_ptr<Terminal>& terminal,
+                                const std::filesystem::path& out) {
   runtime::RunOptions options;
   options.seed = args.seed;
   options.out_dir = out;
   options.realtime = args.realtime;
   options.terminal = make_terminal_logger(terminal);
   options.on_progress = [terminal](const runtime::Progress& p) { terminal->progress(p); };
-  options.faults = faults;
+  options.faults = fault_schedule(args.faults, run.scenario);
   options.expires_after = args.expires_after;
   options.log_level = args.log_level == "debug" ? actors::LogLevel::debug
                       : args.log_level == "off" ? actors::LogLevel::off
                                                 : actors::LogLevel::info;
   options.drive.pace = args.pace;
+  return options;
+}
+
+int exit_code_of(const runtime::RunResult& result) {
+  const auto& s = result.summary;
+  if (s.missions_lost + s.missions_unfinished > 0) return 2;
+  return s.verdict.ok() ? 0 : 3;
+}
+
+std::vector<std::string> split_names(const std::string& option, const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == ',') {
+      if (item.empty()) throw UsageError(option + " '" + text + "': expected names separated by commas");
+      out.push_back(item);
+      item.clear();
+    } else {
+      item += text[i];
+    }
+  }
+  return out;
+}
+
+void print_nodes(const std::vector<cluster::NodeReport>& nodes) {
+  if (nodes.empty()) return;
+  std::printf("  nodes          ");
+  for (const auto& n : nodes) {
+    std::string robots;
+    for (const auto& r : n.robots) robots += (robots.empty() ? "" : ",") + r;
+    std::printf(" %s (%s) %s", n.name.c_str(), robots.c_str(), n.state.c_str());
+    if (n.state == "lost") {
+      std::printf(" at %.2f s", n.lost_at);
+      if (n.detection_s >= 0) std::printf(", %.3f s after its fault", n.detection_s);
+    }
+    std::printf(";");
+  }
+  std::printf("\n");
+}
+
+// `run --nodes N`: the world node and N - 1 robots nodes as local processes.
+int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const std::filesystem::path& out) {
+  if (args.realtime <= 0)
+    throw UsageError("--nodes: distributed runs are in real time: add --realtime[=F] (a virtual clock across nodes "
+                     "is not built yet)");
+  if (!args.web.listen.empty()) throw UsageError("--nodes: the dashboard (--web) does not run on nodes yet");
+  if (args.pace > 0) throw UsageError("--nodes: --pace is for virtual time; distributed runs are in real time");
+  const std::size_t robots = run.scenario.robots.size();
+  if (args.nodes - 1 > robots)
+    throw UsageError("--nodes " + std::to_string(args.nodes) + ": the scenario has " + std::to_string(robots) +
+                     " robots, so at most " + std::to_string(robots + 1) +
+                     " nodes (the world node and one robots node per robot)");
+  for (const auto& f : args.node_faults) {
+    const auto fault = cluster::parse_node_fault(f);
+    bool known = false;
+    for (unsigned i = 0; i + 1 < args.nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
+    if (!known)
+      throw UsageError("--node-fault '" + f + "': no robots node named '" + fault.node + "' (node1 to node" +
+                       std::to_string(args.nodes - 1) + ")");
+  }
+  cluster::LocalRunPlan plan;
+  plan.program = std::filesystem::read_symlink("/proc/self/exe");
+  plan.scenario = args.scenario;
+  for (const auto& s : args.settings) plan.common.insert(plan.common.end(), {"--set", s});
+  plan.world = {"--out", out.string(), "--realtime=" + std::to_string(args.realtime), "--log-level", args.log_level};
+  if (args.seed) plan.world.insert(plan.world.end(), {"--seed", std::to_string(*args.seed)});
+  if (args.quiet) plan.world.push_back("--quiet");
+  for (const auto& f : args.faults.faults) plan.world.insert(plan.world.end(), {"--fault", f});
+  const auto number = [](double x) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return std::string{text};
+  };
+  if (args.faults.drop > 0) plan.world.insert(plan.world.end(), {"--drop", number(args.faults.drop)});
+  if (args.faults.delay > 0) plan.world.insert(plan.world.end(), {"--delay", number(args.faults.delay)});
+  if (args.faults.duplicate > 0) plan.world.insert(plan.world.end(), {"--duplicate", number(args.faults.duplicate)});
+  if (args.faults.reorder > 0) plan.world.insert(plan.world.end(), {"--reorder", number(args.faults.reorder)});
+  if (args.expires_after > 0) plan.world.insert(plan.world.end(), {"--expires-after", number(args.expires_after)});
+  for (const auto& f : args.node_faults) plan.world.insert(plan.world.end(), {"--node-fault", f});
+  plan.robots.resize(args.nodes - 1);
+  for (std::size_t i = 0; i < robots; ++i) plan.robots[i % plan.robots.size()].push_back(run.scenario.robots[i].name);
+  std::filesystem::create_directories(out);
+  plan.port_file = out / ".world-node-port";
+  const cluster::LocalRunEnd end = cluster::run_local_nodes(plan);
+  if (!end.message.empty()) std::fprintf(stderr, "hemuro: %s\n", end.message.c_str());
+  return end.exit_code;
+}
+
+} // namespace
+
+int run_command(const RunArgs& args) {
+  const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+  check_realtime(args, run);
+  const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
+  if (args.nodes > 1) {
+    (void)fault_schedule(args.faults, run.scenario);  // bad faults stop the run before any node starts
+    return run_distributed(args, run, out);
+  }
+  if (!args.node_faults.empty()) throw UsageError("--node-fault: needs --nodes N (N >= 2)");
+  const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
+  auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
+  terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
+  runtime::RunOptions options = run_options(args, run, terminal, out);
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   std::optional<DashboardSession> dashboard;
   if (!args.web.listen.empty()) dashboard.emplace(args.web, scene, options);
@@ -123,9 +232,65 @@ int run_command(const RunArgs& args) {
   web::write_scene(out / "scene.json", scene);
   print_summary(result, run.scenario, out, !args.quiet);
   if (dashboard) dashboard->linger(args.web.linger);
-  const auto& s = result.summary;
-  if (s.missions_lost + s.missions_unfinished > 0) return 2;
-  return s.verdict.ok() ? 0 : 3;
+  return exit_code_of(result);
+}
+
+int node_command(const NodeArgs& args) {
+  std::string role = args.role;
+  if (!args.listen.empty() && !args.join.empty()) throw UsageError("node: give --listen (the world node) or --join (a robots node), not both");
+  if (args.listen.empty() && args.join.empty()) throw UsageError("node: give --listen [HOST:]PORT (the world node) or --join HOST:PORT (a robots node)");
+  const std::string implied = args.listen.empty() ? "robots" : "world";
+  if (role.empty()) role = implied;
+  if (role != implied)
+    throw UsageError("--role " + role + ": a " + role + " node " + (role == "world" ? "listens (--listen)" : "joins (--join)"));
+  const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+  std::vector<std::string> robots = args.robots.empty() ? std::vector<std::string>{} : split_names("--robots", args.robots);
+
+  if (role == "robots") {
+    if (!args.world_only.empty())
+      throw UsageError(args.world_only.front() + ": only the world node (--listen) takes it; a robots node gets the "
+                       "run's seed, clock and outputs from the world node");
+    cluster::RobotsNodeOptions node;
+    node.join = cluster::parse_address("--join", args.join, false);
+    node.robots = robots;
+    node.connect_timeout = args.join_timeout;
+    if (args.name.empty()) {
+      char host[256] = {};
+      gethostname(host, sizeof host - 1);
+      node.name = std::string{host}.substr(0, 40) + "-" + std::to_string(getpid());
+    } else {
+      node.name = args.name;
+    }
+    const cluster::RobotsNodeEnd end = cluster::run_robots_node(run, node);
+    if (!end.message.empty()) std::fprintf(stderr, "hemuro: node %s: %s\n", node.name.c_str(), end.message.c_str());
+    return end.exit_code;
+  }
+
+  if (!args.name.empty()) throw UsageError("--name: the world node is named 'world'; --name names a robots node");
+  const RunArgs& ra = args.run;
+  check_realtime(ra, run);
+  cluster::WorldNodeOptions node;
+  node.listen = cluster::parse_address("--listen", args.listen, true);
+  node.robots = {robots.begin(), robots.end()};
+  node.join_timeout = args.join_timeout;
+  node.port_file = args.port_file;
+  for (const auto& f : ra.node_faults) node.node_faults.push_back(cluster::parse_node_fault(f));
+  node.on_listening = [&](std::uint16_t port) {
+    if (!ra.quiet) std::printf("World node listening on %s\n", cluster::to_string({node.listen.host, port}).c_str());
+    std::fflush(stdout);
+  };
+  const std::filesystem::path out = ra.out.empty() ? default_out(run.scenario) : std::filesystem::path(ra.out);
+  const bool bar = !ra.quiet && isatty(STDOUT_FILENO) != 0;
+  auto terminal = std::make_shared<Terminal>(stdout, bar, !ra.quiet);
+  runtime::RunOptions options = run_options(ra, run, terminal, out);
+  web::Scene scene = web::scene_of(run.scenario, *run.world);
+  const cluster::WorldNodeResult result = cluster::run_world_node(run, options, node);
+  terminal->finish();
+  report::write_run_report(out, {run.scenario, result.run, result.run.history, *run.world});
+  web::write_scene(out / "scene.json", scene);
+  print_summary(result.run, run.scenario, out, !ra.quiet);
+  print_nodes(result.nodes);
+  return exit_code_of(result.run);
 }
 
 int serve_command(const std::string& out_dir, const WebArgs& web) {

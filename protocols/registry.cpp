@@ -1,6 +1,7 @@
 #include "protocols/registry.hpp"
 
 #include "protocols/charging.hpp"
+#include "protocols/cluster.hpp"
 #include "protocols/contract_net.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/faults.hpp"
@@ -94,6 +95,10 @@ void register_protocols(caf::actor_system_config& cfg) {
     .add_message_type<std::vector<StationEntry>>("std::vector<hemuro::StationEntry>")
     .add_message_type<std::vector<OwnerEntry>>("std::vector<hemuro::OwnerEntry>")
     .add_message_type<std::vector<AgentStatus>>("std::vector<hemuro::AgentStatus>");
+  // cluster.hpp
+  cfg.add_message_type<EndNode>("hemuro::EndNode")
+    .add_message_type<JoinNode>("hemuro::JoinNode")
+    .add_message_type<NodeWelcome>("hemuro::NodeWelcome");
   // faults.hpp
   cfg.add_message_type<InjectFault>("hemuro::InjectFault");
   // logging.hpp

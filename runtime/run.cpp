@@ -66,6 +66,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.faults = faults;
   spawn.expires_after = options.expires_after;
   spawn.live_feed = options.live_feed;
+  spawn.local_robots = options.node.local_robots;
   auto context = std::make_shared<actors::RunContext>();
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
@@ -89,6 +90,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   proto::register_protocols(cfg);
   if (virtual_time) cfg.set("scheduler.policy", caf::atom("testing"));
   else cfg.set("scheduler.max-threads", 2);
+  if (options.node.configure) options.node.configure(cfg);
 
   RunResult result;
   RunSummary& summary = result.summary;
@@ -97,8 +99,13 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     caf::actor_system sys{cfg};
     caf::scheduler::test_coordinator* sched =
       virtual_time ? &dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()) : nullptr;
+    if (options.node.before_spawn) options.node.before_spawn(sys);
     context->origin = sys.clock().now();
+    const auto origin_unix = std::chrono::system_clock::now();
     const RunActors actors = spawn_run_actors(sys, run, context, world, spawn);
+    if (options.node.after_spawn)
+      options.node.after_spawn(sys, actors.env,
+                               std::chrono::duration_cast<std::chrono::nanoseconds>(origin_unix.time_since_epoch()).count());
 
     DriveOptions drive = options.drive;
     drive.declared = run.scenario.missions.size();
@@ -134,6 +141,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
       result.history = closing.get();
     else
       spdlog::warn("the run's history could not be collected at its end");
+    if (options.node.ending) options.node.ending(sys, end.reason);
     actors.stop();
     if (virtual_time) sched->run();
     else sys.await_all_actors_done();

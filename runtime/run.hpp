@@ -29,7 +29,13 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
 
+namespace caf {
+class actor_system;
+class actor_system_config;
+}
 namespace spdlog {
 class logger;
 }
@@ -38,6 +44,20 @@ class World;
 }
 
 namespace hemuro::runtime {
+
+// A run's part in a distributed run (cluster/world_node.hpp): the robots this process hosts, and hooks
+// at the points where nodes meet the run. Empty: a single-process run.
+struct NodeHooks {
+  std::optional<std::set<std::string>> local_robots;         // none given: every robot of the scenario
+  std::function<void(caf::actor_system_config&)> configure;  // before the actor system exists (the middleman)
+  // Before the run's actors are spawned and its clock starts: the world node waits here for its nodes
+  // (and throws when they do not come).
+  std::function<void(caf::actor_system&)> before_spawn;
+  // Once they are spawned: the clock's origin on the system clock [ns since the epoch].
+  std::function<void(caf::actor_system&, const actors::Environment&, std::int64_t origin_unix_ns)> after_spawn;
+  // At the end, after the history is collected and before the actors stop.
+  std::function<void(caf::actor_system&, const std::string& end_reason)> ending;
+};
 
 struct RunOptions {
   std::optional<std::uint64_t> seed;            // overrides the scenario's seed
@@ -61,6 +81,7 @@ struct RunOptions {
   // Builds the run's physics world, its robots added (the ros backend's: ros/ros_run.hpp); null: the
   // scenario's kinematic or Bullet world.
   std::function<std::shared_ptr<physics::World>(const PreparedRun&)> make_world;
+  NodeHooks node;                               // distributed runs only
 };
 
 struct RunResult {

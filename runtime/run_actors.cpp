@@ -51,6 +51,8 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   started.value = static_cast<double>(context->seed);
   caf::anon_send(a.env.services.recorder, proto::Trace{started});
   actors::ScenarioTree tree = make_scenario_tree(run, options.expires_after);
+  if (options.local_robots)
+    std::erase_if(tree.robots, [&](const actors::RobotAgentConfig& r) { return !options.local_robots->count(r.robot.name); });
   tree.directory_front = a.directory_front;
   tree.logger_front = a.logger_front;
   tree.sinks = options.sinks;

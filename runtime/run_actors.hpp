@@ -18,6 +18,8 @@
 
 #include <future>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,7 @@ struct RunActorsOptions {
   config::FaultSchedule faults;   // the crash, kill, mute, stall and drain faults to inject
   double expires_after = 0.0;     // [s] > 0: absolute deadline for missions the scenario leaves without
   std::shared_ptr<history::LiveFeed> live_feed;  // the recorder publishes every event to it; null: none
+  std::optional<std::set<std::string>> local_robots;  // the robots this process hosts; none given: all of them
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,

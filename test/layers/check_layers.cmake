@@ -61,7 +61,8 @@ layer(report    planning history config physics runtime eigen)
 layer(web       planning history config physics runtime report httplib json spdlog fmt posix)
 layer(ros/ros1  ros1)
 layer(ros       planning history config physics runtime web ros/ros1 json spdlog fmt)
-layer(cli       planning input history physics config runtime report web ros cli11 spdlog fmt posix)
+layer(cluster   planning history storage physics config protocols actors runtime caf spdlog fmt json posix)
+layer(cli       planning input history physics config runtime report web ros cluster cli11 spdlog fmt posix)
 
 # Top-level folders of C++ that are not layers: they may include anything.
 set(not_layers bench test tools)

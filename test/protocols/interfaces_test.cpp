@@ -4,6 +4,7 @@
 // message added to a protocol is covered without touching this test.
 
 #include "protocols/charging.hpp"
+#include "protocols/cluster.hpp"
 #include "protocols/contract_net.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/faults.hpp"
@@ -157,7 +158,9 @@ TEST_F(Wire, EveryTypeOfEveryInterfaceIsRegisteredAndRoundTrips) {
   check_interface<proto::BatteryModule>("BatteryModule");
   check_interface<proto::StatusReporterModule>("StatusReporterModule");
   check_interface<proto::ModuleHost>("ModuleHost");
-  EXPECT_EQ(coverage_.interfaces, 20u);
+  check_interface<proto::NodeAgent>("NodeAgent");
+  check_interface<proto::NodeHub>("NodeHub");
+  EXPECT_EQ(coverage_.interfaces, 22u);
   EXPECT_GE(coverage_.checked.size(), 70u) << "every message type of every conversation";
 }
 

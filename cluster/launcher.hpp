@@ -1,0 +1,40 @@
+#pragma once
+// `hemuro run SCENARIO --nodes N` on one host: the world node and N - 1 robots nodes as child
+// processes of this one (fork and exec of the same binary), on loopback, each known by its pid and
+// ended by its pid, never by name.
+//
+//   1. start the world node (`node --listen 127.0.0.1:0 --port-file F`) and wait for its port
+//   2. start the robots nodes (`node --join 127.0.0.1:PORT --name nodeK --robots ...`)
+//   3. wait for the world node's exit: its exit code is the run's; it writes the outputs and prints
+//      the summary (the children share this process's terminal)
+//   4. give the robots nodes 5 s to end by themselves (the world node tells them), then continue any
+//      that is stopped and end the rest (SIGTERM, then SIGKILL), each by its pid, and reap them all
+// Children die with the launcher (PR_SET_PDEATHSIG): nothing outlives it.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hemuro::cluster {
+
+struct LocalRunPlan {
+  std::filesystem::path program;                        // this binary
+  std::string scenario;
+  std::vector<std::string> common;                      // given to every node (--set ...)
+  std::vector<std::string> world;                       // the world node's own (--out, --realtime, ...)
+  std::vector<std::vector<std::string>> robots;         // the robots of each robots node
+  std::filesystem::path port_file;                      // where the world node writes its port
+  double start_timeout = 30.0;                          // [s] for the world node to listen
+};
+
+struct LocalRunEnd {
+  int exit_code = 0;    // the world node's; 4 when it died by a signal; 1 when it could not start
+  std::string message;  // "" when the world node ended by itself
+};
+
+LocalRunEnd run_local_nodes(const LocalRunPlan& plan);
+
+// The names the launcher gives its robots nodes: node1, node2, ...
+std::string robots_node_name(std::size_t index);
+
+} // namespace hemuro::cluster

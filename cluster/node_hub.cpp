@@ -1,0 +1,347 @@
+#include "cluster/node_hub.hpp"
+
+#include "protocols/cluster.hpp"
+
+#include <caf/atom.hpp>
+#include <caf/event_based_actor.hpp>
+#include <caf/send.hpp>
+#include <spdlog/spdlog.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+namespace hemuro::cluster {
+
+namespace {
+
+using start_atom = caf::atom_constant<caf::atom("hubstart")>;
+using end_atom = caf::atom_constant<caf::atom("hubend")>;
+using end_wait_atom = caf::atom_constant<caf::atom("hubendwait")>;
+using fault_atom = caf::atom_constant<caf::atom("nodefault")>;
+using resume_atom = caf::atom_constant<caf::atom("noderesume")>;
+
+using steady = std::chrono::steady_clock;
+
+constexpr std::size_t max_name = 64;
+constexpr std::size_t max_host = 255;
+constexpr auto end_wait = std::chrono::seconds(3);
+
+// A token only this process knows: control messages carry it, so that no peer can start or end the run.
+std::uint64_t fresh_token() {
+  std::random_device rd;
+  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+}
+
+std::uint64_t& control_token() {
+  static std::uint64_t token = fresh_token();
+  return token;
+}
+
+bool good_name(const std::string& s) {
+  if (s.empty() || s.size() > max_name) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
+  });
+}
+
+// The parent process of `pid`, from /proc (0 when unknown).
+pid_t parent_of(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(in, line)) return 0;
+  const auto close = line.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return 0;
+  std::istringstream rest(line.substr(close + 1));
+  std::string state;
+  long ppid = 0;
+  rest >> state >> ppid;
+  return static_cast<pid_t>(ppid);
+}
+
+std::string this_host() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return {};
+  return name;
+}
+
+std::string joined(const std::vector<std::string>& xs) {
+  std::string out;
+  for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+proto::NodeWelcome refusal(std::string why) {
+  proto::NodeWelcome w;
+  w.refused = std::move(why);
+  return w;
+}
+
+struct Node {
+  proto::JoinNode join;
+  caf::response_promise answer;
+  std::string state = "joining";
+  double lost_at = -1.0;
+  std::string lost_reason;
+  std::string fault;
+  double fault_at = -1.0;
+  std::optional<steady::time_point> fault_wall;
+  double detection_s = -1.0;
+};
+
+struct Hub {
+  HubConfig config;
+  std::map<std::string, Node> nodes;
+  std::set<std::string> covered;  // remote robots with a node
+  bool started = false;
+  bool ending = false;
+  std::optional<actors::Environment> env;
+  std::size_t pending_ends = 0;
+  bool reported = false;
+
+  double now(caf::event_based_actor* self) const {
+    if (!env) return 0.0;
+    return std::chrono::duration<double>(self->clock().now() - env->run->origin).count() * env->run->time_scale;
+  }
+
+  void log(caf::event_based_actor* self, std::string text) {
+    spdlog::info("{}", text);
+    if (env && env->run->log_level <= actors::LogLevel::info)
+      self->send(env->services.logger, proto::LogLine{"cluster", std::move(text)});
+  }
+
+  void trace(caf::event_based_actor* self, history::Event e) {
+    if (!env) return;
+    e.time = now(self);
+    self->send(env->services.recorder, proto::Trace{std::move(e)});
+  }
+
+  void publish_missing() {
+    std::vector<std::string> missing;
+    for (const auto& r : config.remote_robots)
+      if (!covered.count(r)) missing.push_back(r);
+    std::lock_guard lock(config.shared->mutex);
+    config.shared->missing = missing;
+    if (missing.empty() && !config.shared->all_joined_set) {
+      config.shared->all_joined_set = true;
+      config.shared->all_joined.set_value();
+    }
+  }
+
+  // Why a join is refused, or "" when it is fine.
+  std::string check(const proto::JoinNode& j) const {
+    if (started) return "the run has started: a node may not join it now";
+    if (!good_name(j.node)) return "node name '" + j.node.substr(0, max_name) +
+                                   "' is not 1 to 64 letters, digits, '-', '_' or '.'";
+    if (nodes.count(j.node)) return "a node named '" + j.node + "' has joined already";
+    if (j.host.size() > max_host) return "its host name is longer than 255 characters";
+    if (!j.agent) return "it gave no agent to talk to";
+    if (j.scenario != config.digest)
+      return "its scenario differs from the world node's (digest " + j.scenario.substr(0, 32) + ", expected " +
+             config.digest + "): load the same scenario file with the same --set values";
+    if (j.robots.empty()) return "it hosts no robots";
+    if (j.robots.size() > config.scenario_robots.size()) return "it names more robots than the scenario has";
+    std::set<std::string> seen;
+    for (const auto& r : j.robots) {
+      if (!config.scenario_robots.count(r)) return "robot '" + r.substr(0, max_name) + "' is not in the scenario";
+      if (!config.remote_robots.count(r)) return "robot '" + r + "' runs on the world node";
+      if (covered.count(r)) return "robot '" + r + "' already has a node";
+      if (!seen.insert(r).second) return "robot '" + r + "' is named twice";
+    }
+    return {};
+  }
+
+  proto::NodeWelcome welcome() const {
+    proto::NodeWelcome w;
+    w.recorder = env->services.recorder;
+    w.directory = env->services.directory;
+    w.logger = env->services.logger;
+    w.world = env->services.world;
+    {
+      std::lock_guard lock(config.shared->mutex);
+      w.origin_unix_ns = config.shared->origin_unix_ns;
+    }
+    w.time_scale = env->run->time_scale;
+    w.seed = env->run->seed;
+    w.log_level = static_cast<std::uint8_t>(env->run->log_level);
+    w.trace_level = static_cast<std::uint8_t>(env->run->trace_level);
+    w.trace_samples = env->run->trace_samples;
+    return w;
+  }
+
+  void start(caf::event_based_actor* self) {
+    {
+      std::lock_guard lock(config.shared->mutex);
+      env = config.shared->env;
+    }
+    started = true;
+    for (auto& [name, n] : nodes) {
+      n.state = "welcomed";
+      n.answer.deliver(welcome());
+      log(self, "Node " + name + " (" + n.join.host + ", pid " + std::to_string(n.join.pid) + ") hosts " +
+                  joined(n.join.robots));
+    }
+    for (std::size_t i = 0; i < config.faults.size(); ++i) {
+      const double wall = std::max(0.0, (config.faults[i].at - now(self)) / env->run->time_scale);
+      self->delayed_send(self, std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(wall)),
+                         fault_atom::value, control_token(), static_cast<std::uint32_t>(i));
+      if (auto it = nodes.find(config.faults[i].node); it != nodes.end()) it->second.fault = config.faults[i].text;
+    }
+  }
+
+  void fire(caf::event_based_actor* self, std::size_t i, bool resume) {
+    if (i >= config.faults.size() || ending) return;
+    const NodeFault& f = config.faults[i];
+    auto it = nodes.find(f.node);
+    if (it == nodes.end()) return log(self, "Node fault '" + f.text + "': no node named " + f.node + " joined");
+    Node& n = it->second;
+    if (n.state != "welcomed") return;
+    // Only a sibling process (started by the same launcher) on this host, never a pid a peer merely claims.
+    const pid_t pid = n.join.pid;
+    if (n.join.host != this_host() || pid <= 1 || parent_of(pid) != getppid() || getppid() <= 1)
+      return log(self, "Node fault '" + f.text + "' not sent: node " + f.node +
+                         " is not a process started beside this one on this host");
+    const int sig = resume ? SIGCONT : f.kind == NodeFault::Kind::kill ? SIGKILL : SIGSTOP;
+    if (::kill(pid, sig) != 0) return log(self, "Node fault '" + f.text + "': the signal could not be sent");
+    if (resume) return log(self, "Node " + f.node + " continued (SIGCONT)");
+    n.fault_at = now(self);
+    n.fault_wall = steady::now();
+    history::Event e;
+    e.kind = history::Kind::fault_injected;
+    e.name = f.node;
+    e.reason = f.kind == NodeFault::Kind::kill ? "kill-node" : "stop-node";
+    e.detail = f.text;
+    trace(self, e);
+    log(self, std::string{"Fault injected: "} + (f.kind == NodeFault::Kind::kill ? "SIGKILL" : "SIGSTOP") +
+                " to node " + f.node + " (pid " + std::to_string(pid) + ")");
+    if (f.kind == NodeFault::Kind::stop && f.duration > 0)
+      self->delayed_send(self,
+                         std::chrono::duration_cast<caf::timespan>(
+                           std::chrono::duration<double>(f.duration / env->run->time_scale)),
+                         resume_atom::value, control_token(), static_cast<std::uint32_t>(i));
+  }
+
+  void on_down(caf::event_based_actor* self, const caf::down_msg& d) {
+    for (auto& [name, n] : nodes) {
+      if (n.join.agent.address() != d.source) continue;
+      if (n.state == "joining") {  // gone before the run started: its robots need a node again
+        log(self, "Node " + name + " left before the run started (" + to_string(d.reason) + ")");
+        for (const auto& r : n.join.robots) covered.erase(r);
+        nodes.erase(name);
+        publish_missing();
+        return;
+      }
+      if (ending) {
+        if (n.state == "welcomed") n.state = "ended";
+        if (pending_ends > 0 && --pending_ends == 0) report();
+        return;
+      }
+      if (n.state != "welcomed") return;
+      n.state = "lost";
+      n.lost_at = now(self);
+      n.lost_reason = to_string(d.reason);
+      std::string after;
+      if (n.fault_wall) {
+        n.detection_s = std::chrono::duration<double>(steady::now() - *n.fault_wall).count();
+        char text[64];
+        std::snprintf(text, sizeof text, ", %.3f s after its fault", n.detection_s);
+        after = text;
+      }
+      log(self, "Node " + name + " lost (" + n.lost_reason + after + "): its robots " + joined(n.join.robots) +
+                  " are down; their missions' owners re-auction them");
+      for (const auto& r : n.join.robots) {
+        history::Event e;
+        e.kind = history::Kind::actor_down;
+        e.name = r;
+        e.reason = "node " + name + " lost: " + n.lost_reason;
+        trace(self, e);
+      }
+      return;
+    }
+  }
+
+  void end(caf::event_based_actor* self, const std::string& reason) {
+    if (ending) return;
+    ending = true;
+    for (auto& [name, n] : nodes) {
+      if (n.state == "welcomed") {
+        self->send(n.join.agent, proto::EndNode{reason});
+        ++pending_ends;
+      } else if (n.state == "joining") {
+        n.answer.deliver(refusal("the run ended before it started"));
+      }
+    }
+    if (pending_ends == 0) return report();
+    self->delayed_send(self, end_wait, end_wait_atom::value, control_token());
+  }
+
+  void report() {
+    if (reported) return;
+    reported = true;
+    std::vector<NodeReport> out;
+    for (const auto& [name, n] : nodes)
+      out.push_back({name, n.join.host, n.join.pid, n.join.robots, n.state, n.lost_at, n.lost_reason, n.fault,
+                     n.fault_at, n.detection_s});
+    config.shared->reports.set_value(std::move(out));
+  }
+};
+
+} // namespace
+
+caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
+  auto hub = std::make_shared<Hub>();
+  hub->config = std::move(config);
+  hub->publish_missing();
+  return sys.spawn([hub](caf::event_based_actor* self) -> caf::behavior {
+    self->set_down_handler([self, hub](caf::down_msg& d) { hub->on_down(self, d); });
+    const auto mine = [](std::uint64_t token) { return token == control_token(); };
+    return {
+      [self, hub](proto::JoinNode& j) {
+        auto answer = self->make_response_promise();
+        if (auto why = hub->check(j); !why.empty()) {
+          spdlog::warn("a node was refused: {}", why);
+          answer.deliver(refusal(why));
+          return;
+        }
+        Node n;
+        n.join = std::move(j);
+        n.answer = answer;
+        self->monitor(n.join.agent);
+        for (const auto& r : n.join.robots) hub->covered.insert(r);
+        spdlog::info("node {} joined ({}), hosting {}", n.join.node, n.join.host, joined(n.join.robots));
+        const std::string name = n.join.node;
+        hub->nodes.emplace(name, std::move(n));
+        hub->publish_missing();
+      },
+      [self, hub, mine](start_atom, std::uint64_t token) {
+        if (mine(token) && !hub->started) hub->start(self);
+      },
+      [self, hub, mine](end_atom, std::uint64_t token, const std::string& reason) {
+        if (mine(token)) hub->end(self, reason);
+      },
+      [hub, mine](end_wait_atom, std::uint64_t token) {
+        if (mine(token)) hub->report();
+      },
+      [self, hub, mine](fault_atom, std::uint64_t token, std::uint32_t i) {
+        if (mine(token)) hub->fire(self, i, false);
+      },
+      [self, hub, mine](resume_atom, std::uint64_t token, std::uint32_t i) {
+        if (mine(token)) hub->fire(self, i, true);
+      },
+    };
+  });
+}
+
+void start_hub(const caf::actor& hub) { caf::anon_send(hub, start_atom::value, control_token()); }
+
+void end_hub(const caf::actor& hub, const std::string& end_reason) {
+  caf::anon_send(hub, end_atom::value, control_token(), end_reason);
+}
+
+} // namespace hemuro::cluster

@@ -1,0 +1,68 @@
+#pragma once
+// The world node's hub (protocols/cluster.hpp), the actor published at --listen.
+//   receives: JoinNode from robots nodes' agents; down messages of the agents it welcomed; from the
+//             world node's own thread (never from another node): start, end
+//   sends:    NodeWelcome (once every robot has a node and the run's actors are up, or a refusal at
+//             once), EndNode at the end; traces of lost nodes' robots (actor_down) and of node faults
+//             (fault_injected) to the recorder, lines to the logger
+//   owns:     the nodes: name, host, pid, robots, state (joining, welcomed, ended, lost), the node
+//             faults it was given, and when each node was lost and how long after its fault
+//   supervised by: the world node (cluster/world_node.hpp); it ends with the run
+
+#include "actors/environment.hpp"
+#include "cluster/node_faults.hpp"
+
+#include <caf/actor.hpp>
+#include <caf/actor_system.hpp>
+
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace hemuro::cluster {
+
+struct NodeReport {
+  std::string name;
+  std::string host;
+  std::int32_t pid = 0;
+  std::vector<std::string> robots;
+  std::string state;          // joining (never welcomed), welcomed, ended, lost
+  double lost_at = -1.0;      // [s] simulated, when its down message came
+  std::string lost_reason;
+  std::string fault;          // the node fault it was given, as given; "" none
+  double fault_at = -1.0;     // [s] simulated, when it was sent
+  double detection_s = -1.0;  // wall seconds from the fault's signal to the node's down message
+};
+
+// What the hub and the world node's thread share: the thread writes `start` before it sends the
+// start message; the hub keeps `missing` current and fulfils the promises.
+struct HubShared {
+  std::mutex mutex;
+  std::optional<actors::Environment> env;   // the run's, set by the thread before start
+  std::int64_t origin_unix_ns = 0;
+  std::vector<std::string> missing;         // robots without a node yet
+  std::promise<void> all_joined;            // every robot hosted elsewhere has a node
+  bool all_joined_set = false;
+  std::promise<std::vector<NodeReport>> reports;  // at the end, once every welcomed node ended (or 3 s)
+};
+
+struct HubConfig {
+  std::set<std::string> remote_robots;      // the scenario's robots the world node does not host
+  std::set<std::string> scenario_robots;    // all of them
+  std::string digest;                       // cluster/scenario_digest.hpp
+  std::vector<NodeFault> faults;
+  std::shared_ptr<HubShared> shared;
+};
+
+caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config);
+
+// Messages from the world node's thread.
+void start_hub(const caf::actor& hub);                               // env and origin set in shared first
+void end_hub(const caf::actor& hub, const std::string& end_reason);  // then wait on shared->reports
+
+} // namespace hemuro::cluster

@@ -1,0 +1,173 @@
+#include "cluster/robots_node.hpp"
+
+#include "actors/scenario_tree.hpp"
+#include "cluster/middleman.hpp"
+#include "cluster/scenario_digest.hpp"
+#include "protocols/cluster.hpp"
+#include "protocols/registry.hpp"
+#include "runtime/fleet_setup.hpp"
+#include "storage/journal.hpp"
+
+#include <caf/actor_system.hpp>
+#include <caf/actor_system_config.hpp>
+#include <caf/event_based_actor.hpp>
+#include <caf/io/middleman.hpp>
+#include <caf/send.hpp>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+namespace hemuro::cluster {
+
+namespace {
+
+using wall = std::chrono::steady_clock;
+
+std::string this_host() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return {};
+  return name;
+}
+
+// Why a welcome cannot be used, or "".
+std::string check_welcome(const proto::NodeWelcome& w) {
+  if (!w.recorder || !w.directory || !w.logger || !w.world) return "it lacks a service's handle";
+  if (!std::isfinite(w.time_scale) || w.time_scale <= 0 || w.time_scale > 2000)
+    return "its time factor is not in (0, 2000]";
+  if (w.log_level > static_cast<std::uint8_t>(actors::LogLevel::off)) return "its log level is unknown";
+  if (w.trace_level > static_cast<std::uint8_t>(actors::TraceLevel::missions)) return "its trace level is unknown";
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const auto origin = std::chrono::nanoseconds(w.origin_unix_ns);
+  if (origin > now + std::chrono::hours(24) || origin < now - std::chrono::hours(24 * 30))
+    return "its clock's origin is more than a day from this host's clock";
+  return {};
+}
+
+struct Outcome {
+  std::promise<RobotsNodeEnd> promise;
+  bool set = false;
+  void finish(int code, std::string message) {
+    if (std::exchange(set, true)) return;
+    promise.set_value({code, std::move(message)});
+  }
+};
+
+} // namespace
+
+RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeOptions& options) {
+  std::set<std::string> names;
+  for (const auto& r : run.scenario.robots) names.insert(r.name);
+  for (const auto& r : options.robots)
+    if (!names.count(r)) throw std::invalid_argument("--robots: '" + r + "' is not a robot of the scenario");
+  if (options.robots.empty()) throw std::invalid_argument("--robots: a robots node hosts at least one robot");
+
+  actors::ScenarioTree tree = runtime::make_scenario_tree(run);
+  std::vector<actors::RobotAgentConfig> robots;
+  for (auto& r : tree.robots)
+    if (std::find(options.robots.begin(), options.robots.end(), r.robot.name) != options.robots.end())
+      robots.push_back(std::move(r));
+
+  caf::actor_system_config cfg;
+  proto::register_protocols(cfg);
+  cfg.set("scheduler.max-threads", 2);
+  configure_middleman(cfg);
+  caf::actor_system sys{cfg};
+
+  // The world node may start after us: try until the timeout.
+  const std::string where = to_string(options.join);
+  const auto deadline = wall::now() + std::chrono::duration_cast<wall::duration>(
+                                        std::chrono::duration<double>(options.connect_timeout));
+  caf::actor hub;
+  for (;;) {
+    auto found = sys.middleman().remote_actor(options.join.host, options.join.port);
+    if (found) {
+      hub = *found;
+      break;
+    }
+    if (wall::now() >= deadline) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%g", options.connect_timeout);
+      return {1, "--join " + where + ": no world node answered within " + text + " s (" + sys.render(found.error()) +
+                   ")"};
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  spdlog::info("node {}: connected to the world node at {}", options.name, where);
+
+  auto outcome = std::make_shared<Outcome>();
+  auto ended = outcome->promise.get_future();
+  proto::JoinNode join;
+  join.node = options.name;
+  join.robots = options.robots;
+  join.scenario = scenario_digest(run.scenario);
+  join.host = this_host();
+  join.pid = static_cast<std::int32_t>(getpid());
+  const auto supervision = tree.supervision;
+
+  sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
+    auto fleet = std::make_shared<caf::actor>();
+    join.agent = caf::actor_cast<proto::NodeAgent>(self);
+    self->monitor(hub);
+    self->set_down_handler([self, hub, fleet, outcome, where](caf::down_msg& d) {
+      if (d.source == hub.address()) {
+        if (*fleet) self->send_exit(*fleet, caf::exit_reason::kill);
+        outcome->finish(exit_world_lost, "the world node at " + where + " is gone (" + to_string(d.reason) +
+                                             "): the run ended without it");
+        self->quit();
+      } else if (*fleet && d.source == fleet->address()) {
+        outcome->finish(1, "this node's fleet supervisor gave up (" + to_string(d.reason) + ")");
+        self->quit();
+      }
+    });
+    self->request(hub, std::chrono::minutes(10), join)
+      .then(
+        [=](const proto::NodeWelcome& w) {
+          if (!w.refused.empty()) {
+            outcome->finish(1, "the world node at " + where + " refused this node: " + w.refused);
+            return self->quit();
+          }
+          if (auto why = check_welcome(w); !why.empty()) {
+            outcome->finish(1, "the world node's welcome cannot be used: " + why);
+            return self->quit();
+          }
+          auto context = std::make_shared<actors::RunContext>();
+          context->time_scale = w.time_scale;
+          context->seed = w.seed;
+          context->log_level = static_cast<actors::LogLevel>(w.log_level);
+          context->trace_level = static_cast<actors::TraceLevel>(w.trace_level);
+          context->trace_samples = w.trace_samples;
+          context->journals = storage::memory_journals();
+          const auto since_origin = std::chrono::system_clock::now().time_since_epoch() -
+                                    std::chrono::nanoseconds(w.origin_unix_ns);
+          context->origin = self->clock().now() - std::chrono::duration_cast<caf::timespan>(since_origin);
+          actors::Environment env{context, {w.logger, w.directory, w.world, w.recorder}};
+          auto root = actors::spawn_fleet_supervisor(self->system(), env, robots, supervision);
+          *fleet = caf::actor_cast<caf::actor>(root);
+          self->monitor(*fleet);
+          spdlog::info("node {}: running {} robots", join.node, robots.size());
+        },
+        [=](const caf::error& e) {
+          outcome->finish(1, "the world node at " + where + " did not answer the join: " + self->system().render(e));
+          self->quit();
+        });
+    return {
+      [=](const proto::EndNode& end) {
+        if (*fleet) self->send_exit(*fleet, caf::exit_reason::user_shutdown);
+        spdlog::info("node {}: the run ended ({})", join.node, end.reason);
+        outcome->finish(0, "");
+        self->quit();
+      },
+    };
+  });
+  RobotsNodeEnd end = ended.get();
+  sys.await_all_actors_done();
+  return end;
+}
+
+} // namespace hemuro::cluster

@@ -1,0 +1,42 @@
+#pragma once
+// A robots node: robot agents of a scenario, in a process of their own, in a run that the world node
+// drives (protocols/cluster.hpp).
+//
+//   1. connect to the world node's hub at --join (retrying until `connect_timeout`: the world node may
+//      start later), and send JoinNode with its robots and the scenario's digest
+//   2. on the welcome: anchor its clock to the run's origin, and start its robots under a fleet
+//      supervisor (actors/scenario_tree.hpp), handed the run's recorder, directory, logger and world:
+//      the same agents and modules as in one process, talking to the same services over BASP
+//   3. run until the hub says the run is over (exit 0), or until the world node is gone (exit 4: killed,
+//      frozen past the connection timeout, or its host unreachable), or its fleet gives up (exit 1)
+//
+// Its robots' own journals are kept in its memory: a robot agent restarted by the node's fleet
+// supervisor reads them back; when the node dies they die with it, and the missions its robots held
+// are re-auctioned by their owners (whose journals are on the world node).
+
+#include "cluster/address.hpp"
+#include "runtime/prepared_run.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hemuro::cluster {
+
+struct RobotsNodeOptions {
+  Address join;
+  std::string name;                // unique in the run
+  std::vector<std::string> robots; // the scenario's robots it hosts
+  double connect_timeout = 30.0;   // [s] wall
+};
+
+struct RobotsNodeEnd {
+  int exit_code = 0;     // 0 the run ended; 1 refused or an error; 4 the world node is gone
+  std::string message;   // why, for the operator ("" when the run ended)
+};
+
+inline constexpr int exit_world_lost = 4;
+
+// Throws std::invalid_argument for robots that are not the scenario's.
+RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeOptions& options);
+
+} // namespace hemuro::cluster

@@ -1,0 +1,147 @@
+#include "cluster/world_node.hpp"
+
+#include "cluster/middleman.hpp"
+#include "cluster/scenario_digest.hpp"
+
+#include <caf/io/middleman.hpp>
+#include <caf/send.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace hemuro::cluster {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& xs) {
+  std::string out;
+  for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+void write_port_file(const std::filesystem::path& file, std::uint16_t port) {
+  if (file.empty()) return;
+  const auto partial = std::filesystem::path(file.string() + ".partial");
+  {
+    std::ofstream out(partial, std::ios::trunc);
+    out << port << "\n";
+    if (!out) throw std::runtime_error(file.string() + ": cannot write the port file");
+  }
+  std::filesystem::rename(partial, file);
+}
+
+} // namespace
+
+WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOptions options,
+                               const WorldNodeOptions& node) {
+  if (options.realtime <= 0)
+    throw std::invalid_argument("a world node runs in real time only: give --realtime[=F] (a virtual clock across "
+                                "nodes is not built yet)");
+  if (options.control)
+    throw std::invalid_argument("the dashboard (--web) does not run on a world node yet");
+  std::set<std::string> scenario_robots;
+  for (const auto& r : run.scenario.robots) scenario_robots.insert(r.name);
+  for (const auto& r : node.robots)
+    if (!scenario_robots.count(r)) throw std::invalid_argument("--robots: '" + r + "' is not a robot of the scenario");
+  // Faults reach the actors of this process only (they are routed down its supervision tree).
+  for (const auto& f : options.faults.faults)
+    for (const auto& r : scenario_robots)
+      if (!node.robots.count(r) && (f.target == r || f.target.rfind(r + "/", 0) == 0))
+        throw std::invalid_argument("--fault '" + config::describe(f) + "': " + r +
+                                    " runs on another node, and faults reach only the world node's actors "
+                                    "(--node-fault kills or stops a whole node)");
+
+  auto shared = std::make_shared<HubShared>();
+  HubConfig hub_config;
+  hub_config.scenario_robots = scenario_robots;
+  for (const auto& r : scenario_robots)
+    if (!node.robots.count(r)) hub_config.remote_robots.insert(r);
+  hub_config.digest = scenario_digest(run.scenario);
+  hub_config.faults = node.node_faults;
+  hub_config.shared = shared;
+  auto hub = std::make_shared<caf::actor>();
+
+  options.node.local_robots = node.robots;
+  options.node.configure = [](caf::actor_system_config& cfg) { configure_middleman(cfg); };
+  options.node.before_spawn = [&, hub, shared](caf::actor_system& sys) {
+    *hub = spawn_node_hub(sys, hub_config);
+    const char* host = node.listen.host.c_str();
+    auto port = sys.middleman().publish(*hub, node.listen.port, host, true);
+    if (!port) {
+      caf::anon_send_exit(*hub, caf::exit_reason::kill);
+      throw std::runtime_error("--listen " + to_string(node.listen) + ": cannot listen there: " +
+                               sys.render(port.error()));
+    }
+    if (!is_loopback(node.listen.host))
+      spdlog::warn("listening on {} without authentication: anyone who reaches the port can join the run",
+                   to_string({node.listen.host, *port}));
+    try {
+      write_port_file(node.port_file, *port);
+    } catch (...) {
+      caf::anon_send_exit(*hub, caf::exit_reason::kill);
+      throw;
+    }
+    if (node.on_listening) node.on_listening(*port);
+    auto all_joined = shared->all_joined.get_future();
+    const auto wait = std::chrono::duration<double>(node.join_timeout);
+    if (all_joined.wait_for(wait) != std::future_status::ready) {
+      std::vector<std::string> missing;
+      {
+        std::lock_guard lock(shared->mutex);
+        missing = shared->missing;
+      }
+      caf::anon_send_exit(*hub, caf::exit_reason::kill);
+      char text[64];
+      std::snprintf(text, sizeof text, "%g", node.join_timeout);
+      throw std::runtime_error("robots without a node after " + std::string{text} + " s: " + joined(missing) +
+                               " (start `hemuro node SCENARIO --join " + to_string({node.listen.host, *port}) +
+                               " --robots " + joined(missing) + "`)");
+    }
+  };
+  options.node.after_spawn = [hub, shared](caf::actor_system&, const actors::Environment& env, std::int64_t origin) {
+    {
+      std::lock_guard lock(shared->mutex);
+      shared->env = env;
+      shared->origin_unix_ns = origin;
+    }
+    start_hub(*hub);
+  };
+  std::vector<NodeReport> reports;
+  options.node.ending = [hub, shared, &reports](caf::actor_system&, const std::string& reason) {
+    auto done = shared->reports.get_future();
+    end_hub(*hub, reason);
+    if (done.wait_for(std::chrono::seconds(10)) == std::future_status::ready) reports = done.get();
+    else spdlog::warn("the nodes' reports could not be collected at the run's end");
+    caf::anon_send_exit(*hub, caf::exit_reason::user_shutdown);
+  };
+
+  WorldNodeResult result;
+  result.run = runtime::run_scenario(run, options);
+  result.nodes = std::move(reports);
+  if (!options.out_dir.empty()) write_nodes_json(options.out_dir / "nodes.json", result.nodes);
+  return result;
+}
+
+void write_nodes_json(const std::filesystem::path& file, const std::vector<NodeReport>& nodes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& n : nodes) {
+    nlohmann::json j{{"name", n.name}, {"host", n.host}, {"pid", n.pid}, {"robots", n.robots}, {"state", n.state}};
+    if (n.lost_at >= 0) {
+      j["lost_at_s"] = n.lost_at;
+      j["lost_reason"] = n.lost_reason;
+    }
+    if (!n.fault.empty()) j["fault"] = n.fault;
+    if (n.fault_at >= 0) j["fault_at_s"] = n.fault_at;
+    if (n.detection_s >= 0) j["detection_s"] = n.detection_s;
+    out.push_back(std::move(j));
+  }
+  std::ofstream f(file, std::ios::trunc);
+  f << out.dump(2) << "\n";
+  if (!f) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+} // namespace hemuro::cluster

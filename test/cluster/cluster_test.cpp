@@ -1,0 +1,85 @@
+// The pieces of distributed runs that need no network: node addresses, node faults, scenario digests.
+
+#include "cluster/address.hpp"
+#include "cluster/node_faults.hpp"
+#include "cluster/scenario_digest.hpp"
+#include "config/scenario.hpp"
+#include "runtime/prepared_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace hemuro {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Address, ParsesHostAndPortWithLoopbackByDefault) {
+  auto a = cluster::parse_address("--listen", "4242", true);
+  EXPECT_EQ(a.host, "127.0.0.1");
+  EXPECT_EQ(a.port, 4242);
+  a = cluster::parse_address("--join", "10.1.2.3:7", false);
+  EXPECT_EQ(a.host, "10.1.2.3");
+  EXPECT_EQ(a.port, 7);
+  a = cluster::parse_address("--join", "[::1]:65535", false);
+  EXPECT_EQ(a.host, "::1");
+  EXPECT_EQ(a.port, 65535);
+  EXPECT_EQ(cluster::to_string(a), "[::1]:65535");
+  EXPECT_EQ(cluster::parse_address("--listen", "0", true).port, 0);
+  EXPECT_TRUE(cluster::is_loopback("127.0.0.1"));
+  EXPECT_TRUE(cluster::is_loopback("localhost"));
+  EXPECT_FALSE(cluster::is_loopback("0.0.0.0"));
+}
+
+TEST(Address, BadAddressesNameTheOptionAndTheFault) {
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", "host:0", false); }),
+            "--join 'host:0': port '0' is not a number from 1 to 65535");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", "host:99999", false); }),
+            "--join 'host:99999': port '99999' is not a number from 1 to 65535");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--listen", "host:http", true); }),
+            "--listen 'host:http': port 'http' is not a number from 0 to 65535");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", ":80", false); }), "--join ':80': the host is empty");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", "", false); }), "--join '': expected [HOST:]PORT");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", "::1:80", false); }),
+            "--join '::1:80': an IPv6 host goes in brackets: [::1]:PORT");
+  EXPECT_EQ(error_of([] { cluster::parse_address("--join", "a b:80", false); }),
+            "--join 'a b:80': the host holds a character no host name or address has");
+}
+
+TEST(NodeFaults, ParseKillAndStop) {
+  auto f = cluster::parse_node_fault("kill node1 at 8.5");
+  EXPECT_EQ(f.kind, cluster::NodeFault::Kind::kill);
+  EXPECT_EQ(f.node, "node1");
+  EXPECT_DOUBLE_EQ(f.at, 8.5);
+  f = cluster::parse_node_fault("stop node2 at 3 for 10");
+  EXPECT_EQ(f.kind, cluster::NodeFault::Kind::stop);
+  EXPECT_DOUBLE_EQ(f.duration, 10.0);
+  EXPECT_EQ(error_of([] { cluster::parse_node_fault("explode node1 at 3"); }),
+            "--node-fault 'explode node1 at 3': unknown node fault 'explode' (kill, stop)");
+  EXPECT_EQ(error_of([] { cluster::parse_node_fault("kill node1 at soon"); }),
+            "--node-fault 'kill node1 at soon': the time 'soon' is not a time in seconds from 0 to 1e7");
+  EXPECT_EQ(error_of([] { cluster::parse_node_fault("kill node1 at 3 for 4"); }),
+            "--node-fault 'kill node1 at 3 for 4': expected 'kill NODE at T' or 'stop NODE at T [for D]'");
+}
+
+TEST(ScenarioDigest, SameScenarioSameDigestAndDifferentSettingsDiffer) {
+  const auto a = runtime::prepare_run("scenarios/hospital.yaml");
+  const auto b = runtime::prepare_run("scenarios/hospital.yaml");
+  const auto c = runtime::prepare_run("scenarios/hospital.yaml", {{"robots", "4"}});
+  EXPECT_EQ(cluster::scenario_digest(a.scenario), cluster::scenario_digest(b.scenario));
+  EXPECT_NE(cluster::scenario_digest(a.scenario), cluster::scenario_digest(c.scenario));
+  EXPECT_EQ(cluster::scenario_digest(a.scenario).size(), 16u);
+}
+
+} // namespace
+} // namespace hemuro
