@@ -99,7 +99,11 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
       std::snprintf(text, sizeof text, "%g", node.join_timeout);
       throw std::runtime_error("robots without a node after " + std::string{text} + " s: " + joined(missing) +
                                " (start `hemuro node SCENARIO --join " + to_string({node.listen.host, *port}) +
-                               " --robots " + joined(missing) + "`)");
+                               " --robots " + [&] {
+                                 std::string list;
+                                 for (const auto& r : missing) list += (list.empty() ? "" : ",") + r;
+                                 return list;
+                               }() + "`)");
     }
   };
   options.node.after_spawn = [hub, shared](caf::actor_system&, const actors::Environment& env, std::int64_t origin) {

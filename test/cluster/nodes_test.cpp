@@ -6,13 +6,26 @@
 #include "history/jsonl.hpp"
 #include "history/missions.hpp"
 
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <random>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -144,6 +157,164 @@ TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
   EXPECT_LT(detection, 3.0) << node.dump();
   EXPECT_GT(detection, 0.5) << "a frozen node cannot be seen at once: only a missing heartbeat tells " << node.dump();
   std::printf("SIGSTOP detected after %.3f s\n", detection);
+}
+
+// A node process of our own, its output in files, ended by its pid.
+class Node {
+public:
+  Node(const std::vector<std::string>& args, const fs::path& log) : log_(log) {
+    fs::create_directories(log.parent_path());
+    pid_ = fork();
+    if (pid_ == 0) {
+      if (chdir(HEMURO_SOURCE_DIR) != 0) _exit(125);
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<std::string> copy = args;
+      std::string program = HEMURO_CLI;
+      std::vector<char*> argv{program.data()};
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(program.c_str(), argv.data());
+      _exit(126);
+    }
+  }
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+  ~Node() {
+    if (!done_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  // The exit code once it exits (-1 for a signal), or nullopt past the deadline.
+  std::optional<int> wait(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!done_ && std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        done_ = true;
+        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    if (!done_) return std::nullopt;
+    return code_;
+  }
+  std::string output() const {
+    std::ifstream in(log_);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool done_ = false;
+  int code_ = -1;
+};
+
+// The port the world node wrote once it listened (0 if it did not within the time).
+int port_of(const fs::path& file, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(file);
+    int port = 0;
+    if (in >> port && port > 0) return port;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
+// The world node checks every join: a robot claimed twice, a node name taken, a robot it hosts itself,
+// a join after the start; and when robots stay without a node it stops, naming them.
+TEST(Nodes, TheWorldNodeRefusesBadJoinsAndNamesTheRobotsWithoutANode) {
+  const fs::path dir = out_dir("refusals");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--join-timeout", "6", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  // The world node answers a join only once every robot has a node: node a waits for Robo1's.
+  Node first({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  Node twice({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "b"}, dir / "b.log");
+  EXPECT_EQ(twice.wait(20), 1) << twice.output();
+  EXPECT_NE(twice.output().find("refused this node: robot 'Robo0' already has a node"), std::string::npos) << twice.output();
+  Node name({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "a"}, dir / "d.log");
+  EXPECT_EQ(name.wait(20), 1) << name.output();
+  EXPECT_NE(name.output().find("a node named 'a' has joined already"), std::string::npos) << name.output();
+  // Node a leaves before the run starts: Robo0 is without a node again, and the world node says so.
+  kill(first.pid(), SIGKILL);
+  EXPECT_EQ(world.wait(30), 1) << world.output();
+  EXPECT_NE(world.output().find("robots without a node after 6 s: Robo0, Robo1"), std::string::npos) << world.output();
+}
+
+// A world node that hosts a robot itself refuses a node claiming it; once every robot has a node the
+// run starts, and a later join is refused; the run completes with robots in both processes.
+TEST(Nodes, AWorldNodeWithItsOwnRobotRunsWithOneRobotsNode) {
+  const fs::path dir = out_dir("mixed");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--robots", "Robo1", factor, "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node own({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "c"}, dir / "c.log");
+  EXPECT_EQ(own.wait(20), 1) << own.output();
+  EXPECT_NE(own.output().find("robot 'Robo1' runs on the world node"), std::string::npos) << own.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  Node late({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "e"}, dir / "e.log");
+  EXPECT_EQ(late.wait(20), 1) << late.output();
+  EXPECT_NE(late.output().find("the run has started: a node may not join it now"), std::string::npos) << late.output();
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(a.wait(10), 0) << a.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0]["state"], "ended");
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_GT(summary["robots"]["Robo0"]["distance_m"].get<double>(), 0.0);
+  EXPECT_GT(summary["robots"]["Robo1"]["distance_m"].get<double>(), 0.0);
+}
+
+TEST(Nodes, AScenarioWithOtherSettingsIsRefused) {
+  const fs::path dir = out_dir("digest");
+  Node world({"node", "scenarios/hospital.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--join-timeout", "20", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 30);
+  ASSERT_GT(port, 0) << world.output();
+  Node other({"node", "scenarios/hospital.yaml", "--set", "robots=4", "--join", "127.0.0.1:" + std::to_string(port),
+              "--robots", "Thor", "--name", "x"},
+             dir / "x.log");
+  EXPECT_EQ(other.wait(30), 1) << other.output();
+  EXPECT_NE(other.output().find("its scenario differs from the world node's"), std::string::npos) << other.output();
+}
+
+// The world node's death ends the run for every robots node, with exit code 4 and a message saying so.
+TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
+  const fs::path dir = out_dir("world_lost");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--realtime=1", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // the run is under way (real time: missions take a minute)
+  ASSERT_FALSE(world.wait(0).has_value()) << world.output();
+  const auto killed = std::chrono::steady_clock::now();
+  kill(world.pid(), SIGKILL);
+  EXPECT_EQ(a.wait(10), 4) << a.output();
+  EXPECT_EQ(b.wait(10), 4) << b.output();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(took, 3.0);
+  EXPECT_NE(a.output().find("the world node at " + at + " is gone"), std::string::npos) << a.output();
 }
 
 }  // namespace
