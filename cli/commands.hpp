@@ -45,6 +45,7 @@ struct RunArgs {
   WebArgs web;
   unsigned nodes = 1;         // > 1: that many local node processes (cluster/launcher.hpp)
   std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10'
+  std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
 };
 
 struct BatchArgs {

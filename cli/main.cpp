@@ -98,6 +98,8 @@ int main(int argc, char** argv) {
                       "Run on N local node processes: the world node and N-1 robots nodes, over CAF's networking on "
                       "loopback (needs --realtime)")
     ->check(CLI::Range(1, 64));
+  run_cmd->add_option("--tls", run.tls,
+                      "With --nodes: mutual TLS between the nodes, with DIR/ca.pem, DIR/cert.pem, DIR/key.pem");
   run_cmd->add_option("--node-fault", run.node_faults,
                       "With --nodes: 'kill NODE at T' (SIGKILL) or 'stop NODE at T [for D]' (SIGSTOP) of a robots "
                       "node, node1 to nodeN-1 (repeatable)");
@@ -121,6 +123,9 @@ int main(int argc, char** argv) {
                        "node to answer (default 30)")
     ->check(CLI::Range(0.1, 3600.0));
   node_cmd->add_flag("--quiet", node.run.quiet, "Print only the summary");
+  node_cmd->add_option("--tls", node.run.tls,
+                       "Mutual TLS: DIR/ca.pem (the authority), DIR/cert.pem and DIR/key.pem (this node's); every node "
+                       "of the run needs it");
   struct WorldOnly {
     CLI::Option* option;
     std::string name;

@@ -93,6 +93,8 @@ config::FaultSchedule fault_schedule(const FaultArgs& args, const config::Scenar
 
 namespace {
 
+std::string fs_absolute(const std::string& path) { return std::filesystem::absolute(path).string(); }
+
 void check_realtime(const RunArgs& args, const runtime::PreparedRun& run) {
   if (args.realtime > max_realtime(run.scenario.control_rate)) {
     char text[400];
@@ -183,6 +185,10 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   plan.program = std::filesystem::read_symlink("/proc/self/exe");
   plan.scenario = args.scenario;
   for (const auto& s : args.settings) plan.common.insert(plan.common.end(), {"--set", s});
+  if (!args.tls.empty()) {
+    (void)cluster::tls_files(args.tls);  // checked once, before any node starts
+    plan.common.insert(plan.common.end(), {"--tls", fs_absolute(args.tls)});
+  }
   plan.world = {"--out", out.string(), "--realtime=" + std::to_string(args.realtime), "--log-level", args.log_level};
   if (args.seed) plan.world.insert(plan.world.end(), {"--seed", std::to_string(*args.seed)});
   if (args.quiet) plan.world.push_back("--quiet");
@@ -218,6 +224,7 @@ int run_command(const RunArgs& args) {
     return run_distributed(args, run, out);
   }
   if (!args.node_faults.empty()) throw UsageError("--node-fault: needs --nodes N (N >= 2)");
+  if (!args.tls.empty()) throw UsageError("--tls: needs --nodes N (N >= 2): a single process has no peers");
   const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
   terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
@@ -254,6 +261,7 @@ int node_command(const NodeArgs& args) {
     node.join = cluster::parse_address("--join", args.join, false);
     node.robots = robots;
     node.connect_timeout = args.join_timeout;
+    if (!args.run.tls.empty()) node.tls = cluster::tls_files(args.run.tls);
     if (args.name.empty()) {
       char host[256] = {};
       gethostname(host, sizeof host - 1);
@@ -274,6 +282,7 @@ int node_command(const NodeArgs& args) {
   node.robots = {robots.begin(), robots.end()};
   node.join_timeout = args.join_timeout;
   node.port_file = args.port_file;
+  if (!ra.tls.empty()) node.tls = cluster::tls_files(ra.tls);
   for (const auto& f : ra.node_faults) node.node_faults.push_back(cluster::parse_node_fault(f));
   node.on_listening = [&](std::uint16_t port) {
     if (!ra.quiet) std::printf("World node listening on %s\n", cluster::to_string({node.listen.host, port}).c_str());

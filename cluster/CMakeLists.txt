@@ -2,5 +2,5 @@
 # robots nodes, node addresses, node faults, and the local launcher of `hemuro run --nodes N`.
 hemuro_layer(hemuro_cluster
   SOURCES address.cpp launcher.cpp middleman.cpp node_faults.cpp node_hub.cpp robots_node.cpp scenario_digest.cpp
-          world_node.cpp
-  DEPENDS hemuro_runtime hemuro_actors hemuro_protocols hemuro_config CAF::io nlohmann_json::nlohmann_json spdlog::spdlog)
+          tls.cpp world_node.cpp
+  DEPENDS hemuro_runtime hemuro_actors hemuro_protocols hemuro_config CAF::io CAF::openssl nlohmann_json::nlohmann_json spdlog::spdlog)

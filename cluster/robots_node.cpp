@@ -12,6 +12,8 @@
 #include <caf/actor_system_config.hpp>
 #include <caf/event_based_actor.hpp>
 #include <caf/io/middleman.hpp>
+#include <caf/openssl/manager.hpp>
+#include <caf/scoped_actor.hpp>
 #include <caf/send.hpp>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -77,25 +79,44 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   proto::register_protocols(cfg);
   cfg.set("scheduler.max-threads", 2);
   configure_middleman(cfg);
+  if (options.tls.enabled()) configure_tls(cfg, options.tls);
   caf::actor_system sys{cfg};
 
   // The world node may start after us: try until the timeout.
   const std::string where = to_string(options.join);
   const auto deadline = wall::now() + std::chrono::duration_cast<wall::duration>(
                                         std::chrono::duration<double>(options.connect_timeout));
+  // Through the middleman's actor (TLS: the OpenSSL manager's), each attempt bounded: a peer that
+  // accepts the connection and never completes the handshake (a plain node at a TLS port, or the other
+  // way round) costs one attempt, not the process.
+  const caf::io::middleman_actor manager =
+    options.tls.enabled() ? sys.openssl_manager().actor_handle() : sys.middleman().actor_handle();
   caf::actor hub;
+  std::string last_error = "nothing answered";
   for (;;) {
-    auto found = sys.middleman().remote_actor(options.join.host, options.join.port);
-    if (found) {
-      hub = *found;
-      break;
-    }
-    if (wall::now() >= deadline) {
+    const auto left = std::chrono::duration<double>(deadline - wall::now()).count();
+    if (left <= 0) {
       char text[64];
       std::snprintf(text, sizeof text, "%g", options.connect_timeout);
-      return {1, "--join " + where + ": no world node answered within " + text + " s (" + sys.render(found.error()) +
-                   ")"};
+      return {1, "--join " + where + ": no world node answered within " + text + " s (" + last_error + ")" +
+                   (options.tls.enabled() ? "; with --tls the world node must use TLS too, with the same authority"
+                                          : "; a world node started with --tls accepts only TLS peers")};
     }
+    caf::scoped_actor self{sys};
+    const auto attempt = std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(std::min(left, 5.0)));
+    bool connected = false;
+    self->request(manager, attempt, caf::connect_atom::value, options.join.host, options.join.port)
+      .receive(
+        [&](const caf::node_id&, caf::strong_actor_ptr& ptr, const std::set<std::string>&) {
+          if (ptr) {
+            hub = caf::actor_cast<caf::actor>(std::move(ptr));
+            connected = true;
+          } else {
+            last_error = "no actor is published there";
+          }
+        },
+        [&](const caf::error& e) { last_error = sys.render(e); });
+    if (connected) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   spdlog::info("node {}: connected to the world node at {}", options.name, where);

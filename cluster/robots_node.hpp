@@ -15,6 +15,7 @@
 // are re-auctioned by their owners (whose journals are on the world node).
 
 #include "cluster/address.hpp"
+#include "cluster/tls.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <string>
@@ -27,6 +28,7 @@ struct RobotsNodeOptions {
   std::string name;                // unique in the run
   std::vector<std::string> robots; // the scenario's robots it hosts
   double connect_timeout = 30.0;   // [s] wall
+  TlsFiles tls;                    // enabled: mutual TLS (the world node's must be too)
 };
 
 struct RobotsNodeEnd {

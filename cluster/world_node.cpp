@@ -4,6 +4,7 @@
 #include "cluster/scenario_digest.hpp"
 
 #include <caf/io/middleman.hpp>
+#include <caf/openssl/publish.hpp>
 #include <caf/send.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -66,18 +67,22 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
   auto hub = std::make_shared<caf::actor>();
 
   options.node.local_robots = node.robots;
-  options.node.configure = [](caf::actor_system_config& cfg) { configure_middleman(cfg); };
+  options.node.configure = [&node](caf::actor_system_config& cfg) {
+    configure_middleman(cfg);
+    if (node.tls.enabled()) configure_tls(cfg, node.tls);
+  };
   options.node.before_spawn = [&, hub, shared](caf::actor_system& sys) {
     *hub = spawn_node_hub(sys, hub_config);
     const char* host = node.listen.host.c_str();
-    auto port = sys.middleman().publish(*hub, node.listen.port, host, true);
+    auto port = node.tls.enabled() ? caf::openssl::publish(*hub, node.listen.port, host, true)
+                                   : sys.middleman().publish(*hub, node.listen.port, host, true);
     if (!port) {
       caf::anon_send_exit(*hub, caf::exit_reason::kill);
       throw std::runtime_error("--listen " + to_string(node.listen) + ": cannot listen there: " +
                                sys.render(port.error()));
     }
-    if (!is_loopback(node.listen.host))
-      spdlog::warn("listening on {} without authentication: anyone who reaches the port can join the run",
+    if (!is_loopback(node.listen.host) && !node.tls.enabled())
+      spdlog::warn("listening on {} without authentication (no --tls): anyone who reaches the port can join the run",
                    to_string({node.listen.host, *port}));
     try {
       write_port_file(node.port_file, *port);

@@ -23,6 +23,7 @@
 #include "cluster/address.hpp"
 #include "cluster/node_faults.hpp"
 #include "cluster/node_hub.hpp"
+#include "cluster/tls.hpp"
 #include "runtime/run.hpp"
 
 #include <filesystem>
@@ -40,6 +41,7 @@ struct WorldNodeOptions {
   std::vector<NodeFault> node_faults;
   std::filesystem::path port_file;              // "" none: the port, once listening (written, then renamed)
   std::function<void(std::uint16_t port)> on_listening;
+  TlsFiles tls;                                 // enabled: mutual TLS, every peer's certificate checked
 };
 
 struct WorldNodeResult {

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -315,6 +316,76 @@ TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
   EXPECT_LT(took, 3.0);
   EXPECT_NE(a.output().find("the world node at " + at + " is gone"), std::string::npos) << a.output();
+}
+
+// Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
+// with the openssl command (scripts/bootstrap installs it). False when it failed.
+bool make_certificates(const fs::path& dir, const std::string& authority) {
+  fs::create_directories(dir);
+  const std::string d = dir.string();
+  const std::string quiet = " >/dev/null 2>&1";
+  return std::system(("openssl req -x509 -newkey rsa:2048 -nodes -keyout " + d + "/ca.key -out " + d +
+                      "/ca.pem -days 2 -subj '/CN=" + authority + "'" + quiet).c_str()) == 0 &&
+         std::system(("openssl req -newkey rsa:2048 -nodes -keyout " + d + "/key.pem -out " + d +
+                      "/node.csr -subj '/CN=hemuro node'" + quiet).c_str()) == 0 &&
+         std::system(("openssl x509 -req -in " + d + "/node.csr -CA " + d + "/ca.pem -CAkey " + d + "/ca.key -CAcreateserial -out " +
+                      d + "/cert.pem -days 2" + quiet).c_str()) == 0;
+}
+
+// Mutual TLS (--tls): a plain peer and a peer with another authority's certificate are refused in the
+// handshake; random bytes and truncated frames fail there too, and the world node, unharmed, then runs
+// the scenario with a node of its authority. (Without --tls, CAF 0.17.6's BASP can be wedged by one
+// crafted frame: docs/distributed.md, "Hostile peers".)
+TEST(Nodes, WithTlsOnlyPeersOfTheAuthorityJoinAndGarbageIsHarmless) {
+  const fs::path dir = out_dir("tls");
+  ASSERT_TRUE(make_certificates(dir / "run", "hemuro test authority")) << "the openssl command failed (scripts/bootstrap installs it)";
+  ASSERT_TRUE(make_certificates(dir / "other", "another authority"));
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--tls", (dir / "run").string(), factor, "--join-timeout", "60", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node plain({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "plain",
+              "--join-timeout", "3"},
+             dir / "plain.log");
+  Node intruder({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "intruder",
+                 "--join-timeout", "3", "--tls", (dir / "other").string()},
+                dir / "intruder.log");
+  EXPECT_EQ(plain.wait(20), 1) << plain.output();
+  EXPECT_NE(plain.output().find("no world node answered"), std::string::npos) << plain.output();
+  EXPECT_EQ(intruder.wait(20), 1) << intruder.output();
+  EXPECT_NE(intruder.output().find("no world node answered"), std::string::npos) << intruder.output();
+  std::mt19937 random(42);
+  for (int i = 0; i < 600; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << "connection " << i;
+    // Random bytes of random length; every third connection a TLS record header that promises 16 KiB and
+    // stops short (a truncated frame).
+    std::vector<unsigned char> bytes(1 + random() % 2000);
+    for (auto& b : bytes) b = static_cast<unsigned char>(random());
+    if (i % 3 == 0) {
+      const unsigned char record[] = {0x16, 0x03, 0x01, 0x40, 0x00, 0x01};
+      bytes.assign(record, record + sizeof record);
+    }
+    (void)send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+    close(fd);
+  }
+  ASSERT_FALSE(world.wait(0).has_value()) << "the world node died of garbage:\n" << world.output();
+  Node good({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "good", "--tls",
+             (dir / "run").string()},
+            dir / "good.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(good.wait(10), 0) << good.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  ASSERT_EQ(nodes.size(), 1u) << nodes.dump();
+  EXPECT_EQ(nodes[0]["name"], "good");
 }
 
 }  // namespace
