@@ -82,6 +82,7 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
   root.children.push_back(supervisor_child(env, stations));
   root.children.push_back(supervisor_child(env, fleet));
   root.children.push_back(supervisor_child(env, owners));
+  root.children.back().deferred = tree.defer_owners;
   return spawn_supervisor(sys, env, root);
 }
 

@@ -42,6 +42,7 @@ struct ScenarioTree {
   caf::actor logger_front;
   LoggerSinks sinks;
   SupervisionConfig supervision;
+  bool defer_owners = false;    // the owners start on start_deferred_atom to the root (a world node's)
 };
 
 Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, ScenarioTree tree);

@@ -5,6 +5,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <utility>
 
 namespace hemuro::actors {
 
@@ -28,9 +29,15 @@ public:
     // does not report back through the link, but a down message always comes.
     set_exit_handler([this](caf::exit_msg& msg) { on_exit(msg); });
     set_down_handler([this](caf::down_msg& msg) { on_down(msg); });
-    for (std::size_t i = 0; i < children_.size(); ++i) start(i);
+    for (std::size_t i = 0; i < children_.size(); ++i)
+      if (!spec_.children[i].deferred) start(i);
     return {
       [this](const proto::InjectFault& f) { route(f); },
+      [this](start_deferred_atom) {
+        if (std::exchange(deferred_started_, true)) return;
+        for (std::size_t i = 0; i < children_.size(); ++i)
+          if (spec_.children[i].deferred && !children_[i].handle) start(i);
+      },
       [this](restart_atom, std::size_t i, std::uint32_t generation) {
         if (i < children_.size() && !children_[i].handle && children_[i].generation == generation) start(i);
       },
@@ -143,6 +150,7 @@ private:
   }
 
   std::vector<Child> children_;
+  bool deferred_started_ = false;
   std::deque<double> restarts_;
   std::set<caf::actor_addr> stopped_;
   std::set<caf::actor_addr> departed_;

@@ -2,7 +2,8 @@
 // Supervisor (Erlang/OTP's, on CAF links): starts its children, restarts them
 // when they end abnormally, and gives up when they crash too often.
 //   receives: exit messages of its children (linked, trapped); InjectFault, routed by name to the
-//             child it names, or down to the child supervisors; its restart timer
+//             child it names, or down to the child supervisors; its restart timer; start_deferred_atom,
+//             which starts the children held back (ChildSpec::deferred), once
 //   sends:    InjectFault or a kill to the child a fault targets; traces of downs and restarts
 //   strategy: one_for_one restarts the child that ended; all_for_one ends the others too and
 //             restarts all of them (for children that share state)
@@ -12,6 +13,8 @@
 //   ends:     every child, when it is told to end (they are linked)
 
 #include "actors/actor_base.hpp"
+
+#include <caf/atom.hpp>
 
 #include <functional>
 #include <string>
@@ -30,6 +33,8 @@ struct ChildSpec {
   bool supervisor = false;                // faults are routed through it to its own children
   // Spawns the child; `incarnation` counts its starts (0 = first). It is linked by the supervisor.
   std::function<caf::actor(caf::actor_system& sys, std::uint32_t incarnation)> start;
+  bool deferred = false;                  // started only when the supervisor is told (start_deferred_atom): a
+                                          // world node's owners, once every node's robots are in the directory
 };
 
 struct SupervisorSpec {
@@ -41,7 +46,9 @@ struct SupervisorSpec {
   std::vector<ChildSpec> children;
 };
 
-using Supervisor = caf::typed_actor<caf::reacts_to<proto::InjectFault>>;
+using start_deferred_atom = caf::atom_constant<caf::atom("startdefer")>;
+
+using Supervisor = caf::typed_actor<caf::reacts_to<proto::InjectFault>, caf::reacts_to<start_deferred_atom>>;
 
 Supervisor spawn_supervisor(caf::actor_system& sys, Environment env, SupervisorSpec spec);
 

@@ -1,5 +1,6 @@
 #include "cluster/node_hub.hpp"
 
+#include "actors/supervisor.hpp"
 #include "protocols/cluster.hpp"
 
 #include <caf/atom.hpp>
@@ -16,6 +17,7 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace hemuro::cluster {
 
@@ -26,6 +28,7 @@ using end_atom = caf::atom_constant<caf::atom("hubend")>;
 using end_wait_atom = caf::atom_constant<caf::atom("hubendwait")>;
 using fault_atom = caf::atom_constant<caf::atom("nodefault")>;
 using resume_atom = caf::atom_constant<caf::atom("noderesume")>;
+using listed_atom = caf::atom_constant<caf::atom("nodelisted")>;
 
 using steady = std::chrono::steady_clock;
 
@@ -104,6 +107,9 @@ struct Hub {
   std::optional<actors::Environment> env;
   std::size_t pending_ends = 0;
   bool reported = false;
+  caf::actor root;
+  bool owners_started = false;
+  std::optional<steady::time_point> listing_since;
 
   double now(caf::event_based_actor* self) const {
     if (!env) return 0.0;
@@ -179,6 +185,7 @@ struct Hub {
     {
       std::lock_guard lock(config.shared->mutex);
       env = config.shared->env;
+      root = config.shared->root;
     }
     started = true;
     for (auto& [name, n] : nodes) {
@@ -193,6 +200,36 @@ struct Hub {
                          fault_atom::value, control_token(), static_cast<std::uint32_t>(i));
       if (auto it = nodes.find(config.faults[i].node); it != nodes.end()) it->second.fault = config.faults[i].text;
     }
+    listing_since = steady::now();
+    check_listed(self);
+  }
+
+  // The owners start once the directory lists every welcomed node's robots (or after 10 s: a node lost
+  // meanwhile will never list its robots, and the owners must not wait for it).
+  void check_listed(caf::event_based_actor* self) {
+    if (owners_started || ending) return;
+    std::set<std::string> expected;
+    for (const auto& [name, n] : nodes)
+      if (n.state == "welcomed") expected.insert(n.join.robots.begin(), n.join.robots.end());
+    const auto start_owners = [this, self](const std::string& why) {
+      if (std::exchange(owners_started, true)) return;
+      log(self, why);
+      self->send(caf::actor_cast<actors::Supervisor>(root), actors::start_deferred_atom::value);
+    };
+    if (expected.empty()) return start_owners("No robots on other nodes: the owners start");
+    if (steady::now() - *listing_since > std::chrono::seconds(10))
+      return start_owners("Not every node's robots are in the directory after 10 s: the owners start all the same");
+    self->request(env->services.directory, std::chrono::seconds(1), proto::FindRobots{})
+      .then(
+        [this, self, expected, start_owners](const std::vector<proto::RobotEntry>& listed) {
+          std::size_t found = 0;
+          for (const auto& r : listed) found += expected.count(r.name);
+          if (found == expected.size()) return start_owners("Every node's robots are in the directory: the owners start");
+          self->delayed_send(self, std::chrono::milliseconds(20), listed_atom::value, control_token());
+        },
+        [self](const caf::error&) {
+          self->delayed_send(self, std::chrono::milliseconds(20), listed_atom::value, control_token());
+        });
   }
 
   void fire(caf::event_based_actor* self, std::size_t i, bool resume) {
@@ -330,6 +367,9 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
       },
       [self, hub, mine](fault_atom, std::uint64_t token, std::uint32_t i) {
         if (mine(token)) hub->fire(self, i, false);
+      },
+      [self, hub, mine](listed_atom, std::uint64_t token) {
+        if (mine(token)) hub->check_listed(self);
       },
       [self, hub, mine](resume_atom, std::uint64_t token, std::uint32_t i) {
         if (mine(token)) hub->fire(self, i, true);

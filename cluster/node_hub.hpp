@@ -3,7 +3,9 @@
 //   receives: JoinNode from robots nodes' agents; down messages of the agents it welcomed; from the
 //             world node's own thread (never from another node): start, end
 //   sends:    NodeWelcome (once every robot has a node and the run's actors are up, or a refusal at
-//             once), EndNode at the end; traces of lost nodes' robots (actor_down) and of node faults
+//             once); FindRobots to the directory until every welcomed node's robots are listed (at most
+//             10 s), then start_deferred_atom to the scenario supervisor: the owners start, and their
+//             first round calls every robot, as in one process; EndNode at the end; traces of lost nodes' robots (actor_down) and of node faults
 //             (fault_injected) to the recorder, lines to the logger
 //   owns:     the nodes: name, host, pid, robots, state (joining, welcomed, ended, lost), the node
 //             faults it was given, and when each node was lost and how long after its fault
@@ -44,6 +46,7 @@ struct NodeReport {
 struct HubShared {
   std::mutex mutex;
   std::optional<actors::Environment> env;   // the run's, set by the thread before start
+  caf::actor root;                          // the scenario supervisor: told to start the owners
   std::int64_t origin_unix_ns = 0;
   std::vector<std::string> missing;         // robots without a node yet
   std::promise<void> all_joined;            // every robot hosted elsewhere has a node

@@ -111,10 +111,13 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
                                }() + "`)");
     }
   };
-  options.node.after_spawn = [hub, shared](caf::actor_system&, const actors::Environment& env, std::int64_t origin) {
+  options.node.defer_owners = true;
+  options.node.after_spawn = [hub, shared](caf::actor_system&, const actors::Environment& env, const caf::actor& root,
+                                           std::int64_t origin) {
     {
       std::lock_guard lock(shared->mutex);
       shared->env = env;
+      shared->root = root;
       shared->origin_unix_ns = origin;
     }
     start_hub(*hub);

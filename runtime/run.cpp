@@ -67,6 +67,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.expires_after = options.expires_after;
   spawn.live_feed = options.live_feed;
   spawn.local_robots = options.node.local_robots;
+  spawn.defer_owners = options.node.defer_owners;
   auto context = std::make_shared<actors::RunContext>();
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
@@ -104,7 +105,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     const auto origin_unix = std::chrono::system_clock::now();
     const RunActors actors = spawn_run_actors(sys, run, context, world, spawn);
     if (options.node.after_spawn)
-      options.node.after_spawn(sys, actors.env,
+      options.node.after_spawn(sys, actors.env, actors.root,
                                std::chrono::duration_cast<std::chrono::nanoseconds>(origin_unix.time_since_epoch()).count());
 
     DriveOptions drive = options.drive;

@@ -33,6 +33,7 @@
 #include <string>
 
 namespace caf {
+class actor;
 class actor_system;
 class actor_system_config;
 }
@@ -53,8 +54,12 @@ struct NodeHooks {
   // Before the run's actors are spawned and its clock starts: the world node waits here for its nodes
   // (and throws when they do not come).
   std::function<void(caf::actor_system&)> before_spawn;
+  // The owners start only when the scenario supervisor (`root`, given to after_spawn) is sent
+  // actors::start_deferred_atom: the world node does so once every node's robots are in the directory.
+  bool defer_owners = false;
   // Once they are spawned: the clock's origin on the system clock [ns since the epoch].
-  std::function<void(caf::actor_system&, const actors::Environment&, std::int64_t origin_unix_ns)> after_spawn;
+  std::function<void(caf::actor_system&, const actors::Environment&, const caf::actor& root, std::int64_t origin_unix_ns)>
+    after_spawn;
   // At the end, after the history is collected and before the actors stop.
   std::function<void(caf::actor_system&, const std::string& end_reason)> ending;
 };

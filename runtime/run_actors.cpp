@@ -56,6 +56,7 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   tree.directory_front = a.directory_front;
   tree.logger_front = a.logger_front;
   tree.sinks = options.sinks;
+  tree.defer_owners = options.defer_owners;
   auto root = actors::spawn_scenario_supervisor(sys, a.env, std::move(tree));
   a.root = caf::actor_cast<caf::actor>(root);
   std::vector<actors::PlannedFault> plan;

@@ -46,6 +46,7 @@ struct RunActorsOptions {
   double expires_after = 0.0;     // [s] > 0: absolute deadline for missions the scenario leaves without
   std::shared_ptr<history::LiveFeed> live_feed;  // the recorder publishes every event to it; null: none
   std::optional<std::set<std::string>> local_robots;  // the robots this process hosts; none given: all of them
+  bool defer_owners = false;      // the owners start on start_deferred_atom to `root` (actors/supervisor.hpp)
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,
