@@ -141,8 +141,19 @@ struct Hub {
   }
 
   // Why a join is refused, or "" when it is fine.
+  // The robots of lost nodes that no node hosts now: a node may rejoin the run with them.
+  std::set<std::string> orphans() const {
+    std::set<std::string> lost, hosted;
+    for (const auto& [name, n] : nodes)
+      for (const auto& r : n.join.robots) (n.state == "lost" ? lost : hosted).insert(r);
+    for (const auto& r : hosted) lost.erase(r);
+    return lost;
+  }
+
   std::string check(const proto::JoinNode& j) const {
-    if (started) return "the run has started: a node may not join it now";
+    if (started && ending) return "the run is ending";
+    if (started && orphans().empty())
+      return "the run has started: a node may join it now only with the robots of a lost node (none is lost)";
     if (!good_name(j.node)) return "node name '" + j.node.substr(0, max_name) +
                                    "' is not 1 to 64 letters, digits, '-', '_' or '.'";
     if (nodes.count(j.node)) return "a node named '" + j.node + "' has joined already";
@@ -154,10 +165,14 @@ struct Hub {
     if (j.robots.empty()) return "it hosts no robots";
     if (j.robots.size() > config.scenario_robots.size()) return "it names more robots than the scenario has";
     std::set<std::string> seen;
+    const auto lost = started ? orphans() : std::set<std::string>{};
     for (const auto& r : j.robots) {
       if (!config.scenario_robots.count(r)) return "robot '" + r.substr(0, max_name) + "' is not in the scenario";
       if (!config.remote_robots.count(r)) return "robot '" + r + "' runs on the world node";
-      if (covered.count(r)) return "robot '" + r + "' already has a node";
+      if (started && !lost.count(r))
+        return "the run has started: a node may join it now only with the robots of a lost node, and robot '" + r +
+               "' is not one";
+      if (!started && covered.count(r)) return "robot '" + r + "' already has a node";
       if (!seen.insert(r).second) return "robot '" + r + "' is named twice";
     }
     return {};
@@ -230,6 +245,25 @@ struct Hub {
         [self](const caf::error&) {
           self->delayed_send(self, std::chrono::milliseconds(20), listed_atom::value, control_token());
         });
+  }
+
+  // A node that joins a started run with a lost node's robots: welcomed at once; its robots come back
+  // as a restarted agent does (history actor_restarted), read their pose and battery back from the
+  // world, register again and bid in the owners' next rounds.
+  void rejoin(caf::event_based_actor* self, Node& n) {
+    n.state = "welcomed";
+    n.answer.deliver(welcome());
+    std::string robots;
+    for (const auto& r : n.join.robots) {
+      robots += (robots.empty() ? "" : ", ") + r;
+      history::Event e;
+      e.kind = history::Kind::actor_restarted;
+      e.name = r;
+      e.detail = "rejoined on node " + n.join.node;
+      trace(self, e);
+    }
+    log(self, "Node " + n.join.node + " (" + n.join.host + ", pid " + std::to_string(n.join.pid) + ") rejoined with " +
+                robots);
   }
 
   void fire(caf::event_based_actor* self, std::size_t i, bool resume) {
@@ -353,8 +387,9 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
         for (const auto& r : n.join.robots) hub->covered.insert(r);
         spdlog::info("node {} joined ({}), hosting {}", n.join.node, n.join.host, joined(n.join.robots));
         const std::string name = n.join.node;
-        hub->nodes.emplace(name, std::move(n));
-        hub->publish_missing();
+        auto& node = hub->nodes.emplace(name, std::move(n)).first->second;
+        if (hub->started) hub->rejoin(self, node);
+        else hub->publish_missing();
       },
       [self, hub, mine](start_atom, std::uint64_t token) {
         if (mine(token) && !hub->started) hub->start(self);

@@ -15,8 +15,9 @@
 //                                            \-> lost     (its agent went down: killed, frozen past the
 //                                                          connection timeout, or disconnected)
 //   A lost node's robots are traced down (history actor_down), so that their missions' owners, which
-//   watch them and see them go down too, re-auction what they held; nothing of a lost node comes back
-//   in this version (a node may not join a run that has started).
+//   watch them and see them go down too, re-auction what they held. Once the run has started, a node may
+//   join it only with robots of lost nodes that no node hosts now (a node that comes back, under a new
+//   name): it is welcomed at once, and its robots are traced restarted (actor_restarted) and bid again.
 //
 //   The agent watches the hub: when the world node goes (killed, frozen, gone) the robots node ends
 //   with exit code 4 (cluster/robots_node.hpp).

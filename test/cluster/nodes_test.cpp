@@ -270,7 +270,8 @@ TEST(Nodes, AWorldNodeWithItsOwnRobotRunsWithOneRobotsNode) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   Node late({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "e"}, dir / "e.log");
   EXPECT_EQ(late.wait(20), 1) << late.output();
-  EXPECT_NE(late.output().find("the run has started: a node may not join it now"), std::string::npos) << late.output();
+  EXPECT_NE(late.output().find("the run has started: a node may join it now only with the robots of a lost node"),
+            std::string::npos) << late.output();
   EXPECT_EQ(world.wait(60), 0) << world.output();
   EXPECT_EQ(a.wait(10), 0) << a.output();
   EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
@@ -316,6 +317,42 @@ TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
   EXPECT_LT(took, 3.0);
   EXPECT_NE(a.output().find("the world node at " + at + " is gone"), std::string::npos) << a.output();
+}
+
+// A killed robots node comes back (a new process, a new name) with its robot: welcomed at once, the
+// robot traced restarted, it bids again and runs missions; nothing lost, nothing run twice.
+TEST(Nodes, ALostNodeRejoinsAndItsRobotWorksAgain) {
+  const fs::path dir = out_dir("rejoin");
+  // The world node kills node a at 10 s (a sibling process: both are this test's children), mid-mission.
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--out", (dir / "out").string(), "--quiet", "--node-fault", "kill a at 10"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
+  ASSERT_EQ(a.wait(30), -1) << "node a was not killed: " << a.output() << world.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // its loss is seen within milliseconds (SIGKILL)
+  Node again({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a2"}, dir / "a2.log");
+  EXPECT_EQ(world.wait(90), 0) << world.output();
+  EXPECT_EQ(again.wait(10), 0) << again.output();
+  EXPECT_EQ(b.wait(10), 0) << b.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  const auto history = history::read_jsonl(dir / "out" / "history.jsonl");
+  double back = -1;
+  bool worked = false;
+  for (const auto& e : history) {
+    if (e.kind == history::Kind::actor_restarted && e.name == "Robo0") back = e.time;
+    if (back >= 0 && e.kind == history::Kind::execution_began && e.robot == "Robo0") worked = true;
+  }
+  ASSERT_GE(back, 0) << "Robo0 is never traced back";
+  EXPECT_TRUE(worked) << "Robo0 ran no mission after it rejoined at " << back << " s";
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  EXPECT_EQ(node_named(nodes, "a")["state"], "lost");
+  EXPECT_EQ(node_named(nodes, "a2")["state"], "ended");
 }
 
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
