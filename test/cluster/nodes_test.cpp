@@ -355,6 +355,36 @@ TEST(Nodes, ALostNodeRejoinsAndItsRobotWorksAgain) {
   EXPECT_EQ(node_named(nodes, "a2")["state"], "ended");
 }
 
+// Under `hemuro run --nodes`, the world node's death ends the run: the launcher says so, exit 4, and
+// ends the robots nodes (which also see the world node gone).
+TEST(Nodes, TheLauncherEndsWithCodeFourWhenItsWorldNodeIsKilled) {
+  const fs::path dir = out_dir("launcher_world_lost");
+  Node launcher({"run", "scenarios/empty.yaml", "--nodes", "3", "--realtime=1", "--quiet", "--out", (dir / "out").string()},
+                dir / "launcher.log");
+  // Its first child is the world node; once the robots nodes are started too, the run is under way.
+  const auto children = [&] {
+    std::ifstream in("/proc/" + std::to_string(launcher.pid()) + "/task/" + std::to_string(launcher.pid()) + "/children");
+    std::vector<pid_t> pids;
+    for (pid_t p; in >> p;) pids.push_back(p);
+    return pids;
+  };
+  std::vector<pid_t> pids;
+  for (int i = 0; i < 1000 && pids.size() < 3; ++i) {
+    pids = children();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(pids.size(), 3u) << launcher.output();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kill(pids[0], SIGKILL);
+  EXPECT_EQ(launcher.wait(20), 4) << launcher.output();
+  EXPECT_NE(launcher.output().find("the world node (pid " + std::to_string(pids[0]) + ") was ended by signal 9"),
+            std::string::npos) << launcher.output();
+  EXPECT_NE(launcher.output().find("is gone"), std::string::npos) << "the robots nodes did not say the world node is gone:\n"
+                                                                  << launcher.output();
+  for (std::size_t i = 1; i < pids.size(); ++i)
+    EXPECT_NE(kill(pids[i], 0), 0) << "robots node " << pids[i] << " outlived the launcher";
+}
+
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
 // with the openssl command (scripts/bootstrap installs it). False when it failed.
 bool make_certificates(const fs::path& dir, const std::string& authority) {
