@@ -5,6 +5,7 @@
 
 #include <caf/atom.hpp>
 #include <caf/event_based_actor.hpp>
+#include <caf/message_view.hpp>
 #include <caf/send.hpp>
 #include <spdlog/spdlog.h>
 #include <signal.h>
@@ -371,6 +372,13 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
   hub->publish_missing();
   return sys.spawn([hub](caf::event_based_actor* self) -> caf::behavior {
     self->set_down_handler([self, hub](caf::down_msg& d) { hub->on_down(self, d); });
+    // Anything else a peer sends is dropped with a line (at most 200 characters of it), never a crash.
+    self->set_default_handler([](caf::scheduled_actor*, caf::message_view& x) -> caf::result<caf::message> {
+      std::string text = caf::to_string(x.content());
+      if (text.size() > 200) text = text.substr(0, 200) + "...";
+      spdlog::warn("the hub dropped a message it does not know: {}", text);
+      return caf::sec::unexpected_message;
+    });
     const auto mine = [](std::uint64_t token) { return token == control_token(); };
     return {
       [self, hub](proto::JoinNode& j) {

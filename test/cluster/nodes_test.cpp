@@ -3,10 +3,20 @@
 // mid-mission. Every run is bounded by its deadline and ends its processes by pid.
 
 #include "cli_process.hpp"
+#include "cluster/middleman.hpp"
+#include "cluster/scenario_digest.hpp"
+#include "protocols/cluster.hpp"
+#include "protocols/registry.hpp"
+#include "runtime/prepared_run.hpp"
 #include "history/jsonl.hpp"
 #include "history/missions.hpp"
 
 #include <arpa/inet.h>
+#include <caf/actor_system.hpp>
+#include <caf/actor_system_config.hpp>
+#include <caf/atom.hpp>
+#include <caf/io/middleman.hpp>
+#include <caf/scoped_actor.hpp>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -383,6 +393,74 @@ TEST(Nodes, TheLauncherEndsWithCodeFourWhenItsWorldNodeIsKilled) {
                                                                   << launcher.output();
   for (std::size_t i = 1; i < pids.size(); ++i)
     EXPECT_NE(kill(pids[i], 0), 0) << "robots node " << pids[i] << " outlived the launcher";
+}
+
+// A peer that speaks BASP but not as a node: a message the hub does not know is dropped with a line and
+// answered with an error; joins with hostile fields are refused with the reason; a forged control
+// message (start the run) is ignored. Then real nodes join and the run goes as usual.
+TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
+  const fs::path dir = out_dir("hostile_messages");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--join-timeout", "30", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  {
+    caf::actor_system_config cfg;
+    proto::register_protocols(cfg);
+    cluster::configure_middleman(cfg);
+    caf::actor_system sys{cfg};
+    auto hub = sys.middleman().remote_actor("127.0.0.1", static_cast<std::uint16_t>(port));
+    ASSERT_TRUE(hub) << sys.render(hub.error());
+    caf::scoped_actor self{sys};
+    self->request(*hub, std::chrono::seconds(5), std::string{"hello"})
+      .receive([](const caf::message& m) { ADD_FAILURE() << "answered " << caf::to_string(m); },
+               [](const caf::error& e) { EXPECT_EQ(e, caf::sec::unexpected_message); });
+    const auto run = runtime::prepare_run("scenarios/empty.yaml");
+    const auto refused = [&](proto::JoinNode j) {
+      std::string why = "(no answer)";
+      self->request(*hub, std::chrono::seconds(5), std::move(j))
+        .receive([&](const proto::NodeWelcome& w) { why = w.refused; }, [&](const caf::error& e) { why = sys.render(e); });
+      return why;
+    };
+    proto::JoinNode good;
+    good.node = "intruder";
+    good.robots = {"Robo0"};
+    good.scenario = cluster::scenario_digest(run.scenario);
+    good.agent = caf::actor_cast<proto::NodeAgent>(self);
+    auto j = good;
+    j.node = std::string(10000, 'x');
+    EXPECT_NE(refused(j).find("is not 1 to 64 letters"), std::string::npos);
+    j = good;
+    j.agent = nullptr;
+    EXPECT_EQ(refused(j), "it gave no agent to talk to");
+    j = good;
+    j.robots.assign(100000, "Robo0");
+    EXPECT_EQ(refused(j), "it names more robots than the scenario has");
+    j = good;
+    j.robots = {"Robo0", "Robo0"};
+    EXPECT_EQ(refused(j), "robot 'Robo0' is named twice");
+    j = good;
+    j.robots = {std::string(5000, 'R')};
+    EXPECT_NE(refused(j).find("is not in the scenario"), std::string::npos);
+    j = good;
+    j.scenario = "0123456789abcdef";
+    EXPECT_NE(refused(j).find("its scenario differs"), std::string::npos);
+    j = good;
+    j.host = std::string(300, 'h');
+    EXPECT_EQ(refused(j), "its host name is longer than 255 characters");
+    // A forged start (the hub's own control message, without its process's token): ignored.
+    self->send(*hub, caf::atom_constant<caf::atom("hubstart")>::value, std::uint64_t{12345});
+    self->send(*hub, caf::atom_constant<caf::atom("hubend")>::value, std::uint64_t{12345}, std::string{"forged"});
+  }
+  ASSERT_FALSE(world.wait(0).has_value()) << world.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
+          "--name", "a"},
+         dir / "a.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(a.wait(10), 0) << a.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  EXPECT_NE(world.output().find("the hub dropped a message it does not know"), std::string::npos) << world.output();
 }
 
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
