@@ -173,7 +173,9 @@ TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
 // A node process of our own, its output in files, ended by its pid.
 class Node {
 public:
-  Node(const std::vector<std::string>& args, const fs::path& log) : log_(log) {
+  // `prefix`: a command that runs hemuro, e.g. {"ip", "netns", "exec", "NS"} (it execs, keeping the pid).
+  Node(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& prefix = {})
+    : log_(log) {
     fs::create_directories(log.parent_path());
     pid_ = fork();
     if (pid_ == 0) {
@@ -181,12 +183,13 @@ public:
       const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(fd, 1);
       dup2(fd, 2);
-      std::vector<std::string> copy = args;
-      std::string program = HEMURO_CLI;
-      std::vector<char*> argv{program.data()};
+      std::vector<std::string> copy = prefix;
+      copy.push_back(HEMURO_CLI);
+      copy.insert(copy.end(), args.begin(), args.end());
+      std::vector<char*> argv;
       for (auto& a : copy) argv.push_back(a.data());
       argv.push_back(nullptr);
-      execv(program.c_str(), argv.data());
+      execvp(argv[0], argv.data());
       _exit(126);
     }
   }
@@ -461,6 +464,85 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
   EXPECT_EQ(a.wait(10), 0) << a.output();
   EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
   EXPECT_NE(world.output().find("the hub dropped a message it does not know"), std::string::npos) << world.output();
+}
+
+// Two network namespaces joined by a veth pair: the world node (hosting Robo1) in one, node1 (Robo0) in
+// the other. A partition (the link down) mid-mission: both sides see the other gone within 3 s, node1
+// ends (exit 4), Robo0's mission is re-auctioned to Robo1. The link heals; Robo0 comes back on a new
+// node across it. The checker: nothing lost, nothing run twice. The namespaces are removed at the end.
+class Namespaces {
+public:
+  explicit Namespaces(std::string tag) : world_("hemuro_w" + tag), robots_("hemuro_r" + tag), link_("hw" + tag), peer_("hr" + tag) {
+    ok_ = run("ip netns add " + world_) && run("ip netns add " + robots_) &&
+          run("ip link add " + link_ + " type veth peer name " + peer_) && run("ip link set " + link_ + " netns " + world_) &&
+          run("ip link set " + peer_ + " netns " + robots_) && run("ip -n " + world_ + " addr add 10.231.0.1/24 dev " + link_) &&
+          run("ip -n " + robots_ + " addr add 10.231.0.2/24 dev " + peer_) && run("ip -n " + world_ + " link set lo up") &&
+          run("ip -n " + robots_ + " link set lo up") && up(true);
+  }
+  ~Namespaces() {
+    run("ip netns del " + world_);  // the veth pair goes with it
+    run("ip netns del " + robots_);
+  }
+  bool ok() const { return ok_; }
+  bool up(bool on) {
+    const std::string state = on ? " up" : " down";
+    return run("ip -n " + world_ + " link set " + link_ + state) && run("ip -n " + robots_ + " link set " + peer_ + state);
+  }
+  std::vector<std::string> in_world() const { return {"ip", "netns", "exec", world_}; }
+  std::vector<std::string> in_robots() const { return {"ip", "netns", "exec", robots_}; }
+
+private:
+  static bool run(const std::string& command) { return std::system((command + " >/dev/null 2>&1").c_str()) == 0; }
+  std::string world_, robots_, link_, peer_;
+  bool ok_ = false;
+};
+
+TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
+  if (geteuid() != 0 || std::system("ip netns list >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs root and iproute2 (ip netns): the partition runs in network namespaces of its own";
+  const fs::path dir = out_dir("partition");
+  Namespaces ns(std::to_string(getpid() % 100000));
+  ASSERT_TRUE(ns.ok()) << "could not make the network namespaces";
+  Node world({"node", "scenarios/empty.yaml", "--listen", "10.231.0.1:0", "--port-file", (dir / "port").string(),
+              "--robots", "Robo1", "--realtime=5", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log", ns.in_world());
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "10.231.0.1:" + std::to_string(port);
+  Node node1({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1"}, dir / "node1.log",
+             ns.in_robots());
+  // The run starts once node1 has joined (a few tenths of a second); the first missions are awarded at
+  // ~5 s and run past 13 s (simulated): at F = 5, 1.8 wall seconds in is mid-mission, with a margin.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  ASSERT_TRUE(ns.up(false));
+  const auto cut = std::chrono::steady_clock::now();
+  EXPECT_EQ(node1.wait(10), 4) << node1.output();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count(), 3.0)
+    << "node1 took 3 s or more to see the world node gone";
+  EXPECT_NE(node1.output().find("is gone"), std::string::npos) << node1.output();
+  ASSERT_TRUE(ns.up(true));
+  Node again({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1b"}, dir / "node1b.log",
+             ns.in_robots());
+  EXPECT_EQ(world.wait(90), 0) << world.output();
+  EXPECT_EQ(again.wait(10), 0) << again.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  const auto lost = node_named(nodes, "node1");
+  EXPECT_EQ(lost["state"], "lost") << nodes.dump();
+  EXPECT_EQ(node_named(nodes, "node1b")["state"], "ended") << nodes.dump();
+  const auto history = history::read_jsonl(dir / "out" / "history.jsonl");
+  std::string running;
+  for (const auto& e : history) {
+    if (e.time >= lost["lost_at_s"].get<double>()) break;
+    if (e.robot == "Robo0" && e.kind == history::Kind::execution_began) running = e.mission;
+    if (e.robot == "Robo0" && e.kind == history::Kind::execution_ended) running.clear();
+  }
+  EXPECT_FALSE(running.empty()) << "Robo0 ran no mission when the partition came";
+  std::printf("partition: node1 lost at %.2f s (%s)\n", lost["lost_at_s"].get<double>(),
+              lost["lost_reason"].get<std::string>().c_str());
 }
 
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
