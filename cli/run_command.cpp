@@ -220,7 +220,13 @@ int run_command(const RunArgs& args) {
   check_realtime(args, run);
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
   if (args.nodes > 1) {
-    (void)fault_schedule(args.faults, run.scenario);  // bad faults stop the run before any node starts
+    // Bad faults stop the run before any node starts; the robots all run on robots nodes, which faults do not reach.
+    for (const auto& f : fault_schedule(args.faults, run.scenario).faults)
+      for (const auto& r : run.scenario.robots)
+        if (f.target == r.name || f.target.rfind(r.name + "/", 0) == 0)
+          throw UsageError("--fault '" + config::describe(f) + "': " + r.name +
+                           " runs on a robots node, and faults reach only the world node's actors (--node-fault "
+                           "kills or stops a whole node)");
     return run_distributed(args, run, out);
   }
   if (!args.node_faults.empty()) throw UsageError("--node-fault: needs --nodes N (N >= 2)");

@@ -6,3 +6,36 @@ target_include_directories(cluster_nodes_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(cluster_nodes_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>"
                                                       HEMURO_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(cluster_nodes_test hemuro_cli)
+
+# Bad flags and addresses of distributed runs: a clear message naming what is wrong, exit 1.
+set(HEMURO_CLI $<TARGET_FILE:hemuro_cli>)
+hemuro_cli_test(node_without_role FAILS ARGS node scenarios/empty.yaml
+                EXPECT "node: give --listen \\[HOST:\\]PORT \\(the world node\\) or --join HOST:PORT \\(a robots node\\)")
+hemuro_cli_test(node_bad_port FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:0 --robots Robo0
+                EXPECT "--join '127.0.0.1:0': port '0' is not a number from 1 to 65535")
+hemuro_cli_test(node_bad_host FAILS ARGS node scenarios/empty.yaml --listen 1:2:3
+                EXPECT "--listen '1:2:3': an IPv6 host goes in brackets")
+hemuro_cli_test(node_robots_with_seed FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Robo0 --seed 3
+                EXPECT "--seed: only the world node \\(--listen\\) takes it")
+hemuro_cli_test(node_role_mismatch FAILS ARGS node scenarios/empty.yaml --role world --join 127.0.0.1:4000
+                EXPECT "--role world: a world node listens \\(--listen\\)")
+hemuro_cli_test(node_unknown_robot FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Zeus
+                EXPECT "--robots: 'Zeus' is not a robot of the scenario")
+hemuro_cli_test(node_no_robots FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000
+                EXPECT "--robots: a robots node hosts at least one robot")
+hemuro_cli_test(node_robots_list FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Robo0,,Robo1
+                EXPECT "--robots 'Robo0,,Robo1': expected names separated by commas")
+hemuro_cli_test(nodes_too_many FAILS ARGS run scenarios/empty.yaml --nodes 4 --realtime=10
+                EXPECT "--nodes 4: the scenario has 2 robots, so at most 3 nodes")
+hemuro_cli_test(nodes_virtual_time FAILS ARGS run scenarios/empty.yaml --nodes 3
+                EXPECT "--nodes: distributed runs are in real time: add --realtime")
+hemuro_cli_test(nodes_unknown_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill node9 at 3"
+                EXPECT "--node-fault 'kill node9 at 3': no robots node named 'node9' \\(node1 to node2\\)")
+hemuro_cli_test(nodes_bad_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "explode node1 at 3"
+                EXPECT "unknown node fault 'explode' \\(kill, stop\\)")
+hemuro_cli_test(node_fault_without_nodes FAILS ARGS run scenarios/empty.yaml --node-fault "kill node1 at 3"
+                EXPECT "--node-fault: needs --nodes N")
+hemuro_cli_test(nodes_fault_on_remote_robot FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --fault "crash Robo0 at 3"
+                EXPECT "--fault 'crash Robo0 at 3': Robo0 runs on a robots node")
+hemuro_cli_test(nodes_tls_missing FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --tls no/such/folder
+                EXPECT "--tls no/such/folder: not a folder")
