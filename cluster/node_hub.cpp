@@ -343,7 +343,15 @@ struct Hub {
     ending = true;
     for (auto& [name, n] : nodes) {
       if (n.state == "welcomed") {
-        self->send(n.join.agent, proto::EndNode{reason});
+        // Its answer: what its actors received, into the run's counters (the summary's messages).
+        self->request(n.join.agent, end_wait, proto::EndNode{reason})
+          .then(
+            [this](const proto::NodeCounts& c) {
+              const std::size_t kinds = std::min(c.received.size(), actors::actor_kind_count);
+              for (std::size_t k = 0; k < kinds; ++k)
+                env->run->counters->received[k].fetch_add(c.received[k], std::memory_order_relaxed);
+            },
+            [](const caf::error&) {});
         ++pending_ends;
       } else if (n.state == "joining") {
         n.answer.deliver(refusal("the run ended before it started"));

@@ -133,6 +133,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
 
   sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
     auto fleet = std::make_shared<caf::actor>();
+    auto counters = std::make_shared<std::shared_ptr<actors::MessageCounters>>();
     join.agent = caf::actor_cast<proto::NodeAgent>(self);
     self->monitor(hub);
     self->set_down_handler([self, hub, fleet, outcome, where](caf::down_msg& d) {
@@ -164,6 +165,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
           context->trace_level = static_cast<actors::TraceLevel>(w.trace_level);
           context->trace_samples = w.trace_samples;
           context->journals = storage::memory_journals();
+          *counters = context->counters;
           const auto since_origin = std::chrono::system_clock::now().time_since_epoch() -
                                     std::chrono::nanoseconds(w.origin_unix_ns);
           context->origin = self->clock().now() - std::chrono::duration_cast<caf::timespan>(since_origin);
@@ -181,8 +183,12 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
       [=](const proto::EndNode& end) {
         if (*fleet) self->send_exit(*fleet, caf::exit_reason::user_shutdown);
         spdlog::info("node {}: the run ended ({})", join.node, end.reason);
+        proto::NodeCounts counts;
+        if (*counters)
+          for (const auto& k : (*counters)->received) counts.received.push_back(k.load(std::memory_order_relaxed));
         outcome->finish(0, "");
         self->quit();
+        return counts;
       },
     };
   });

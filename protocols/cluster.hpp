@@ -9,7 +9,8 @@
 //   robots node's agent --JoinNode--> world node's hub (published at --listen HOST:PORT)
 //       answered, once every robot of the scenario has a node (or at once when it is refused), by
 //   hub --NodeWelcome--> agent      the run's service handles and clock; refused: why, nothing else
-//   hub --EndNode--> agent          the run is over: stop the robots and end the process
+//   hub --EndNode--> agent          the run is over: stop the robots and end the process; answered by
+//   agent --NodeCounts--> hub       the messages its actors received, added to the run's summary
 //
 //   state (hub, per node): joining -> welcomed -> ended   (run over, the node was told)
 //                                            \-> lost     (its agent went down: killed, frozen past the
@@ -44,7 +45,12 @@ struct EndNode {
   std::string reason;  // the run's end reason (all_missions_done, max_time, ...)
 };
 
-using NodeAgent = caf::typed_actor<caf::reacts_to<EndNode>>;
+// What a node's actors received, by kind of actor (actors::ActorKind's order), for the run's summary.
+struct NodeCounts {
+  std::vector<std::uint64_t> received;  // at most one entry per kind; more are ignored
+};
+
+using NodeAgent = caf::typed_actor<caf::replies_to<EndNode>::with<NodeCounts>>;
 
 struct JoinNode {
   std::string node;                 // its name, unique in the run ("node1")
@@ -74,6 +80,10 @@ using NodeHub = caf::typed_actor<caf::replies_to<JoinNode>::with<NodeWelcome>>;
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, EndNode& x) {
   return f(caf::meta::type_name("EndNode"), x.reason);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, NodeCounts& x) {
+  return f(caf::meta::type_name("NodeCounts"), x.received);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, JoinNode& x) {

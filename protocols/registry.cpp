@@ -97,6 +97,7 @@ void register_protocols(caf::actor_system_config& cfg) {
     .add_message_type<std::vector<AgentStatus>>("std::vector<hemuro::AgentStatus>");
   // cluster.hpp
   cfg.add_message_type<EndNode>("hemuro::EndNode")
+    .add_message_type<NodeCounts>("hemuro::NodeCounts")
     .add_message_type<JoinNode>("hemuro::JoinNode")
     .add_message_type<NodeWelcome>("hemuro::NodeWelcome");
   // faults.hpp

@@ -98,6 +98,9 @@ TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
   const auto summary = read_json(nodes / "summary.json");
   EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
   EXPECT_EQ(summary["time"], "realtime");
+  // The robots nodes' actors' messages are counted too (their nodes report them at the end).
+  for (const char* kind : {"agent", "executor", "battery", "reporter"})
+    EXPECT_GT(summary["messages_by_receiver"].value(kind, 0), 0) << kind << ": " << summary["messages_by_receiver"].dump();
   const auto list = read_json(nodes / "nodes.json");
   ASSERT_EQ(list.size(), 2u) << list.dump();
   for (const auto& n : list) {
