@@ -30,6 +30,7 @@ using end_wait_atom = caf::atom_constant<caf::atom("hubendwait")>;
 using fault_atom = caf::atom_constant<caf::atom("nodefault")>;
 using resume_atom = caf::atom_constant<caf::atom("noderesume")>;
 using listed_atom = caf::atom_constant<caf::atom("nodelisted")>;
+using orphan_atom = caf::atom_constant<caf::atom("noderobots")>;
 
 using steady = std::chrono::steady_clock;
 
@@ -248,6 +249,18 @@ struct Hub {
         });
   }
 
+  bool any_robot_left() const {
+    if (config.remote_robots.size() < config.scenario_robots.size()) return true;  // the world node's own
+    return std::any_of(nodes.begin(), nodes.end(), [](const auto& n) { return n.second.state == "welcomed"; });
+  }
+
+  void check_orphaned(caf::event_based_actor* self) {
+    if (ending || any_robot_left()) return;
+    log(self, "No node rejoined: the run ends (nodes_lost)");
+    std::lock_guard lock(config.shared->mutex);
+    config.shared->end_reason = "nodes_lost";
+  }
+
   // A node that joins a started run with a lost node's robots: welcomed at once; its robots come back
   // as a restarted agent does (history actor_restarted), read their pose and battery back from the
   // world, register again and bid in the owners' next rounds.
@@ -334,6 +347,14 @@ struct Hub {
         e.reason = "node " + name + " lost: " + n.lost_reason;
         trace(self, e);
       }
+      if (!any_robot_left()) {
+        char text[160];
+        std::snprintf(text, sizeof text, "No robot is left on any node: the run ends unless a node rejoins within %g s",
+                      config.rejoin_wait);
+        log(self, text);
+        self->delayed_send(self, std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(config.rejoin_wait)),
+                           orphan_atom::value, control_token());
+      }
       return;
     }
   }
@@ -418,6 +439,9 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
       },
       [self, hub, mine](fault_atom, std::uint64_t token, std::uint32_t i) {
         if (mine(token)) hub->fire(self, i, false);
+      },
+      [self, hub, mine](orphan_atom, std::uint64_t token) {
+        if (mine(token)) hub->check_orphaned(self);
       },
       [self, hub, mine](listed_atom, std::uint64_t token) {
         if (mine(token)) hub->check_listed(self);

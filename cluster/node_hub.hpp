@@ -7,6 +7,8 @@
 //             10 s), then start_deferred_atom to the scenario supervisor: the owners start, and their
 //             first round calls every robot, as in one process; EndNode at the end; traces of lost nodes' robots (actor_down) and of node faults
 //             (fault_injected) to the recorder, lines to the logger
+//   ends:     the run (HubShared::end_reason = nodes_lost) when no robot is left, neither on the world
+//             node nor on a node, and none rejoined within `rejoin_wait`
 //   owns:     the nodes: name, host, pid, robots, state (joining, welcomed, ended, lost), the node
 //             faults it was given, and when each node was lost and how long after its fault
 //   supervised by: the world node (cluster/world_node.hpp); it ends with the run
@@ -52,6 +54,7 @@ struct HubShared {
   std::promise<void> all_joined;            // every robot hosted elsewhere has a node
   bool all_joined_set = false;
   std::promise<std::vector<NodeReport>> reports;  // at the end, once every welcomed node ended (or 3 s)
+  std::string end_reason;                   // set when the run cannot go on: every robots node gone (nodes_lost)
 };
 
 struct HubConfig {
@@ -59,6 +62,7 @@ struct HubConfig {
   std::set<std::string> scenario_robots;    // all of them
   std::string digest;                       // cluster/scenario_digest.hpp
   std::vector<NodeFault> faults;
+  double rejoin_wait = 30.0;                // [s] wall: with no robot left anywhere, how long to wait for a rejoin
   std::shared_ptr<HubShared> shared;
 };
 

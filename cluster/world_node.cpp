@@ -64,6 +64,13 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
   hub_config.digest = scenario_digest(run.scenario);
   hub_config.faults = node.node_faults;
   hub_config.shared = shared;
+  hub_config.rejoin_wait = node.join_timeout;
+  options.drive.end_now = [shared, outer = options.drive.end_now]() -> std::string {
+    if (outer)
+      if (auto reason = outer(); !reason.empty()) return reason;
+    std::lock_guard lock(shared->mutex);
+    return shared->end_reason;
+  };
   auto hub = std::make_shared<caf::actor>();
 
   options.node.local_robots = node.robots;

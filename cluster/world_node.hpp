@@ -7,7 +7,8 @@
 //   2. wait, at most `join_timeout`, until every robot of the scenario has a node (the world node's
 //      own or a joined one); else stop, naming the robots without one
 //   3. start the clock, spawn the run's actors, welcome the nodes (their robots start then)
-//   4. drive the run as a single-process run is driven; lost nodes' robots are traced down
+//   4. drive the run as a single-process run is driven; lost nodes' robots are traced down; when no
+//      robot is left on any node and none rejoins within the join timeout, the run ends (nodes_lost)
 //   5. at the end, tell every node (EndNode), wait up to 3 s for them, collect the history and write
 //      the run's outputs (events.log, missions.csv, summary.json, history.jsonl, journal/) and
 //      nodes.json (every node, its robots, its state, when it was lost and how soon that was seen)
@@ -37,7 +38,8 @@ namespace hemuro::cluster {
 struct WorldNodeOptions {
   Address listen;                               // port 0: any free port
   std::set<std::string> robots;                 // the robots it hosts itself; the others need nodes
-  double join_timeout = 30.0;                   // [s] wall, for every robot to have a node
+  double join_timeout = 30.0;                   // [s] wall, for every robot to have a node; and, once no robot is
+                                                // left anywhere, for a node to rejoin before the run ends (nodes_lost)
   std::vector<NodeFault> node_faults;
   std::filesystem::path port_file;              // "" none: the port, once listening (written, then renamed)
   std::function<void(std::uint16_t port)> on_listening;

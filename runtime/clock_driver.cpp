@@ -74,6 +74,8 @@ DriveEnd drive_realtime(const actors::RunProgress& progress, double factor, cons
     end.sim_end = std::chrono::duration<double>(wall_clock::now() - start).count() * factor;
     if (all_done(progress, o.declared)) return end.reason = "all_missions_done", end;
     if (progress.gave_up.load()) return end.reason = "supervision_gave_up", end;
+    if (o.end_now)
+      if (auto reason = o.end_now(); !reason.empty()) return end.reason = reason, end;
     if (wall_clock::now() - start >= wall_limit) return end.reason = "max_time", end;
     if (o.on_progress) o.on_progress(progress_of(progress, o.max_time, end.sim_end));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

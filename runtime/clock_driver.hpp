@@ -33,10 +33,13 @@ struct DriveOptions {
   // every round of the driver's watch.
   std::function<void()> between_steps;
   std::function<bool()> paused;                      // while true, simulated time stands still
+  // Real time: asked on every round of the driver's watch; a reason ends the run with it (a world node
+  // whose robots nodes are all gone: nodes_lost). Empty: go on.
+  std::function<std::string()> end_now;
 };
 
 struct DriveEnd {
-  std::string reason;   // all_missions_done | supervision_gave_up | stalled | max_time
+  std::string reason;   // all_missions_done | supervision_gave_up | stalled | max_time | end_now's reason
   double sim_end = 0.0; // [s] how far the run got
 };
 

@@ -548,6 +548,29 @@ TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
               lost["lost_reason"].get<std::string>().c_str());
 }
 
+// When no robot is left on any node and none rejoins within the join timeout, the world node ends the
+// run (nodes_lost) with its outputs, the open missions reported, exit 2: it does not wait for max_time.
+TEST(Nodes, TheRunEndsWhenNoRobotIsLeftAndNoneRejoins) {
+  const fs::path dir = out_dir("nodes_lost");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--join-timeout", "3", "--out", (dir / "out").string(), "--quiet", "--node-fault", "kill a at 10"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
+          "--name", "a"},
+         dir / "a.log");
+  EXPECT_EQ(world.wait(30), 2) << world.output();
+  EXPECT_NE(world.output().find("(nodes_lost)"), std::string::npos) << world.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(summary["end_reason"], "nodes_lost");
+  EXPECT_LT(summary["sim_end_s"].get<double>(), 10.0 + 10 * (3.0 + 2.0)) << "it waited past the join timeout";
+  EXPECT_GT(summary["missions_unfinished"].get<int>(), 0);
+  // The checker says the run did not end with every mission ended, and nothing else.
+  for (const auto& v : summary["verdict"]["violations"]) EXPECT_EQ(v["invariant"], "terminated") << v.dump();
+  EXPECT_FALSE(summary["verdict"]["violations"].empty());
+}
+
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
 // with the openssl command (scripts/bootstrap installs it). False when it failed.
 bool make_certificates(const fs::path& dir, const std::string& authority) {
