@@ -42,8 +42,14 @@ struct ScenarioTree {
   caf::actor logger_front;
   LoggerSinks sinks;
   SupervisionConfig supervision;
+  bool defer_owners = false;    // the owners start on start_deferred_atom to the root (a world node's)
 };
 
 Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, ScenarioTree tree);
+
+// A fleet supervisor on its own, the root of a robots node (cluster/robots_node.hpp): the same robot
+// agents under the same one-for-one supervision as in the scenario tree; when it gives up, it ends.
+Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
+                                  const SupervisionConfig& supervision);
 
 } // namespace hemuro::actors

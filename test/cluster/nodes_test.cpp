@@ -1,0 +1,645 @@
+// Distributed runs through the binary, on loopback: `hemuro run --nodes N` starts the world node and
+// N - 1 robots nodes as processes; node faults kill (SIGKILL) or freeze (SIGSTOP) a robots node
+// mid-mission. Every run is bounded by its deadline and ends its processes by pid.
+
+#include "cli_process.hpp"
+#include "cluster/middleman.hpp"
+#include "cluster/scenario_digest.hpp"
+#include "protocols/cluster.hpp"
+#include "protocols/registry.hpp"
+#include "runtime/prepared_run.hpp"
+#include "history/jsonl.hpp"
+#include "history/missions.hpp"
+
+#include <arpa/inet.h>
+#include <caf/actor_system.hpp>
+#include <caf/actor_system_config.hpp>
+#include <caf/atom.hpp>
+#include <caf/io/middleman.hpp>
+#include <caf/scoped_actor.hpp>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <thread>
+
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hemuro {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 10 simulated seconds per wall second: the empty scenario's missions take a few wall seconds, and the
+// world's 20 Hz steps (200 a wall second) stay far from what two busy cores can keep up with.
+const std::string factor = "--realtime=10";
+
+fs::path out_dir(const std::string& name) {
+  const fs::path dir = fs::path(HEMURO_TEST_OUT) / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << file << " is missing";
+  return in.good() ? nlohmann::json::parse(in) : nlohmann::json{};
+}
+
+// Mission id -> status, from the run's history.
+std::map<std::string, std::string> outcomes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& row : history::mission_rows(history::read_jsonl(dir / "history.jsonl"))) out[row.id] = row.status;
+  return out;
+}
+
+std::string why(const test::CliRun& r) { return "exit " + std::to_string(r.exit_code) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err; }
+
+void expect_outputs(const fs::path& dir) {
+  for (const char* f : {"events.log", "missions.csv", "summary.json", "history.jsonl", "nodes.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f << " missing in " << dir;
+}
+
+// The robots of the node named `node`, from nodes.json.
+nlohmann::json node_named(const nlohmann::json& nodes, const std::string& node) {
+  for (const auto& n : nodes)
+    if (n["name"] == node) return n;
+  ADD_FAILURE() << "no node " << node << " in nodes.json: " << nodes.dump();
+  return {};
+}
+
+TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
+  const fs::path single = out_dir("single"), nodes = out_dir("three_nodes");
+  const auto one = test::run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", single.string()});
+  ASSERT_EQ(one.exit_code, 0) << why(one);
+  const auto three = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
+                                       nodes.string()}, {.deadline_s = 60});
+  ASSERT_EQ(three.exit_code, 0) << why(three);
+  expect_outputs(nodes);
+  EXPECT_NE(three.out.find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << three.out;
+  const auto expected = outcomes(single);
+  ASSERT_EQ(expected.size(), 4u);
+  EXPECT_EQ(outcomes(nodes), expected);
+  const auto summary = read_json(nodes / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["time"], "realtime");
+  // The robots nodes' actors' messages are counted too (their nodes report them at the end).
+  for (const char* kind : {"agent", "executor", "battery", "reporter"})
+    EXPECT_GT(summary["messages_by_receiver"].value(kind, 0), 0) << kind << ": " << summary["messages_by_receiver"].dump();
+  const auto list = read_json(nodes / "nodes.json");
+  ASSERT_EQ(list.size(), 2u) << list.dump();
+  for (const auto& n : list) {
+    EXPECT_EQ(n["state"], "ended") << n.dump();
+    EXPECT_EQ(n["robots"].size(), 1u);
+  }
+  // Both robots worked, each in its own process: their executions are in the world node's history.
+  const auto s = read_json(nodes / "summary.json");
+  std::size_t done = 0;
+  for (const auto& [name, r] : s["robots"].items()) done += r["missions_completed"].get<std::size_t>();
+  EXPECT_EQ(done, 4u);
+  std::printf("single-process (virtual time) wall %.3f s; 3 nodes at %s wall %.3f s\n", one.wall_s, factor.c_str(),
+              three.wall_s);
+}
+
+// A robots node killed mid-mission: detected, its robot traced down, its mission re-auctioned to the
+// robot on the other node, completed; the checker finds no mission lost or run twice.
+TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
+  const fs::path dir = out_dir("killed");
+  const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
+                                   dir.string(), "--node-fault", "kill node1 at 10"}, {.deadline_s = 90});
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  expect_outputs(dir);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto node = node_named(read_json(dir / "nodes.json"), "node1");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  EXPECT_LT(node["detection_s"].get<double>(), 3.0) << node.dump();
+  const std::string robot = node["robots"][0];
+  // It was mid-mission: an execution began before the kill and never ended on it; that mission was
+  // re-auctioned and completed by the other robot.
+  const auto history = history::read_jsonl(dir / "history.jsonl");
+  std::string running;
+  for (const auto& e : history) {
+    if (e.time >= 10.0) break;
+    if (e.robot == robot && e.kind == history::Kind::execution_began) running = e.mission;
+    if (e.robot == robot && e.kind == history::Kind::execution_ended) running.clear();
+  }
+  ASSERT_FALSE(running.empty()) << robot << " ran no mission when its node was killed";
+  bool down = false, reallocated = false;
+  for (const auto& e : history) {
+    down = down || (e.kind == history::Kind::actor_down && e.name == robot);
+    reallocated = reallocated || (e.kind == history::Kind::mission_reallocated && e.mission == running);
+  }
+  EXPECT_TRUE(down) << robot << " is never traced down";
+  EXPECT_TRUE(reallocated) << running << " was not re-auctioned";
+  for (const auto& row : history::mission_rows(history)) {
+    EXPECT_EQ(row.status, "Complete") << row.id;
+    if (row.id == running) EXPECT_NE(row.executor, robot);
+  }
+  std::printf("SIGKILL detected after %.3f s\n", node["detection_s"].get<double>());
+}
+
+// A frozen robots node (SIGSTOP): its sockets stay open, only the heartbeats can tell. Detected in < 3 s.
+TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
+  const fs::path dir = out_dir("stopped");
+  const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
+                                   dir.string(), "--node-fault", "stop node2 at 8"}, {.deadline_s = 90});
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  const auto node = node_named(read_json(dir / "nodes.json"), "node2");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  const double detection = node["detection_s"].get<double>();
+  EXPECT_LT(detection, 3.0) << node.dump();
+  EXPECT_GT(detection, 0.5) << "a frozen node cannot be seen at once: only a missing heartbeat tells " << node.dump();
+  std::printf("SIGSTOP detected after %.3f s\n", detection);
+}
+
+// A node process of our own, its output in files, ended by its pid.
+class Node {
+public:
+  // `prefix`: a command that runs hemuro, e.g. {"ip", "netns", "exec", "NS"} (it execs, keeping the pid).
+  Node(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& prefix = {})
+    : log_(log) {
+    fs::create_directories(log.parent_path());
+    pid_ = fork();
+    if (pid_ == 0) {
+      if (chdir(HEMURO_SOURCE_DIR) != 0) _exit(125);
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<std::string> copy = prefix;
+      copy.push_back(HEMURO_CLI);
+      copy.insert(copy.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execvp(argv[0], argv.data());
+      _exit(126);
+    }
+  }
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+  ~Node() {
+    if (!done_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  // The exit code once it exits (-1 for a signal), or nullopt past the deadline.
+  std::optional<int> wait(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!done_ && std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        done_ = true;
+        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    if (!done_) return std::nullopt;
+    return code_;
+  }
+  std::string output() const {
+    std::ifstream in(log_);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool done_ = false;
+  int code_ = -1;
+};
+
+// The port the world node wrote once it listened (0 if it did not within the time).
+int port_of(const fs::path& file, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(file);
+    int port = 0;
+    if (in >> port && port > 0) return port;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
+// The world node checks every join: a robot claimed twice, a node name taken, a robot it hosts itself,
+// a join after the start; and when robots stay without a node it stops, naming them.
+TEST(Nodes, TheWorldNodeRefusesBadJoinsAndNamesTheRobotsWithoutANode) {
+  const fs::path dir = out_dir("refusals");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--join-timeout", "6", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  // The world node answers a join only once every robot has a node: node a waits for Robo1's.
+  Node first({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  Node twice({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "b"}, dir / "b.log");
+  EXPECT_EQ(twice.wait(20), 1) << twice.output();
+  EXPECT_NE(twice.output().find("refused this node: robot 'Robo0' already has a node"), std::string::npos) << twice.output();
+  Node name({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "a"}, dir / "d.log");
+  EXPECT_EQ(name.wait(20), 1) << name.output();
+  EXPECT_NE(name.output().find("a node named 'a' has joined already"), std::string::npos) << name.output();
+  // Node a leaves before the run starts: Robo0 is without a node again, and the world node says so.
+  kill(first.pid(), SIGKILL);
+  EXPECT_EQ(world.wait(30), 1) << world.output();
+  EXPECT_NE(world.output().find("robots without a node after 6 s: Robo0, Robo1"), std::string::npos) << world.output();
+}
+
+// A world node that hosts a robot itself refuses a node claiming it; once every robot has a node the
+// run starts, and a later join is refused; the run completes with robots in both processes.
+TEST(Nodes, AWorldNodeWithItsOwnRobotRunsWithOneRobotsNode) {
+  const fs::path dir = out_dir("mixed");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--robots", "Robo1", factor, "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node own({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "c"}, dir / "c.log");
+  EXPECT_EQ(own.wait(20), 1) << own.output();
+  EXPECT_NE(own.output().find("robot 'Robo1' runs on the world node"), std::string::npos) << own.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  Node late({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "e"}, dir / "e.log");
+  EXPECT_EQ(late.wait(20), 1) << late.output();
+  EXPECT_NE(late.output().find("the run has started: a node may join it now only with the robots of a lost node"),
+            std::string::npos) << late.output();
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(a.wait(10), 0) << a.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0]["state"], "ended");
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_GT(summary["robots"]["Robo0"]["distance_m"].get<double>(), 0.0);
+  EXPECT_GT(summary["robots"]["Robo1"]["distance_m"].get<double>(), 0.0);
+}
+
+TEST(Nodes, AScenarioWithOtherSettingsIsRefused) {
+  const fs::path dir = out_dir("digest");
+  Node world({"node", "scenarios/hospital.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--join-timeout", "20", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 30);
+  ASSERT_GT(port, 0) << world.output();
+  Node other({"node", "scenarios/hospital.yaml", "--set", "robots=4", "--join", "127.0.0.1:" + std::to_string(port),
+              "--robots", "Thor", "--name", "x"},
+             dir / "x.log");
+  EXPECT_EQ(other.wait(30), 1) << other.output();
+  EXPECT_NE(other.output().find("its scenario differs from the world node's"), std::string::npos) << other.output();
+}
+
+// The world node's death ends the run for every robots node, with exit code 4 and a message saying so.
+TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
+  const fs::path dir = out_dir("world_lost");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--realtime=1", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // the run is under way (real time: missions take a minute)
+  ASSERT_FALSE(world.wait(0).has_value()) << world.output();
+  const auto killed = std::chrono::steady_clock::now();
+  kill(world.pid(), SIGKILL);
+  EXPECT_EQ(a.wait(10), 4) << a.output();
+  EXPECT_EQ(b.wait(10), 4) << b.output();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(took, 3.0);
+  EXPECT_NE(a.output().find("the world node at " + at + " is gone"), std::string::npos) << a.output();
+}
+
+// A killed robots node comes back (a new process, a new name) with its robot: welcomed at once, the
+// robot traced restarted, it bids again and runs missions; nothing lost, nothing run twice.
+TEST(Nodes, ALostNodeRejoinsAndItsRobotWorksAgain) {
+  const fs::path dir = out_dir("rejoin");
+  // The world node kills node a at 10 s (a sibling process: both are this test's children), mid-mission.
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--out", (dir / "out").string(), "--quiet", "--node-fault", "kill a at 10"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
+  ASSERT_EQ(a.wait(30), -1) << "node a was not killed: " << a.output() << world.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // its loss is seen within milliseconds (SIGKILL)
+  Node again({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a2"}, dir / "a2.log");
+  EXPECT_EQ(world.wait(90), 0) << world.output();
+  EXPECT_EQ(again.wait(10), 0) << again.output();
+  EXPECT_EQ(b.wait(10), 0) << b.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  const auto history = history::read_jsonl(dir / "out" / "history.jsonl");
+  double back = -1;
+  bool worked = false;
+  for (const auto& e : history) {
+    if (e.kind == history::Kind::actor_restarted && e.name == "Robo0") back = e.time;
+    if (back >= 0 && e.kind == history::Kind::execution_began && e.robot == "Robo0") worked = true;
+  }
+  ASSERT_GE(back, 0) << "Robo0 is never traced back";
+  EXPECT_TRUE(worked) << "Robo0 ran no mission after it rejoined at " << back << " s";
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  EXPECT_EQ(node_named(nodes, "a")["state"], "lost");
+  EXPECT_EQ(node_named(nodes, "a2")["state"], "ended");
+}
+
+// Under `hemuro run --nodes`, the world node's death ends the run: the launcher says so, exit 4, and
+// ends the robots nodes (which also see the world node gone).
+TEST(Nodes, TheLauncherEndsWithCodeFourWhenItsWorldNodeIsKilled) {
+  const fs::path dir = out_dir("launcher_world_lost");
+  Node launcher({"run", "scenarios/empty.yaml", "--nodes", "3", "--realtime=1", "--quiet", "--out", (dir / "out").string()},
+                dir / "launcher.log");
+  // Its first child is the world node; once the robots nodes are started too, the run is under way.
+  const auto children = [&] {
+    std::ifstream in("/proc/" + std::to_string(launcher.pid()) + "/task/" + std::to_string(launcher.pid()) + "/children");
+    std::vector<pid_t> pids;
+    for (pid_t p; in >> p;) pids.push_back(p);
+    return pids;
+  };
+  std::vector<pid_t> pids;
+  for (int i = 0; i < 1000 && pids.size() < 3; ++i) {
+    pids = children();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(pids.size(), 3u) << launcher.output();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kill(pids[0], SIGKILL);
+  EXPECT_EQ(launcher.wait(20), 4) << launcher.output();
+  EXPECT_NE(launcher.output().find("the world node (pid " + std::to_string(pids[0]) + ") was ended by signal 9"),
+            std::string::npos) << launcher.output();
+  EXPECT_NE(launcher.output().find("is gone"), std::string::npos) << "the robots nodes did not say the world node is gone:\n"
+                                                                  << launcher.output();
+  for (std::size_t i = 1; i < pids.size(); ++i)
+    EXPECT_NE(kill(pids[i], 0), 0) << "robots node " << pids[i] << " outlived the launcher";
+}
+
+// A peer that speaks BASP but not as a node: a message the hub does not know is dropped with a line and
+// answered with an error; joins with hostile fields are refused with the reason; a forged control
+// message (start the run) is ignored. Then real nodes join and the run goes as usual.
+TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
+  const fs::path dir = out_dir("hostile_messages");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--join-timeout", "30", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  {
+    caf::actor_system_config cfg;
+    proto::register_protocols(cfg);
+    cluster::configure_middleman(cfg);
+    caf::actor_system sys{cfg};
+    auto hub = sys.middleman().remote_actor("127.0.0.1", static_cast<std::uint16_t>(port));
+    ASSERT_TRUE(hub) << sys.render(hub.error());
+    caf::scoped_actor self{sys};
+    self->request(*hub, std::chrono::seconds(5), std::string{"hello"})
+      .receive([](const caf::message& m) { ADD_FAILURE() << "answered " << caf::to_string(m); },
+               [](const caf::error& e) { EXPECT_EQ(e, caf::sec::unexpected_message); });
+    const auto run = runtime::prepare_run("scenarios/empty.yaml");
+    const auto refused = [&](proto::JoinNode j) {
+      std::string why = "(no answer)";
+      self->request(*hub, std::chrono::seconds(5), std::move(j))
+        .receive([&](const proto::NodeWelcome& w) { why = w.refused; }, [&](const caf::error& e) { why = sys.render(e); });
+      return why;
+    };
+    proto::JoinNode good;
+    good.node = "intruder";
+    good.robots = {"Robo0"};
+    good.scenario = cluster::scenario_digest(run.scenario);
+    good.agent = caf::actor_cast<proto::NodeAgent>(self);
+    auto j = good;
+    j.node = std::string(10000, 'x');
+    EXPECT_NE(refused(j).find("is not 1 to 64 letters"), std::string::npos);
+    j = good;
+    j.agent = nullptr;
+    EXPECT_EQ(refused(j), "it gave no agent to talk to");
+    j = good;
+    j.robots.assign(100000, "Robo0");
+    EXPECT_EQ(refused(j), "it names more robots than the scenario has");
+    j = good;
+    j.robots = {"Robo0", "Robo0"};
+    EXPECT_EQ(refused(j), "robot 'Robo0' is named twice");
+    j = good;
+    j.robots = {std::string(5000, 'R')};
+    EXPECT_NE(refused(j).find("is not in the scenario"), std::string::npos);
+    j = good;
+    j.scenario = "0123456789abcdef";
+    EXPECT_NE(refused(j).find("its scenario differs"), std::string::npos);
+    j = good;
+    j.host = std::string(300, 'h');
+    EXPECT_EQ(refused(j), "its host name is longer than 255 characters");
+    // A forged start (the hub's own control message, without its process's token): ignored.
+    self->send(*hub, caf::atom_constant<caf::atom("hubstart")>::value, std::uint64_t{12345});
+    self->send(*hub, caf::atom_constant<caf::atom("hubend")>::value, std::uint64_t{12345}, std::string{"forged"});
+  }
+  ASSERT_FALSE(world.wait(0).has_value()) << world.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
+          "--name", "a"},
+         dir / "a.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(a.wait(10), 0) << a.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  EXPECT_NE(world.output().find("the hub dropped a message it does not know"), std::string::npos) << world.output();
+}
+
+// Two network namespaces joined by a veth pair: the world node (hosting Robo1) in one, node1 (Robo0) in
+// the other. A partition (the link down) mid-mission: both sides see the other gone within 3 s, node1
+// ends (exit 4), Robo0's mission is re-auctioned to Robo1. The link heals; Robo0 comes back on a new
+// node across it. The checker: nothing lost, nothing run twice. The namespaces are removed at the end.
+class Namespaces {
+public:
+  explicit Namespaces(std::string tag) : world_("hemuro_w" + tag), robots_("hemuro_r" + tag), link_("hw" + tag), peer_("hr" + tag) {
+    ok_ = run("ip netns add " + world_) && run("ip netns add " + robots_) &&
+          run("ip link add " + link_ + " type veth peer name " + peer_) && run("ip link set " + link_ + " netns " + world_) &&
+          run("ip link set " + peer_ + " netns " + robots_) && run("ip -n " + world_ + " addr add 10.231.0.1/24 dev " + link_) &&
+          run("ip -n " + robots_ + " addr add 10.231.0.2/24 dev " + peer_) && run("ip -n " + world_ + " link set lo up") &&
+          run("ip -n " + robots_ + " link set lo up") && up(true);
+  }
+  ~Namespaces() {
+    run("ip netns del " + world_);  // the veth pair goes with it
+    run("ip netns del " + robots_);
+  }
+  bool ok() const { return ok_; }
+  bool up(bool on) {
+    const std::string state = on ? " up" : " down";
+    return run("ip -n " + world_ + " link set " + link_ + state) && run("ip -n " + robots_ + " link set " + peer_ + state);
+  }
+  std::vector<std::string> in_world() const { return {"ip", "netns", "exec", world_}; }
+  std::vector<std::string> in_robots() const { return {"ip", "netns", "exec", robots_}; }
+
+private:
+  static bool run(const std::string& command) { return std::system((command + " >/dev/null 2>&1").c_str()) == 0; }
+  std::string world_, robots_, link_, peer_;
+  bool ok_ = false;
+};
+
+TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
+  if (geteuid() != 0 || std::system("ip netns list >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs root and iproute2 (ip netns): the partition runs in network namespaces of its own";
+  const fs::path dir = out_dir("partition");
+  Namespaces ns(std::to_string(getpid() % 100000));
+  ASSERT_TRUE(ns.ok()) << "could not make the network namespaces";
+  Node world({"node", "scenarios/empty.yaml", "--listen", "10.231.0.1:0", "--port-file", (dir / "port").string(),
+              "--robots", "Robo1", "--realtime=5", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log", ns.in_world());
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "10.231.0.1:" + std::to_string(port);
+  Node node1({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1"}, dir / "node1.log",
+             ns.in_robots());
+  // The run starts once node1 has joined (a few tenths of a second); the first missions are awarded at
+  // ~5 s and run past 13 s (simulated): at F = 5, 1.8 wall seconds in is mid-mission, with a margin.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  ASSERT_TRUE(ns.up(false));
+  const auto cut = std::chrono::steady_clock::now();
+  EXPECT_EQ(node1.wait(10), 4) << node1.output();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count(), 3.0)
+    << "node1 took 3 s or more to see the world node gone";
+  EXPECT_NE(node1.output().find("is gone"), std::string::npos) << node1.output();
+  ASSERT_TRUE(ns.up(true));
+  Node again({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1b"}, dir / "node1b.log",
+             ns.in_robots());
+  EXPECT_EQ(world.wait(90), 0) << world.output();
+  EXPECT_EQ(again.wait(10), 0) << again.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  const auto lost = node_named(nodes, "node1");
+  EXPECT_EQ(lost["state"], "lost") << nodes.dump();
+  EXPECT_EQ(node_named(nodes, "node1b")["state"], "ended") << nodes.dump();
+  const auto history = history::read_jsonl(dir / "out" / "history.jsonl");
+  std::string running;
+  for (const auto& e : history) {
+    if (e.time >= lost["lost_at_s"].get<double>()) break;
+    if (e.robot == "Robo0" && e.kind == history::Kind::execution_began) running = e.mission;
+    if (e.robot == "Robo0" && e.kind == history::Kind::execution_ended) running.clear();
+  }
+  EXPECT_FALSE(running.empty()) << "Robo0 ran no mission when the partition came";
+  std::printf("partition: node1 lost at %.2f s (%s)\n", lost["lost_at_s"].get<double>(),
+              lost["lost_reason"].get<std::string>().c_str());
+}
+
+// When no robot is left on any node and none rejoins within the join timeout, the world node ends the
+// run (nodes_lost) with its outputs, the open missions reported, exit 2: it does not wait for max_time.
+TEST(Nodes, TheRunEndsWhenNoRobotIsLeftAndNoneRejoins) {
+  const fs::path dir = out_dir("nodes_lost");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              factor, "--join-timeout", "3", "--out", (dir / "out").string(), "--quiet", "--node-fault", "kill a at 10"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  Node a({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
+          "--name", "a"},
+         dir / "a.log");
+  EXPECT_EQ(world.wait(30), 2) << world.output();
+  EXPECT_NE(world.output().find("(nodes_lost)"), std::string::npos) << world.output();
+  const auto summary = read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(summary["end_reason"], "nodes_lost");
+  EXPECT_LT(summary["sim_end_s"].get<double>(), 10.0 + 10 * (3.0 + 2.0)) << "it waited past the join timeout";
+  EXPECT_GT(summary["missions_unfinished"].get<int>(), 0);
+  // The checker says the run did not end with every mission ended, and nothing else.
+  for (const auto& v : summary["verdict"]["violations"]) EXPECT_EQ(v["invariant"], "terminated") << v.dump();
+  EXPECT_FALSE(summary["verdict"]["violations"].empty());
+}
+
+// Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
+// with the openssl command (scripts/bootstrap installs it). False when it failed.
+bool make_certificates(const fs::path& dir, const std::string& authority) {
+  fs::create_directories(dir);
+  const std::string d = dir.string();
+  const std::string quiet = " >/dev/null 2>&1";
+  return std::system(("openssl req -x509 -newkey rsa:2048 -nodes -keyout " + d + "/ca.key -out " + d +
+                      "/ca.pem -days 2 -subj '/CN=" + authority + "'" + quiet).c_str()) == 0 &&
+         std::system(("openssl req -newkey rsa:2048 -nodes -keyout " + d + "/key.pem -out " + d +
+                      "/node.csr -subj '/CN=hemuro node'" + quiet).c_str()) == 0 &&
+         std::system(("openssl x509 -req -in " + d + "/node.csr -CA " + d + "/ca.pem -CAkey " + d + "/ca.key -CAcreateserial -out " +
+                      d + "/cert.pem -days 2" + quiet).c_str()) == 0;
+}
+
+// Mutual TLS (--tls): a plain peer and a peer with another authority's certificate are refused in the
+// handshake; random bytes and truncated frames fail there too, and the world node, unharmed, then runs
+// the scenario with a node of its authority. (Without --tls, CAF 0.17.6's BASP can be wedged by one
+// crafted frame: docs/distributed.md, "Hostile peers".)
+TEST(Nodes, WithTlsOnlyPeersOfTheAuthorityJoinAndGarbageIsHarmless) {
+  const fs::path dir = out_dir("tls");
+  ASSERT_TRUE(make_certificates(dir / "run", "hemuro test authority")) << "the openssl command failed (scripts/bootstrap installs it)";
+  ASSERT_TRUE(make_certificates(dir / "other", "another authority"));
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
+              "--tls", (dir / "run").string(), factor, "--join-timeout", "60", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node plain({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "plain",
+              "--join-timeout", "3"},
+             dir / "plain.log");
+  Node intruder({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "intruder",
+                 "--join-timeout", "3", "--tls", (dir / "other").string()},
+                dir / "intruder.log");
+  EXPECT_EQ(plain.wait(20), 1) << plain.output();
+  EXPECT_NE(plain.output().find("no world node answered"), std::string::npos) << plain.output();
+  EXPECT_EQ(intruder.wait(20), 1) << intruder.output();
+  EXPECT_NE(intruder.output().find("no world node answered"), std::string::npos) << intruder.output();
+  std::mt19937 random(42);
+  for (int i = 0; i < 600; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << "connection " << i;
+    // Random bytes of random length; every third connection a TLS record header that promises 16 KiB and
+    // stops short (a truncated frame).
+    std::vector<unsigned char> bytes(1 + random() % 2000);
+    for (auto& b : bytes) b = static_cast<unsigned char>(random());
+    if (i % 3 == 0) {
+      const unsigned char record[] = {0x16, 0x03, 0x01, 0x40, 0x00, 0x01};
+      bytes.assign(record, record + sizeof record);
+    }
+    (void)send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+    close(fd);
+  }
+  ASSERT_FALSE(world.wait(0).has_value()) << "the world node died of garbage:\n" << world.output();
+  Node good({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "good", "--tls",
+             (dir / "run").string()},
+            dir / "good.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(good.wait(10), 0) << good.output();
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  ASSERT_EQ(nodes.size(), 1u) << nodes.dump();
+  EXPECT_EQ(nodes[0]["name"], "good");
+}
+
+}  // namespace
+}  // namespace hemuro
