@@ -119,8 +119,12 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     }
   };
   options.node.defer_owners = true;
-  options.node.after_spawn = [hub, shared](caf::actor_system&, const actors::Environment& env, const caf::actor& root,
-                                           std::int64_t origin) {
+  options.node.after_spawn = [hub, shared, &node](caf::actor_system&, const actors::Environment& env,
+                                                  const caf::actor& root, std::int64_t origin) {
+    if (!node.port_file.empty()) {  // for scripts and tests: when simulated time 0 was, on the system clock
+      std::ofstream out(node.port_file, std::ios::app);
+      out << "started " << origin << "\n";
+    }
     {
       std::lock_guard lock(shared->mutex);
       shared->env = env;

@@ -41,7 +41,8 @@ struct WorldNodeOptions {
   double join_timeout = 30.0;                   // [s] wall, for every robot to have a node; and, once no robot is
                                                 // left anywhere, for a node to rejoin before the run ends (nodes_lost)
   std::vector<NodeFault> node_faults;
-  std::filesystem::path port_file;              // "" none: the port, once listening (written, then renamed)
+  std::filesystem::path port_file;              // "" none: the port, once listening (written, then renamed); then
+                                                // a line `started NS` when the clock starts (its origin, ns since the epoch)
   std::function<void(std::uint16_t port)> on_listening;
   TlsFiles tls;                                 // enabled: mutual TLS, every peer's certificate checked
 };

@@ -244,6 +244,27 @@ int port_of(const fs::path& file, double seconds) {
   return 0;
 }
 
+// The clock's origin the world node appends to its port file when the run starts (0 if not within the time).
+std::int64_t origin_of(const fs::path& file, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(file);
+    std::string word;
+    std::int64_t origin = 0;
+    while (in >> word)
+      if (word == "started" && in >> origin) return origin;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
+// Sleeps until `sim` simulated seconds after `origin` at factor `f`.
+void sleep_until_sim(std::int64_t origin, double sim, double f) {
+  const auto at = std::chrono::system_clock::time_point(std::chrono::nanoseconds(origin)) +
+                  std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(sim / f));
+  std::this_thread::sleep_until(at);
+}
+
 // The world node checks every join: a robot claimed twice, a node name taken, a robot it hosts itself,
 // a join after the start; and when robots stay without a node it stops, naming them.
 TEST(Nodes, TheWorldNodeRefusesBadJoinsAndNamesTheRobotsWithoutANode) {
@@ -324,7 +345,9 @@ TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
   const std::string at = "127.0.0.1:" + std::to_string(port);
   Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
   Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // the run is under way (real time: missions take a minute)
+  const std::int64_t origin = origin_of(dir / "port", 30);
+  ASSERT_GT(origin, 0) << world.output();
+  sleep_until_sim(origin, 2.0, 1.0);  // the run is under way (real time: its missions take a minute)
   ASSERT_FALSE(world.wait(0).has_value()) << world.output();
   const auto killed = std::chrono::steady_clock::now();
   kill(world.pid(), SIGKILL);
@@ -514,9 +537,10 @@ TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
   const std::string at = "10.231.0.1:" + std::to_string(port);
   Node node1({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1"}, dir / "node1.log",
              ns.in_robots());
-  // The run starts once node1 has joined (a few tenths of a second); the first missions are awarded at
-  // ~5 s and run past 13 s (simulated): at F = 5, 1.8 wall seconds in is mid-mission, with a margin.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  // The first missions are awarded at ~5 s and run past 13 s (simulated): 9 s is mid-mission.
+  const std::int64_t origin = origin_of(dir / "port", 30);
+  ASSERT_GT(origin, 0) << world.output();
+  sleep_until_sim(origin, 9.0, 5.0);
   ASSERT_TRUE(ns.up(false));
   const auto cut = std::chrono::steady_clock::now();
   EXPECT_EQ(node1.wait(10), 4) << node1.output();
