@@ -1,18 +1,66 @@
 #include "cli/commands.hpp"
 #include "cli/settings.hpp"
 
+#include "cli/arguments.hpp"
+#include "cluster/node_chaos.hpp"
 #include "runtime/chaos.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 
 namespace hemuro::cli {
 
+namespace {
+
+// `chaos --nodes N`: distributed runs under random node faults (cluster/node_chaos.hpp), one at a time.
+int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
+  const std::size_t robots = run.scenario.robots.size();
+  if (args.nodes < 3 || args.nodes - 1 > robots)
+    throw UsageError("--nodes " + std::to_string(args.nodes) + ": node chaos needs at least 2 robots nodes, one robot "
+                     "each at least (3 to " + std::to_string(robots + 1) + " nodes for this scenario)");
+  cluster::NodeChaosOptions o;
+  o.program = std::filesystem::read_symlink("/proc/self/exe");
+  o.scenario = args.scenario;
+  o.settings = args.settings;
+  o.deal.resize(args.nodes - 1);
+  for (std::size_t i = 0; i < robots; ++i) o.deal[i % o.deal.size()].push_back(run.scenario.robots[i].name);
+  o.runs = args.runs;
+  o.seed = args.seed;
+  o.realtime = args.realtime;
+  o.horizon = std::max(10.0, runtime::undisturbed_makespan(run));
+  o.out = args.out.empty() ? std::filesystem::path("out") / ("chaos-nodes-" + run.scenario.name) : std::filesystem::path(args.out);
+  const auto report = cluster::run_node_chaos(o, [](const cluster::NodeChaosRun& r) {
+    std::string faults;
+    for (const auto& f : r.faults) faults += (faults.empty() ? "" : "; ") + f;
+    std::printf("run %zu: %s: %s\n", r.index, faults.empty() ? "no fault" : faults.c_str(), r.ok() ? "ok" : "FAILED");
+    std::fflush(stdout);
+  });
+  std::printf("runs %zu\n", report.runs);
+  std::printf("wall_s %.2f\n", report.wall_s);
+  for (const auto& [kind, n] : report.faults_by_kind) std::printf("faults_injected %s %zu\n", kind.c_str(), n);
+  for (const auto& f : report.failures) {
+    std::printf("\nrun %zu failed:\n", f.index);
+    for (const auto& v : f.violations) std::printf("  %s\n", v.c_str());
+    std::printf("  kept in %s\n  replay: hemuro run %s --nodes %u --realtime=%g", f.kept.string().c_str(),
+                args.scenario.c_str(), args.nodes, args.realtime);
+    for (const auto& s : args.settings) std::printf(" --set %s", s.c_str());
+    for (const auto& x : f.faults) std::printf(" --node-fault '%s'", x.c_str());
+    std::printf("\n");
+  }
+  std::printf("violations %zu\n", report.violations);
+  return report.violations == 0 ? 0 : 3;
+}
+
+} // namespace
+
 int chaos_command(const ChaosArgs& args) {
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+  if (args.nodes > 0) return node_chaos(args, run);
   runtime::ChaosOptions options;
   options.runs = args.runs;
   options.jobs = args.jobs;

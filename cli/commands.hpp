@@ -98,6 +98,8 @@ struct ChaosArgs {
   std::string out;            // where failing runs are kept; "" = out/chaos-<scenario name>
   double expires_after = 0.0; // [s] absolute deadline of missions without one; 0 = 3 x the undisturbed makespan + 300 s
   Settings settings;          // --set name=value
+  unsigned nodes = 0;         // > 1: distributed runs on that many local node processes, under node faults
+  double realtime = 10.0;     // with nodes: the runs' factor
 };
 
 // 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).

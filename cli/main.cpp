@@ -172,6 +172,13 @@ int main(int argc, char** argv) {
                         "(default: 3 x the undisturbed makespan + 300)")
     ->check(CLI::Range(1.0, 1e9));
 
+  chaos_cmd->add_option("--nodes", chaos.nodes,
+                        "Distributed runs on N local node processes, under random kills and stops of robots nodes, "
+                        "one run at a time, in real time")
+    ->check(CLI::Range(3, 64));
+  chaos_cmd->add_option("--realtime", chaos.realtime, "With --nodes: the runs' factor (default 10)")
+    ->check(CLI::Range(0.01, 100.0));
+
   BatchArgs batch;
   auto* batch_cmd = app.add_subcommand("batch", "Run scenarios over a sweep of parameters and seeds, in parallel; "
                                                  "write table.csv, report.html and a folder per run");

@@ -1,5 +1,6 @@
 #include "cluster/launcher.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -24,7 +25,7 @@ struct Child {
   int status = 0;
 };
 
-pid_t start(const std::filesystem::path& program, const std::vector<std::string>& args) {
+pid_t start(const std::filesystem::path& program, const std::vector<std::string>& args, bool quiet) {
   std::vector<std::string> copy = args;
   std::string path = program.string();
   std::vector<char*> argv{path.data()};
@@ -36,6 +37,10 @@ pid_t start(const std::filesystem::path& program, const std::vector<std::string>
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(125);  // the launcher died before the line above
+    if (quiet) {
+      const int null = open("/dev/null", O_WRONLY);
+      if (null >= 0) dup2(null, STDOUT_FILENO);
+    }
     execv(path.c_str(), argv.data());
     _exit(126);
   }
@@ -66,6 +71,15 @@ void end(Child& c) {
   c.reaped = true;
 }
 
+// Whether the child is stopped (SIGSTOP): state T in /proc.
+bool stopped(const Child& c) {
+  std::ifstream in("/proc/" + std::to_string(c.pid) + "/stat");
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  const auto close = line.rfind(')');
+  return close != std::string::npos && close + 2 < line.size() && line[close + 2] == 'T';
+}
+
 std::string ended_how(const Child& c) {
   if (WIFEXITED(c.status)) return "exited with code " + std::to_string(WEXITSTATUS(c.status));
   if (WIFSIGNALED(c.status)) return "was ended by signal " + std::to_string(WTERMSIG(c.status));
@@ -86,7 +100,7 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
                                       plan.port_file.string()};
   world_args.insert(world_args.end(), plan.common.begin(), plan.common.end());
   world_args.insert(world_args.end(), plan.world.begin(), plan.world.end());
-  children.push_back({start(plan.program, world_args), "world"});
+  children.push_back({start(plan.program, world_args, plan.quiet), "world"});
 
   // The world node's port, once it listens.
   std::string port;
@@ -112,7 +126,7 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
       std::vector<std::string> args{"node", plan.scenario, "--join", "127.0.0.1:" + port, "--name",
                                     robots_node_name(i), "--robots", list};
       args.insert(args.end(), plan.common.begin(), plan.common.end());
-      children.push_back({start(plan.program, args), robots_node_name(i)});
+      children.push_back({start(plan.program, args, plan.quiet), robots_node_name(i)});
     }
   } catch (...) {
     end_all();
@@ -125,8 +139,9 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const auto grace = wall::now() + std::chrono::seconds(5);
-  for (std::size_t i = 1; i < children.size(); ++i)
-    while (!exited(children[i]) && wall::now() < grace) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (std::size_t i = 1; i < children.size(); ++i)  // a stopped node cannot end by itself: no grace for it
+    while (!exited(children[i]) && !stopped(children[i]) && wall::now() < grace)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
   end_all();
   std::filesystem::remove(plan.port_file);
   const Child& w = children[0];

@@ -25,6 +25,7 @@ struct LocalRunPlan {
   std::vector<std::vector<std::string>> robots;         // the robots of each robots node
   std::filesystem::path port_file;                      // where the world node writes its port
   double start_timeout = 30.0;                          // [s] for the world node to listen
+  bool quiet = false;                                   // the children's standard output to /dev/null (stderr kept)
 };
 
 struct LocalRunEnd {

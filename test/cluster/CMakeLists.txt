@@ -39,3 +39,10 @@ hemuro_cli_test(nodes_fault_on_remote_robot FAILS ARGS run scenarios/empty.yaml 
                 EXPECT "--fault 'crash Robo0 at 3': Robo0 runs on a robots node")
 hemuro_cli_test(nodes_tls_missing FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --tls no/such/folder
                 EXPECT "--tls no/such/folder: not a folder")
+
+# A small node chaos campaign (each schedule is a real-time distributed run: two here; more by hand).
+hemuro_cli_test(chaos_nodes_empty ARGS chaos scenarios/empty.yaml --nodes 3 --runs 2 --seed 5
+                --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_nodes EXPECT "\nviolations 0\n")
+set_tests_properties(cli.chaos_nodes_empty PROPERTIES LABELS network TIMEOUT 180)
+hemuro_cli_test(chaos_nodes_too_few FAILS ARGS chaos scenarios/empty.yaml --nodes 4
+                EXPECT "--nodes 4: node chaos needs at least 2 robots nodes")

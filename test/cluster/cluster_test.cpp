@@ -1,6 +1,7 @@
 // The pieces of distributed runs that need no network: node addresses, node faults, scenario digests.
 
 #include "cluster/address.hpp"
+#include "cluster/node_chaos.hpp"
 #include "cluster/node_faults.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "config/scenario.hpp"
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -70,6 +73,28 @@ TEST(NodeFaults, ParseKillAndStop) {
             "--node-fault 'kill node1 at soon': the time 'soon' is not a time in seconds from 0 to 1e7");
   EXPECT_EQ(error_of([] { cluster::parse_node_fault("kill node1 at 3 for 4"); }),
             "--node-fault 'kill node1 at 3 for 4': expected 'kill NODE at T' or 'stop NODE at T [for D]'");
+}
+
+TEST(NodeChaos, SchedulesAreSeededNeverLoseEveryNodeAndStayInTheHorizon) {
+  EXPECT_EQ(cluster::draw_node_faults(7, 3, 3, 60.0), cluster::draw_node_faults(7, 3, 3, 60.0));
+  EXPECT_TRUE(cluster::draw_node_faults(7, 3, 1, 60.0).empty()) << "one robots node: losing it leaves no robot";
+  std::map<std::string, int> targets, kinds;
+  for (std::size_t run = 0; run < 200; ++run) {
+    const auto faults = cluster::draw_node_faults(1, run, 3, 60.0);
+    ASSERT_GE(faults.size(), 1u);
+    ASSERT_LE(faults.size(), 2u);
+    std::set<std::string> nodes;
+    for (const auto& text : faults) {
+      const auto f = cluster::parse_node_fault(text);  // every drawn fault is one --node-fault takes
+      EXPECT_GE(f.at, 1.0);
+      EXPECT_LE(f.at, 60.0);
+      EXPECT_TRUE(nodes.insert(f.node).second) << "two faults on " << f.node;
+      ++targets[f.node];
+      ++kinds[f.kind == cluster::NodeFault::Kind::kill ? "kill" : f.duration > 0 ? "stop-for" : "stop"];
+    }
+  }
+  EXPECT_EQ(targets.size(), 3u) << "every robots node is drawn sometimes";
+  EXPECT_EQ(kinds.size(), 3u);
 }
 
 TEST(ScenarioDigest, SameScenarioSameDigestAndDifferentSettingsDiffer) {
