@@ -49,6 +49,12 @@ namespace fs = std::filesystem;
 // world's 20 Hz steps (200 a wall second) stay far from what two busy cores can keep up with.
 const std::string factor = "--realtime=10";
 
+test::CliOptions deadline(int seconds) {
+  test::CliOptions o;
+  o.deadline_s = seconds;
+  return o;
+}
+
 fs::path out_dir(const std::string& name) {
   const fs::path dir = fs::path(HEMURO_TEST_OUT) / name;
   fs::remove_all(dir);
@@ -88,7 +94,7 @@ TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
   const auto one = test::run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", single.string()});
   ASSERT_EQ(one.exit_code, 0) << why(one);
   const auto three = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                       nodes.string()}, {.deadline_s = 60});
+                                       nodes.string()}, deadline(60));
   ASSERT_EQ(three.exit_code, 0) << why(three);
   expect_outputs(nodes);
   EXPECT_NE(three.out.find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << three.out;
@@ -121,7 +127,7 @@ TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
 TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
   const fs::path dir = out_dir("killed");
   const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                   dir.string(), "--node-fault", "kill node1 at 10"}, {.deadline_s = 90});
+                                   dir.string(), "--node-fault", "kill node1 at 10"}, deadline(90));
   ASSERT_EQ(r.exit_code, 0) << why(r);
   expect_outputs(dir);
   const auto summary = read_json(dir / "summary.json");
@@ -151,7 +157,9 @@ TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
   EXPECT_TRUE(reallocated) << running << " was not re-auctioned";
   for (const auto& row : history::mission_rows(history)) {
     EXPECT_EQ(row.status, "Complete") << row.id;
-    if (row.id == running) EXPECT_NE(row.executor, robot);
+    if (row.id == running) {
+      EXPECT_NE(row.executor, robot);
+    }
   }
   std::printf("SIGKILL detected after %.3f s\n", node["detection_s"].get<double>());
 }
@@ -160,7 +168,7 @@ TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
 TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
   const fs::path dir = out_dir("stopped");
   const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                   dir.string(), "--node-fault", "stop node2 at 8"}, {.deadline_s = 90});
+                                   dir.string(), "--node-fault", "stop node2 at 8"}, deadline(90));
   ASSERT_EQ(r.exit_code, 0) << why(r);
   const auto summary = read_json(dir / "summary.json");
   EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
