@@ -49,6 +49,12 @@ namespace fs = std::filesystem;
 // world's 20 Hz steps (200 a wall second) stay far from what two busy cores can keep up with.
 const std::string factor = "--realtime=10";
 
+test::CliOptions deadline(int seconds) {
+  test::CliOptions o;
+  o.deadline_s = seconds;
+  return o;
+}
+
 fs::path out_dir(const std::string& name) {
   const fs::path dir = fs::path(HEMURO_TEST_OUT) / name;
   fs::remove_all(dir);
@@ -88,7 +94,7 @@ TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
   const auto one = test::run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", single.string()});
   ASSERT_EQ(one.exit_code, 0) << why(one);
   const auto three = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                       nodes.string()}, {.deadline_s = 60});
+                                       nodes.string()}, deadline(60));
   ASSERT_EQ(three.exit_code, 0) << why(three);
   expect_outputs(nodes);
   EXPECT_NE(three.out.find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << three.out;
@@ -121,7 +127,7 @@ TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
 TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
   const fs::path dir = out_dir("killed");
   const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                   dir.string(), "--node-fault", "kill node1 at 10"}, {.deadline_s = 90});
+                                   dir.string(), "--node-fault", "kill node1 at 10"}, deadline(90));
   ASSERT_EQ(r.exit_code, 0) << why(r);
   expect_outputs(dir);
   const auto summary = read_json(dir / "summary.json");
@@ -151,7 +157,9 @@ TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
   EXPECT_TRUE(reallocated) << running << " was not re-auctioned";
   for (const auto& row : history::mission_rows(history)) {
     EXPECT_EQ(row.status, "Complete") << row.id;
-    if (row.id == running) EXPECT_NE(row.executor, robot);
+    if (row.id == running) {
+      EXPECT_NE(row.executor, robot);
+    }
   }
   std::printf("SIGKILL detected after %.3f s\n", node["detection_s"].get<double>());
 }
@@ -160,7 +168,7 @@ TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
 TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
   const fs::path dir = out_dir("stopped");
   const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out",
-                                   dir.string(), "--node-fault", "stop node2 at 8"}, {.deadline_s = 90});
+                                   dir.string(), "--node-fault", "stop node2 at 8"}, deadline(90));
   ASSERT_EQ(r.exit_code, 0) << why(r);
   const auto summary = read_json(dir / "summary.json");
   EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
@@ -244,6 +252,27 @@ int port_of(const fs::path& file, double seconds) {
   return 0;
 }
 
+// The clock's origin the world node appends to its port file when the run starts (0 if not within the time).
+std::int64_t origin_of(const fs::path& file, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(file);
+    std::string word;
+    std::int64_t origin = 0;
+    while (in >> word)
+      if (word == "started" && in >> origin) return origin;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
+// Sleeps until `sim` simulated seconds after `origin` at factor `f`.
+void sleep_until_sim(std::int64_t origin, double sim, double f) {
+  const auto at = std::chrono::system_clock::time_point(std::chrono::nanoseconds(origin)) +
+                  std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(sim / f));
+  std::this_thread::sleep_until(at);
+}
+
 // The world node checks every join: a robot claimed twice, a node name taken, a robot it hosts itself,
 // a join after the start; and when robots stay without a node it stops, naming them.
 TEST(Nodes, TheWorldNodeRefusesBadJoinsAndNamesTheRobotsWithoutANode) {
@@ -324,7 +353,9 @@ TEST(Nodes, RobotsNodesEndWithCodeFourWhenTheWorldNodeDies) {
   const std::string at = "127.0.0.1:" + std::to_string(port);
   Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
   Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // the run is under way (real time: missions take a minute)
+  const std::int64_t origin = origin_of(dir / "port", 30);
+  ASSERT_GT(origin, 0) << world.output();
+  sleep_until_sim(origin, 2.0, 1.0);  // the run is under way (real time: its missions take a minute)
   ASSERT_FALSE(world.wait(0).has_value()) << world.output();
   const auto killed = std::chrono::steady_clock::now();
   kill(world.pid(), SIGKILL);
@@ -514,9 +545,10 @@ TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
   const std::string at = "10.231.0.1:" + std::to_string(port);
   Node node1({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1"}, dir / "node1.log",
              ns.in_robots());
-  // The run starts once node1 has joined (a few tenths of a second); the first missions are awarded at
-  // ~5 s and run past 13 s (simulated): at F = 5, 1.8 wall seconds in is mid-mission, with a margin.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  // The first missions are awarded at ~5 s and run past 13 s (simulated): 9 s is mid-mission.
+  const std::int64_t origin = origin_of(dir / "port", 30);
+  ASSERT_GT(origin, 0) << world.output();
+  sleep_until_sim(origin, 9.0, 5.0);
   ASSERT_TRUE(ns.up(false));
   const auto cut = std::chrono::steady_clock::now();
   EXPECT_EQ(node1.wait(10), 4) << node1.output();
