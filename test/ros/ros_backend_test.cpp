@@ -98,16 +98,18 @@ TEST_F(RosBackend, MissionsComeInAndStatusGoesOutOverRos) {
   ros.world.server_timeout = 60.0;
   ros.interface.status_period = 0.2;
   const auto interface = ros_bridge::use_ros_backend(run, options, ros);
-  // A ROS client of hemuro: rostopic, listening to the answers and the agents, then adding a mission
-  // (waiting for hemuro's subscription, as rostopic pub does) before the run starts.
+  // A ROS client of hemuro: rostopic, listening to the answers and the agents, then adding a mission,
+  // again twice a second until the run ends: a single latched publication is lost when hemuro's
+  // subscription connects more than rostopic's 3 s later (seen on a loaded machine); the book refuses
+  // the repeats by their id.
   auto answers = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/answers"}, "answers.log");
   auto agents = graph.tool({ROSTOPIC, "echo", "-n", "1", "/hemuro/agents"}, "agents.log");
   auto missions = graph.tool({ROSTOPIC, "echo", "/hemuro/missions"}, "missions.log");  // every one, until stopped
-  auto add = graph.tool({ROSTOPIC, "pub", "-1", "/hemuro/add_mission", "std_msgs/String",
+  auto add = graph.tool({ROSTOPIC, "pub", "-r", "2", "/hemuro/add_mission", "std_msgs/String",
                          R"(data: '{"task": "inspectPlace", "goals": ["BigRoom03"], "deadline": 80, "owner": "CStation1", "id": "ros_extra"}')"},
                         "add.log");
-  ASSERT_TRUE(add->wait(30)) << "rostopic pub did not finish";
   const runtime::RunResult result = runtime::run_scenario(run, options);
+  add->stop();
 
   EXPECT_EQ(result.summary.missions_completed, 5u);
   EXPECT_TRUE(std::any_of(result.missions.begin(), result.missions.end(),
