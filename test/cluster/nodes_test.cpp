@@ -12,6 +12,7 @@
 #include "history/missions.hpp"
 
 #include <arpa/inet.h>
+#include <cstdio>
 #include <caf/actor_system.hpp>
 #include <caf/actor_system_config.hpp>
 #include <caf/atom.hpp>
@@ -507,7 +508,9 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
 class Namespaces {
 public:
   explicit Namespaces(std::string tag) : world_("hemuro_w" + tag), robots_("hemuro_r" + tag), link_("hw" + tag), peer_("hr" + tag) {
-    ok_ = run("ip netns add " + world_) && run("ip netns add " + robots_) &&
+    // Some machines (a chroot, a container without CAP_SYS_ADMIN) do not let even root make one.
+    permitted_ = run("ip netns add " + world_, &refusal_);
+    ok_ = permitted_ && run("ip netns add " + robots_) &&
           run("ip link add " + link_ + " type veth peer name " + peer_) && run("ip link set " + link_ + " netns " + world_) &&
           run("ip link set " + peer_ + " netns " + robots_) && run("ip -n " + world_ + " addr add 10.231.0.1/24 dev " + link_) &&
           run("ip -n " + robots_ + " addr add 10.231.0.2/24 dev " + peer_) && run("ip -n " + world_ + " link set lo up") &&
@@ -518,6 +521,8 @@ public:
     run("ip netns del " + robots_);
   }
   bool ok() const { return ok_; }
+  bool permitted() const { return permitted_; }
+  const std::string& refusal() const { return refusal_; }  // ip's words when it may not make a namespace
   bool up(bool on) {
     const std::string state = on ? " up" : " down";
     return run("ip -n " + world_ + " link set " + link_ + state) && run("ip -n " + robots_ + " link set " + peer_ + state);
@@ -526,9 +531,18 @@ public:
   std::vector<std::string> in_robots() const { return {"ip", "netns", "exec", robots_}; }
 
 private:
-  static bool run(const std::string& command) { return std::system((command + " >/dev/null 2>&1").c_str()) == 0; }
+  static bool run(const std::string& command, std::string* output = nullptr) {
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    if (!pipe) return false;
+    char buf[256];
+    std::string text;
+    while (std::fgets(buf, sizeof buf, pipe)) text += buf;
+    if (output) *output = text;
+    return ::pclose(pipe) == 0;
+  }
   std::string world_, robots_, link_, peer_;
-  bool ok_ = false;
+  bool ok_ = false, permitted_ = false;
+  std::string refusal_;
 };
 
 TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
@@ -536,7 +550,8 @@ TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
     GTEST_SKIP() << "needs root and iproute2 (ip netns): the partition runs in network namespaces of its own";
   const fs::path dir = out_dir("partition");
   Namespaces ns(std::to_string(getpid() % 100000));
-  ASSERT_TRUE(ns.ok()) << "could not make the network namespaces";
+  if (!ns.permitted()) GTEST_SKIP() << "this machine does not let root make a network namespace: " << ns.refusal();
+  ASSERT_TRUE(ns.ok()) << "made a network namespace but not the rest of the partition's network";
   Node world({"node", "scenarios/empty.yaml", "--listen", "10.231.0.1:0", "--port-file", (dir / "port").string(),
               "--robots", "Robo1", "--realtime=5", "--out", (dir / "out").string(), "--quiet"},
              dir / "world.log", ns.in_world());
