@@ -508,8 +508,11 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
 class Namespaces {
 public:
   explicit Namespaces(std::string tag) : world_("hemuro_w" + tag), robots_("hemuro_r" + tag), link_("hw" + tag), peer_("hr" + tag) {
-    // Some machines (a chroot, a container without CAP_SYS_ADMIN) do not let even root make one.
+    // Some machines (a chroot, a container without CAP_SYS_ADMIN) do not let even root make one; ip
+    // may have mounted /run/netns before it failed, and that mount is ours to take back.
+    const bool mounted_before = netns_dir_mounted();
     permitted_ = run("ip netns add " + world_, &refusal_);
+    if (!permitted_ && !mounted_before && netns_dir_mounted()) run("umount /run/netns");
     ok_ = permitted_ && run("ip netns add " + robots_) &&
           run("ip link add " + link_ + " type veth peer name " + peer_) && run("ip link set " + link_ + " netns " + world_) &&
           run("ip link set " + peer_ + " netns " + robots_) && run("ip -n " + world_ + " addr add 10.231.0.1/24 dev " + link_) &&
@@ -531,6 +534,12 @@ public:
   std::vector<std::string> in_robots() const { return {"ip", "netns", "exec", robots_}; }
 
 private:
+  static bool netns_dir_mounted() {
+    std::ifstream mounts("/proc/self/mountinfo");
+    for (std::string line; std::getline(mounts, line);)
+      if (line.find(" /run/netns ") != std::string::npos) return true;
+    return false;
+  }
   static bool run(const std::string& command, std::string* output = nullptr) {
     FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
     if (!pipe) return false;
