@@ -19,6 +19,7 @@
 #include "planning/mission_book.hpp"
 #include "protocols/intake.hpp"
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct OwnerConfig {
   planning::BookSettings auction;
   std::shared_ptr<const planning::Allocator> allocator;
   double refresh_period = 5.0;                       // [s] between registrations with the directory
+  // Non-null: it runs on another node, and this one stands by while the flag is set (actors/supervisor.hpp).
+  std::shared_ptr<const std::atomic<bool>> standby;
 };
 
 inline std::string owner_actor_name(const std::string& agent) { return agent + "/owner"; }

@@ -34,7 +34,24 @@ SupervisorSpec fleet_spec(Environment env, const std::vector<RobotAgentConfig>& 
   return fleet;
 }
 
+SupervisorSpec owners_spec(Environment env, const std::vector<OwnerConfig>& owners, const SupervisionConfig& sv) {
+  SupervisorSpec spec_ = spec("owners", sv.owners, sv.restart_delay);
+  for (const auto& o : owners) {
+    ChildSpec child{owner_actor_name(o.name), Restart::permanent, false, [env, o](caf::actor_system& s, std::uint32_t) {
+                      return caf::actor_cast<caf::actor>(spawn_mission_owner(s, env, o));
+                    }};
+    child.standby = o.standby;
+    spec_.children.push_back(std::move(child));
+  }
+  return spec_;
+}
+
 } // namespace
+
+Supervisor spawn_owner_supervisor(caf::actor_system& sys, Environment env, std::vector<OwnerConfig> owners,
+                                  const SupervisionConfig& supervision) {
+  return spawn_supervisor(sys, env, owners_spec(env, owners, supervision));
+}
 
 Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
                                   const SupervisionConfig& supervision) {
@@ -70,12 +87,7 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
 
   SupervisorSpec fleet = fleet_spec(env, tree.robots, tree.supervision);
 
-  SupervisorSpec owners = spec("owners", tree.supervision.owners, delay);
-  for (const auto& o : tree.owners)
-    owners.children.push_back({owner_actor_name(o.name), Restart::permanent, false,
-                               [env, o](caf::actor_system& s, std::uint32_t) {
-                                 return caf::actor_cast<caf::actor>(spawn_mission_owner(s, env, o));
-                               }});
+  SupervisorSpec owners = owners_spec(env, tree.owners, tree.supervision);
 
   SupervisorSpec root = spec("scenario", tree.supervision.scenario, delay);
   root.children.push_back(supervisor_child(env, services));

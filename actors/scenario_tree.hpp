@@ -52,4 +52,8 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
 Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
                                   const SupervisionConfig& supervision);
 
+// An owner supervisor on its own, on a node that hosts mission owners: the same one-for-one supervision.
+Supervisor spawn_owner_supervisor(caf::actor_system& sys, Environment env, std::vector<OwnerConfig> owners,
+                                  const SupervisionConfig& supervision);
+
 } // namespace hemuro::actors

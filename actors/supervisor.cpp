@@ -30,16 +30,29 @@ public:
     set_exit_handler([this](caf::exit_msg& msg) { on_exit(msg); });
     set_down_handler([this](caf::down_msg& msg) { on_down(msg); });
     for (std::size_t i = 0; i < children_.size(); ++i)
-      if (!spec_.children[i].deferred) start(i);
+      if (!spec_.children[i].deferred && !held(i)) start(i);
     return {
       [this](const proto::InjectFault& f) { route(f); },
       [this](start_deferred_atom) {
         if (std::exchange(deferred_started_, true)) return;
         for (std::size_t i = 0; i < children_.size(); ++i)
-          if (spec_.children[i].deferred && !children_[i].handle) start(i);
+          if (spec_.children[i].deferred && !children_[i].handle && !held(i)) start(i);
+      },
+      [this](release_atom) {
+        for (std::size_t i = 0; i < children_.size(); ++i) {
+          const ChildSpec& c = spec_.children[i];
+          if (c.standby && !held(i) && !children_[i].handle && !children_[i].released &&
+              (!c.deferred || deferred_started_)) {
+            children_[i].released = true;
+            start(i);
+          }
+        }
+        for (std::size_t i = 0; i < children_.size(); ++i)
+          if (spec_.children[i].supervisor && children_[i].handle)
+            send(caf::actor_cast<Supervisor>(children_[i].handle), release_atom::value);
       },
       [this](restart_atom, std::size_t i, std::uint32_t generation) {
-        if (i < children_.size() && !children_[i].handle && children_[i].generation == generation) start(i);
+        if (i < children_.size() && !children_[i].handle && children_[i].generation == generation && !held(i)) start(i);
       },
     };
   }
@@ -49,7 +62,13 @@ private:
     caf::actor handle;
     std::uint32_t incarnation = 0;
     std::uint32_t generation = 0;  // tells a restart timer of the current death from an old one
+    bool released = false;         // a standby started on release (its later deaths restart it as usual)
   };
+
+  bool held(std::size_t i) const {
+    const auto& flag = spec_.children[i].standby;
+    return flag && flag->load();
+  }
 
   void start(std::size_t i) {
     Child& c = children_[i];

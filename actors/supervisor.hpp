@@ -3,7 +3,8 @@
 // when they end abnormally, and gives up when they crash too often.
 //   receives: exit messages of its children (linked, trapped); InjectFault, routed by name to the
 //             child it names, or down to the child supervisors; its restart timer; start_deferred_atom,
-//             which starts the children held back (ChildSpec::deferred), once
+//             which starts the children held back (ChildSpec::deferred), once; release_atom, which starts
+//             the standbys released since (ChildSpec::standby) and passes on to the child supervisors
 //   sends:    InjectFault or a kill to the child a fault targets; traces of downs and restarts
 //   strategy: one_for_one restarts the child that ended; all_for_one ends the others too and
 //             restarts all of them (for children that share state)
@@ -16,7 +17,9 @@
 
 #include <caf/atom.hpp>
 
+#include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,10 @@ struct ChildSpec {
   std::function<caf::actor(caf::actor_system& sys, std::uint32_t incarnation)> start;
   bool deferred = false;                  // started only when the supervisor is told (start_deferred_atom): a
                                           // world node's owners, once every node's robots are in the directory
+  // Non-null: a standby, held back while it is true (the child runs on another node). Whoever clears
+  // it sends release_atom to the tree; from then on the child is started, and restarted, as any other
+  // (a supervisor restarted later starts it too: the flag is shared with every copy of the spec).
+  std::shared_ptr<const std::atomic<bool>> standby;
 };
 
 struct SupervisorSpec {
@@ -47,8 +54,10 @@ struct SupervisorSpec {
 };
 
 using start_deferred_atom = caf::atom_constant<caf::atom("startdefer")>;
+using release_atom = caf::atom_constant<caf::atom("release")>;
 
-using Supervisor = caf::typed_actor<caf::reacts_to<proto::InjectFault>, caf::reacts_to<start_deferred_atom>>;
+using Supervisor = caf::typed_actor<caf::reacts_to<proto::InjectFault>, caf::reacts_to<start_deferred_atom>,
+                                    caf::reacts_to<release_atom>>;
 
 Supervisor spawn_supervisor(caf::actor_system& sys, Environment env, SupervisorSpec spec);
 

@@ -46,6 +46,7 @@ struct RunArgs {
   unsigned nodes = 1;         // > 1: that many local node processes (cluster/launcher.hpp)
   std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10'
   std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
+  bool owners_node = false;   // with nodes: the mission owners on a node of their own ("owners"), not the world node
 };
 
 struct BatchArgs {
@@ -68,6 +69,8 @@ struct NodeArgs {
   std::string join;           // robots node: HOST:PORT of the world node
   std::string role;           // "" (from --listen / --join), world, robots
   std::string robots;         // A,B: the robots it hosts
+  std::string owners;         // A,B: the mission owners it hosts (world node: "none"; not given: every one)
+  bool owners_given = false;
   std::string name;           // robots node: its name in the run ("" = <host>-<pid>)
   double join_timeout = 30.0; // [s] world: for every robot to have a node; robots: to reach the world node
   std::string port_file;      // world: where its port is written once it listens

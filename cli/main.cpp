@@ -100,9 +100,12 @@ int main(int argc, char** argv) {
     ->check(CLI::Range(1, 64));
   run_cmd->add_option("--tls", run.tls,
                       "With --nodes: mutual TLS between the nodes, with DIR/ca.pem, DIR/cert.pem, DIR/key.pem");
+  run_cmd->add_flag("--owners-node", run.owners_node,
+                    "With --nodes: the mission owners on a node of their own (named owners), which the world node "
+                    "stands by for: when it is lost, the owners start on the world node from their journals");
   run_cmd->add_option("--node-fault", run.node_faults,
-                      "With --nodes: 'kill NODE at T' (SIGKILL) or 'stop NODE at T [for D]' (SIGSTOP) of a robots "
-                      "node, node1 to nodeN-1 (repeatable)");
+                      "With --nodes: 'kill NODE at T' (SIGKILL) or 'stop NODE at T [for D]' (SIGSTOP) of a node "
+                      "other than the world node: node1 to nodeK, or owners (repeatable)");
 
   NodeArgs node;
   std::string node_seed, node_realtime;
@@ -117,6 +120,10 @@ int main(int argc, char** argv) {
     ->check(CLI::IsMember({"world", "robots"}));
   node_cmd->add_option("--robots", node.robots, "The robots this node hosts: A,B (a robots node needs some; the world "
                                                 "node hosts none unless given)");
+  auto* owners_option = node_cmd->add_option(
+    "--owners", node.owners,
+    "The mission owners (agents owning missions) this node hosts: A,B. The world node hosts every owner unless "
+    "given (none: no owner); it stands by for the others and starts them from their journals when their node is lost");
   node_cmd->add_option("--name", node.name, "A robots node's name in the run (default: <host>-<pid>)");
   node_cmd->add_option("--join-timeout", node.join_timeout,
                        "Seconds the world node waits for every robot to have a node, and a robots node for the world "
@@ -238,6 +245,7 @@ int main(int argc, char** argv) {
     if (*node_cmd) {
       for (const auto& w : world_only)
         if (w.option->count() > 0) node.world_only.push_back(w.name);
+      node.owners_given = owners_option->count() > 0;
       node.run.scenario = node.scenario;
       node.run.settings = node.settings;
       node.run.realtime = 1.0;

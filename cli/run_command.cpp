@@ -14,6 +14,7 @@
 #include "ros/ros_run.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "runtime/run_actors.hpp"
 #include "web/scene.hpp"
 
 #include <unistd.h>
@@ -169,17 +170,21 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   if (!args.web.listen.empty()) throw UsageError("--nodes: the dashboard (--web) does not run on nodes yet");
   if (args.pace > 0) throw UsageError("--nodes: --pace is for virtual time; distributed runs are in real time");
   const std::size_t robots = run.scenario.robots.size();
-  if (args.nodes - 1 > robots)
+  const unsigned others = args.owners_node ? 2 : 1;  // the world node, and the owners node when asked
+  if (args.owners_node && args.nodes < 3)
+    throw UsageError("--owners-node: needs --nodes 3 or more (the world node, the owners node and a robots node)");
+  if (args.nodes - others > robots)
     throw UsageError("--nodes " + std::to_string(args.nodes) + ": the scenario has " + std::to_string(robots) +
-                     " robots, so at most " + std::to_string(robots + 1) +
-                     " nodes (the world node and one robots node per robot)");
+                     " robots, so at most " + std::to_string(robots + others) + " nodes (the world node" +
+                     (args.owners_node ? ", the owners node" : "") + " and one robots node per robot)");
+  const unsigned robots_nodes = args.nodes - others;
   for (const auto& f : args.node_faults) {
     const auto fault = cluster::parse_node_fault(f);
-    bool known = false;
-    for (unsigned i = 0; i + 1 < args.nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
+    bool known = args.owners_node && fault.node == cluster::owners_node_name;
+    for (unsigned i = 0; i < robots_nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
     if (!known)
-      throw UsageError("--node-fault '" + f + "': no robots node named '" + fault.node + "' (node1 to node" +
-                       std::to_string(args.nodes - 1) + ")");
+      throw UsageError("--node-fault '" + f + "': no node named '" + fault.node + "' (node1 to node" +
+                       std::to_string(robots_nodes) + (args.owners_node ? ", or owners" : "") + ")");
   }
   cluster::LocalRunPlan plan;
   plan.program = std::filesystem::read_symlink("/proc/self/exe");
@@ -204,7 +209,11 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   if (args.faults.reorder > 0) plan.world.insert(plan.world.end(), {"--reorder", number(args.faults.reorder)});
   if (args.expires_after > 0) plan.world.insert(plan.world.end(), {"--expires-after", number(args.expires_after)});
   for (const auto& f : args.node_faults) plan.world.insert(plan.world.end(), {"--node-fault", f});
-  plan.robots.resize(args.nodes - 1);
+  if (args.owners_node) {
+    plan.owners = runtime::owner_names(run.scenario);
+    plan.world.insert(plan.world.end(), {"--owners", "none"});
+  }
+  plan.robots.resize(robots_nodes);
   for (std::size_t i = 0; i < robots; ++i) plan.robots[i % plan.robots.size()].push_back(run.scenario.robots[i].name);
   std::filesystem::create_directories(out);
   plan.port_file = out / ".world-node-port";
@@ -230,6 +239,7 @@ int run_command(const RunArgs& args) {
     return run_distributed(args, run, out);
   }
   if (!args.node_faults.empty()) throw UsageError("--node-fault: needs --nodes N (N >= 2)");
+  if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (N >= 3)");
   if (!args.tls.empty()) throw UsageError("--tls: needs --nodes N (N >= 2): a single process has no peers");
   const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
@@ -266,6 +276,7 @@ int node_command(const NodeArgs& args) {
     cluster::RobotsNodeOptions node;
     node.join = cluster::parse_address("--join", args.join, false);
     node.robots = robots;
+    if (args.owners_given) node.owners = split_names("--owners", args.owners);
     node.connect_timeout = args.join_timeout;
     if (!args.run.tls.empty()) node.tls = cluster::tls_files(args.run.tls);
     if (args.name.empty()) {
@@ -286,6 +297,11 @@ int node_command(const NodeArgs& args) {
   cluster::WorldNodeOptions node;
   node.listen = cluster::parse_address("--listen", args.listen, true);
   node.robots = {robots.begin(), robots.end()};
+  if (args.owners_given) {
+    node.owners.emplace();
+    if (args.owners != "none")
+      for (const auto& o : split_names("--owners", args.owners)) node.owners->insert(o);
+  }
   node.join_timeout = args.join_timeout;
   node.port_file = args.port_file;
   if (!ra.tls.empty()) node.tls = cluster::tls_files(ra.tls);

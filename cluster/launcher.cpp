@@ -128,6 +128,14 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
       args.insert(args.end(), plan.common.begin(), plan.common.end());
       children.push_back({start(plan.program, args, plan.quiet), robots_node_name(i)});
     }
+    if (!plan.owners.empty()) {
+      std::string list;
+      for (const auto& o : plan.owners) list += (list.empty() ? "" : ",") + o;
+      std::vector<std::string> args{"node", plan.scenario, "--join", "127.0.0.1:" + port, "--name",
+                                    std::string{owners_node_name}, "--owners", list};
+      args.insert(args.end(), plan.common.begin(), plan.common.end());
+      children.push_back({start(plan.program, args, plan.quiet), std::string{owners_node_name}});
+    }
   } catch (...) {
     end_all();
     throw;

@@ -4,7 +4,8 @@
 // ended by its pid, never by name.
 //
 //   1. start the world node (`node --listen 127.0.0.1:0 --port-file F`) and wait for its port
-//   2. start the robots nodes (`node --join 127.0.0.1:PORT --name nodeK --robots ...`)
+//   2. start the robots nodes (`node --join 127.0.0.1:PORT --name nodeK --robots ...`), and the owners
+//      node when the plan has one (`--name owners --owners ...`; the world node is told `--owners none`)
 //   3. wait for the world node's exit: its exit code is the run's; it writes the outputs and prints
 //      the summary (the children share this process's terminal)
 //   4. give the robots nodes 5 s to end by themselves (the world node tells them), then continue any
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hemuro::cluster {
@@ -23,6 +25,7 @@ struct LocalRunPlan {
   std::vector<std::string> common;                      // given to every node (--set ...)
   std::vector<std::string> world;                       // the world node's own (--out, --realtime, ...)
   std::vector<std::vector<std::string>> robots;         // the robots of each robots node
+  std::vector<std::string> owners;                      // non-empty: a node of its own hosts these mission owners
   std::filesystem::path port_file;                      // where the world node writes its port
   double start_timeout = 30.0;                          // [s] for the world node to listen
   bool quiet = false;                                   // the children's standard output to /dev/null (stderr kept)
@@ -37,5 +40,7 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan);
 
 // The names the launcher gives its robots nodes: node1, node2, ...
 std::string robots_node_name(std::size_t index);
+// And its owners node.
+inline constexpr std::string_view owners_node_name = "owners";
 
 } // namespace hemuro::cluster

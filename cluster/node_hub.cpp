@@ -1,7 +1,9 @@
 #include "cluster/node_hub.hpp"
 
+#include "actors/mission_owner.hpp"
 #include "actors/supervisor.hpp"
 #include "protocols/cluster.hpp"
+#include "storage/journal.hpp"
 
 #include <caf/atom.hpp>
 #include <caf/event_based_actor.hpp>
@@ -19,6 +21,7 @@
 #include <random>
 #include <sstream>
 #include <utility>
+#include <variant>
 
 namespace hemuro::cluster {
 
@@ -82,6 +85,13 @@ std::string joined(const std::vector<std::string>& xs) {
   return out;
 }
 
+// "Robo0, Robo1 and the owners of CStation1".
+std::string hosted(const proto::JoinNode& j) {
+  std::string out = joined(j.robots);
+  if (!j.owners.empty()) out += (out.empty() ? "the owners of " : " and the owners of ") + joined(j.owners);
+  return out;
+}
+
 proto::NodeWelcome refusal(std::string why) {
   proto::NodeWelcome w;
   w.refused = std::move(why);
@@ -90,6 +100,7 @@ proto::NodeWelcome refusal(std::string why) {
 
 struct Node {
   proto::JoinNode join;
+  std::uint64_t lease = 0;  // its owners' journal lease, valid while it is welcomed
   caf::response_promise answer;
   std::string state = "joining";
   double lost_at = -1.0;
@@ -104,6 +115,7 @@ struct Hub {
   HubConfig config;
   std::map<std::string, Node> nodes;
   std::set<std::string> covered;  // remote robots with a node
+  std::set<std::string> covered_owners;
   bool started = false;
   bool ending = false;
   std::optional<actors::Environment> env;
@@ -131,12 +143,15 @@ struct Hub {
   }
 
   void publish_missing() {
-    std::vector<std::string> missing;
+    std::vector<std::string> missing, missing_owners;
     for (const auto& r : config.remote_robots)
       if (!covered.count(r)) missing.push_back(r);
+    for (const auto& o : config.remote_owners)
+      if (!covered_owners.count(o)) missing_owners.push_back(o);
     std::lock_guard lock(config.shared->mutex);
     config.shared->missing = missing;
-    if (missing.empty() && !config.shared->all_joined_set) {
+    config.shared->missing_owners = missing_owners;
+    if (missing.empty() && missing_owners.empty() && !config.shared->all_joined_set) {
       config.shared->all_joined_set = true;
       config.shared->all_joined.set_value();
     }
@@ -164,8 +179,19 @@ struct Hub {
     if (j.scenario != config.digest)
       return "its scenario differs from the world node's (digest " + j.scenario.substr(0, 32) + ", expected " +
              config.digest + "): load the same scenario file with the same --set values";
-    if (j.robots.empty()) return "it hosts no robots";
+    if (j.robots.empty() && j.owners.empty()) return "it hosts neither robots nor owners";
     if (j.robots.size() > config.scenario_robots.size()) return "it names more robots than the scenario has";
+    if (j.owners.size() > config.scenario_owners.size()) return "it names more owners than the scenario has";
+    if (started && !j.owners.empty())
+      return "the run has started: the owners of a lost node run on the world node now, and a node may join only "
+             "with the robots of a lost node";
+    std::set<std::string> owners_seen;
+    for (const auto& o : j.owners) {
+      if (!config.scenario_owners.count(o)) return "owner '" + o.substr(0, max_name) + "' owns no mission of the scenario";
+      if (!config.remote_owners.count(o)) return "owner '" + o + "' runs on the world node";
+      if (covered_owners.count(o)) return "owner '" + o + "' already has a node";
+      if (!owners_seen.insert(o).second) return "owner '" + o + "' is named twice";
+    }
     std::set<std::string> seen;
     const auto lost = started ? orphans() : std::set<std::string>{};
     for (const auto& r : j.robots) {
@@ -180,8 +206,9 @@ struct Hub {
     return {};
   }
 
-  proto::NodeWelcome welcome() const {
+  proto::NodeWelcome welcome(const Node& n) const {
     proto::NodeWelcome w;
+    w.journal_lease = n.lease;
     w.recorder = env->services.recorder;
     w.directory = env->services.directory;
     w.logger = env->services.logger;
@@ -207,9 +234,9 @@ struct Hub {
     started = true;
     for (auto& [name, n] : nodes) {
       n.state = "welcomed";
-      n.answer.deliver(welcome());
+      n.answer.deliver(welcome(n));
       log(self, "Node " + name + " (" + n.join.host + ", pid " + std::to_string(n.join.pid) + ") hosts " +
-                  joined(n.join.robots));
+                  hosted(n.join));
     }
     for (std::size_t i = 0; i < config.faults.size(); ++i) {
       const double wall = std::max(0.0, (config.faults[i].at - now(self)) / env->run->time_scale);
@@ -232,6 +259,8 @@ struct Hub {
       if (std::exchange(owners_started, true)) return;
       log(self, why);
       self->send(caf::actor_cast<actors::Supervisor>(root), actors::start_deferred_atom::value);
+      for (const auto& [name, n] : nodes)
+        if (n.state == "welcomed" && !n.join.owners.empty()) self->send(n.join.agent, proto::StartOwners{});
     };
     if (expected.empty()) return start_owners("No robots on other nodes: the owners start");
     if (steady::now() - *listing_since > std::chrono::seconds(10))
@@ -251,7 +280,81 @@ struct Hub {
 
   bool any_robot_left() const {
     if (config.remote_robots.size() < config.scenario_robots.size()) return true;  // the world node's own
-    return std::any_of(nodes.begin(), nodes.end(), [](const auto& n) { return n.second.state == "welcomed"; });
+    return std::any_of(nodes.begin(), nodes.end(),
+                       [](const auto& n) { return n.second.state == "welcomed" && !n.second.join.robots.empty(); });
+  }
+
+  // The journal of one of the owners the node holding `lease` hosts, or why not.
+  std::variant<std::shared_ptr<storage::Journal>, std::string> journal(std::uint64_t lease, const std::string& name) {
+    if (!env || !env->run->journals) return std::string{"the world node keeps no journals yet"};
+    const Node* holder = nullptr;
+    for (const auto& [node_name, n] : nodes)
+      if (n.lease == lease && lease != 0) holder = &n;
+    if (!holder) return std::string{"no node holds that lease"};
+    if (holder->state != "welcomed")
+      return "the lease of node " + holder->join.node + " ended (" + holder->state + ")";
+    const auto& owners = holder->join.owners;
+    if (std::none_of(owners.begin(), owners.end(), [&](const auto& o) { return actors::owner_actor_name(o) == name; }))
+      return "node " + holder->join.node + " hosts no owner whose journal is '" + name.substr(0, 2 * max_name) + "'";
+    try {
+      return env->run->journals->open(name);
+    } catch (const std::exception& e) {
+      return std::string{e.what()};
+    }
+  }
+
+  proto::JournalAnswer append(const proto::JournalAppend& a) {
+    auto j = journal(a.lease, a.journal);
+    if (auto* why = std::get_if<std::string>(&j)) {
+      spdlog::warn("a journal record was refused: {}", *why);
+      return {*why, {}, 0};
+    }
+    try {
+      std::get<0>(j)->append(a.record, a.sync);
+    } catch (const std::exception& e) {
+      return {e.what(), {}, 0};
+    }
+    return {};
+  }
+
+  proto::JournalAnswer read(const proto::JournalRead& r) {
+    auto j = journal(r.lease, r.journal);
+    if (auto* why = std::get_if<std::string>(&j)) {
+      spdlog::warn("a journal read was refused: {}", *why);
+      return {*why, {}, 0};
+    }
+    try {
+      proto::JournalAnswer out;
+      out.records = std::get<0>(j)->read();
+      out.torn = std::get<0>(j)->torn();
+      return out;
+    } catch (const std::exception& e) {
+      return {e.what(), {}, 0};
+    }
+  }
+
+  // A lost node's owners: its lease has ended (its state is no longer welcomed), so nothing it sends
+  // reaches their journals; the world node's standbys start and replay them.
+  void take_over_owners(caf::event_based_actor* self, const Node& n) {
+    if (n.join.owners.empty()) return;
+    for (const auto& o : n.join.owners) {
+      history::Event e;
+      e.kind = history::Kind::actor_down;
+      e.name = actors::owner_actor_name(o);
+      e.reason = "node " + n.join.node + " lost: " + n.lost_reason;
+      trace(self, e);
+      if (auto it = config.standby.find(o); it != config.standby.end()) it->second->store(false);
+    }
+    self->send(caf::actor_cast<actors::Supervisor>(root), actors::release_atom::value);
+    for (const auto& o : n.join.owners) {
+      history::Event e;
+      e.kind = history::Kind::actor_restarted;
+      e.name = actors::owner_actor_name(o);
+      e.detail = "taken over by the world node from its journal (node " + n.join.node + " lost)";
+      trace(self, e);
+    }
+    log(self, "The owners of node " + n.join.node + " (" + joined(n.join.owners) +
+                ") start on the world node from their journals");
   }
 
   void check_orphaned(caf::event_based_actor* self) {
@@ -266,7 +369,7 @@ struct Hub {
   // world, register again and bid in the owners' next rounds.
   void rejoin(caf::event_based_actor* self, Node& n) {
     n.state = "welcomed";
-    n.answer.deliver(welcome());
+    n.answer.deliver(welcome(n));
     std::string robots;
     for (const auto& r : n.join.robots) {
       robots += (robots.empty() ? "" : ", ") + r;
@@ -286,7 +389,9 @@ struct Hub {
     auto it = nodes.find(f.node);
     if (it == nodes.end()) return log(self, "Node fault '" + f.text + "': no node named " + f.node + " joined");
     Node& n = it->second;
-    if (n.state != "welcomed") return;
+    // A node frozen past the connection timeout is lost by now, and continues all the same: it must
+    // find itself cut off.
+    if (n.state != "welcomed" && !(resume && n.state == "lost")) return;
     // Only a sibling process (started by the same launcher) on this host, never a pid a peer merely claims.
     const pid_t pid = n.join.pid;
     if (n.join.host != this_host() || pid <= 1 || parent_of(pid) != getppid() || getppid() <= 1)
@@ -318,6 +423,7 @@ struct Hub {
       if (n.state == "joining") {  // gone before the run started: its robots need a node again
         log(self, "Node " + name + " left before the run started (" + to_string(d.reason) + ")");
         for (const auto& r : n.join.robots) covered.erase(r);
+        for (const auto& o : n.join.owners) covered_owners.erase(o);
         nodes.erase(name);
         publish_missing();
         return;
@@ -338,8 +444,11 @@ struct Hub {
         std::snprintf(text, sizeof text, ", %.3f s after its fault", n.detection_s);
         after = text;
       }
-      log(self, "Node " + name + " lost (" + n.lost_reason + after + "): its robots " + joined(n.join.robots) +
-                  " are down; their missions' owners re-auction them");
+      if (!n.join.robots.empty())
+        log(self, "Node " + name + " lost (" + n.lost_reason + after + "): its robots " + joined(n.join.robots) +
+                    " are down; their missions' owners re-auction them");
+      else
+        log(self, "Node " + name + " lost (" + n.lost_reason + after + ")");
       for (const auto& r : n.join.robots) {
         history::Event e;
         e.kind = history::Kind::actor_down;
@@ -347,6 +456,7 @@ struct Hub {
         e.reason = "node " + name + " lost: " + n.lost_reason;
         trace(self, e);
       }
+      take_over_owners(self, n);
       if (!any_robot_left()) {
         char text[160];
         std::snprintf(text, sizeof text, "No robot is left on any node: the run ends unless a node rejoins within %g s",
@@ -387,8 +497,8 @@ struct Hub {
     reported = true;
     std::vector<NodeReport> out;
     for (const auto& [name, n] : nodes)
-      out.push_back({name, n.join.host, n.join.pid, n.join.robots, n.state, n.lost_at, n.lost_reason, n.fault,
-                     n.fault_at, n.detection_s});
+      out.push_back({name, n.join.host, n.join.pid, n.join.robots, n.join.owners, n.state, n.lost_at, n.lost_reason,
+                     n.fault, n.fault_at, n.detection_s});
     config.shared->reports.set_value(std::move(out));
   }
 };
@@ -420,14 +530,18 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
         Node n;
         n.join = std::move(j);
         n.answer = answer;
+        while (!n.join.owners.empty() && n.lease == 0) n.lease = fresh_token();
         self->monitor(n.join.agent);
         for (const auto& r : n.join.robots) hub->covered.insert(r);
-        spdlog::info("node {} joined ({}), hosting {}", n.join.node, n.join.host, joined(n.join.robots));
+        for (const auto& o : n.join.owners) hub->covered_owners.insert(o);
+        spdlog::info("node {} joined ({}), hosting {}", n.join.node, n.join.host, hosted(n.join));
         const std::string name = n.join.node;
         auto& node = hub->nodes.emplace(name, std::move(n)).first->second;
         if (hub->started) hub->rejoin(self, node);
         else hub->publish_missing();
       },
+      [hub](const proto::JournalAppend& a) { return hub->append(a); },
+      [hub](const proto::JournalRead& r) { return hub->read(r); },
       [self, hub, mine](start_atom, std::uint64_t token) {
         if (mine(token) && !hub->started) hub->start(self);
       },

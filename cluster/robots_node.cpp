@@ -2,10 +2,12 @@
 
 #include "actors/scenario_tree.hpp"
 #include "cluster/middleman.hpp"
+#include "cluster/remote_journal.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "protocols/cluster.hpp"
 #include "protocols/registry.hpp"
 #include "runtime/fleet_setup.hpp"
+#include "runtime/run_actors.hpp"
 #include "storage/journal.hpp"
 
 #include <caf/actor_system.hpp>
@@ -21,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -67,13 +70,22 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   for (const auto& r : run.scenario.robots) names.insert(r.name);
   for (const auto& r : options.robots)
     if (!names.count(r)) throw std::invalid_argument("--robots: '" + r + "' is not a robot of the scenario");
-  if (options.robots.empty()) throw std::invalid_argument("--robots: a robots node hosts at least one robot");
+  const std::vector<std::string> scenario_owners = runtime::owner_names(run.scenario);
+  for (const auto& o : options.owners)
+    if (std::find(scenario_owners.begin(), scenario_owners.end(), o) == scenario_owners.end())
+      throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
+  if (options.robots.empty() && options.owners.empty())
+    throw std::invalid_argument("--robots: a node that joins hosts at least one robot or owner (--owners)");
 
   actors::ScenarioTree tree = runtime::make_scenario_tree(run);
   std::vector<actors::RobotAgentConfig> robots;
   for (auto& r : tree.robots)
     if (std::find(options.robots.begin(), options.robots.end(), r.robot.name) != options.robots.end())
       robots.push_back(std::move(r));
+  std::vector<actors::OwnerConfig> owners;
+  for (auto& o : tree.owners)
+    if (std::find(options.owners.begin(), options.owners.end(), o.name) != options.owners.end())
+      owners.push_back(std::move(o));
 
   caf::actor_system_config cfg;
   proto::register_protocols(cfg);
@@ -126,6 +138,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   proto::JoinNode join;
   join.node = options.name;
   join.robots = options.robots;
+  join.owners = options.owners;
   join.scenario = scenario_digest(run.scenario);
   join.host = this_host();
   join.pid = static_cast<std::int32_t>(getpid());
@@ -133,17 +146,24 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
 
   sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
     auto fleet = std::make_shared<caf::actor>();
+    auto owner_root = std::make_shared<caf::actor>();
+    auto owner_env = std::make_shared<std::optional<actors::Environment>>();
     auto counters = std::make_shared<std::shared_ptr<actors::MessageCounters>>();
     join.agent = caf::actor_cast<proto::NodeAgent>(self);
     self->monitor(hub);
-    self->set_down_handler([self, hub, fleet, outcome, where](caf::down_msg& d) {
+    self->set_down_handler([self, hub, fleet, owner_root, outcome, where](caf::down_msg& d) {
       if (d.source == hub.address()) {
         if (*fleet) self->send_exit(*fleet, caf::exit_reason::kill);
+        if (*owner_root) self->send_exit(*owner_root, caf::exit_reason::kill);
         outcome->finish(exit_world_lost, "the world node at " + where + " is gone (" + to_string(d.reason) +
                                              "): the run ended without it");
         self->quit();
-      } else if (*fleet && d.source == fleet->address()) {
-        outcome->finish(1, "this node's fleet supervisor gave up (" + to_string(d.reason) + ")");
+      } else if ((*fleet && d.source == fleet->address()) || (*owner_root && d.source == owner_root->address())) {
+        const bool of_fleet = *fleet && d.source == fleet->address();
+        for (const auto* other : {fleet.get(), owner_root.get()})
+          if (*other && d.source != other->address()) self->send_exit(*other, caf::exit_reason::kill);
+        outcome->finish(1, std::string{"this node's "} + (of_fleet ? "fleet" : "owner") + " supervisor gave up (" +
+                             to_string(d.reason) + ")");
         self->quit();
       }
     });
@@ -170,18 +190,34 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
                                     std::chrono::nanoseconds(w.origin_unix_ns);
           context->origin = self->clock().now() - std::chrono::duration_cast<caf::timespan>(since_origin);
           actors::Environment env{context, {w.logger, w.directory, w.world, w.recorder}};
-          auto root = actors::spawn_fleet_supervisor(self->system(), env, robots, supervision);
-          *fleet = caf::actor_cast<caf::actor>(root);
-          self->monitor(*fleet);
-          spdlog::info("node {}: running {} robots", join.node, robots.size());
+          if (!robots.empty()) {
+            auto root = actors::spawn_fleet_supervisor(self->system(), env, robots, supervision);
+            *fleet = caf::actor_cast<caf::actor>(root);
+            self->monitor(*fleet);
+            spdlog::info("node {}: running {} robots", join.node, robots.size());
+          }
+          if (!owners.empty()) {
+            auto owner_context = std::make_shared<actors::RunContext>(*context);
+            owner_context->journals =
+              remote_journals(self->system(), caf::actor_cast<proto::NodeHub>(hub), {w.journal_lease});
+            *owner_env = actors::Environment{owner_context, env.services};
+          }
         },
         [=](const caf::error& e) {
           outcome->finish(1, "the world node at " + where + " did not answer the join: " + self->system().render(e));
           self->quit();
         });
     return {
+      [=](proto::StartOwners) {
+        if (*owner_root || !*owner_env) return;
+        auto root = actors::spawn_owner_supervisor(self->system(), **owner_env, owners, supervision);
+        *owner_root = caf::actor_cast<caf::actor>(root);
+        self->monitor(*owner_root);
+        spdlog::info("node {}: running {} owners", join.node, owners.size());
+      },
       [=](const proto::EndNode& end) {
         if (*fleet) self->send_exit(*fleet, caf::exit_reason::user_shutdown);
+        if (*owner_root) self->send_exit(*owner_root, caf::exit_reason::user_shutdown);
         spdlog::info("node {}: the run ended ({})", join.node, end.reason);
         proto::NodeCounts counts;
         if (*counters)

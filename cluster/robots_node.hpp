@@ -1,18 +1,21 @@
 #pragma once
-// A robots node: robot agents of a scenario, in a process of their own, in a run that the world node
-// drives (protocols/cluster.hpp).
+// A robots node: robot agents of a scenario, and any of its mission owners, in a process of their own,
+// in a run that the world node drives (protocols/cluster.hpp).
 //
 //   1. connect to the world node's hub at --join (retrying until `connect_timeout`: the world node may
 //      start later), and send JoinNode with its robots and the scenario's digest
 //   2. on the welcome: anchor its clock to the run's origin, and start its robots under a fleet
 //      supervisor (actors/scenario_tree.hpp), handed the run's recorder, directory, logger and world:
-//      the same agents and modules as in one process, talking to the same services over BASP
+//      the same agents and modules as in one process, talking to the same services over BASP; its owners
+//      start under an owner supervisor when the hub says so (StartOwners), journaling on the world node
+//      under the node's lease (cluster/remote_journal.hpp)
 //   3. run until the hub says the run is over (exit 0), or until the world node is gone (exit 4: killed,
 //      frozen past the connection timeout, or its host unreachable), or its fleet gives up (exit 1)
 //
 // Its robots' own journals are kept in its memory: a robot agent restarted by the node's fleet
 // supervisor reads them back; when the node dies they die with it, and the missions its robots held
-// are re-auctioned by their owners (whose journals are on the world node).
+// are re-auctioned by their owners (whose journals are on the world node). Its owners' journals are the
+// world node's: when the node is lost, the world node starts them itself and they replay them.
 
 #include "cluster/address.hpp"
 #include "cluster/tls.hpp"
@@ -27,6 +30,7 @@ struct RobotsNodeOptions {
   Address join;
   std::string name;                // unique in the run
   std::vector<std::string> robots; // the scenario's robots it hosts
+  std::vector<std::string> owners; // the scenario's mission owners it hosts (agent names)
   double connect_timeout = 30.0;   // [s] wall
   TlsFiles tls;                    // enabled: mutual TLS (the world node's must be too)
 };
@@ -38,7 +42,8 @@ struct RobotsNodeEnd {
 
 inline constexpr int exit_world_lost = 4;
 
-// Throws std::invalid_argument for robots that are not the scenario's.
+// Throws std::invalid_argument for robots that are not the scenario's, owners that own none of its
+// missions, or a node that hosts neither.
 RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeOptions& options);
 
 } // namespace hemuro::cluster

@@ -2,6 +2,7 @@
 
 #include "cluster/middleman.hpp"
 #include "cluster/scenario_digest.hpp"
+#include "runtime/run_actors.hpp"
 
 #include <caf/io/middleman.hpp>
 #include <caf/openssl/publish.hpp>
@@ -56,11 +57,24 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
                                     " runs on another node, and faults reach only the world node's actors "
                                     "(--node-fault kills or stops a whole node)");
 
+  const std::vector<std::string> owners = runtime::owner_names(run.scenario);
+  const std::set<std::string> scenario_owners{owners.begin(), owners.end()};
+  if (node.owners)
+    for (const auto& o : *node.owners)
+      if (!scenario_owners.count(o)) throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
+
   auto shared = std::make_shared<HubShared>();
   HubConfig hub_config;
   hub_config.scenario_robots = scenario_robots;
   for (const auto& r : scenario_robots)
     if (!node.robots.count(r)) hub_config.remote_robots.insert(r);
+  hub_config.scenario_owners = scenario_owners;
+  for (const auto& o : scenario_owners)
+    if (node.owners && !node.owners->count(o)) {
+      hub_config.remote_owners.insert(o);
+      hub_config.standby[o] = std::make_shared<std::atomic<bool>>(true);
+    }
+  options.node.standby_owners = hub_config.standby;
   hub_config.digest = scenario_digest(run.scenario);
   hub_config.faults = node.node_faults;
   hub_config.shared = shared;
@@ -101,21 +115,32 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     auto all_joined = shared->all_joined.get_future();
     const auto wait = std::chrono::duration<double>(node.join_timeout);
     if (all_joined.wait_for(wait) != std::future_status::ready) {
-      std::vector<std::string> missing;
+      std::vector<std::string> missing, missing_owners;
       {
         std::lock_guard lock(shared->mutex);
         missing = shared->missing;
+        missing_owners = shared->missing_owners;
       }
       caf::anon_send_exit(*hub, caf::exit_reason::kill);
       char text[64];
       std::snprintf(text, sizeof text, "%g", node.join_timeout);
-      throw std::runtime_error("robots without a node after " + std::string{text} + " s: " + joined(missing) +
-                               " (start `hemuro node SCENARIO --join " + to_string({node.listen.host, *port}) +
-                               " --robots " + [&] {
-                                 std::string list;
-                                 for (const auto& r : missing) list += (list.empty() ? "" : ",") + r;
-                                 return list;
-                               }() + "`)");
+      const auto listed = [](const std::vector<std::string>& xs) {
+        std::string list;
+        for (const auto& x : xs) list += (list.empty() ? "" : ",") + x;
+        return list;
+      };
+      std::string what, flags;
+      if (!missing.empty()) {
+        what = "robots " + joined(missing);
+        flags = " --robots " + listed(missing);
+      }
+      if (!missing_owners.empty()) {
+        what += (what.empty() ? "owners " : " and owners ") + joined(missing_owners);
+        flags += " --owners " + listed(missing_owners);
+      }
+      throw std::runtime_error("no node after " + std::string{text} + " s for the " + what +
+                               " (start `hemuro node SCENARIO --join " + to_string({node.listen.host, *port}) + flags +
+                               "`)");
     }
   };
   options.node.defer_owners = true;
@@ -153,6 +178,7 @@ void write_nodes_json(const std::filesystem::path& file, const std::vector<NodeR
   nlohmann::json out = nlohmann::json::array();
   for (const auto& n : nodes) {
     nlohmann::json j{{"name", n.name}, {"host", n.host}, {"pid", n.pid}, {"robots", n.robots}, {"state", n.state}};
+    if (!n.owners.empty()) j["owners"] = n.owners;
     if (n.lost_at >= 0) {
       j["lost_at_s"] = n.lost_at;
       j["lost_reason"] = n.lost_reason;

@@ -1,11 +1,13 @@
 #pragma once
 // The world node of a distributed run: the run as `hemuro run` assembles it (runtime/run.hpp: the
-// recorder, the world, the services, the stations, the owners, the fault injector, and the robots it
-// is given to host), its hub published at --listen for the robots nodes, in scaled real time.
+// recorder, the world, the services, the stations, the owners it hosts, the fault injector, and the
+// robots it is given to host), its hub published at --listen for the other nodes, in scaled real time.
 //
 //   1. publish the hub at the address; write the port to `port_file` (port 0 picks a free one)
-//   2. wait, at most `join_timeout`, until every robot of the scenario has a node (the world node's
-//      own or a joined one); else stop, naming the robots without one
+//   2. wait, at most `join_timeout`, until every robot and owner of the scenario has a node (the world
+//      node's own or a joined one); else stop, naming those without one. The owners it leaves to other
+//      nodes it holds as standbys: their journals are kept here (protocols/cluster.hpp), and when their
+//      node is lost they start here and replay them
 //   3. start the clock, spawn the run's actors, welcome the nodes (their robots start then)
 //   4. drive the run as a single-process run is driven; lost nodes' robots are traced down; when no
 //      robot is left on any node and none rejoins within the join timeout, the run ends (nodes_lost)
@@ -29,6 +31,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -38,6 +41,8 @@ namespace hemuro::cluster {
 struct WorldNodeOptions {
   Address listen;                               // port 0: any free port
   std::set<std::string> robots;                 // the robots it hosts itself; the others need nodes
+  std::optional<std::set<std::string>> owners;  // the mission owners (agents) it hosts; none given: every one. The
+                                                // others need nodes; the world node stands by for them
   double join_timeout = 30.0;                   // [s] wall, for every robot to have a node; and, once no robot is
                                                 // left anywhere, for a node to rejoin before the run ends (nodes_lost)
   std::vector<NodeFault> node_faults;

@@ -99,7 +99,11 @@ void register_protocols(caf::actor_system_config& cfg) {
   cfg.add_message_type<EndNode>("hemuro::EndNode")
     .add_message_type<NodeCounts>("hemuro::NodeCounts")
     .add_message_type<JoinNode>("hemuro::JoinNode")
-    .add_message_type<NodeWelcome>("hemuro::NodeWelcome");
+    .add_message_type<NodeWelcome>("hemuro::NodeWelcome")
+    .add_message_type<StartOwners>("hemuro::StartOwners")
+    .add_message_type<JournalAppend>("hemuro::JournalAppend")
+    .add_message_type<JournalRead>("hemuro::JournalRead")
+    .add_message_type<JournalAnswer>("hemuro::JournalAnswer");
   // faults.hpp
   cfg.add_message_type<InjectFault>("hemuro::InjectFault");
   // logging.hpp

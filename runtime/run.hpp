@@ -24,9 +24,11 @@
 #include "runtime/run_control.hpp"
 #include "runtime/run_summary.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -57,6 +59,9 @@ struct NodeHooks {
   // The owners start only when the scenario supervisor (`root`, given to after_spawn) is sent
   // actors::start_deferred_atom: the world node does so once every node's robots are in the directory.
   bool defer_owners = false;
+  // The owners hosted by other nodes: this process holds each back while its flag is set, and starts it
+  // (from its journal) when the flag is cleared and the scenario supervisor is sent actors::release_atom.
+  std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_owners;
   // Once they are spawned: the clock's origin on the system clock [ns since the epoch].
   std::function<void(caf::actor_system&, const actors::Environment&, const caf::actor& root, std::int64_t origin_unix_ns)>
     after_spawn;

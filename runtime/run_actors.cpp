@@ -57,6 +57,8 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   tree.logger_front = a.logger_front;
   tree.sinks = options.sinks;
   tree.defer_owners = options.defer_owners;
+  for (auto& o : tree.owners)
+    if (auto it = options.standby_owners.find(o.name); it != options.standby_owners.end()) o.standby = it->second;
   auto root = actors::spawn_scenario_supervisor(sys, a.env, std::move(tree));
   a.root = caf::actor_cast<caf::actor>(root);
   std::vector<actors::PlannedFault> plan;

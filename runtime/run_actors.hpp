@@ -16,7 +16,9 @@
 #include <caf/actor.hpp>
 #include <caf/actor_system.hpp>
 
+#include <atomic>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -47,6 +49,8 @@ struct RunActorsOptions {
   std::shared_ptr<history::LiveFeed> live_feed;  // the recorder publishes every event to it; null: none
   std::optional<std::set<std::string>> local_robots;  // the robots this process hosts; none given: all of them
   bool defer_owners = false;      // the owners start on start_deferred_atom to `root` (actors/supervisor.hpp)
+  // Owners that run on other nodes: held back while their flag is set (actors/supervisor.hpp's standby).
+  std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_owners;
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,

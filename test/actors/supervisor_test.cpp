@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
 
 using namespace hemuro;
@@ -131,4 +132,40 @@ TEST_F(SupervisorTest, FaultsFindTheirTargetByNameThroughNestedSupervisors) {
   caf::anon_send(sup, kill("Thor"));
   run.run_until(5.0);
   EXPECT_EQ((*starts)["Thor"], 2);
+}
+
+// A standby (an owner hosted on another node) is held back until its flag is cleared and the tree is
+// told; it then starts, is restarted as any child, and a supervisor restarted later starts it at once.
+TEST_F(SupervisorTest, AStandbyStartsOnlyWhenReleasedAndStaysStartedAcrossRestarts) {
+  auto standby = std::make_shared<std::atomic<bool>>(true);
+  auto inner = spec("owners", actors::Strategy::one_for_one, 1);
+  inner.children = {worker(run.env, "A", starts), worker(run.env, "B", starts)};
+  inner.children[1].standby = standby;
+  auto outer = spec("scenario", actors::Strategy::one_for_one, 5);
+  outer.children = {{"owners", actors::Restart::permanent, true, [env = run.env, inner](caf::actor_system& sys, std::uint32_t) {
+                       return caf::actor_cast<caf::actor>(actors::spawn_supervisor(sys, env, inner));
+                     }}};
+  auto sup = run.keep(actors::spawn_supervisor(run.sys(), run.env, outer));
+  run.run_until(1.0);
+  EXPECT_EQ((*starts)["A"], 1);
+  EXPECT_EQ((*starts)["B"], 0) << "held back while its flag is set";
+  caf::anon_send(sup, actors::release_atom::value);
+  run.run_until(2.0);
+  EXPECT_EQ((*starts)["B"], 0) << "told, but its flag is still set";
+  standby->store(false);
+  caf::anon_send(sup, actors::release_atom::value);
+  run.run_until(3.0);
+  EXPECT_EQ((*starts)["B"], 1) << "released through the nested supervisor";
+  caf::anon_send(sup, actors::release_atom::value);
+  run.run_until(4.0);
+  EXPECT_EQ((*starts)["B"], 1) << "a second release starts nothing twice";
+  caf::anon_send(sup, crash("B"));
+  run.run_until(6.0);
+  EXPECT_EQ((*starts)["B"], 2) << "restarted as any child";
+  for (int i = 0; i < 2; ++i) {  // "owners" gives up, and "scenario" starts it afresh
+    caf::anon_send(sup, crash("A"));
+    run.run_until(run.now() + 2.0);
+  }
+  EXPECT_THAT(run.log(), HasSubstr("[scenario] owners went down"));
+  EXPECT_EQ((*starts)["B"], 3) << "the fresh subtree starts the released standby at once";
 }

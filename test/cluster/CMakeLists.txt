@@ -22,7 +22,15 @@ hemuro_cli_test(node_role_mismatch FAILS ARGS node scenarios/empty.yaml --role w
 hemuro_cli_test(node_unknown_robot FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Zeus
                 EXPECT "--robots: 'Zeus' is not a robot of the scenario")
 hemuro_cli_test(node_no_robots FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000
-                EXPECT "--robots: a robots node hosts at least one robot")
+                EXPECT "--robots: a node that joins hosts at least one robot or owner \\(--owners\\)")
+hemuro_cli_test(node_unknown_owner FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --owners Robo0
+                EXPECT "--owners: 'Robo0' owns no mission of the scenario")
+hemuro_cli_test(node_world_unknown_owner FAILS ARGS node scenarios/empty.yaml --listen 127.0.0.1:0 --realtime=10 --owners Nobody
+                EXPECT "--owners: 'Nobody' owns no mission of the scenario")
+hemuro_cli_test(nodes_owners_node_too_few FAILS ARGS run scenarios/empty.yaml --nodes 2 --owners-node --realtime=10
+                EXPECT "--owners-node: needs --nodes 3 or more")
+hemuro_cli_test(owners_node_without_nodes FAILS ARGS run scenarios/empty.yaml --owners-node
+                EXPECT "--owners-node: needs --nodes N")
 hemuro_cli_test(node_robots_list FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Robo0,,Robo1
                 EXPECT "--robots 'Robo0,,Robo1': expected names separated by commas")
 hemuro_cli_test(nodes_too_many FAILS ARGS run scenarios/empty.yaml --nodes 4 --realtime=10
@@ -30,7 +38,9 @@ hemuro_cli_test(nodes_too_many FAILS ARGS run scenarios/empty.yaml --nodes 4 --r
 hemuro_cli_test(nodes_virtual_time FAILS ARGS run scenarios/empty.yaml --nodes 3
                 EXPECT "--nodes: distributed runs are in real time: add --realtime")
 hemuro_cli_test(nodes_unknown_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill node9 at 3"
-                EXPECT "--node-fault 'kill node9 at 3': no robots node named 'node9' \\(node1 to node2\\)")
+                EXPECT "--node-fault 'kill node9 at 3': no node named 'node9' \\(node1 to node2\\)")
+hemuro_cli_test(nodes_owners_fault_without_owners_node FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill owners at 3"
+                EXPECT "--node-fault 'kill owners at 3': no node named 'owners' \\(node1 to node2\\)")
 hemuro_cli_test(nodes_bad_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "explode node1 at 3"
                 EXPECT "unknown node fault 'explode' \\(kill, stop\\)")
 hemuro_cli_test(node_fault_without_nodes FAILS ARGS run scenarios/empty.yaml --node-fault "kill node1 at 3"

@@ -182,6 +182,87 @@ TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
   std::printf("SIGSTOP detected after %.3f s\n", detection);
 }
 
+// The mission owners on a node of their own: four processes (the world node, the owners node, two
+// robots nodes), the same outcomes as in one process; the owner's journal is the world node's file.
+TEST(Nodes, FourNodesWithTheOwnersOnTheirOwnNodeCompleteEveryMissionAsInOneProcess) {
+  const fs::path single = out_dir("single_for_four"), dir = out_dir("four_nodes");
+  const auto one = test::run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", single.string()});
+  ASSERT_EQ(one.exit_code, 0) << why(one);
+  const auto four = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "4", "--owners-node", factor, "--quiet",
+                                      "--out", dir.string()}, deadline(60));
+  ASSERT_EQ(four.exit_code, 0) << why(four);
+  expect_outputs(dir);
+  EXPECT_EQ(outcomes(dir), outcomes(single));
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_GT(summary["messages_by_receiver"].value("owner", 0), 0) << summary["messages_by_receiver"].dump();
+  const auto list = read_json(dir / "nodes.json");
+  ASSERT_EQ(list.size(), 3u) << list.dump();
+  for (const auto& n : list) EXPECT_EQ(n["state"], "ended") << n.dump();
+  const auto owners = node_named(list, "owners");
+  EXPECT_EQ(owners["owners"], nlohmann::json::array({"CStation1"})) << owners.dump();
+  EXPECT_TRUE(owners["robots"].empty()) << owners.dump();
+  // Every fact of the owner reached the world node's journal: at least a submission, an award and an
+  // end per mission.
+  std::ifstream journal(dir / "journal" / "CStation1%2fowner.journal", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(journal), std::istreambuf_iterator<char>()};
+  EXPECT_GT(bytes.size(), 4u * 3u * 20u) << "the owner's journal on the world node is too short";
+}
+
+// The owners node killed in the first auction's bid window: its lease ends, the world node starts the
+// owner from the journal it kept, which picks every mission up where it stood (none is booked twice),
+// and every mission completes: nothing lost, nothing run twice.
+TEST(Nodes, KilledOwnersNodeMidAuctionLosesNothing) {
+  const fs::path dir = out_dir("owners_killed");
+  const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "4", "--owners-node", factor, "--quiet",
+                                   "--out", dir.string(), "--node-fault", "kill owners at 2"}, deadline(90));
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto node = node_named(read_json(dir / "nodes.json"), "owners");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  EXPECT_LT(node["detection_s"].get<double>(), 3.0) << node.dump();
+  const auto history = history::read_jsonl(dir / "history.jsonl");
+  std::size_t submitted = 0, offered_before = 0;
+  bool down = false, taken_over = false;
+  for (const auto& e : history) {
+    submitted += e.kind == history::Kind::mission_submitted;
+    offered_before += e.kind == history::Kind::mission_offered && e.time < 2.0;
+    down = down || (e.kind == history::Kind::actor_down && e.name == "CStation1/owner");
+    taken_over = taken_over || (e.kind == history::Kind::actor_restarted && e.name == "CStation1/owner" &&
+                                e.detail.find("taken over by the world node") != std::string::npos);
+  }
+  EXPECT_GT(offered_before, 0u) << "the kill did not fall in an auction";
+  EXPECT_EQ(submitted, 4u) << "the world node's owner booked the scenario again instead of replaying the journal";
+  EXPECT_TRUE(down);
+  EXPECT_TRUE(taken_over);
+}
+
+// The owners node frozen mid-mission and continued 30 s (3 s of wall time) later: declared lost, its lease ended, the world
+// node's owner took over; when it continues, it finds itself cut off and ends (exit 4), and nothing it
+// would have done reaches the run.
+TEST(Nodes, AFrozenOwnersNodeThatContinuesIsFencedOff) {
+  const fs::path dir = out_dir("owners_stopped");
+  const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "4", "--owners-node", factor, "--quiet",
+                                   "--out", dir.string(), "--node-fault", "stop owners at 8 for 30"}, deadline(90));
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  const auto node = node_named(read_json(dir / "nodes.json"), "owners");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  const double detection = node["detection_s"].get<double>();
+  EXPECT_GT(detection, 0.5) << node.dump();
+  EXPECT_LT(detection, 3.0) << node.dump();
+  EXPECT_NE(r.err.find("node owners: the world node at"), std::string::npos) << "it did not end cut off\n" << r.err;
+  std::size_t ends = 0;
+  for (const auto& e : history::read_jsonl(dir / "history.jsonl"))
+    ends += e.kind == history::Kind::mission_completed || e.kind == history::Kind::mission_failed;
+  EXPECT_EQ(ends, 4u);
+}
+
 // A node process of our own, its output in files, ended by its pid.
 class Node {
 public:
@@ -296,7 +377,7 @@ TEST(Nodes, TheWorldNodeRefusesBadJoinsAndNamesTheRobotsWithoutANode) {
   // Node a leaves before the run starts: Robo0 is without a node again, and the world node says so.
   kill(first.pid(), SIGKILL);
   EXPECT_EQ(world.wait(30), 1) << world.output();
-  EXPECT_NE(world.output().find("robots without a node after 6 s: Robo0, Robo1"), std::string::npos) << world.output();
+  EXPECT_NE(world.output().find("no node after 6 s for the robots Robo0, Robo1"), std::string::npos) << world.output();
 }
 
 // A world node that hosts a robot itself refuses a node claiming it; once every robot has a node the
@@ -487,6 +568,16 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
     j = good;
     j.host = std::string(300, 'h');
     EXPECT_EQ(refused(j), "its host name is longer than 255 characters");
+    // Journal records under a lease no node holds, or for an owner the world node hosts: refused.
+    const auto journal_refusal = [&](auto request) {
+      std::string why = "(no answer)";
+      self->request(*hub, std::chrono::seconds(5), std::move(request))
+        .receive([&](const proto::JournalAnswer& a) { why = a.refused; }, [&](const caf::error& e) { why = sys.render(e); });
+      return why;
+    };
+    EXPECT_FALSE(journal_refusal(proto::JournalAppend{12345, "CStation1/owner", "forged", true}).empty());
+    EXPECT_FALSE(journal_refusal(proto::JournalAppend{0, "../../etc/passwd", std::string(100000, 'x'), false}).empty());
+    EXPECT_FALSE(journal_refusal(proto::JournalRead{12345, "CStation1/owner"}).empty());
     // A forged start (the hub's own control message, without its process's token): ignored.
     self->send(*hub, caf::atom_constant<caf::atom("hubstart")>::value, std::uint64_t{12345});
     self->send(*hub, caf::atom_constant<caf::atom("hubend")>::value, std::uint64_t{12345}, std::string{"forged"});
