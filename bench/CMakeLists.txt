@@ -28,3 +28,10 @@ hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURC
 target_include_directories(bench_hostile_input PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_hostile_input PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(bench_hostile_input hemuro_cli)
+
+# -- allocations across processes: `hemuro run --nodes 2` against raw CAF remote round trips --
+hemuro_bench(bench_remote SOURCES bench_remote.cpp remote_round_trips.cpp remote_scenario.cpp
+             ${PROJECT_SOURCE_DIR}/test/cli/cli_process.cpp LIBS hemuro util)
+target_include_directories(bench_remote PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_remote PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_remote hemuro_cli)
