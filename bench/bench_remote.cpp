@@ -9,8 +9,8 @@
 // Allocations: `hemuro run SCENARIO --nodes 2 --realtime=F` (the real binary: a world node and a
 // robots node, two processes besides this one, on loopback), on a generated scenario
 // (bench/remote_scenario.hpp): every robot on the robots node, the owner on the world node, so every
-// call for proposals, proposal, award, confirmation and start crosses the link, and so does each bid's
-// path query (the bidder asks the world, on the world node, for its legs' lengths). Waves of missions,
+// call for proposals, proposal, award, confirmation and start crosses the link (the robots price their
+// bids from their own route oracle: no path query crosses it on the empty world). Waves of missions,
 // one per robot, are offered at once while the robots are idle; the first wave is a warm-up. A mission
 // is allocated when its owner books it started: the robot confirmed the award (history
 // `mission_started`). A wave's allocation phase runs from its offer time (the owner's timer, before the
@@ -33,8 +33,8 @@
 // protocol's.
 //
 // Fairness: the raw figure is one sequential round trip at a time (1 / latency); a wave's auctions run
-// concurrently (each needs at least four round trips in sequence: the call and the proposal, with the
-// bidder's path query inside; the award and the confirmation, with the winner's query again inside), so
+// concurrently (each needs at least two round trips in sequence: the call and the proposal, the award
+// and the confirmation), so
 // `ratio` compares the protocol's throughput with the link's latency, as issue 10 asks. The latency of
 // one allocation is printed beside it (`allocation_latency_ms`, and in round trips), and where it goes
 // (`first_round_close_ms`: the bids of the whole wave; `award_to_start_ms`; the missions left to later
