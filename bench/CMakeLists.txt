@@ -28,3 +28,6 @@ hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURC
 target_include_directories(bench_hostile_input PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_hostile_input PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(bench_hostile_input hemuro_cli)
+
+# -- the BASP guard: a remote round trip straight to the middleman and through the guard --
+hemuro_bench(bench_basp_guard SOURCES bench_basp_guard.cpp LIBS hemuro)

@@ -3,8 +3,8 @@
 // certificate signed by the run's certificate authority and checks its peer's against it, both ways
 // (SSL_VERIFY_PEER | SSL_VERIFY_FAIL_IF_NO_PEER_CERT). A peer without a certificate of that authority
 // is refused in the TLS handshake, before any byte reaches BASP; random bytes and truncated frames on
-// the port fail there too (CAF 0.17.6's BASP, reached in plain TCP, can be wedged by one crafted
-// frame: docs/distributed.md, "Hostile peers").
+// the port fail there too (on a plain port, the BASP guard, cluster/basp_guard.hpp, keeps them from
+// CAF 0.17.6's BASP, which one crafted frame can wedge).
 //
 // DIR holds three PEM files: ca.pem (the authority's certificate), cert.pem (this node's certificate,
 // signed by it) and key.pem (this node's private key, unencrypted). docs/distributed.md shows how to

@@ -1,5 +1,7 @@
 #include "cluster/world_node.hpp"
 
+#include "cluster/basp_frame.hpp"
+#include "cluster/basp_guard.hpp"
 #include "cluster/middleman.hpp"
 #include "cluster/scenario_digest.hpp"
 
@@ -72,6 +74,7 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     return shared->end_reason;
   };
   auto hub = std::make_shared<caf::actor>();
+  std::unique_ptr<BaspGuard> guard;  // without TLS: in front of the middleman, whose port is on loopback
 
   options.node.local_robots = node.robots;
   options.node.configure = [&node](caf::actor_system_config& cfg) {
@@ -82,11 +85,19 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     *hub = spawn_node_hub(sys, hub_config);
     const char* host = node.listen.host.c_str();
     auto port = node.tls.enabled() ? caf::openssl::publish(*hub, node.listen.port, host, true)
-                                   : sys.middleman().publish(*hub, node.listen.port, host, true);
-    if (!port) {
+                                   : sys.middleman().publish(*hub, 0, "127.0.0.1", true);
+    std::string refusal = port ? "" : sys.render(port.error());
+    if (port && !node.tls.enabled()) try {
+        BaspGuardOptions guarding;
+        guarding.known_types = known_type_names(sys.config());
+        guard = std::make_unique<BaspGuard>(node.listen, *port, std::move(guarding));
+        port = guard->port();
+      } catch (const std::runtime_error& e) {
+        refusal = e.what();
+      }
+    if (!refusal.empty()) {
       caf::anon_send_exit(*hub, caf::exit_reason::kill);
-      throw std::runtime_error("--listen " + to_string(node.listen) + ": cannot listen there: " +
-                               sys.render(port.error()));
+      throw std::runtime_error("--listen " + to_string(node.listen) + ": cannot listen there: " + refusal);
     }
     if (!is_loopback(node.listen.host) && !node.tls.enabled())
       spdlog::warn("listening on {} without authentication (no --tls): anyone who reaches the port can join the run",

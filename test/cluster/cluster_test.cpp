@@ -1,12 +1,20 @@
-// The pieces of distributed runs that need no network: node addresses, node faults, scenario digests.
+// The pieces of distributed runs that need no network: node addresses, node faults, scenario digests,
+// the BASP guard's checks of a frame.
 
 #include "cluster/address.hpp"
+#include "cluster/basp_frame.hpp"
 #include "cluster/node_chaos.hpp"
 #include "cluster/node_faults.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "config/scenario.hpp"
+#include "protocols/cluster.hpp"
+#include "protocols/registry.hpp"
 #include "runtime/prepared_run.hpp"
 
+#include <caf/actor_system.hpp>
+#include <caf/actor_system_config.hpp>
+#include <caf/binary_serializer.hpp>
+#include <caf/io/middleman.hpp>
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -104,6 +112,70 @@ TEST(ScenarioDigest, SameScenarioSameDigestAndDifferentSettingsDiffer) {
   EXPECT_EQ(cluster::scenario_digest(a.scenario), cluster::scenario_digest(b.scenario));
   EXPECT_NE(cluster::scenario_digest(a.scenario), cluster::scenario_digest(c.scenario));
   EXPECT_EQ(cluster::scenario_digest(a.scenario).size(), 16u);
+}
+
+// A header as CAF's own serializer writes it.
+std::vector<char> basp_bytes(caf::io::basp::header h) {
+  std::vector<char> buf;
+  caf::binary_serializer sink{nullptr, buf};
+  EXPECT_FALSE(sink(h));
+  return buf;
+}
+
+std::string problem_of(const caf::io::basp::header& h, bool first = false, std::size_t limit = 1000) {
+  const auto bytes = basp_bytes(h);
+  return cluster::basp_header_problem(bytes.data(), std::get<caf::io::basp::header>(cluster::read_basp_header(bytes.data())),
+                                      limit, first);
+}
+
+TEST(BaspFrame, ReadsTheHeaderAsCafWritesItInNetworkOrder) {
+  using caf::io::basp::message_type;
+  const caf::io::basp::header h{message_type::direct_message, 0, 0x01020304, 0x1122334455667788, 5, 6};
+  const auto bytes = basp_bytes(h);
+  ASSERT_EQ(bytes.size(), cluster::basp_header_size);
+  EXPECT_EQ(bytes[0], 2);
+  EXPECT_EQ(std::vector<char>(bytes.begin() + 4, bytes.begin() + 8), (std::vector<char>{1, 2, 3, 4}));
+  EXPECT_EQ(std::get<caf::io::basp::header>(cluster::read_basp_header(bytes.data())), h);
+}
+
+TEST(BaspFrame, NamesWhatIsWrongWithAHeader) {
+  using caf::io::basp::message_type;
+  EXPECT_EQ(problem_of({message_type::direct_message, 0, 10, 0, 5, 6}), "");
+  EXPECT_EQ(problem_of({message_type::direct_message, 0, 1001, 0, 5, 6}), "a payload of 1001 bytes claimed (limit 1000)");
+  EXPECT_EQ(problem_of({static_cast<message_type>(9), 0, 10, 0, 5, 6}), "unknown operation 0x09");
+  EXPECT_EQ(problem_of({message_type::direct_message, 0x80, 10, 0, 5, 6}), "unknown flags 0x80");
+  EXPECT_EQ(problem_of({message_type::direct_message, 0, 0, 0, 5, 6}), "a header BASP refuses (operation direct_message)");
+  EXPECT_EQ(problem_of({message_type::direct_message, 0, 10, 0, 5, 6}, true),
+            "its first frame is direct_message, not a client handshake");
+  EXPECT_EQ(problem_of({message_type::client_handshake, 0, 999, 3, 0, 0}, true), "");
+  EXPECT_EQ(problem_of({message_type::client_handshake, 0, 70000, 3, 0, 0}, true, 1 << 20),
+            "a payload of 70000 bytes claimed (limit 65536)");
+  auto bytes = basp_bytes({message_type::heartbeat, 0, 0, 0, 0, 0});
+  bytes[1] = 7;
+  EXPECT_EQ(cluster::basp_header_problem(bytes.data(), std::get<caf::io::basp::header>(cluster::read_basp_header(bytes.data())),
+                                         1000, false),
+            "padding bytes not zero");
+}
+
+TEST(BaspFrame, ReadsTheTypeNamesOfAMessageAndKnowsTheAnnouncedOnes) {
+  caf::actor_system_config cfg;
+  cfg.load<caf::io::middleman>();
+  proto::register_protocols(cfg);
+  caf::actor_system sys{cfg};
+  std::vector<char> payload;
+  caf::binary_serializer sink{sys, payload};
+  std::vector<caf::strong_actor_ptr> stages;
+  auto msg = caf::make_message(proto::JoinNode{}, std::string{"x"});
+  ASSERT_FALSE(sink(stages, msg));
+  const caf::io::basp::header h{caf::io::basp::message_type::direct_message, 0, static_cast<std::uint32_t>(payload.size()), 0, 1, 2};
+  const auto names = cluster::basp_message_types(h, payload.data(), payload.size());
+  ASSERT_TRUE(std::holds_alternative<std::vector<std::string>>(names)) << std::get<std::string>(names);
+  EXPECT_EQ(std::get<std::vector<std::string>>(names), (std::vector<std::string>{"hemuro::JoinNode", "@str"}));
+  const auto known = cluster::known_type_names(sys.config());
+  EXPECT_EQ(cluster::unknown_type(std::get<std::vector<std::string>>(names), known), std::nullopt);
+  EXPECT_EQ(cluster::unknown_type({"@str", "evil::Type"}, known), "evil::Type");
+  const std::vector<char> garbage(40, '\x7f');
+  EXPECT_TRUE(std::holds_alternative<std::string>(cluster::basp_message_types(h, garbage.data(), garbage.size())));
 }
 
 } // namespace

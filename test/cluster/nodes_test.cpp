@@ -16,6 +16,9 @@
 #include <caf/actor_system.hpp>
 #include <caf/actor_system_config.hpp>
 #include <caf/atom.hpp>
+#include <caf/binary_serializer.hpp>
+#include <caf/io/basp/header.hpp>
+#include <caf/io/basp/version.hpp>
 #include <caf/io/middleman.hpp>
 #include <caf/scoped_actor.hpp>
 #include <fcntl.h>
@@ -35,6 +38,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <map>
 #include <optional>
@@ -433,8 +437,18 @@ TEST(Nodes, TheLauncherEndsWithCodeFourWhenItsWorldNodeIsKilled) {
     EXPECT_NE(kill(pids[i], 0), 0) << "robots node " << pids[i] << " outlived the launcher";
 }
 
+// A type the world node never announced (a peer's own).
+struct Stranger {
+  std::int32_t x = 0;
+};
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, Stranger& s) {
+  return f(caf::meta::type_name("Stranger"), s.x);
+}
+
 // A peer that speaks BASP but not as a node: a message the hub does not know is dropped with a line and
-// answered with an error; joins with hostile fields are refused with the reason; a forged control
+// answered with an error; a message of a type the node does not know is dropped by the BASP guard with
+// a line (CAF 0.17.6 would hand the hub an empty message in its place); joins with hostile fields are refused with the reason; a forged control
 // message (start the run) is ignored. Then real nodes join and the run goes as usual.
 TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
   const fs::path dir = out_dir("hostile_messages");
@@ -446,11 +460,15 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
   {
     caf::actor_system_config cfg;
     proto::register_protocols(cfg);
+    cfg.add_message_type<Stranger>("hemuro_test::Stranger");
     cluster::configure_middleman(cfg);
     caf::actor_system sys{cfg};
     auto hub = sys.middleman().remote_actor("127.0.0.1", static_cast<std::uint16_t>(port));
     ASSERT_TRUE(hub) << sys.render(hub.error());
     caf::scoped_actor self{sys};
+    self->request(*hub, std::chrono::seconds(2), Stranger{7})
+      .receive([](const caf::message& m) { ADD_FAILURE() << "answered " << caf::to_string(m); },
+               [](const caf::error& e) { EXPECT_EQ(e, caf::sec::request_timeout); });
     self->request(*hub, std::chrono::seconds(5), std::string{"hello"})
       .receive([](const caf::message& m) { ADD_FAILURE() << "answered " << caf::to_string(m); },
                [](const caf::error& e) { EXPECT_EQ(e, caf::sec::unexpected_message); });
@@ -499,6 +517,8 @@ TEST(Nodes, HostileMessagesToTheHubAreRefusedOrDropped) {
   EXPECT_EQ(a.wait(10), 0) << a.output();
   EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
   EXPECT_NE(world.output().find("the hub dropped a message it does not know"), std::string::npos) << world.output();
+  EXPECT_NE(world.output().find("of a type this node does not know: 'hemuro_test::Stranger'"), std::string::npos)
+    << world.output();
 }
 
 // Two network namespaces joined by a veth pair: the world node (hosting Robo1) in one, node1 (Robo0) in
@@ -637,6 +657,134 @@ TEST(Nodes, TheRunEndsWhenNoRobotIsLeftAndNoneRejoins) {
 
 // Makes a certificate authority and a node certificate signed by it in `dir` (ca.pem, cert.pem, key.pem)
 // with the openssl command (scripts/bootstrap installs it). False when it failed.
+// The open file descriptors of a process.
+int open_fds(pid_t pid) {
+  std::error_code ec;
+  int n = 0;
+  for (auto it = fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+    ++n;
+  return n;
+}
+
+// Waits (at most 10 s) until `pid` holds no more descriptors than `before`; the count at the end.
+int fds_settled(pid_t pid, int before) {
+  int now = open_fds(pid);
+  for (int i = 0; i < 500 && now > before; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    now = open_fds(pid);
+  }
+  return now;
+}
+
+// One connection to the port on loopback that sends `bytes` and closes; false if it could not connect.
+bool send_once(int port, const std::vector<char>& bytes) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool connected = connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  if (connected) (void)send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+  close(fd);
+  return connected;
+}
+
+std::vector<char> noise(std::mt19937& random, std::size_t n) {
+  std::vector<char> bytes(n);
+  for (auto& b : bytes) b = static_cast<char>(random());
+  return bytes;
+}
+
+std::vector<char> basp_header(caf::io::basp::message_type op, std::uint8_t flags, std::uint32_t payload,
+                              caf::actor_id to = 0) {
+  std::vector<char> bytes;
+  caf::binary_serializer sink{nullptr, bytes};
+  caf::io::basp::header h{op, flags, payload, caf::io::basp::version, 0, to};
+  (void)sink(h);
+  return bytes;
+}
+
+// Frame `i` of a flood at a node's plain port, six kinds in turn: random bytes; a truncated header; a
+// handshake that claims more than 64 MiB (1.3 GB: the frame that wedges CAF 0.17.6's BASP) and 1.5 KB;
+// a client handshake's header and garbage for its payload (BASP itself reads that); an unknown
+// operation or unknown flags; a message before any handshake.
+std::vector<char> bad_basp_frame(std::mt19937& random, int i) {
+  using caf::io::basp::message_type;
+  const auto payload = static_cast<std::uint32_t>(1 + random() % 2000);
+  std::vector<char> frame;
+  switch (i % 6) {
+    case 0: return noise(random, 1 + random() % 2000);
+    case 1:
+      frame = basp_header(message_type::client_handshake, 0, payload);
+      frame.resize(1 + random() % (frame.size() - 1));
+      return frame;
+    case 2: frame = basp_header(message_type::client_handshake, 0, i % 12 == 2 ? 1300000000u : (64u << 20) + 1 + random() % 1000000); break;
+    case 3: frame = basp_header(message_type::client_handshake, 0, payload); break;
+    case 4:
+      frame = i % 12 == 4 ? basp_header(static_cast<message_type>(7 + random() % 249), 0, payload)
+                          : basp_header(message_type::client_handshake, static_cast<std::uint8_t>(4 + random() % 252), payload);
+      break;
+    default: frame = basp_header(i % 12 == 5 ? message_type::direct_message : message_type::monitor_message, 0, payload, 1);
+  }
+  const auto tail = noise(random, i % 6 == 2 ? 1500 : payload);
+  frame.insert(frame.end(), tail.begin(), tail.end());
+  return frame;
+}
+
+// Random bytes, and every third connection a TLS record header that promises 16 KiB and stops short.
+std::vector<char> bad_tls_record(std::mt19937& random, int i) {
+  if (i % 3 == 0) return {0x16, 0x03, 0x01, 0x40, 0x00, 0x01};
+  return noise(random, 1 + random() % 2000);
+}
+
+using Frames = std::function<std::vector<char>(std::mt19937&, int)>;  // frame i of a flood
+
+// Sends `frames` bad frames, one connection each, within 45 s; how many went, and how long it took.
+std::pair<int, double> flood(int port, int frames, const Frames& frame) {
+  std::mt19937 random(42);
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  int sent = 0;
+  while (sent < frames && elapsed() < 45 && send_once(port, frame(random, sent))) ++sent;
+  return {sent, elapsed()};
+}
+
+// Floods the world node's port with 10,000 bad frames (`what`), one connection each; then it must be
+// alive and hold no more descriptors than before.
+void expect_survives_flood(Node& world, int port, const Frames& frame, const char* what) {
+  const int fds_before = open_fds(world.pid());
+  const auto [sent, seconds] = flood(port, 10000, frame);
+  ASSERT_EQ(sent, 10000) << "the flood stopped after " << seconds << " s:\n" << world.output();
+  std::printf("10000 %s in %.1f s\n", what, seconds);
+  ASSERT_FALSE(world.wait(0).has_value()) << "the world node died of garbage:\n" << world.output();
+  EXPECT_LE(fds_settled(world.pid(), fds_before), fds_before) << "descriptors leaked";
+}
+
+// A node's plain port (no --tls) is guarded: 10,000 bad frames on as many connections are each refused
+// with a line, the world node's descriptors come back to what they were, and a node then joins and
+// the run completes.
+TEST(Nodes, WithoutTlsTheGuardRefusesTenThousandBadFramesAndTheRunCompletes) {
+  const fs::path dir = out_dir("guard");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(), factor,
+              "--join-timeout", "60", "--out", (dir / "out").string(), "--quiet"},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  ASSERT_NO_FATAL_FAILURE(expect_survives_flood(world, port, bad_basp_frame, "bad frames"));
+  Node good({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
+             "--name", "good"},
+            dir / "good.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(good.wait(10), 0) << good.output();
+  const auto out = world.output();
+  EXPECT_NE(out.find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << out;
+  EXPECT_NE(out.find("BASP guard: closed the connection from 127.0.0.1:"), std::string::npos) << out;
+  EXPECT_NE(out.find("a payload of 1300000000 bytes claimed (limit 65536)"), std::string::npos) << out;
+  EXPECT_NE(out.find("not shown"), std::string::npos) << "the guard's lines were not limited:\n" << out.substr(0, 4000);
+}
+
 bool make_certificates(const fs::path& dir, const std::string& authority) {
   fs::create_directories(dir);
   const std::string d = dir.string();
@@ -650,9 +798,8 @@ bool make_certificates(const fs::path& dir, const std::string& authority) {
 }
 
 // Mutual TLS (--tls): a plain peer and a peer with another authority's certificate are refused in the
-// handshake; random bytes and truncated frames fail there too, and the world node, unharmed, then runs
-// the scenario with a node of its authority. (Without --tls, CAF 0.17.6's BASP can be wedged by one
-// crafted frame: docs/distributed.md, "Hostile peers".)
+// handshake; 10,000 connections of random bytes and truncated frames fail there too, without a leaked
+// descriptor, and the world node, unharmed, then runs the scenario with a node of its authority.
 TEST(Nodes, WithTlsOnlyPeersOfTheAuthorityJoinAndGarbageIsHarmless) {
   const fs::path dir = out_dir("tls");
   ASSERT_TRUE(make_certificates(dir / "run", "hemuro test authority")) << "the openssl command failed (scripts/bootstrap installs it)";
@@ -673,27 +820,7 @@ TEST(Nodes, WithTlsOnlyPeersOfTheAuthorityJoinAndGarbageIsHarmless) {
   EXPECT_NE(plain.output().find("no world node answered"), std::string::npos) << plain.output();
   EXPECT_EQ(intruder.wait(20), 1) << intruder.output();
   EXPECT_NE(intruder.output().find("no world node answered"), std::string::npos) << intruder.output();
-  std::mt19937 random(42);
-  for (int i = 0; i < 600; ++i) {
-    const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    ASSERT_GE(fd, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(static_cast<std::uint16_t>(port));
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << "connection " << i;
-    // Random bytes of random length; every third connection a TLS record header that promises 16 KiB and
-    // stops short (a truncated frame).
-    std::vector<unsigned char> bytes(1 + random() % 2000);
-    for (auto& b : bytes) b = static_cast<unsigned char>(random());
-    if (i % 3 == 0) {
-      const unsigned char record[] = {0x16, 0x03, 0x01, 0x40, 0x00, 0x01};
-      bytes.assign(record, record + sizeof record);
-    }
-    (void)send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    close(fd);
-  }
-  ASSERT_FALSE(world.wait(0).has_value()) << "the world node died of garbage:\n" << world.output();
+  ASSERT_NO_FATAL_FAILURE(expect_survives_flood(world, port, bad_tls_record, "bad TLS records"));
   Node good({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0,Robo1", "--name", "good", "--tls",
              (dir / "run").string()},
             dir / "good.log");
