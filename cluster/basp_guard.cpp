@@ -28,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t chunk = 64 * 1024;
 constexpr std::size_t max_pending = 4 << 20;  // [bytes] queued for one side before the other is read no more
+constexpr std::size_t max_kept = 1 << 20;     // [bytes] a buffer's capacity kept once a large frame went through
 constexpr int lines_a_second = 20;
 
 // A queue of bytes for one socket, written as far as the socket takes them.
@@ -43,6 +44,7 @@ struct Outbox {
       sent += static_cast<std::size_t>(n);
     }
     bytes.clear();
+    if (bytes.capacity() > max_kept) bytes.shrink_to_fit();
     sent = 0;
     return true;
   }
@@ -198,6 +200,7 @@ struct BaspGuard::Impl {
       at += size;
     }
     c.frame.erase(c.frame.begin(), c.frame.begin() + static_cast<std::ptrdiff_t>(at));
+    if (c.frame.capacity() > max_kept && c.frame.size() < chunk) c.frame.shrink_to_fit();
   }
 
   // Reads what one side of c has: the peer's bytes are checked frame by frame, the middleman's relayed.

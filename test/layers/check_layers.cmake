@@ -33,7 +33,7 @@ set(library_yaml     yaml-cpp/)
 set(library_json     nlohmann/)
 set(library_cli11    CLI/)
 set(library_glpk     glpk.h)
-set(library_posix    unistd.h fcntl.h poll.h signal.h sys/ netinet/ arpa/)
+set(library_posix    unistd.h fcntl.h poll.h signal.h netdb.h sys/ netinet/ arpa/)
 set(library_httplib  httplib.h)
 set(library_ros1     ros/ actionlib/ actionlib_msgs/ move_base_msgs/ nav_msgs/ sensor_msgs/ std_msgs/ geometry_msgs/)
 
