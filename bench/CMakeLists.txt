@@ -35,3 +35,6 @@ hemuro_bench(bench_remote SOURCES bench_remote.cpp remote_round_trips.cpp remote
 target_include_directories(bench_remote PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_remote PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(bench_remote hemuro_cli)
+
+# -- the BASP guard: a remote round trip straight to the middleman and through the guard --
+hemuro_bench(bench_basp_guard SOURCES bench_basp_guard.cpp LIBS hemuro)
