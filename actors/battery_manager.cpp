@@ -32,7 +32,7 @@ class BatteryManager : public ActorBase<BatteryIface> {
 public:
   BatteryManager(caf::actor_config& cfg, Environment env, BatteryConfig config)
     : ActorBase(cfg, std::move(env), ActorKind::battery, config.robot.name), config_(std::move(config)),
-      level_(config_.initial_level), session_(config_.robot.name, config_.bid_window, config_.award_window) {}
+      level_(config_.initial_level), session_(config_.robot.name, config_.bid_window, config_.award_window, config_.close_when_answered) {}
 
   behavior_type make_behavior() override {
     // A spot that goes down (its station crashed) ends the session at once.
@@ -71,9 +71,11 @@ public:
         if (b.request != session_.request()) return;
         stations_[b.station_name] = b.station;
         carry_out(session_.on_offer(planning::SpotOffer{b.station_name, b.spot_name, b.spot_position, b.cost, 0}));
+        close_if_answered();
       },
       [this](const proto::ChargeRefusal& r) {
         carry_out(session_.on_refusal(r.request, r.station_name, r.reason, position_, travel_speed(), now()));
+        close_if_answered();
       },
       [this](const proto::ChargeAccept& a) {
         const bool wanted = a.request == session_.request() && session_.phase() == Session::Phase::awarding;
@@ -103,6 +105,10 @@ public:
   }
 
 private:
+  void close_if_answered() {
+    if (session_.answered_by_all()) carry_out(session_.close_bids(session_.request(), position_, travel_speed(), now()));
+  }
+
   void report() { send(config_.host, proto::BatteryLevel{level_, session_.active()}); }
 
   void set_level(double level) {
@@ -184,6 +190,7 @@ private:
           const auto& model = *config_.robot.model;
           for (const auto& st : stations)
             tell(st.station, proto::ChargeRequest{request, agent(), config_.client, model.category, model.name, position_});
+          session_.on_asked(request, stations.size());
         },
         [this](const caf::error& err) { say("The directory did not answer: " + to_string(err)); });
   }

@@ -218,7 +218,7 @@ private:
         battery_ = spawn_battery_manager(system(), e,
                                          {config_.robot, host_handle(), self_handle(), snap_.battery, config_.battery_rule,
                                           config_.battery_check_period, config_.charge_bid_window,
-                                          config_.charge_award_window});
+                                          config_.charge_award_window, config_.charge_close_when_answered});
         link_to(battery_);
         monitor(battery_);
         if (last_motion_) send(battery_, *last_motion_);
@@ -538,7 +538,7 @@ private:
   }
 
   // Calibrated estimates: an idle robot that declines work for its battery, and bids for nothing
-  // else within a bid window, asks its battery to charge now, between missions. Short for a scarce
+  // else within the shortage wait, asks its battery to charge now, between missions. Short for a scarce
   // mission, it asks at once and takes no other work until the charge is under way: few robots can
   // do that one.
   void note_shortage(const Quote& q, bool scarce, const std::string& mission) {
@@ -552,7 +552,7 @@ private:
     short_at_ = now();
     if (shortage_pending_) return;
     shortage_pending_ = true;
-    delayed_send(this, after(config_.bid_window), shortage_atom::value);
+    delayed_send(this, after(config_.shortage_wait), shortage_atom::value);
   }
 
   void on_shortage() {

@@ -31,11 +31,16 @@ struct RobotAgentConfig {
   double bid_latency_min = 0.0;      // [s] proposals leave after uniform[min, max]
   double bid_latency_max = 0.0;
   double bid_window = 5.0;           // [s] used to bound the bidder
+  // [s] how long an idle robot short of battery for the work it declined waits for a call it can take
+  // before it charges (calibrated estimates): a bid window, or the owners' re-offer interval when their
+  // rounds close once answered (they call again that soon)
+  double shortage_wait = 5.0;
   int queue = 1;                     // missions it may hold (running, reserved, queued); 1 = the thesis's rule
   double award_window = 2.0;         // [s] the reservation lapses after twice this without StartMission
   planning::BatteryRule battery_rule;
   double battery_check_period = 5.0; // [s]
   double charge_bid_window = 5.0;    // [s]
+  bool charge_close_when_answered = false;  // the charging auction closes once every station has answered
   double charge_award_window = 2.0;  // [s]
   double status_period = 1.0;        // [s]
   double speed_noise = 0.0;

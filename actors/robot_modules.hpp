@@ -62,6 +62,7 @@ struct BatteryConfig {
   double check_period = 5.0;     // [s]
   double bid_window = 5.0;       // [s] charging auction
   double award_window = 2.0;     // [s]
+  bool close_when_answered = false;  // the bids close once every station asked has answered
 };
 
 struct ReporterConfig {

@@ -11,8 +11,17 @@ double charging_eta(const Position& robot, const Position& spot, double speed) {
   return speed > 0 ? distance_2d(robot, spot) * 1.5 / speed : 60.0;
 }
 
-ChargingSession::ChargingSession(std::string robot, double bid_window, double award_window)
-  : robot_(std::move(robot)), bid_window_(bid_window), award_window_(award_window) {}
+ChargingSession::ChargingSession(std::string robot, double bid_window, double award_window, bool close_when_answered)
+  : robot_(std::move(robot)), bid_window_(bid_window), award_window_(award_window),
+    close_when_answered_(close_when_answered) {}
+
+void ChargingSession::on_asked(const std::string& request, std::size_t stations) {
+  if (phase_ == Phase::bidding && request == request_) asked_ = stations;
+}
+
+bool ChargingSession::answered_by_all() const {
+  return close_when_answered_ && phase_ == Phase::bidding && asked_ > 0 && answered_.size() >= asked_;
+}
 
 charge::Actions ChargingSession::to_idle(charge::Actions out) {
   phase_ = Phase::idle;
@@ -28,6 +37,8 @@ charge::Actions ChargingSession::begin(const std::string& why, double now) {
   request_ = robot_ + "#" + std::to_string(++requests_);
   phase_ = Phase::bidding;
   offers_.clear();
+  asked_ = 0;
+  answered_.clear();
   out.emplace_back(charge::Log{charge::Milestone::requested, why});
   out.emplace_back(charge::SendRequests{request_});
   out.emplace_back(charge::Timer{ChargeTimerKind::close_bids, now + bid_window_, request_, 0});
@@ -37,6 +48,7 @@ charge::Actions ChargingSession::begin(const std::string& why, double now) {
 charge::Actions ChargingSession::on_offer(const SpotOffer& offer) {
   charge::Actions out;
   if (phase_ != Phase::bidding) return out;
+  answered_.insert(offer.station);
   SpotOffer o = offer;
   o.arrival = arrivals_++;
   offers_.push_back(o);
@@ -70,6 +82,10 @@ charge::Actions ChargingSession::award_best(const Position& robot, double speed,
 charge::Actions ChargingSession::on_refusal(const std::string& request, const std::string& station,
                                             const std::string& reason, const Position& robot, double speed,
                                             double now) {
+  if (phase_ == Phase::bidding && request == request_) {
+    answered_.insert(station);  // it has no spot for us: an answer all the same
+    return {};
+  }
   if (phase_ != Phase::awarding || request != request_ || awarded_.station != station) return {};
   charge::Actions out;
   out.emplace_back(charge::Note{station + " declined: " + reason});

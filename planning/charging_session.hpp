@@ -5,6 +5,7 @@
 //
 //   idle --begin--> bidding --window closes, offers--> awarding --accept--> reserved --docked--> docked --complete--> idle
 //   bidding --window closes, no offer--> idle (no_offer: asked again at the next check)
+//     (close_when_answered: the bids close as soon as every station asked has answered, bid or refusal)
 //   awarding --refusal | award window passes--> the cheapest offer left (choose_spot); none left --> idle (no_offer)
 //     (a station that did not answer in time is told to free what it may have reserved: its answer may be lost)
 //   reserved --lapse: never arrived--> idle;  docked --lapse: charging never ended--> idle
@@ -12,6 +13,7 @@
 
 #include "planning/charging.hpp"
 
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -52,7 +54,7 @@ class ChargingSession {
 public:
   enum class Phase : std::uint8_t { idle, bidding, awarding, reserved, docked };
 
-  ChargingSession(std::string robot, double bid_window, double award_window);
+  ChargingSession(std::string robot, double bid_window, double award_window, bool close_when_answered = false);
 
   Phase phase() const { return phase_; }
   bool active() const { return phase_ != Phase::idle; }
@@ -61,7 +63,11 @@ public:
 
   // Starts an auction (only when idle): the request is "<robot>#<n>".
   charge::Actions begin(const std::string& why, double now);
+  // The request went to `stations` stations: with close_when_answered, their answers close the bids.
+  void on_asked(const std::string& request, std::size_t stations);
   charge::Actions on_offer(const SpotOffer& offer);
+  // Every station asked has answered the current request (close_when_answered): the caller closes the bids.
+  bool answered_by_all() const;
   charge::Actions on_refusal(const std::string& request, const std::string& station, const std::string& reason,
                              const Position& robot, double speed, double now);
   charge::Actions on_accept(const SpotReservationInfo& reservation, double now);
@@ -83,6 +89,9 @@ private:
   std::string robot_;
   double bid_window_;
   double award_window_;
+  bool close_when_answered_;
+  std::size_t asked_ = 0;           // stations the current request went to (0: not known yet)
+  std::set<std::string> answered_;  // stations that answered it, with a bid or a refusal
   Phase phase_ = Phase::idle;
   std::string request_;
   std::uint64_t requests_ = 0;

@@ -583,6 +583,20 @@ void MissionBook::complete(Actions& out, Mission& m, std::uint32_t auction, cons
   fact(out, std::move(f));
   out.emplace_back(SendAck{m.spec.offer.mission, auction, robot});
   note(out, "Mission " + m.spec.offer.mission + " completed by " + robot + " in " + number_text(execution_time, "%.1f") + " s");
+  if (settings_.close_when_answered) reoffer_waiting_now(out, now);
+}
+
+// A robot just became free: when rounds close once answered, the missions waiting to be offered again
+// are offered now, not at their re-offer time (those not offered yet keep their offer time).
+void MissionBook::reoffer_waiting_now(Actions& out, double now) {
+  bool any = false;
+  for (auto& [id, m] : missions_) {
+    if (m.phase != Phase::waiting || m.auction == 0 || m.due <= now + epsilon) continue;
+    m.due = now;
+    due_.emplace(now, id);  // its later entry is skipped as stale
+    any = true;
+  }
+  if (any) schedule_announce(out, now, now);
 }
 
 Actions MissionBook::on_done(const std::string& mission, std::uint32_t auction, const std::string& robot,

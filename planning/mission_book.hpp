@@ -219,6 +219,7 @@ private:
   void start(Actions& out, Mission& m, const std::string& robot, double estimate, double now, bool emergency);
   void complete(Actions& out, Mission& m, std::uint32_t auction, const std::string& robot, double execution_time,
                 double now);
+  void reoffer_waiting_now(Actions& out, double now);
   void reallocate(Actions& out, Mission& m, FailureReason reason, const std::string& detail, double now);
   void give_up(Actions& out, Mission& m, std::string_view reason, const std::string& detail, double now);
   void release_executor(Actions& out, Mission& m);

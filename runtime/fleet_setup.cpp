@@ -90,6 +90,9 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     c.battery_rule = planning::BatteryRule{s.battery.low_threshold};
     c.battery_check_period = s.battery.check_period;
     c.charge_bid_window = s.battery.charge_bid_window;
+    c.charge_close_when_answered = s.auction.close_when_answered;
+    c.shortage_wait = s.auction.close_when_answered ? std::min(s.auction.bid_window, s.auction.reoffer_interval)
+                                                    : s.auction.bid_window;
     c.charge_award_window = s.battery.charge_award_window;
     c.status_period = s.status_period;
     c.speed_noise = s.noise.speed;

@@ -43,6 +43,29 @@ TEST_F(SessionTest, BeginAsksEveryStationAndClosesAfterTheBidWindow) {
   EXPECT_TRUE(session.begin("low", 11.0).empty()) << "one auction at a time";
 }
 
+// At the responsive pace the bids close once every station asked has answered, a bid or a refusal
+// (each station once), not at the end of the bid window; by default only the window closes them.
+TEST_F(SessionTest, TheBidsMayCloseOnceEveryStationAskedHasAnswered) {
+  ChargingSession quick{"Thor", 5.0, 2.0, true};
+  quick.begin("low", 10.0);
+  EXPECT_FALSE(quick.answered_by_all()) << "not known yet how many stations were asked";
+  quick.on_asked("Thor#1", 3);
+  quick.on_offer(offer("A", 2.0));
+  quick.on_offer(offer("A", 2.0));
+  quick.on_refusal("Thor#1", "B", "no spot for this model", here, 1.0, 10.2);
+  EXPECT_FALSE(quick.answered_by_all()) << "C has not answered, and A counts once";
+  quick.on_refusal("Thor#2", "C", "no spot", here, 1.0, 10.3);
+  EXPECT_FALSE(quick.answered_by_all()) << "an answer to another request";
+  quick.on_offer(offer("C", 1.0));
+  EXPECT_TRUE(quick.answered_by_all());
+  EXPECT_EQ(all<SendAward>(quick.close_bids("Thor#1", here, 1.0, 10.4)).at(0).station, "C");
+  EXPECT_FALSE(quick.answered_by_all()) << "closed";
+
+  bid({offer("A", 2.0)});
+  session.on_asked("Thor#1", 1);
+  EXPECT_FALSE(session.answered_by_all()) << "the thesis's pace: the window closes the bids";
+}
+
 TEST_F(SessionTest, TheCheapestOfferIsAwardedTiesToTheEarliest) {
   bid({offer("Far", 9.0), offer("Near", 2.0, {3, 4, 0}), offer("AlsoNear", 2.0)});
   const auto out = session.close_bids("Thor#1", here, 1.0, 15.0);

@@ -532,6 +532,34 @@ TEST_F(BookTest, ARoundMayCloseOnceEveryRobotCalledHasAnswered) {
     << "closed before the bid window";
 }
 
+// A robot that finishes is free now: when rounds close once answered, what waits to be offered again
+// is offered at once, not at its re-offer time; a mission not offered yet keeps its offer time.
+TEST_F(BookTest, ACompletionOffersTheWaitingMissionsAgainAtOnceWhenRoundsCloseOnceAnswered) {
+  for (const bool quick : {false, true}) {
+    BookSettings s = settings;
+    s.close_when_answered = quick;
+    s.reoffer_interval = 20.0;
+    MissionBook b{"Owner", s, allocator};
+    b.submit(spec("M1"), 0.0);
+    b.submit(spec("M2"), 0.0);
+    b.submit(spec("Later", 50.0, 40.0), 0.0);
+    b.on_timer(announce_at(0.0), 0.0);
+    b.on_candidates(1, {robot("A")}, 0.0);
+    b.on_proposal({"M1", 1, "A", 1.0, 1.0, 1.0}, 0.1);
+    b.on_refusal("M2", 1, "A", "busy", 0.1);
+    b.on_timer(Timer{TimerKind::close_round, 5.0, {}, 0, 1}, 5.0);
+    b.on_confirm("M1", 1, "A", 1.0, 5.1);
+    ASSERT_EQ(b.status("M2")->phase, Phase::waiting);
+    const auto done = b.on_done("M1", 1, "A", 2.0, 7.0);
+    bool announce_now = false;
+    for (const auto& t : all<Timer>(done)) announce_now = announce_now || (t.kind == TimerKind::announce && t.at == 7.0);
+    EXPECT_EQ(announce_now, quick) << (quick ? "offered again at once" : "at its re-offer time, as the thesis did");
+    b.on_timer(announce_at(7.0), 7.0);
+    EXPECT_EQ(b.status("M2")->phase, quick ? Phase::announced : Phase::waiting);
+    EXPECT_EQ(b.status("Later")->phase, Phase::waiting) << "not offered before its time";
+  }
+}
+
 // -- scarcity: what some robot can never do --
 
 namespace {
