@@ -12,12 +12,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <thread>
 
 namespace hemuro::cli {
 
 namespace {
 
-// `chaos --nodes N`: distributed runs under random node faults (cluster/node_chaos.hpp), one at a time.
+// `chaos --nodes N`: distributed runs under random node faults (cluster/node_chaos.hpp), --jobs at once.
 int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   const std::size_t robots = run.scenario.robots.size();
   if (args.nodes < 3 || args.nodes - 1 > robots)
@@ -30,6 +31,7 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   o.deal.resize(args.nodes - 1);
   for (std::size_t i = 0; i < robots; ++i) o.deal[i % o.deal.size()].push_back(run.scenario.robots[i].name);
   o.runs = args.runs;
+  o.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   o.seed = args.seed;
   o.realtime = args.realtime;
   o.horizon = std::max(10.0, runtime::undisturbed_makespan(run));
@@ -43,9 +45,17 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   std::printf("runs %zu\n", report.runs);
   std::printf("wall_s %.2f\n", report.wall_s);
   for (const auto& [kind, n] : report.faults_by_kind) std::printf("faults_injected %s %zu\n", kind.c_str(), n);
+  std::printf("rejoins %zu\n", report.rejoins);
   for (const auto& f : report.failures) {
     std::printf("\nrun %zu failed:\n", f.index);
     for (const auto& v : f.violations) std::printf("  %s\n", v.c_str());
+    for (const auto& c : f.cuts) {
+      std::string what = c.made ? "made" : "not made";
+      if (c.node_ended_s >= 0) what += ", " + c.cut.node + " ended with code " + std::to_string(c.node_exit);
+      if (c.healed) what += ", healed";
+      if (!c.rejoined.empty()) what += ", its robots rejoined on " + c.rejoined;
+      std::printf("  cut '%s': %s\n", c.cut.text.c_str(), what.c_str());
+    }
     std::printf("  kept in %s\n  replay: hemuro run %s --nodes %u --realtime=%g", f.kept.string().c_str(),
                 args.scenario.c_str(), args.nodes, args.realtime);
     for (const auto& s : args.settings) std::printf(" --set %s", s.c_str());

@@ -44,7 +44,7 @@ struct RunArgs {
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
   WebArgs web;
   unsigned nodes = 1;         // > 1: that many local node processes (cluster/launcher.hpp)
-  std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10'
+  std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10', 'cut node1 at 9 for 20'
   std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
 };
 
@@ -71,6 +71,7 @@ struct NodeArgs {
   std::string name;           // robots node: its name in the run ("" = <host>-<pid>)
   double join_timeout = 30.0; // [s] world: for every robot to have a node; robots: to reach the world node
   std::string port_file;      // world: where its port is written once it listens
+  bool relayed = false;       // world: its robots nodes join through the launcher's relay, which makes the cuts
   // The world node's own, as for `hemuro run`:
   RunArgs run;
   std::vector<std::string> world_only;  // the world-only options that were given (errors on a robots node)

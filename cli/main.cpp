@@ -101,8 +101,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--tls", run.tls,
                       "With --nodes: mutual TLS between the nodes, with DIR/ca.pem, DIR/cert.pem, DIR/key.pem");
   run_cmd->add_option("--node-fault", run.node_faults,
-                      "With --nodes: 'kill NODE at T' (SIGKILL) or 'stop NODE at T [for D]' (SIGSTOP) of a robots "
-                      "node, node1 to nodeN-1 (repeatable)");
+                      "With --nodes: 'kill NODE at T' (SIGKILL), 'stop NODE at T [for D]' (SIGSTOP) or 'cut NODE "
+                      "at T [for D]' (a network partition from the world node; when it heals, the node's robots "
+                      "rejoin on NODEb) of a robots node, node1 to nodeN-1 (repeatable)");
 
   NodeArgs node;
   std::string node_seed, node_realtime;
@@ -139,8 +140,12 @@ int main(int argc, char** argv) {
     {node_cmd->add_option("--log-level", node.run.log_level, "Event lines: debug, info (default), off (world node)")
        ->check(CLI::IsMember({"debug", "info", "off"})), "--log-level"},
     {node_cmd->add_option("--fault", node.run.faults.faults, "Inject a fault into the world node's actors (repeatable)"), "--fault"},
-    {node_cmd->add_option("--node-fault", node.run.node_faults, "'kill NODE at T' or 'stop NODE at T [for D]' (world node)"),
+    {node_cmd->add_option("--node-fault", node.run.node_faults,
+                          "'kill NODE at T' or 'stop NODE at T [for D]' (world node; 'cut NODE at T [for D]' under "
+                          "`hemuro run --nodes` only)"),
      "--node-fault"},
+    // Given by `hemuro run --nodes` only: its relay makes the cuts, the world node traces them.
+    {node_cmd->add_flag("--relayed", node.relayed)->group(""), "--relayed"},
     {node_cmd->add_option("--drop", node.run.faults.drop, "Link faults between the world node's agents")->check(CLI::Range(0.0, 1.0)), "--drop"},
     {node_cmd->add_option("--delay", node.run.faults.delay, "Link faults between the world node's agents")->check(CLI::Range(0.0, 60.0)), "--delay"},
     {node_cmd->add_option("--duplicate", node.run.faults.duplicate, "Link faults between the world node's agents")->check(CLI::Range(0.0, 1.0)), "--duplicate"},
@@ -173,8 +178,8 @@ int main(int argc, char** argv) {
     ->check(CLI::Range(1.0, 1e9));
 
   chaos_cmd->add_option("--nodes", chaos.nodes,
-                        "Distributed runs on N local node processes, under random kills and stops of robots nodes, "
-                        "one run at a time, in real time")
+                        "Distributed runs on N local node processes, under random kills, stops and network cuts of "
+                        "robots nodes, in real time (--jobs runs at once)")
     ->check(CLI::Range(3, 64));
   chaos_cmd->add_option("--realtime", chaos.realtime, "With --nodes: the runs' factor (default 10)")
     ->check(CLI::Range(0.01, 100.0));

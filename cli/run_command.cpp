@@ -161,6 +161,22 @@ void print_nodes(const std::vector<cluster::NodeReport>& nodes) {
   std::printf("\n");
 }
 
+// What the launcher's relay cut, after the world node's summary.
+void print_cuts(const std::vector<cluster::CutReport>& cuts) {
+  for (const auto& c : cuts) {
+    std::printf("  cut            '%s': ", c.cut.text.c_str());
+    if (!c.made) {
+      std::printf("not made (the run ended first)\n");
+      continue;
+    }
+    if (c.node_ended_s >= 0) std::printf("%s ended %.3f s after it (exit %d)", c.cut.node.c_str(), c.node_ended_s, c.node_exit);
+    else std::printf("%s did not end", c.cut.node.c_str());
+    if (c.healed) std::printf("; healed");
+    if (!c.rejoined.empty()) std::printf("; its robots rejoined on %s", c.rejoined.c_str());
+    std::printf("\n");
+  }
+}
+
 // `run --nodes N`: the world node and N - 1 robots nodes as local processes.
 int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const std::filesystem::path& out) {
   if (args.realtime <= 0)
@@ -173,15 +189,17 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
     throw UsageError("--nodes " + std::to_string(args.nodes) + ": the scenario has " + std::to_string(robots) +
                      " robots, so at most " + std::to_string(robots + 1) +
                      " nodes (the world node and one robots node per robot)");
+  cluster::LocalRunPlan plan;
   for (const auto& f : args.node_faults) {
     const auto fault = cluster::parse_node_fault(f);
+    if (fault.kind == cluster::NodeFault::Kind::cut) plan.cuts.push_back(fault);
     bool known = false;
     for (unsigned i = 0; i + 1 < args.nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
     if (!known)
       throw UsageError("--node-fault '" + f + "': no robots node named '" + fault.node + "' (node1 to node" +
                        std::to_string(args.nodes - 1) + ")");
   }
-  cluster::LocalRunPlan plan;
+  plan.time_scale = args.realtime;
   plan.program = std::filesystem::read_symlink("/proc/self/exe");
   plan.scenario = args.scenario;
   for (const auto& s : args.settings) plan.common.insert(plan.common.end(), {"--set", s});
@@ -209,6 +227,7 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   std::filesystem::create_directories(out);
   plan.port_file = out / ".world-node-port";
   const cluster::LocalRunEnd end = cluster::run_local_nodes(plan);
+  print_cuts(end.cuts);
   if (!end.message.empty()) std::fprintf(stderr, "hemuro: %s\n", end.message.c_str());
   return end.exit_code;
 }
@@ -289,7 +308,12 @@ int node_command(const NodeArgs& args) {
   node.join_timeout = args.join_timeout;
   node.port_file = args.port_file;
   if (!ra.tls.empty()) node.tls = cluster::tls_files(ra.tls);
-  for (const auto& f : ra.node_faults) node.node_faults.push_back(cluster::parse_node_fault(f));
+  for (const auto& f : ra.node_faults) {
+    node.node_faults.push_back(cluster::parse_node_fault(f));
+    if (node.node_faults.back().kind == cluster::NodeFault::Kind::cut && !args.relayed)
+      throw UsageError("--node-fault '" + f + "': a cut is made by the relay of `hemuro run --nodes`, through which "
+                       "its robots nodes join; a world node started by hand has none");
+  }
   node.on_listening = [&](std::uint16_t port) {
     if (!ra.quiet) std::printf("World node listening on %s\n", cluster::to_string({node.listen.host, port}).c_str());
     std::fflush(stdout);

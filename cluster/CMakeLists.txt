@@ -1,6 +1,6 @@
 # cluster: distributed runs over CAF's networking (io::middleman, BASP): the world node and its hub,
-# robots nodes, node addresses, node faults, and the local launcher of `hemuro run --nodes N`.
+# robots nodes, node addresses, node faults, and the local launcher of `hemuro run --nodes N` with its relay.
 hemuro_layer(hemuro_cluster
-  SOURCES address.cpp launcher.cpp middleman.cpp node_chaos.cpp node_faults.cpp node_hub.cpp robots_node.cpp scenario_digest.cpp
+  SOURCES address.cpp launcher.cpp middleman.cpp node_chaos.cpp node_faults.cpp node_hub.cpp relay.cpp robots_node.cpp scenario_digest.cpp
           tls.cpp world_node.cpp
   DEPENDS hemuro_runtime hemuro_actors hemuro_protocols hemuro_config CAF::io CAF::openssl nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -5,15 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
+#include <mutex>
 #include <random>
+#include <thread>
 
 namespace hemuro::cluster {
 
-std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon) {
+std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon,
+                                          double time_scale) {
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + run + 1);
   if (robots_nodes < 2) return {};  // one robots node: losing it would leave no robot
   std::vector<unsigned> order(robots_nodes);
@@ -21,21 +25,18 @@ std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, u
   std::shuffle(order.begin(), order.end(), rng);
   const unsigned count = 1 + static_cast<unsigned>(rng() % (robots_nodes - 1));  // never all of them
   std::uniform_real_distribution<double> at(1.0, std::max(2.0, horizon));
-  std::uniform_real_distribution<double> pause(2.0, 20.0);
+  std::uniform_real_distribution<double> pause(0.5 * time_scale, 4.0 * time_scale);
   std::vector<std::string> faults;
   for (unsigned i = 0; i < count; ++i) {
-    const std::string node = robots_node_name(order[i]);
+    const std::string name = robots_node_name(order[i]);
     char text[128];
-    switch (rng() % 4) {
-      case 0:
-        std::snprintf(text, sizeof text, "stop %s at %.2f", node.c_str(), at(rng));
-        break;
-      case 1:
-        std::snprintf(text, sizeof text, "stop %s at %.2f for %.2f", node.c_str(), at(rng), pause(rng));
-        break;
-      default:
-        std::snprintf(text, sizeof text, "kill %s at %.2f", node.c_str(), at(rng));
-        break;
+    const double t = at(rng);
+    switch (rng() % 6) {
+      case 0: std::snprintf(text, sizeof text, "stop %s at %.2f", name.c_str(), t); break;
+      case 1: std::snprintf(text, sizeof text, "stop %s at %.2f for %.2f", name.c_str(), t, pause(rng)); break;
+      case 2: std::snprintf(text, sizeof text, "kill %s at %.2f", name.c_str(), t); break;
+      case 3: std::snprintf(text, sizeof text, "cut %s at %.2f", name.c_str(), t); break;
+      default: std::snprintf(text, sizeof text, "cut %s at %.2f for %.2f", name.c_str(), t, pause(rng)); break;
     }
     faults.emplace_back(text);
   }
@@ -65,47 +66,80 @@ bool read_verdict(const std::filesystem::path& file, NodeChaosRun& r) {
 
 } // namespace
 
+namespace {
+
+// One schedule's run, in its own folder (removed when it passes).
+NodeChaosRun run_one(const NodeChaosOptions& o, std::size_t i) {
+  NodeChaosRun r;
+  r.index = i;
+  r.faults = draw_node_faults(o.seed, i, static_cast<unsigned>(o.deal.size()), o.horizon, o.realtime);
+  char name[32];
+  std::snprintf(name, sizeof name, "run-%03zu", i);
+  const auto dir = o.out / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  LocalRunPlan plan;
+  plan.program = o.program;
+  plan.scenario = o.scenario;
+  for (const auto& s : o.settings) plan.common.insert(plan.common.end(), {"--set", s});
+  char factor[64];
+  std::snprintf(factor, sizeof factor, "--realtime=%g", o.realtime);
+  plan.world = {"--out", dir.string(), factor, "--quiet"};
+  for (const auto& f : r.faults) {
+    plan.world.insert(plan.world.end(), {"--node-fault", f});
+    if (const auto fault = parse_node_fault(f); fault.kind == NodeFault::Kind::cut) plan.cuts.push_back(fault);
+  }
+  plan.time_scale = o.realtime;
+  plan.robots = o.deal;
+  plan.port_file = dir / ".world-node-port";
+  plan.quiet = true;
+  const LocalRunEnd end = run_local_nodes(plan);
+  r.exit_code = end.exit_code;
+  r.cuts = end.cuts;
+  if (!end.message.empty()) r.violations.push_back(end.message);
+  if (!read_verdict(dir / "summary.json", r) && r.violations.empty()) r.violations.push_back("no summary.json");
+  if (r.exit_code != 0 && r.violations.empty())
+    r.violations.push_back("the run exited with code " + std::to_string(r.exit_code));
+  if (r.ok()) std::filesystem::remove_all(dir);
+  else r.kept = dir;
+  return r;
+}
+
+} // namespace
+
 NodeChaosReport run_node_chaos(const NodeChaosOptions& o, const std::function<void(const NodeChaosRun&)>& on_run) {
   NodeChaosReport report;
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < o.runs; ++i) {
-    NodeChaosRun r;
-    r.index = i;
-    r.faults = draw_node_faults(o.seed, i, static_cast<unsigned>(o.deal.size()), o.horizon);
-    for (const auto& f : r.faults)
-      ++report.faults_by_kind[f.rfind("kill", 0) == 0 ? "kill" : f.find(" for ") != std::string::npos ? "stop-for" : "stop"];
-    char name[32];
-    std::snprintf(name, sizeof name, "run-%03zu", i);
-    const auto dir = o.out / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    LocalRunPlan plan;
-    plan.program = o.program;
-    plan.scenario = o.scenario;
-    for (const auto& s : o.settings) plan.common.insert(plan.common.end(), {"--set", s});
-    char factor[64];
-    std::snprintf(factor, sizeof factor, "--realtime=%g", o.realtime);
-    plan.world = {"--out", dir.string(), factor, "--quiet"};
-    for (const auto& f : r.faults) plan.world.insert(plan.world.end(), {"--node-fault", f});
-    plan.robots = o.deal;
-    plan.port_file = dir / ".world-node-port";
-    plan.quiet = true;
-    const LocalRunEnd end = run_local_nodes(plan);
-    r.exit_code = end.exit_code;
-    if (!end.message.empty()) r.violations.push_back(end.message);
-    if (!read_verdict(dir / "summary.json", r) && r.violations.empty()) r.violations.push_back("no summary.json");
-    if (r.exit_code != 0 && r.violations.empty())
-      r.violations.push_back("the run exited with code " + std::to_string(r.exit_code));
-    ++report.runs;
-    if (r.ok()) {
-      std::filesystem::remove_all(dir);
-    } else {
-      r.kept = dir;
-      ++report.violations;
-      report.failures.push_back(r);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < o.runs;) {
+      try {
+        NodeChaosRun r = run_one(o, i);
+        std::lock_guard lock(mutex);
+        ++report.runs;
+        for (const auto& f : r.faults) ++report.faults_by_kind[kind_name(parse_node_fault(f))];
+        for (const auto& c : r.cuts) report.rejoins += !c.rejoined.empty();
+        if (!r.ok()) {
+          ++report.violations;
+          report.failures.push_back(r);
+        }
+        on_run(r);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
+        next = o.runs;
+      }
     }
-    on_run(r);
-  }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned j = 1; j < std::max(1u, o.jobs); ++j) workers.emplace_back(work);
+  work();
+  for (auto& w : workers) w.join();
+  if (error) std::rethrow_exception(error);
+  std::sort(report.failures.begin(), report.failures.end(),
+            [](const NodeChaosRun& a, const NodeChaosRun& b) { return a.index < b.index; });
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

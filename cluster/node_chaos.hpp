@@ -1,11 +1,15 @@
 #pragma once
 // `hemuro chaos SCENARIO --nodes N`: distributed runs under random node faults, each checked. Every
-// schedule kills (SIGKILL) or freezes (SIGSTOP, for good or for a while) some robots nodes at random
-// simulated times within the scenario's undisturbed makespan, never all of them (at least one robots
-// node stays up, so that every mission can end); the run goes on local node processes
-// (cluster/launcher.hpp) in real time, one schedule after another; a schedule passes when the run
-// exits 0 and its checker's verdict is clean. Failing runs are kept with the command that replays them.
-// The same seed draws the same schedules (not the same runs: real time replays nothing).
+// schedule kills (SIGKILL), freezes (SIGSTOP) or cuts off (a network partition, cluster/relay.hpp)
+// some robots nodes, for good or for a while, at random simulated times within the scenario's
+// undisturbed makespan, never all of them (at least one robots node stays up, so that every mission
+// can end); a cut node whose cut heals comes back as a new node (cluster/launcher.hpp). The runs go on
+// local node processes in real time, `jobs` at once (they mostly wait on the clock); a schedule passes
+// when the run exits 0 and its checker's verdict is clean. Failing runs are kept with the command that
+// replays their schedule. The same seed draws the same schedules (not the same runs: real time
+// replays nothing).
+
+#include "cluster/launcher.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +26,7 @@ struct NodeChaosOptions {
   std::vector<std::string> settings;      // --set values
   std::vector<std::vector<std::string>> deal;  // the robots of each robots node (node1, node2, ...)
   std::size_t runs = 10;
+  unsigned jobs = 1;                      // runs at once
   std::uint64_t seed = 1;
   double realtime = 10.0;
   double horizon = 60.0;                  // [s] simulated: faults fall within it
@@ -31,6 +36,7 @@ struct NodeChaosOptions {
 struct NodeChaosRun {
   std::size_t index = 0;
   std::vector<std::string> faults;        // as --node-fault takes them
+  std::vector<CutReport> cuts;            // what became of the cut nodes
   int exit_code = 0;
   bool verdict_ok = false;
   std::vector<std::string> violations;    // "invariant at T s: detail", or why the run failed
@@ -41,15 +47,20 @@ struct NodeChaosRun {
 struct NodeChaosReport {
   std::size_t runs = 0;
   std::size_t violations = 0;             // schedules that failed
-  std::map<std::string, std::size_t> faults_by_kind;  // kill, stop, stop-for
-  std::vector<NodeChaosRun> failures;
+  std::map<std::string, std::size_t> faults_by_kind;  // kill, stop, stop-for, cut, cut-for
+  std::size_t rejoins = 0;                // cut nodes whose robots came back on a new node
+  std::vector<NodeChaosRun> failures;     // by index
   double wall_s = 0.0;
 };
 
 // The node faults of schedule `run` (pure: the same seed and run draw the same).
-// `robots_nodes`: how many robots nodes the run has (at least 2, or no fault is drawn).
-std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon);
+// `robots_nodes`: how many robots nodes the run has (at least 2, or no fault is drawn). Stops and cuts
+// for a while last 0.5 to 4 wall seconds (× `time_scale` in simulated seconds): shorter or longer
+// than the 1.5 s in which a silent connection is closed.
+std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon,
+                                          double time_scale);
 
+// `on_run` is called once per run as it ends (one call at a time, in the order they end).
 NodeChaosReport run_node_chaos(const NodeChaosOptions& options, const std::function<void(const NodeChaosRun&)>& on_run);
 
 } // namespace hemuro::cluster

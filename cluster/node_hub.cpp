@@ -292,20 +292,21 @@ struct Hub {
     if (n.join.host != this_host() || pid <= 1 || parent_of(pid) != getppid() || getppid() <= 1)
       return log(self, "Node fault '" + f.text + "' not sent: node " + f.node +
                          " is not a process started beside this one on this host");
+    const bool cut = f.kind == NodeFault::Kind::cut;  // made by the launcher's relay at the same time: traced here
     const int sig = resume ? SIGCONT : f.kind == NodeFault::Kind::kill ? SIGKILL : SIGSTOP;
-    if (::kill(pid, sig) != 0) return log(self, "Node fault '" + f.text + "': the signal could not be sent");
-    if (resume) return log(self, "Node " + f.node + " continued (SIGCONT)");
+    if (!cut && ::kill(pid, sig) != 0) return log(self, "Node fault '" + f.text + "': the signal could not be sent");
+    if (resume) return log(self, "Node " + f.node + (cut ? ": its link healed" : " continued (SIGCONT)"));
     n.fault_at = now(self);
     n.fault_wall = steady::now();
     history::Event e;
     e.kind = history::Kind::fault_injected;
     e.name = f.node;
-    e.reason = f.kind == NodeFault::Kind::kill ? "kill-node" : "stop-node";
+    e.reason = cut ? "cut-node" : f.kind == NodeFault::Kind::kill ? "kill-node" : "stop-node";
     e.detail = f.text;
     trace(self, e);
-    log(self, std::string{"Fault injected: "} + (f.kind == NodeFault::Kind::kill ? "SIGKILL" : "SIGSTOP") +
+    log(self, std::string{"Fault injected: "} + (cut ? "cut of the link" : f.kind == NodeFault::Kind::kill ? "SIGKILL" : "SIGSTOP") +
                 " to node " + f.node + " (pid " + std::to_string(pid) + ")");
-    if (f.kind == NodeFault::Kind::stop && f.duration > 0)
+    if (f.kind != NodeFault::Kind::kill && f.duration > 0)
       self->delayed_send(self,
                          std::chrono::duration_cast<caf::timespan>(
                            std::chrono::duration<double>(f.duration / env->run->time_scale)),

@@ -1,6 +1,6 @@
-# Distributed runs: addresses, node faults and digests in-process; whole runs over loopback through the
+# Distributed runs: addresses, node faults, digests and the relay in-process; whole runs over loopback through the
 # binary (`hemuro run --nodes N`, `hemuro node`), each bounded by its own deadline.
-hemuro_test(cluster_test SOURCES cluster_test.cpp LIBS hemuro)
+hemuro_test(cluster_test SOURCES cluster_test.cpp relay_test.cpp LIBS hemuro)
 hemuro_test(cluster_nodes_test SOURCES nodes_test.cpp ../cli/cli_process.cpp LIBS hemuro util LABELS network)
 target_include_directories(cluster_nodes_test PRIVATE ${PROJECT_SOURCE_DIR}/test/cli)
 target_compile_definitions(cluster_nodes_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>"
@@ -32,7 +32,9 @@ hemuro_cli_test(nodes_virtual_time FAILS ARGS run scenarios/empty.yaml --nodes 3
 hemuro_cli_test(nodes_unknown_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill node9 at 3"
                 EXPECT "--node-fault 'kill node9 at 3': no robots node named 'node9' \\(node1 to node2\\)")
 hemuro_cli_test(nodes_bad_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "explode node1 at 3"
-                EXPECT "unknown node fault 'explode' \\(kill, stop\\)")
+                EXPECT "unknown node fault 'explode' \\(kill, stop, cut\\)")
+hemuro_cli_test(node_cut_by_hand FAILS ARGS node scenarios/empty.yaml --listen 0 --realtime=10 --node-fault "cut node1 at 3"
+                EXPECT "--node-fault 'cut node1 at 3': a cut is made by the relay of `hemuro run --nodes`")
 hemuro_cli_test(node_fault_without_nodes FAILS ARGS run scenarios/empty.yaml --node-fault "kill node1 at 3"
                 EXPECT "--node-fault: needs --nodes N")
 hemuro_cli_test(nodes_fault_on_remote_robot FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --fault "crash Robo0 at 3"
@@ -40,9 +42,11 @@ hemuro_cli_test(nodes_fault_on_remote_robot FAILS ARGS run scenarios/empty.yaml 
 hemuro_cli_test(nodes_tls_missing FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --tls no/such/folder
                 EXPECT "--tls no/such/folder: not a folder")
 
-# A small node chaos campaign (each schedule is a real-time distributed run: two here; more by hand).
-hemuro_cli_test(chaos_nodes_empty ARGS chaos scenarios/empty.yaml --nodes 3 --runs 2 --seed 5
+# Node chaos: 50 random schedules of kills, stops and cuts (partitions through the launcher's relay, for
+# good or healed, then rejoined), each a real-time distributed run at F = 20, 4 at once (they mostly
+# wait on the clock). Any schedule that breaks an invariant or fails to run makes it fail.
+hemuro_cli_test(chaos_nodes_empty_50 ARGS chaos scenarios/empty.yaml --nodes 3 --runs 50 --jobs 4 --seed 5 --realtime 20
                 --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_nodes EXPECT "\nviolations 0\n")
-set_tests_properties(cli.chaos_nodes_empty PROPERTIES LABELS network TIMEOUT 180)
+set_tests_properties(cli.chaos_nodes_empty_50 PROPERTIES LABELS network TIMEOUT 600)
 hemuro_cli_test(chaos_nodes_too_few FAILS ARGS chaos scenarios/empty.yaml --nodes 4
                 EXPECT "--nodes 4: node chaos needs at least 2 robots nodes")

@@ -1,14 +1,18 @@
-// The pieces of distributed runs that need no network: node addresses, node faults, scenario digests.
+// The pieces of distributed runs that need no other process: node addresses, node faults and their
+// draws, scenario digests, the middleman's settings, and the launcher's relay (on loopback).
 
 #include "cluster/address.hpp"
+#include "cluster/middleman.hpp"
 #include "cluster/node_chaos.hpp"
 #include "cluster/node_faults.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "config/scenario.hpp"
 #include "runtime/prepared_run.hpp"
 
+#include <caf/actor_system_config.hpp>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
@@ -59,6 +63,9 @@ TEST(Address, BadAddressesNameTheOptionAndTheFault) {
             "--join 'a b:80': the host holds a character no host name or address has");
 }
 
+const std::string node_fault_forms =
+  "expected 'kill NODE at T', 'stop NODE at T [for D]' or 'cut NODE at T [for D]'";
+
 TEST(NodeFaults, ParseKillAndStop) {
   auto f = cluster::parse_node_fault("kill node1 at 8.5");
   EXPECT_EQ(f.kind, cluster::NodeFault::Kind::kill);
@@ -68,19 +75,43 @@ TEST(NodeFaults, ParseKillAndStop) {
   EXPECT_EQ(f.kind, cluster::NodeFault::Kind::stop);
   EXPECT_DOUBLE_EQ(f.duration, 10.0);
   EXPECT_EQ(error_of([] { cluster::parse_node_fault("explode node1 at 3"); }),
-            "--node-fault 'explode node1 at 3': unknown node fault 'explode' (kill, stop)");
+            "--node-fault 'explode node1 at 3': unknown node fault 'explode' (kill, stop, cut)");
   EXPECT_EQ(error_of([] { cluster::parse_node_fault("kill node1 at soon"); }),
             "--node-fault 'kill node1 at soon': the time 'soon' is not a time in seconds from 0 to 1e7");
   EXPECT_EQ(error_of([] { cluster::parse_node_fault("kill node1 at 3 for 4"); }),
-            "--node-fault 'kill node1 at 3 for 4': expected 'kill NODE at T' or 'stop NODE at T [for D]'");
+            "--node-fault 'kill node1 at 3 for 4': " + node_fault_forms);
+}
+
+TEST(NodeFaults, ParseCutsForGoodAndForAWhile) {
+  auto f = cluster::parse_node_fault("cut node2 at 9.5");
+  EXPECT_EQ(f.kind, cluster::NodeFault::Kind::cut);
+  EXPECT_EQ(f.node, "node2");
+  EXPECT_DOUBLE_EQ(f.at, 9.5);
+  EXPECT_DOUBLE_EQ(f.duration, 0.0);
+  EXPECT_EQ(cluster::kind_name(f), "cut");
+  f = cluster::parse_node_fault("cut node1 at 3 for 20");
+  EXPECT_DOUBLE_EQ(f.duration, 20.0);
+  EXPECT_EQ(cluster::kind_name(f), "cut-for");
+  EXPECT_EQ(cluster::kind_name(cluster::parse_node_fault("stop node1 at 3 for 2")), "stop-for");
+  EXPECT_EQ(cluster::kind_name(cluster::parse_node_fault("kill node1 at 3")), "kill");
+  EXPECT_EQ(error_of([] { cluster::parse_node_fault("cut node1 at 3 for 0"); }),
+            "--node-fault 'cut node1 at 3 for 0': the duration must be > 0");
+  EXPECT_EQ(error_of([] { cluster::parse_node_fault("cut node1 at 3 for"); }),
+            "--node-fault 'cut node1 at 3 for': " + node_fault_forms);
+}
+
+TEST(Middleman, NodesOpenNoAutomaticConnectionsThatWouldBypassTheRelay) {
+  caf::actor_system_config cfg;
+  cluster::configure_middleman(cfg);
+  EXPECT_FALSE(caf::get_or(cfg, "middleman.enable-automatic-connections", true));
 }
 
 TEST(NodeChaos, SchedulesAreSeededNeverLoseEveryNodeAndStayInTheHorizon) {
-  EXPECT_EQ(cluster::draw_node_faults(7, 3, 3, 60.0), cluster::draw_node_faults(7, 3, 3, 60.0));
-  EXPECT_TRUE(cluster::draw_node_faults(7, 3, 1, 60.0).empty()) << "one robots node: losing it leaves no robot";
+  EXPECT_EQ(cluster::draw_node_faults(7, 3, 3, 60.0, 10.0), cluster::draw_node_faults(7, 3, 3, 60.0, 10.0));
+  EXPECT_TRUE(cluster::draw_node_faults(7, 3, 1, 60.0, 10.0).empty()) << "one robots node: losing it leaves no robot";
   std::map<std::string, int> targets, kinds;
-  for (std::size_t run = 0; run < 200; ++run) {
-    const auto faults = cluster::draw_node_faults(1, run, 3, 60.0);
+  for (std::size_t run = 0; run < 300; ++run) {
+    const auto faults = cluster::draw_node_faults(1, run, 3, 60.0, 10.0);
     ASSERT_GE(faults.size(), 1u);
     ASSERT_LE(faults.size(), 2u);
     std::set<std::string> nodes;
@@ -90,11 +121,57 @@ TEST(NodeChaos, SchedulesAreSeededNeverLoseEveryNodeAndStayInTheHorizon) {
       EXPECT_LE(f.at, 60.0);
       EXPECT_TRUE(nodes.insert(f.node).second) << "two faults on " << f.node;
       ++targets[f.node];
-      ++kinds[f.kind == cluster::NodeFault::Kind::kill ? "kill" : f.duration > 0 ? "stop-for" : "stop"];
+      ++kinds[cluster::kind_name(f)];
     }
   }
   EXPECT_EQ(targets.size(), 3u) << "every robots node is drawn sometimes";
-  EXPECT_EQ(kinds.size(), 3u);
+  EXPECT_EQ(kinds.size(), 5u) << "kill, stop, stop-for, cut, cut-for";
+}
+
+// Stops and cuts for a while straddle the connection timeout in wall time, whatever the factor.
+TEST(NodeChaos, PausesAreDrawnInWallSecondsAroundTheConnectionTimeout) {
+  for (const double factor : {5.0, 20.0}) {
+    bool shorter = false, longer = false;
+    for (std::size_t run = 0; run < 300; ++run)
+      for (const auto& text : cluster::draw_node_faults(2, run, 2, 60.0, factor)) {
+        const auto f = cluster::parse_node_fault(text);
+        if (f.duration <= 0) continue;
+        const double wall = f.duration / factor;
+        EXPECT_GE(wall, 0.5 - 1e-2) << text;
+        EXPECT_LE(wall, 4.0 + 1e-2) << text;
+        shorter = shorter || wall < 1.5;
+        longer = longer || wall > 2.0;
+      }
+    EXPECT_TRUE(shorter && longer) << "factor " << factor;
+  }
+}
+
+// A run that cannot even start counts as a failing schedule and is kept, with several runs at once.
+TEST(NodeChaos, FailingRunsAreCountedAndKeptInOrder) {
+  cluster::NodeChaosOptions o;
+  o.program = std::filesystem::path(HEMURO_SOURCE_DIR) / "no-such-program";
+  o.scenario = "scenarios/empty.yaml";
+  o.deal = {{"Robo0"}, {"Robo1"}};
+  o.runs = 5;
+  o.jobs = 3;
+  o.out = std::filesystem::temp_directory_path() / "hemuro-node-chaos-test";
+  std::size_t seen = 0;
+  const auto report = cluster::run_node_chaos(o, [&](const cluster::NodeChaosRun& r) {
+    ++seen;
+    EXPECT_FALSE(r.ok());
+  });
+  EXPECT_EQ(seen, 5u);
+  EXPECT_EQ(report.runs, 5u);
+  EXPECT_EQ(report.violations, 5u);
+  ASSERT_EQ(report.failures.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(report.failures[i].index, i);
+    ASSERT_FALSE(report.failures[i].violations.empty());
+    EXPECT_NE(report.failures[i].violations[0].find("before it listened"), std::string::npos)
+      << report.failures[i].violations[0];
+    EXPECT_TRUE(std::filesystem::is_directory(report.failures[i].kept));
+  }
+  std::filesystem::remove_all(o.out);
 }
 
 TEST(ScenarioDigest, SameScenarioSameDigestAndDifferentSettingsDiffer) {

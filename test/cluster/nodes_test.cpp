@@ -90,6 +90,17 @@ nlohmann::json node_named(const nlohmann::json& nodes, const std::string& node) 
   return {};
 }
 
+// The mission `robot` was running at simulated time `t` ("" none): its execution began before and had not ended.
+std::string running_at(const std::vector<history::Event>& history, const std::string& robot, double t) {
+  std::string running;
+  for (const auto& e : history) {
+    if (e.time >= t) break;
+    if (e.robot == robot && e.kind == history::Kind::execution_began) running = e.mission;
+    if (e.robot == robot && e.kind == history::Kind::execution_ended) running.clear();
+  }
+  return running;
+}
+
 TEST(Nodes, EmptyScenarioOnThreeNodesCompletesEveryMissionAsInOneProcess) {
   const fs::path single = out_dir("single"), nodes = out_dir("three_nodes");
   const auto one = test::run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", single.string()});
@@ -142,12 +153,7 @@ TEST(Nodes, KilledRobotsNodeMidMissionLosesNothing) {
   // It was mid-mission: an execution began before the kill and never ended on it; that mission was
   // re-auctioned and completed by the other robot.
   const auto history = history::read_jsonl(dir / "history.jsonl");
-  std::string running;
-  for (const auto& e : history) {
-    if (e.time >= 10.0) break;
-    if (e.robot == robot && e.kind == history::Kind::execution_began) running = e.mission;
-    if (e.robot == robot && e.kind == history::Kind::execution_ended) running.clear();
-  }
+  const std::string running = running_at(history, robot, 10.0);
   ASSERT_FALSE(running.empty()) << robot << " ran no mission when its node was killed";
   bool down = false, reallocated = false;
   for (const auto& e : history) {
@@ -180,6 +186,54 @@ TEST(Nodes, StoppedRobotsNodeIsDetectedWithinThreeSeconds) {
   EXPECT_LT(detection, 3.0) << node.dump();
   EXPECT_GT(detection, 0.5) << "a frozen node cannot be seen at once: only a missing heartbeat tells " << node.dump();
   std::printf("SIGSTOP detected after %.3f s\n", detection);
+}
+
+// A network partition without root: the launcher's relay cuts node1's link at 9 s, while its robot runs
+// a mission, and heals it 3 wall seconds later. Both sides see it within 3 s (a cut cannot be seen at
+// once: only the missing heartbeats tell): the world node loses node1, whose robot is traced down and
+// whose mission is re-auctioned; node1 sees the world node gone and ends (exit 4); after the heal its
+// robot comes back on node1b. Nothing lost, nothing run twice.
+TEST(Nodes, ACutLinkIsAPartitionSeenFromBothSidesAndTheRobotRejoinsWhenItHeals) {
+  const fs::path dir = out_dir("cut");
+  const auto r = test::run_hemuro({"run", "scenarios/empty.yaml", "--nodes", "3", "--realtime=5", "--quiet", "--out",
+                                   dir.string(), "--node-fault", "cut node1 at 9 for 15"}, deadline(120));
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto nodes = read_json(dir / "nodes.json");
+  const auto node = node_named(nodes, "node1");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  const double world_side = node["detection_s"].get<double>();
+  EXPECT_GT(world_side, 0.5) << node.dump();
+  EXPECT_LT(world_side, 3.0) << node.dump();
+  EXPECT_EQ(node_named(nodes, "node1b")["state"], "ended") << nodes.dump();
+  // The launcher's line: how long node1 took to see the world node gone and end.
+  const std::string line = "cut            'cut node1 at 9 for 15': node1 ended ";
+  const auto at = r.out.find(line);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double node_side = std::stod(r.out.substr(at + line.size()));
+  EXPECT_GT(node_side, 0.5) << r.out;
+  EXPECT_LT(node_side, 3.0) << r.out;
+  EXPECT_NE(r.out.find("after it (exit 4); healed; its robots rejoined on node1b", at), std::string::npos) << r.out;
+
+  const std::string robot = node["robots"][0];
+  const auto history = history::read_jsonl(dir / "history.jsonl");
+  const std::string running = running_at(history, robot, 9.0);
+  ASSERT_FALSE(running.empty()) << robot << " ran no mission when its link was cut";
+  bool cut = false, down = false, reallocated = false, back = false;
+  for (const auto& e : history) {
+    cut = cut || (e.kind == history::Kind::fault_injected && e.name == "node1" && e.reason == "cut-node");
+    down = down || (e.kind == history::Kind::actor_down && e.name == robot);
+    reallocated = reallocated || (e.kind == history::Kind::mission_reallocated && e.mission == running);
+    back = back || (e.kind == history::Kind::actor_restarted && e.name == robot && e.detail == "rejoined on node node1b");
+  }
+  EXPECT_TRUE(cut) << "the cut is not traced";
+  EXPECT_TRUE(down) << robot << " is never traced down";
+  EXPECT_TRUE(reallocated) << running << " was not re-auctioned";
+  EXPECT_TRUE(back) << robot << " never came back on node1b";
+  std::printf("cut seen by the world node after %.3f s, by node1 (its exit) after %.3f s\n", world_side, node_side);
 }
 
 // A node process of our own, its output in files, ended by its pid.
