@@ -162,6 +162,22 @@ void print_nodes(const std::vector<cluster::NodeReport>& nodes) {
   std::printf("\n");
 }
 
+// What the launcher's relay cut, after the world node's summary.
+void print_cuts(const std::vector<cluster::CutReport>& cuts) {
+  for (const auto& c : cuts) {
+    std::printf("  cut            '%s': ", c.cut.text.c_str());
+    if (!c.made) {
+      std::printf("not made (the run ended first)\n");
+      continue;
+    }
+    if (c.node_ended_s >= 0) std::printf("%s ended %.3f s after it (exit %d)", c.cut.node.c_str(), c.node_ended_s, c.node_exit);
+    else std::printf("%s did not end", c.cut.node.c_str());
+    if (c.healed) std::printf("; healed");
+    if (!c.rejoined.empty()) std::printf("; its robots rejoined on %s", c.rejoined.c_str());
+    std::printf("\n");
+  }
+}
+
 // `run --nodes N`: the world node and N - 1 robots nodes as local processes.
 int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const std::filesystem::path& out) {
   if (args.realtime <= 0)
@@ -178,15 +194,20 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
                      " robots, so at most " + std::to_string(robots + others) + " nodes (the world node" +
                      (args.owners_node ? ", the owners node" : "") + " and one robots node per robot)");
   const unsigned robots_nodes = args.nodes - others;
+  cluster::LocalRunPlan plan;
   for (const auto& f : args.node_faults) {
     const auto fault = cluster::parse_node_fault(f);
-    bool known = args.owners_node && fault.node == cluster::owners_node_name;
+    const bool owners = args.owners_node && fault.node == cluster::owners_node_name;
+    if (owners && fault.kind == cluster::NodeFault::Kind::cut)
+      throw UsageError("--node-fault '" + f + "': a cut is made on a robots node's link (the owners node is not relayed)");
+    if (fault.kind == cluster::NodeFault::Kind::cut) plan.cuts.push_back(fault);
+    bool known = owners;
     for (unsigned i = 0; i < robots_nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
     if (!known)
       throw UsageError("--node-fault '" + f + "': no node named '" + fault.node + "' (node1 to node" +
                        std::to_string(robots_nodes) + (args.owners_node ? ", or owners" : "") + ")");
   }
-  cluster::LocalRunPlan plan;
+  plan.time_scale = args.realtime;
   plan.program = std::filesystem::read_symlink("/proc/self/exe");
   plan.scenario = args.scenario;
   for (const auto& s : args.settings) plan.common.insert(plan.common.end(), {"--set", s});
@@ -218,6 +239,7 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   std::filesystem::create_directories(out);
   plan.port_file = out / ".world-node-port";
   const cluster::LocalRunEnd end = cluster::run_local_nodes(plan);
+  print_cuts(end.cuts);
   if (!end.message.empty()) std::fprintf(stderr, "hemuro: %s\n", end.message.c_str());
   return end.exit_code;
 }
@@ -305,7 +327,12 @@ int node_command(const NodeArgs& args) {
   node.join_timeout = args.join_timeout;
   node.port_file = args.port_file;
   if (!ra.tls.empty()) node.tls = cluster::tls_files(ra.tls);
-  for (const auto& f : ra.node_faults) node.node_faults.push_back(cluster::parse_node_fault(f));
+  for (const auto& f : ra.node_faults) {
+    node.node_faults.push_back(cluster::parse_node_fault(f));
+    if (node.node_faults.back().kind == cluster::NodeFault::Kind::cut && !args.relayed)
+      throw UsageError("--node-fault '" + f + "': a cut is made by the relay of `hemuro run --nodes`, through which "
+                       "its robots nodes join; a world node started by hand has none");
+  }
   node.on_listening = [&](std::uint16_t port) {
     if (!ra.quiet) std::printf("World node listening on %s\n", cluster::to_string({node.listen.host, port}).c_str());
     std::fflush(stdout);
