@@ -5,6 +5,7 @@
 #include "cluster/node_chaos.hpp"
 #include "runtime/chaos.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/run_actors.hpp"
 
 #include <unistd.h>
 
@@ -21,14 +22,17 @@ namespace {
 // `chaos --nodes N`: distributed runs under random node faults (cluster/node_chaos.hpp), --jobs at once.
 int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   const std::size_t robots = run.scenario.robots.size();
-  if (args.nodes < 3 || args.nodes - 1 > robots)
+  const unsigned others = args.owners_node ? 2 : 1;  // the world node, and the owners node when asked
+  if (args.nodes < others + 2 || args.nodes - others > robots)
     throw UsageError("--nodes " + std::to_string(args.nodes) + ": node chaos needs at least 2 robots nodes, one robot "
-                     "each at least (3 to " + std::to_string(robots + 1) + " nodes for this scenario)");
+                     "each at least (" + std::to_string(others + 2) + " to " + std::to_string(robots + others) +
+                     " nodes for this scenario" + (args.owners_node ? ", with the owners node" : "") + ")");
   cluster::NodeChaosOptions o;
   o.program = std::filesystem::read_symlink("/proc/self/exe");
   o.scenario = args.scenario;
   o.settings = args.settings;
-  o.deal.resize(args.nodes - 1);
+  o.deal.resize(args.nodes - others);
+  if (args.owners_node) o.owners = runtime::owner_names(run.scenario);
   for (std::size_t i = 0; i < robots; ++i) o.deal[i % o.deal.size()].push_back(run.scenario.robots[i].name);
   o.runs = args.runs;
   o.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -56,8 +60,8 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
       if (!c.rejoined.empty()) what += ", its robots rejoined on " + c.rejoined;
       std::printf("  cut '%s': %s\n", c.cut.text.c_str(), what.c_str());
     }
-    std::printf("  kept in %s\n  replay: hemuro run %s --nodes %u --realtime=%g", f.kept.string().c_str(),
-                args.scenario.c_str(), args.nodes, args.realtime);
+    std::printf("  kept in %s\n  replay: hemuro run %s --nodes %u%s --realtime=%g", f.kept.string().c_str(),
+                args.scenario.c_str(), args.nodes, args.owners_node ? " --owners-node" : "", args.realtime);
     for (const auto& s : args.settings) std::printf(" --set %s", s.c_str());
     for (const auto& x : f.faults) std::printf(" --node-fault '%s'", x.c_str());
     std::printf("\n");
@@ -71,6 +75,7 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
 int chaos_command(const ChaosArgs& args) {
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   if (args.nodes > 0) return node_chaos(args, run);
+  if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (node chaos)");
   runtime::ChaosOptions options;
   options.runs = args.runs;
   options.jobs = args.jobs;

@@ -104,6 +104,7 @@ struct ChaosArgs {
   Settings settings;          // --set name=value
   unsigned nodes = 0;         // > 1: distributed runs on that many local node processes, under node faults
   double realtime = 10.0;     // with nodes: the runs' factor
+  bool owners_node = false;   // with nodes: the mission owners on a node of their own, faulted too
 };
 
 // 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).

@@ -189,6 +189,9 @@ int main(int argc, char** argv) {
                         "Distributed runs on N local node processes, under random kills, stops and network cuts of "
                         "robots nodes, in real time (--jobs runs at once)")
     ->check(CLI::Range(3, 64));
+  chaos_cmd->add_flag("--owners-node", chaos.owners_node,
+                      "With --nodes: the mission owners on a node of their own (one of the N), killed or stopped in "
+                      "half of the schedules besides");
   chaos_cmd->add_option("--realtime", chaos.realtime, "With --nodes: the runs' factor (default 10)")
     ->check(CLI::Range(0.01, 100.0));
 

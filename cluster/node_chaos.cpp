@@ -17,7 +17,7 @@
 namespace hemuro::cluster {
 
 std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon,
-                                          double time_scale) {
+                                          double time_scale, bool owners_node) {
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + run + 1);
   if (robots_nodes < 2) return {};  // one robots node: losing it would leave no robot
   std::vector<unsigned> order(robots_nodes);
@@ -37,6 +37,17 @@ std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, u
       case 2: std::snprintf(text, sizeof text, "kill %s at %.2f", name.c_str(), t); break;
       case 3: std::snprintf(text, sizeof text, "cut %s at %.2f", name.c_str(), t); break;
       default: std::snprintf(text, sizeof text, "cut %s at %.2f for %.2f", name.c_str(), t, pause(rng)); break;
+    }
+    faults.emplace_back(text);
+  }
+  if (owners_node && rng() % 2 == 0) {
+    const std::string name{owners_node_name};
+    char text[128];
+    const double t = at(rng);
+    switch (rng() % 3) {
+      case 0: std::snprintf(text, sizeof text, "kill %s at %.2f", name.c_str(), t); break;
+      case 1: std::snprintf(text, sizeof text, "stop %s at %.2f", name.c_str(), t); break;
+      default: std::snprintf(text, sizeof text, "stop %s at %.2f for %.2f", name.c_str(), t, pause(rng)); break;
     }
     faults.emplace_back(text);
   }
@@ -72,7 +83,7 @@ namespace {
 NodeChaosRun run_one(const NodeChaosOptions& o, std::size_t i) {
   NodeChaosRun r;
   r.index = i;
-  r.faults = draw_node_faults(o.seed, i, static_cast<unsigned>(o.deal.size()), o.horizon, o.realtime);
+  r.faults = draw_node_faults(o.seed, i, static_cast<unsigned>(o.deal.size()), o.horizon, o.realtime, !o.owners.empty());
   char name[32];
   std::snprintf(name, sizeof name, "run-%03zu", i);
   const auto dir = o.out / name;
@@ -85,6 +96,8 @@ NodeChaosRun run_one(const NodeChaosOptions& o, std::size_t i) {
   char factor[64];
   std::snprintf(factor, sizeof factor, "--realtime=%g", o.realtime);
   plan.world = {"--out", dir.string(), factor, "--quiet"};
+  if (!o.owners.empty()) plan.world.insert(plan.world.end(), {"--owners", "none"});
+  plan.owners = o.owners;
   for (const auto& f : r.faults) {
     plan.world.insert(plan.world.end(), {"--node-fault", f});
     if (const auto fault = parse_node_fault(f); fault.kind == NodeFault::Kind::cut) plan.cuts.push_back(fault);

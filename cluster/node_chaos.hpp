@@ -30,6 +30,7 @@ struct NodeChaosOptions {
   std::uint64_t seed = 1;
   double realtime = 10.0;
   double horizon = 60.0;                  // [s] simulated: faults fall within it
+  std::vector<std::string> owners;        // non-empty: an owners node ("owners") hosts these, and is faulted too
   std::filesystem::path out;              // failing runs are kept here (run-NNN)
 };
 
@@ -56,9 +57,11 @@ struct NodeChaosReport {
 // The node faults of schedule `run` (pure: the same seed and run draw the same).
 // `robots_nodes`: how many robots nodes the run has (at least 2, or no fault is drawn). Stops and cuts
 // for a while last 0.5 to 4 wall seconds (× `time_scale` in simulated seconds): shorter or longer
-// than the 1.5 s in which a silent connection is closed.
+// than the 1.5 s in which a silent connection is closed. With `owners_node`, the owners node is killed,
+// stopped, or stopped for a while in one schedule of two, besides (its owners fail over to the world
+// node; it is not relayed, so it is not cut).
 std::vector<std::string> draw_node_faults(std::uint64_t seed, std::size_t run, unsigned robots_nodes, double horizon,
-                                          double time_scale);
+                                          double time_scale, bool owners_node = false);
 
 // `on_run` is called once per run as it ends (one call at a time, in the order they end).
 NodeChaosReport run_node_chaos(const NodeChaosOptions& options, const std::function<void(const NodeChaosRun&)>& on_run);

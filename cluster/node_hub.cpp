@@ -409,6 +409,17 @@ struct Hub {
     e.reason = cut ? "cut-node" : f.kind == NodeFault::Kind::kill ? "kill-node" : "stop-node";
     e.detail = f.text;
     trace(self, e);
+    // Its owners are frozen with it: their bounded waits are late by as long (history/invariants.hpp).
+    if (f.kind == NodeFault::Kind::stop)
+      for (const auto& o : n.join.owners) {
+        history::Event frozen;
+        frozen.kind = history::Kind::fault_injected;
+        frozen.name = actors::owner_actor_name(o);
+        frozen.reason = "frozen-with-node";
+        frozen.value = f.duration;
+        frozen.detail = f.text;
+        trace(self, frozen);
+      }
     log(self, std::string{"Fault injected: "} + (cut ? "cut of the link" : f.kind == NodeFault::Kind::kill ? "SIGKILL" : "SIGSTOP") +
                 " to node " + f.node + " (pid " + std::to_string(pid) + ")");
     if (f.kind != NodeFault::Kind::kill && f.duration > 0)

@@ -197,14 +197,21 @@ private:
   }
 
   void steps_bounded() {
-    // The owner's bid and award windows.
+    // The owner's bid and award windows; a window open while its owner's process was frozen (a node
+    // fault: fault_injected frozen-with-node on "<owner>/owner", value = how long) is late by that much.
     std::map<std::string, const Event*> open_steps;
+    std::map<std::string, double> frozen;  // by step: simulated seconds its owner was frozen meanwhile
     for (const auto& e : h_) {
       if (e.kind == Kind::step_opened) open_steps[e.name] = &e;
-      else if (e.kind == Kind::step_closed) {
+      else if (e.kind == Kind::fault_injected && e.reason == "frozen-with-node" && e.name.size() > 6 &&
+               e.name.compare(e.name.size() - 6, 6, "/owner") == 0) {
+        const std::string owner = e.name.substr(0, e.name.size() - 6);
+        for (const auto& [id, step] : open_steps)
+          if (step->owner == owner) frozen[id] += e.value > 0 ? e.value : end_;
+      } else if (e.kind == Kind::step_closed) {
         auto it = open_steps.find(e.name);
         if (it == open_steps.end()) continue;
-        if (e.time > it->second->time + it->second->value + b_.slack)
+        if (e.time > it->second->time + it->second->value + frozen[e.name] + b_.slack)
           fail("steps_bounded", e.time,
                "step " + e.name + " (" + it->second->reason + ") lasted " + fmt(e.time - it->second->time) +
                  " s, bound " + fmt(it->second->value) + " s");

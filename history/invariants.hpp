@@ -14,7 +14,9 @@
 //                            by a robot that left it, or reserved past its expiry (a reservation whose
 //                            answer was lost is bounded by its expiry: it is not leaked)
 //   steps_bounded            every bounded protocol step (offer, award, execution, charging auction,
-//                            spot reservation) ended within its bound, or the run stopped first
+//                            spot reservation) ended within its bound (an owner's, plus the time its
+//                            node was frozen meanwhile: fault_injected frozen-with-node), or the run
+//                            stopped first
 //   battery_in_range         battery levels stay within [0, 100] %
 //   terminated               the run ended because every mission had ended
 

@@ -60,5 +60,11 @@ hemuro_cli_test(nodes_tls_missing FAILS ARGS run scenarios/empty.yaml --nodes 3 
 hemuro_cli_test(chaos_nodes_empty_50 ARGS chaos scenarios/empty.yaml --nodes 3 --runs 50 --jobs 4 --seed 5 --realtime 20
                 --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_nodes EXPECT "\nviolations 0\n")
 set_tests_properties(cli.chaos_nodes_empty_50 PROPERTIES LABELS network TIMEOUT 600)
+# With the owners on a node of their own, killed or stopped in half the schedules (their failover).
+hemuro_cli_test(chaos_nodes_owners_node ARGS chaos scenarios/empty.yaml --nodes 4 --owners-node --runs 12 --jobs 4 --seed 7
+                --realtime 20 --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_nodes_owners EXPECT "faults_injected (kill|stop)[^\n]*\n(.|\n)*\nviolations 0\n")
+set_tests_properties(cli.chaos_nodes_owners_node PROPERTIES LABELS network TIMEOUT 300)
+hemuro_cli_test(chaos_owners_node_without_nodes FAILS ARGS chaos scenarios/empty.yaml --owners-node --runs 1
+                EXPECT "--owners-node: needs --nodes N")
 hemuro_cli_test(chaos_nodes_too_few FAILS ARGS chaos scenarios/empty.yaml --nodes 4
                 EXPECT "--nodes 4: node chaos needs at least 2 robots nodes")

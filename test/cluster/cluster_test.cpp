@@ -135,6 +135,29 @@ TEST(NodeChaos, SchedulesAreSeededNeverLoseEveryNodeAndStayInTheHorizon) {
   EXPECT_EQ(kinds.size(), 5u) << "kill, stop, stop-for, cut, cut-for";
 }
 
+// With an owners node, about half the schedules also kill or stop it (never cut: it is not relayed);
+// the robots nodes' draws stay those of a run without it.
+TEST(NodeChaos, AnOwnersNodeIsKilledOrStoppedInAboutHalfTheSchedules) {
+  std::map<std::string, int> kinds;
+  int with_owners = 0;
+  for (std::size_t run = 0; run < 300; ++run) {
+    const auto plain = cluster::draw_node_faults(4, run, 2, 60.0, 10.0);
+    const auto faults = cluster::draw_node_faults(4, run, 2, 60.0, 10.0, true);
+    ASSERT_GE(faults.size(), plain.size());
+    EXPECT_TRUE(std::equal(plain.begin(), plain.end(), faults.begin())) << "run " << run;
+    for (std::size_t i = plain.size(); i < faults.size(); ++i) {
+      const auto f = cluster::parse_node_fault(faults[i]);
+      EXPECT_EQ(f.node, "owners");
+      EXPECT_NE(f.kind, cluster::NodeFault::Kind::cut) << faults[i];
+      ++kinds[cluster::kind_name(f)];
+    }
+    with_owners += faults.size() > plain.size();
+  }
+  EXPECT_GT(with_owners, 100);
+  EXPECT_LT(with_owners, 200);
+  EXPECT_EQ(kinds.size(), 3u) << "kill, stop, stop-for";
+}
+
 // Stops and cuts for a while straddle the connection timeout in wall time, whatever the factor.
 TEST(NodeChaos, PausesAreDrawnInWallSecondsAroundTheConnectionTimeout) {
   for (const double factor : {5.0, 20.0}) {

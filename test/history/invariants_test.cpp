@@ -166,6 +166,25 @@ TEST(Invariants, ABoundedStepLeftOpenIsCaught) {
   auto owner_restarted = h;
   owner_restarted.insert(owner_restarted.end() - 1, named(2, Kind::actor_down, "CS/owner", "kill"));
   EXPECT_THAT(joined(owner_restarted), ::testing::Not(HasSubstr("steps_bounded"))) << "the owner's steps ended with it";
+  // Its owner's node was frozen for 36 s meanwhile (below the connection timeout: never declared lost):
+  // the step is late by that much, no more.
+  Event frozen = named(2, Kind::fault_injected, "CS/owner", "frozen-with-node");
+  frozen.value = 36.0;
+  auto paused = h;
+  paused.insert(paused.end() - 1, frozen);
+  paused.insert(paused.end() - 1, closed);
+  EXPECT_THAT(joined(paused), ::testing::Not(HasSubstr("steps_bounded")));
+  frozen.value = 20.0;
+  auto too_late = h;
+  too_late.insert(too_late.end() - 1, frozen);
+  too_late.insert(too_late.end() - 1, closed);
+  EXPECT_THAT(joined(too_late), HasSubstr("lasted 39.000 s, bound 2.000 s"));
+  frozen.name = "Other/owner";
+  frozen.value = 36.0;
+  auto other = h;
+  other.insert(other.end() - 1, frozen);
+  other.insert(other.end() - 1, closed);
+  EXPECT_THAT(joined(other), HasSubstr("lasted 39.000 s")) << "another owner's freeze excuses nothing";
 }
 
 TEST(Invariants, AChargingRequestThatNeverEndsIsCaughtUnlessItsBatteryManagerWentDown) {
