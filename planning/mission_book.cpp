@@ -589,8 +589,13 @@ void MissionBook::complete(Actions& out, Mission& m, std::uint32_t auction, cons
 // A robot just became free: when rounds close once answered, the missions waiting to be offered again
 // are offered now, not at their re-offer time (those not offered yet keep their offer time).
 void MissionBook::reoffer_waiting_now(Actions& out, double now) {
+  std::vector<std::string> later;
+  for (auto it = due_.upper_bound(now + epsilon); it != due_.end(); ++it) later.push_back(it->second);
   bool any = false;
-  for (auto& [id, m] : missions_) {
+  for (const auto& id : later) {
+    auto found = missions_.find(id);
+    if (found == missions_.end()) continue;
+    Mission& m = found->second;
     if (m.phase != Phase::waiting || m.auction == 0 || m.due <= now + epsilon) continue;
     m.due = now;
     due_.emplace(now, id);  // its later entry is skipped as stale

@@ -753,10 +753,21 @@ TEST(Nodes, APartitionMidMissionLosesNothingAndTheNodeComesBackWhenItHeals) {
     << "node1 took 3 s or more to see the world node gone";
   EXPECT_NE(node1.output().find("is gone"), std::string::npos) << node1.output();
   ASSERT_TRUE(ns.up(true));
-  Node again({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "node1b"}, dir / "node1b.log",
-             ns.in_robots());
+  // node1 saw the world node gone; the world node may see node1 gone a moment later (each side on its
+  // own connection timeout): until then a rejoin is refused, and is tried again, as the launcher does.
+  std::optional<Node> again;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    again.emplace(std::vector<std::string>{"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name",
+                                           "node1b"},
+                  dir / "node1b.log", ns.in_robots());
+    if (again->wait(1.0).has_value() && again->output().find("none is lost") != std::string::npos) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      continue;
+    }
+    break;
+  }
   EXPECT_EQ(world.wait(90), 0) << world.output();
-  EXPECT_EQ(again.wait(10), 0) << again.output();
+  EXPECT_EQ(again->wait(10), 0) << again->output();
   const auto summary = read_json(dir / "out" / "summary.json");
   EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
   EXPECT_EQ(summary["missions_completed"], 4);
