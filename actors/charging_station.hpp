@@ -19,6 +19,8 @@
 #include "actors/actor_base.hpp"
 #include "planning/charging.hpp"
 
+#include <atomic>
+#include <memory>
 #include <vector>
 
 namespace hemuro::actors {
@@ -31,6 +33,8 @@ struct StationConfig {
   double arrival_margin = 30.0;            // [s] past the robot's ETA before a reservation expires
   double charge_tick = 1.0;                // [s]
   double refresh_period = 5.0;             // [s] between registrations with the directory
+  // Non-null: it runs on another node, and this one stands by while the flag is set (actors/supervisor.hpp).
+  std::shared_ptr<const std::atomic<bool>> standby;
 };
 
 proto::ChargingStation spawn_charging_station(caf::actor_system& sys, Environment env, StationConfig config);

@@ -46,7 +46,24 @@ SupervisorSpec owners_spec(Environment env, const std::vector<OwnerConfig>& owne
   return spec_;
 }
 
+SupervisorSpec stations_spec(Environment env, const std::vector<StationConfig>& stations, const SupervisionConfig& sv) {
+  SupervisorSpec s = spec("stations", sv.stations, sv.restart_delay);
+  for (const auto& st : stations) {
+    ChildSpec child{st.name, Restart::permanent, false, [env, st](caf::actor_system& sys, std::uint32_t) {
+                      return caf::actor_cast<caf::actor>(spawn_charging_station(sys, env, st));
+                    }};
+    child.standby = st.standby;
+    s.children.push_back(std::move(child));
+  }
+  return s;
+}
+
 } // namespace
+
+Supervisor spawn_station_supervisor(caf::actor_system& sys, Environment env, std::vector<StationConfig> stations,
+                                    const SupervisionConfig& supervision) {
+  return spawn_supervisor(sys, env, stations_spec(env, stations, supervision));
+}
 
 Supervisor spawn_owner_supervisor(caf::actor_system& sys, Environment env, std::vector<OwnerConfig> owners,
                                   const SupervisionConfig& supervision) {
@@ -79,11 +96,7 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
                                  return h;
                                }});
 
-  SupervisorSpec stations = spec("stations", tree.supervision.stations, delay);
-  for (const auto& st : tree.stations)
-    stations.children.push_back({st.name, Restart::permanent, false, [env, st](caf::actor_system& s, std::uint32_t) {
-                                   return caf::actor_cast<caf::actor>(spawn_charging_station(s, env, st));
-                                 }});
+  SupervisorSpec stations = stations_spec(env, tree.stations, tree.supervision);
 
   SupervisorSpec fleet = fleet_spec(env, tree.robots, tree.supervision);
 

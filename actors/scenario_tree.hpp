@@ -52,6 +52,10 @@ Supervisor spawn_scenario_supervisor(caf::actor_system& sys, Environment env, Sc
 Supervisor spawn_fleet_supervisor(caf::actor_system& sys, Environment env, std::vector<RobotAgentConfig> robots,
                                   const SupervisionConfig& supervision);
 
+// A station supervisor on its own, on a node that hosts charging stations: the same one-for-one supervision.
+Supervisor spawn_station_supervisor(caf::actor_system& sys, Environment env, std::vector<StationConfig> stations,
+                                    const SupervisionConfig& supervision);
+
 // An owner supervisor on its own, on a node that hosts mission owners: the same one-for-one supervision.
 Supervisor spawn_owner_supervisor(caf::actor_system& sys, Environment env, std::vector<OwnerConfig> owners,
                                   const SupervisionConfig& supervision);

@@ -47,6 +47,7 @@ struct RunArgs {
   std::vector<std::string> node_faults;  // with nodes: 'kill node1 at 8', 'stop node2 at 5 for 10', 'cut node1 at 9 for 20'
   std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
   bool owners_node = false;   // with nodes: the mission owners on a node of their own ("owners"), not the world node
+  bool stations_node = false; // with nodes: the charging stations on a node of their own ("stations")
 };
 
 struct BatchArgs {
@@ -71,6 +72,8 @@ struct NodeArgs {
   std::string robots;         // A,B: the robots it hosts
   std::string owners;         // A,B: the mission owners it hosts (world node: "none"; not given: every one)
   bool owners_given = false;
+  std::string stations;       // A,B: the charging stations it hosts (as owners)
+  bool stations_given = false;
   std::string name;           // robots node: its name in the run ("" = <host>-<pid>)
   double join_timeout = 30.0; // [s] world: for every robot to have a node; robots: to reach the world node
   std::string port_file;      // world: where its port is written once it listens

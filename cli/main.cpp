@@ -103,6 +103,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--owners-node", run.owners_node,
                     "With --nodes: the mission owners on a node of their own (named owners), which the world node "
                     "stands by for: when it is lost, the owners start on the world node from their journals");
+  run_cmd->add_flag("--stations-node", run.stations_node,
+                    "With --nodes: the charging stations on a node of their own (named stations), which the world "
+                    "node stands by for: when it is lost, the stations start afresh on the world node");
   run_cmd->add_option("--node-fault", run.node_faults,
                       "With --nodes: 'kill NODE at T' (SIGKILL), 'stop NODE at T [for D]' (SIGSTOP) of a node other "
                       "than the world node (node1 to nodeK, or owners), or 'cut NODE at T [for D]' (a network "
@@ -126,6 +129,10 @@ int main(int argc, char** argv) {
     "--owners", node.owners,
     "The mission owners (agents owning missions) this node hosts: A,B. The world node hosts every owner unless "
     "given (none: no owner); it stands by for the others and starts them from their journals when their node is lost");
+  auto* stations_option = node_cmd->add_option(
+    "--stations", node.stations,
+    "The charging stations this node hosts: A,B. The world node hosts every station unless given (none: no "
+    "station); it stands by for the others and starts them afresh when their node is lost");
   node_cmd->add_option("--name", node.name, "A robots node's name in the run (default: <host>-<pid>)");
   node_cmd->add_option("--join-timeout", node.join_timeout,
                        "Seconds the world node waits for every robot to have a node, and a robots node for the world "
@@ -255,6 +262,7 @@ int main(int argc, char** argv) {
       for (const auto& w : world_only)
         if (w.option->count() > 0) node.world_only.push_back(w.name);
       node.owners_given = owners_option->count() > 0;
+      node.stations_given = stations_option->count() > 0;
       node.run.scenario = node.scenario;
       node.run.settings = node.settings;
       node.run.realtime = 1.0;

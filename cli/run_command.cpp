@@ -186,26 +186,34 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   if (!args.web.listen.empty()) throw UsageError("--nodes: the dashboard (--web) does not run on nodes yet");
   if (args.pace > 0) throw UsageError("--nodes: --pace is for virtual time; distributed runs are in real time");
   const std::size_t robots = run.scenario.robots.size();
-  const unsigned others = args.owners_node ? 2 : 1;  // the world node, and the owners node when asked
-  if (args.owners_node && args.nodes < 3)
-    throw UsageError("--owners-node: needs --nodes 3 or more (the world node, the owners node and a robots node)");
+  // The world node, and the owners and stations nodes when asked.
+  const unsigned others = 1 + (args.owners_node ? 1 : 0) + (args.stations_node ? 1 : 0);
+  if (args.nodes < others + 1)
+    throw UsageError(std::string{args.owners_node ? "--owners-node" : "--stations-node"} + ": needs --nodes " +
+                     std::to_string(others + 1) + " or more (the world node, " +
+                     (args.owners_node && args.stations_node ? "the owners and stations nodes" : args.owners_node ? "the owners node" : "the stations node") +
+                     " and a robots node)");
   if (args.nodes - others > robots)
     throw UsageError("--nodes " + std::to_string(args.nodes) + ": the scenario has " + std::to_string(robots) +
                      " robots, so at most " + std::to_string(robots + others) + " nodes (the world node" +
-                     (args.owners_node ? ", the owners node" : "") + " and one robots node per robot)");
+                     (args.owners_node ? ", the owners node" : "") + (args.stations_node ? ", the stations node" : "") +
+                     " and one robots node per robot)");
   const unsigned robots_nodes = args.nodes - others;
   cluster::LocalRunPlan plan;
   for (const auto& f : args.node_faults) {
     const auto fault = cluster::parse_node_fault(f);
-    const bool owners = args.owners_node && fault.node == cluster::owners_node_name;
+    const bool owners = (args.owners_node && fault.node == cluster::owners_node_name) ||
+                        (args.stations_node && fault.node == cluster::stations_node_name);
     if (owners && fault.kind == cluster::NodeFault::Kind::cut)
-      throw UsageError("--node-fault '" + f + "': a cut is made on a robots node's link (the owners node is not relayed)");
+      throw UsageError("--node-fault '" + f + "': a cut is made on a robots node's link (the " + fault.node +
+                       " node is not relayed)");
     if (fault.kind == cluster::NodeFault::Kind::cut) plan.cuts.push_back(fault);
     bool known = owners;
     for (unsigned i = 0; i < robots_nodes; ++i) known = known || fault.node == cluster::robots_node_name(i);
     if (!known)
       throw UsageError("--node-fault '" + f + "': no node named '" + fault.node + "' (node1 to node" +
-                       std::to_string(robots_nodes) + (args.owners_node ? ", or owners" : "") + ")");
+                       std::to_string(robots_nodes) + (args.owners_node ? ", or owners" : "") +
+                       (args.stations_node ? ", or stations" : "") + ")");
   }
   plan.time_scale = args.realtime;
   plan.program = std::filesystem::read_symlink("/proc/self/exe");
@@ -233,6 +241,11 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   if (args.owners_node) {
     plan.owners = runtime::owner_names(run.scenario);
     plan.world.insert(plan.world.end(), {"--owners", "none"});
+  }
+  if (args.stations_node) {
+    for (const auto& st : run.scenario.stations) plan.stations.push_back(st.name);
+    if (plan.stations.empty()) throw UsageError("--stations-node: the scenario has no charging station");
+    plan.world.insert(plan.world.end(), {"--stations", "none"});
   }
   plan.robots.resize(robots_nodes);
   for (std::size_t i = 0; i < robots; ++i) plan.robots[i % plan.robots.size()].push_back(run.scenario.robots[i].name);
@@ -262,6 +275,7 @@ int run_command(const RunArgs& args) {
   }
   if (!args.node_faults.empty()) throw UsageError("--node-fault: needs --nodes N (N >= 2)");
   if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (N >= 3)");
+  if (args.stations_node) throw UsageError("--stations-node: needs --nodes N (N >= 3)");
   if (!args.tls.empty()) throw UsageError("--tls: needs --nodes N (N >= 2): a single process has no peers");
   const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
@@ -299,6 +313,7 @@ int node_command(const NodeArgs& args) {
     node.join = cluster::parse_address("--join", args.join, false);
     node.robots = robots;
     if (args.owners_given) node.owners = split_names("--owners", args.owners);
+    if (args.stations_given) node.stations = split_names("--stations", args.stations);
     node.connect_timeout = args.join_timeout;
     if (!args.run.tls.empty()) node.tls = cluster::tls_files(args.run.tls);
     if (args.name.empty()) {
@@ -323,6 +338,11 @@ int node_command(const NodeArgs& args) {
     node.owners.emplace();
     if (args.owners != "none")
       for (const auto& o : split_names("--owners", args.owners)) node.owners->insert(o);
+  }
+  if (args.stations_given) {
+    node.stations.emplace();
+    if (args.stations != "none")
+      for (const auto& st : split_names("--stations", args.stations)) node.stations->insert(st);
   }
   node.join_timeout = args.join_timeout;
   node.port_file = args.port_file;

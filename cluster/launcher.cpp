@@ -201,14 +201,18 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
     for (std::size_t i = 0; i < plan.robots.size(); ++i)
       children.push_back(
         {start(plan.program, join_args(plan, relay->port(i), i, robots_node_name(i)), plan.quiet), robots_node_name(i)});
-    if (!plan.owners.empty()) {
+    // The owners and stations nodes join the world node's port directly (they are not cut).
+    const auto start_role_node = [&](std::string_view name, const char* flag, const std::vector<std::string>& hosted) {
+      if (hosted.empty()) return;
       std::string list;
-      for (const auto& o : plan.owners) list += (list.empty() ? "" : ",") + o;
+      for (const auto& h : hosted) list += (list.empty() ? "" : ",") + h;
       std::vector<std::string> args{"node", plan.scenario, "--join", "127.0.0.1:" + std::to_string(port), "--name",
-                                    std::string{owners_node_name}, "--owners", list};
+                                    std::string{name}, flag, list};
       args.insert(args.end(), plan.common.begin(), plan.common.end());
-      children.push_back({start(plan.program, args, plan.quiet), std::string{owners_node_name}});
-    }
+      children.push_back({start(plan.program, args, plan.quiet), std::string{name}});
+    };
+    start_role_node(owners_node_name, "--owners", plan.owners);
+    start_role_node(stations_node_name, "--stations", plan.stations);
   } catch (...) {
     end_all();
     throw;

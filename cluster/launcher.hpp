@@ -5,7 +5,8 @@
 //
 //   1. start the world node (`node --listen 127.0.0.1:0 --port-file F`) and wait for its port
 //   2. start the robots nodes (`node --join 127.0.0.1:PORT --name nodeK --robots ...`), and the owners
-//      node when the plan has one (`--name owners --owners ...`; the world node is told `--owners none`)
+//      and stations nodes when the plan has them (`--name owners --owners ...`, `--name stations
+//      --stations ...`; the world node is told `--owners none`, `--stations none`)
 //   3. wait for the world node's exit: its exit code is the run's; it writes the outputs and prints
 //      the summary (the children share this process's terminal)
 //   4. give the robots nodes 5 s to end by themselves (the world node tells them), then continue any
@@ -37,6 +38,7 @@ struct LocalRunPlan {
   std::vector<std::string> world;                       // the world node's own (--out, --realtime, ...)
   std::vector<std::vector<std::string>> robots;         // the robots of each robots node
   std::vector<std::string> owners;                      // non-empty: a node of its own hosts these mission owners
+  std::vector<std::string> stations;                    // non-empty: a node of its own hosts these charging stations
   std::filesystem::path port_file;                      // where the world node writes its port
   double start_timeout = 30.0;                          // [s] for the world node to listen
   bool quiet = false;                                   // the children's standard output to /dev/null (stderr kept)
@@ -64,7 +66,8 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan);
 
 // The names the launcher gives its robots nodes: node1, node2, ...; node1b when node1's robots rejoin.
 std::string robots_node_name(std::size_t index);
-// And its owners node.
+// And its owners node and stations node.
 inline constexpr std::string_view owners_node_name = "owners";
+inline constexpr std::string_view stations_node_name = "stations";
 
 } // namespace hemuro::cluster

@@ -89,6 +89,7 @@ std::string joined(const std::vector<std::string>& xs) {
 std::string hosted(const proto::JoinNode& j) {
   std::string out = joined(j.robots);
   if (!j.owners.empty()) out += (out.empty() ? "the owners of " : " and the owners of ") + joined(j.owners);
+  if (!j.stations.empty()) out += (out.empty() ? "the stations " : " and the stations ") + joined(j.stations);
   return out;
 }
 
@@ -116,6 +117,7 @@ struct Hub {
   std::map<std::string, Node> nodes;
   std::set<std::string> covered;  // remote robots with a node
   std::set<std::string> covered_owners;
+  std::set<std::string> covered_stations;
   bool started = false;
   bool ending = false;
   std::optional<actors::Environment> env;
@@ -143,15 +145,18 @@ struct Hub {
   }
 
   void publish_missing() {
-    std::vector<std::string> missing, missing_owners;
+    std::vector<std::string> missing, missing_owners, missing_stations;
     for (const auto& r : config.remote_robots)
       if (!covered.count(r)) missing.push_back(r);
     for (const auto& o : config.remote_owners)
       if (!covered_owners.count(o)) missing_owners.push_back(o);
+    for (const auto& s : config.remote_stations)
+      if (!covered_stations.count(s)) missing_stations.push_back(s);
     std::lock_guard lock(config.shared->mutex);
     config.shared->missing = missing;
     config.shared->missing_owners = missing_owners;
-    if (missing.empty() && missing_owners.empty() && !config.shared->all_joined_set) {
+    config.shared->missing_stations = missing_stations;
+    if (missing.empty() && missing_owners.empty() && missing_stations.empty() && !config.shared->all_joined_set) {
       config.shared->all_joined_set = true;
       config.shared->all_joined.set_value();
     }
@@ -179,12 +184,20 @@ struct Hub {
     if (j.scenario != config.digest)
       return "its scenario differs from the world node's (digest " + j.scenario.substr(0, 32) + ", expected " +
              config.digest + "): load the same scenario file with the same --set values";
-    if (j.robots.empty() && j.owners.empty()) return "it hosts neither robots nor owners";
+    if (j.robots.empty() && j.owners.empty() && j.stations.empty()) return "it hosts no robots, owners or stations";
     if (j.robots.size() > config.scenario_robots.size()) return "it names more robots than the scenario has";
     if (j.owners.size() > config.scenario_owners.size()) return "it names more owners than the scenario has";
-    if (started && !j.owners.empty())
-      return "the run has started: the owners of a lost node run on the world node now, and a node may join only "
-             "with the robots of a lost node";
+    if (j.stations.size() > config.scenario_stations.size()) return "it names more stations than the scenario has";
+    if (started && (!j.owners.empty() || !j.stations.empty()))
+      return "the run has started: the owners and stations of a lost node run on the world node now, and a node "
+             "may join only with the robots of a lost node";
+    std::set<std::string> stations_seen;
+    for (const auto& st : j.stations) {
+      if (!config.scenario_stations.count(st)) return "station '" + st.substr(0, max_name) + "' is not in the scenario";
+      if (!config.remote_stations.count(st)) return "station '" + st + "' runs on the world node";
+      if (covered_stations.count(st)) return "station '" + st + "' already has a node";
+      if (!stations_seen.insert(st).second) return "station '" + st + "' is named twice";
+    }
     std::set<std::string> owners_seen;
     for (const auto& o : j.owners) {
       if (!config.scenario_owners.count(o)) return "owner '" + o.substr(0, max_name) + "' owns no mission of the scenario";
@@ -333,10 +346,19 @@ struct Hub {
     }
   }
 
-  // A lost node's owners: its lease has ended (its state is no longer welcomed), so nothing it sends
-  // reaches their journals; the world node's standbys start and replay them.
-  void take_over_owners(caf::event_based_actor* self, const Node& n) {
-    if (n.join.owners.empty()) return;
+  // A lost node's owners and stations: its lease has ended (its state is no longer welcomed), so nothing
+  // it sends reaches the owners' journals; the world node's standbys start (the owners replay them).
+  void take_over(caf::event_based_actor* self, const Node& n) {
+    if (n.join.owners.empty() && n.join.stations.empty()) return;
+    // Its stations restart afresh, as after a crash in one process: their spots went down with them.
+    for (const auto& st : n.join.stations) {
+      history::Event e;
+      e.kind = history::Kind::actor_down;
+      e.name = st;
+      e.reason = "node " + n.join.node + " lost: " + n.lost_reason;
+      trace(self, e);
+      if (auto it = config.standby_stations.find(st); it != config.standby_stations.end()) it->second->store(false);
+    }
     for (const auto& o : n.join.owners) {
       history::Event e;
       e.kind = history::Kind::actor_down;
@@ -353,8 +375,18 @@ struct Hub {
       e.detail = "taken over by the world node from its journal (node " + n.join.node + " lost)";
       trace(self, e);
     }
-    log(self, "The owners of node " + n.join.node + " (" + joined(n.join.owners) +
-                ") start on the world node from their journals");
+    for (const auto& st : n.join.stations) {
+      history::Event e;
+      e.kind = history::Kind::actor_restarted;
+      e.name = st;
+      e.detail = "taken over by the world node (node " + n.join.node + " lost)";
+      trace(self, e);
+    }
+    if (!n.join.owners.empty())
+      log(self, "The owners of node " + n.join.node + " (" + joined(n.join.owners) +
+                  ") start on the world node from their journals");
+    if (!n.join.stations.empty())
+      log(self, "The stations of node " + n.join.node + " (" + joined(n.join.stations) + ") start on the world node");
   }
 
   void check_orphaned(caf::event_based_actor* self) {
@@ -436,6 +468,7 @@ struct Hub {
         log(self, "Node " + name + " left before the run started (" + to_string(d.reason) + ")");
         for (const auto& r : n.join.robots) covered.erase(r);
         for (const auto& o : n.join.owners) covered_owners.erase(o);
+        for (const auto& st : n.join.stations) covered_stations.erase(st);
         nodes.erase(name);
         publish_missing();
         return;
@@ -468,7 +501,7 @@ struct Hub {
         e.reason = "node " + name + " lost: " + n.lost_reason;
         trace(self, e);
       }
-      take_over_owners(self, n);
+      take_over(self, n);
       if (!any_robot_left()) {
         char text[160];
         std::snprintf(text, sizeof text, "No robot is left on any node: the run ends unless a node rejoins within %g s",
@@ -509,8 +542,8 @@ struct Hub {
     reported = true;
     std::vector<NodeReport> out;
     for (const auto& [name, n] : nodes)
-      out.push_back({name, n.join.host, n.join.pid, n.join.robots, n.join.owners, n.state, n.lost_at, n.lost_reason,
-                     n.fault, n.fault_at, n.detection_s});
+      out.push_back({name, n.join.host, n.join.pid, n.join.robots, n.join.owners, n.join.stations, n.state, n.lost_at,
+                     n.lost_reason, n.fault, n.fault_at, n.detection_s});
     config.shared->reports.set_value(std::move(out));
   }
 };
@@ -546,6 +579,7 @@ caf::actor spawn_node_hub(caf::actor_system& sys, HubConfig config) {
         self->monitor(n.join.agent);
         for (const auto& r : n.join.robots) hub->covered.insert(r);
         for (const auto& o : n.join.owners) hub->covered_owners.insert(o);
+        for (const auto& st : n.join.stations) hub->covered_stations.insert(st);
         spdlog::info("node {} joined ({}), hosting {}", n.join.node, n.join.host, hosted(n.join));
         const std::string name = n.join.node;
         auto& node = hub->nodes.emplace(name, std::move(n)).first->second;

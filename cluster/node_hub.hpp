@@ -43,6 +43,7 @@ struct NodeReport {
   std::int32_t pid = 0;
   std::vector<std::string> robots;
   std::vector<std::string> owners;
+  std::vector<std::string> stations;
   std::string state;          // joining (never welcomed), welcomed, ended, lost
   double lost_at = -1.0;      // [s] simulated, when its down message came
   std::string lost_reason;
@@ -60,6 +61,7 @@ struct HubShared {
   std::int64_t origin_unix_ns = 0;
   std::vector<std::string> missing;         // robots without a node yet
   std::vector<std::string> missing_owners;  // owners without a node yet
+  std::vector<std::string> missing_stations;  // stations without a node yet
   std::promise<void> all_joined;            // every robot hosted elsewhere has a node
   bool all_joined_set = false;
   std::promise<std::vector<NodeReport>> reports;  // at the end, once every welcomed node ended (or 3 s)
@@ -74,6 +76,9 @@ struct HubConfig {
   // Each remote owner's standby flag (actors/supervisor.hpp): cleared, with release_atom sent to the
   // scenario supervisor, when the node hosting the owner is lost.
   std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby;
+  std::set<std::string> remote_stations;    // the scenario's charging stations the world node leaves to nodes
+  std::set<std::string> scenario_stations;  // all of them
+  std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_stations;  // as `standby`, of the stations
   std::string digest;                       // cluster/scenario_digest.hpp
   std::vector<NodeFault> faults;
   double rejoin_wait = 30.0;                // [s] wall: with no robot left anywhere, how long to wait for a rejoin

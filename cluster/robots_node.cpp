@@ -74,14 +74,23 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   for (const auto& o : options.owners)
     if (std::find(scenario_owners.begin(), scenario_owners.end(), o) == scenario_owners.end())
       throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
-  if (options.robots.empty() && options.owners.empty())
-    throw std::invalid_argument("--robots: a node that joins hosts at least one robot or owner (--owners)");
+  for (const auto& st : options.stations)
+    if (std::none_of(run.scenario.stations.begin(), run.scenario.stations.end(),
+                     [&](const auto& s) { return s.name == st; }))
+      throw std::invalid_argument("--stations: '" + st + "' is not a station of the scenario");
+  if (options.robots.empty() && options.owners.empty() && options.stations.empty())
+    throw std::invalid_argument("--robots: a node that joins hosts at least one robot, owner (--owners) or station "
+                                "(--stations)");
 
   actors::ScenarioTree tree = runtime::make_scenario_tree(run);
   std::vector<actors::RobotAgentConfig> robots;
   for (auto& r : tree.robots)
     if (std::find(options.robots.begin(), options.robots.end(), r.robot.name) != options.robots.end())
       robots.push_back(std::move(r));
+  std::vector<actors::StationConfig> stations;
+  for (auto& st : tree.stations)
+    if (std::find(options.stations.begin(), options.stations.end(), st.name) != options.stations.end())
+      stations.push_back(std::move(st));
   std::vector<actors::OwnerConfig> owners;
   for (auto& o : tree.owners)
     if (std::find(options.owners.begin(), options.owners.end(), o.name) != options.owners.end())
@@ -139,6 +148,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   join.node = options.name;
   join.robots = options.robots;
   join.owners = options.owners;
+  join.stations = options.stations;
   join.scenario = scenario_digest(run.scenario);
   join.host = this_host();
   join.pid = static_cast<std::int32_t>(getpid());
@@ -147,23 +157,26 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
     auto fleet = std::make_shared<caf::actor>();
     auto owner_root = std::make_shared<caf::actor>();
+    auto station_root = std::make_shared<caf::actor>();
     auto owner_env = std::make_shared<std::optional<actors::Environment>>();
     auto counters = std::make_shared<std::shared_ptr<actors::MessageCounters>>();
     join.agent = caf::actor_cast<proto::NodeAgent>(self);
     self->monitor(hub);
-    self->set_down_handler([self, hub, fleet, owner_root, outcome, where](caf::down_msg& d) {
+    self->set_down_handler([self, hub, fleet, owner_root, station_root, outcome, where](caf::down_msg& d) {
+      const auto roots = {fleet.get(), owner_root.get(), station_root.get()};
       if (d.source == hub.address()) {
-        if (*fleet) self->send_exit(*fleet, caf::exit_reason::kill);
-        if (*owner_root) self->send_exit(*owner_root, caf::exit_reason::kill);
+        for (const auto* root : roots)
+          if (*root) self->send_exit(*root, caf::exit_reason::kill);
         outcome->finish(exit_world_lost, "the world node at " + where + " is gone (" + to_string(d.reason) +
                                              "): the run ended without it");
         self->quit();
-      } else if ((*fleet && d.source == fleet->address()) || (*owner_root && d.source == owner_root->address())) {
-        const bool of_fleet = *fleet && d.source == fleet->address();
-        for (const auto* other : {fleet.get(), owner_root.get()})
+      } else if (std::any_of(roots.begin(), roots.end(), [&](const auto* r) { return *r && d.source == r->address(); })) {
+        const char* which = *fleet && d.source == fleet->address()           ? "fleet"
+                            : *owner_root && d.source == owner_root->address() ? "owner"
+                                                                                 : "station";
+        for (const auto* other : roots)
           if (*other && d.source != other->address()) self->send_exit(*other, caf::exit_reason::kill);
-        outcome->finish(1, std::string{"this node's "} + (of_fleet ? "fleet" : "owner") + " supervisor gave up (" +
-                             to_string(d.reason) + ")");
+        outcome->finish(1, std::string{"this node's "} + which + " supervisor gave up (" + to_string(d.reason) + ")");
         self->quit();
       }
     });
@@ -196,6 +209,12 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
             self->monitor(*fleet);
             spdlog::info("node {}: running {} robots", join.node, robots.size());
           }
+          if (!stations.empty()) {
+            auto root = actors::spawn_station_supervisor(self->system(), env, stations, supervision);
+            *station_root = caf::actor_cast<caf::actor>(root);
+            self->monitor(*station_root);
+            spdlog::info("node {}: running {} stations", join.node, stations.size());
+          }
           if (!owners.empty()) {
             auto owner_context = std::make_shared<actors::RunContext>(*context);
             owner_context->journals =
@@ -218,6 +237,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
       [=](const proto::EndNode& end) {
         if (*fleet) self->send_exit(*fleet, caf::exit_reason::user_shutdown);
         if (*owner_root) self->send_exit(*owner_root, caf::exit_reason::user_shutdown);
+        if (*station_root) self->send_exit(*station_root, caf::exit_reason::user_shutdown);
         spdlog::info("node {}: the run ended ({})", join.node, end.reason);
         proto::NodeCounts counts;
         if (*counters)

@@ -31,6 +31,7 @@ struct RobotsNodeOptions {
   std::string name;                // unique in the run
   std::vector<std::string> robots; // the scenario's robots it hosts
   std::vector<std::string> owners; // the scenario's mission owners it hosts (agent names)
+  std::vector<std::string> stations; // the scenario's charging stations it hosts
   double connect_timeout = 30.0;   // [s] wall
   TlsFiles tls;                    // enabled: mutual TLS (the world node's must be too)
 };

@@ -65,6 +65,12 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     for (const auto& o : *node.owners)
       if (!scenario_owners.count(o)) throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
 
+  std::set<std::string> scenario_stations;
+  for (const auto& st : run.scenario.stations) scenario_stations.insert(st.name);
+  if (node.stations)
+    for (const auto& st : *node.stations)
+      if (!scenario_stations.count(st)) throw std::invalid_argument("--stations: '" + st + "' is not a station of the scenario");
+
   auto shared = std::make_shared<HubShared>();
   HubConfig hub_config;
   hub_config.scenario_robots = scenario_robots;
@@ -77,6 +83,13 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
       hub_config.standby[o] = std::make_shared<std::atomic<bool>>(true);
     }
   options.node.standby_owners = hub_config.standby;
+  hub_config.scenario_stations = scenario_stations;
+  for (const auto& st : scenario_stations)
+    if (node.stations && !node.stations->count(st)) {
+      hub_config.remote_stations.insert(st);
+      hub_config.standby_stations[st] = std::make_shared<std::atomic<bool>>(true);
+    }
+  options.node.standby_stations = hub_config.standby_stations;
   hub_config.digest = scenario_digest(run.scenario);
   hub_config.faults = node.node_faults;
   hub_config.shared = shared;
@@ -126,11 +139,12 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
     auto all_joined = shared->all_joined.get_future();
     const auto wait = std::chrono::duration<double>(node.join_timeout);
     if (all_joined.wait_for(wait) != std::future_status::ready) {
-      std::vector<std::string> missing, missing_owners;
+      std::vector<std::string> missing, missing_owners, missing_stations;
       {
         std::lock_guard lock(shared->mutex);
         missing = shared->missing;
         missing_owners = shared->missing_owners;
+        missing_stations = shared->missing_stations;
       }
       caf::anon_send_exit(*hub, caf::exit_reason::kill);
       char text[64];
@@ -148,6 +162,10 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
       if (!missing_owners.empty()) {
         what += (what.empty() ? "owners " : " and owners ") + joined(missing_owners);
         flags += " --owners " + listed(missing_owners);
+      }
+      if (!missing_stations.empty()) {
+        what += (what.empty() ? "stations " : " and stations ") + joined(missing_stations);
+        flags += " --stations " + listed(missing_stations);
       }
       throw std::runtime_error("no node after " + std::string{text} + " s for the " + what +
                                " (start `hemuro node SCENARIO --join " + to_string({node.listen.host, *port}) + flags +
@@ -190,6 +208,7 @@ void write_nodes_json(const std::filesystem::path& file, const std::vector<NodeR
   for (const auto& n : nodes) {
     nlohmann::json j{{"name", n.name}, {"host", n.host}, {"pid", n.pid}, {"robots", n.robots}, {"state", n.state}};
     if (!n.owners.empty()) j["owners"] = n.owners;
+    if (!n.stations.empty()) j["stations"] = n.stations;
     if (n.lost_at >= 0) {
       j["lost_at_s"] = n.lost_at;
       j["lost_reason"] = n.lost_reason;

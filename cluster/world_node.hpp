@@ -43,6 +43,7 @@ struct WorldNodeOptions {
   std::set<std::string> robots;                 // the robots it hosts itself; the others need nodes
   std::optional<std::set<std::string>> owners;  // the mission owners (agents) it hosts; none given: every one. The
                                                 // others need nodes; the world node stands by for them
+  std::optional<std::set<std::string>> stations;  // the same, of the charging stations
   double join_timeout = 30.0;                   // [s] wall, for every robot to have a node; and, once no robot is
                                                 // left anywhere, for a node to rejoin before the run ends (nodes_lost)
   std::vector<NodeFault> node_faults;

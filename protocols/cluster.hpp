@@ -29,8 +29,9 @@
 //                                            \-> lost     (its agent went down: killed, frozen past the
 //                                                          connection timeout, or disconnected)
 //   A lost node's robots are traced down (history actor_down), so that their missions' owners, which
-//   watch them and see them go down too, re-auction what they held; its owners are traced down and
-//   restarted on the world node. Once the run has started, a node may join it only with robots of lost
+//   watch them and see them go down too, re-auction what they held; its owners and stations are traced
+//   down and restarted on the world node (the owners from their journals; a station afresh, as its
+//   supervisor restarts it in one process: the robots it held spots for ask again). Once the run has started, a node may join it only with robots of lost
 //   nodes that no node hosts now (a node that comes back, under a new name; owners stay where they were
 //   taken over): it is welcomed at once, and its robots are traced restarted and bid again.
 //
@@ -72,6 +73,7 @@ struct JoinNode {
   std::string node;                 // its name, unique in the run ("node1")
   std::vector<std::string> robots;  // the scenario's robots it hosts, none hosted elsewhere
   std::vector<std::string> owners;  // the scenario's mission owners it hosts (agent names: "CStation1")
+  std::vector<std::string> stations;  // the scenario's charging stations it hosts
   std::string scenario;             // the digest of the scenario as it loaded it (cluster/scenario_digest.hpp)
   std::string host;                 // its host name
   std::int32_t pid = 0;             // its process id (node faults reach nodes on the world node's host only)
@@ -129,7 +131,8 @@ typename Inspector::result_type inspect(Inspector& f, StartOwners&) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, JoinNode& x) {
-  return f(caf::meta::type_name("JoinNode"), x.node, x.robots, x.owners, x.scenario, x.host, x.pid, x.agent);
+  return f(caf::meta::type_name("JoinNode"), x.node, x.robots, x.owners, x.stations, x.scenario, x.host, x.pid,
+           x.agent);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, NodeWelcome& x) {

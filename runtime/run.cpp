@@ -69,6 +69,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.local_robots = options.node.local_robots;
   spawn.defer_owners = options.node.defer_owners;
   spawn.standby_owners = options.node.standby_owners;
+  spawn.standby_stations = options.node.standby_stations;
   auto context = std::make_shared<actors::RunContext>();
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);

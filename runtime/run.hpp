@@ -62,6 +62,7 @@ struct NodeHooks {
   // The owners hosted by other nodes: this process holds each back while its flag is set, and starts it
   // (from its journal) when the flag is cleared and the scenario supervisor is sent actors::release_atom.
   std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_owners;
+  std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_stations;  // the same, of charging stations
   // Once they are spawned: the clock's origin on the system clock [ns since the epoch].
   std::function<void(caf::actor_system&, const actors::Environment&, const caf::actor& root, std::int64_t origin_unix_ns)>
     after_spawn;

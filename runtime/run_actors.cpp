@@ -59,6 +59,8 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   tree.defer_owners = options.defer_owners;
   for (auto& o : tree.owners)
     if (auto it = options.standby_owners.find(o.name); it != options.standby_owners.end()) o.standby = it->second;
+  for (auto& st : tree.stations)
+    if (auto it = options.standby_stations.find(st.name); it != options.standby_stations.end()) st.standby = it->second;
   auto root = actors::spawn_scenario_supervisor(sys, a.env, std::move(tree));
   a.root = caf::actor_cast<caf::actor>(root);
   std::vector<actors::PlannedFault> plan;

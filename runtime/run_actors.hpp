@@ -51,6 +51,7 @@ struct RunActorsOptions {
   bool defer_owners = false;      // the owners start on start_deferred_atom to `root` (actors/supervisor.hpp)
   // Owners that run on other nodes: held back while their flag is set (actors/supervisor.hpp's standby).
   std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_owners;
+  std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_stations;
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,

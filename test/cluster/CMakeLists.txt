@@ -39,6 +39,12 @@ hemuro_cli_test(nodes_virtual_time FAILS ARGS run scenarios/empty.yaml --nodes 3
                 EXPECT "--nodes: distributed runs are in real time: add --realtime")
 hemuro_cli_test(nodes_unknown_node_fault FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill node9 at 3"
                 EXPECT "--node-fault 'kill node9 at 3': no node named 'node9' \\(node1 to node2\\)")
+hemuro_cli_test(node_unknown_station FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --stations Nowhere
+                EXPECT "--stations: 'Nowhere' is not a station of the scenario")
+hemuro_cli_test(nodes_stations_node_too_few FAILS ARGS run scenarios/empty.yaml --nodes 2 --stations-node --realtime=10
+                EXPECT "--stations-node: needs --nodes 3 or more")
+hemuro_cli_test(stations_node_without_nodes FAILS ARGS run scenarios/empty.yaml --stations-node
+                EXPECT "--stations-node: needs --nodes N")
 hemuro_cli_test(nodes_cut_of_the_owners_node FAILS ARGS run scenarios/empty.yaml --nodes 3 --owners-node --realtime=10 --node-fault "cut owners at 3"
                 EXPECT "--node-fault 'cut owners at 3': a cut is made on a robots node's link")
 hemuro_cli_test(nodes_owners_fault_without_owners_node FAILS ARGS run scenarios/empty.yaml --nodes 3 --realtime=10 --node-fault "kill owners at 3"

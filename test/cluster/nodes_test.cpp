@@ -321,6 +321,45 @@ TEST(Nodes, AFrozenOwnersNodeThatContinuesIsFencedOff) {
   EXPECT_EQ(ends, 4u);
 }
 
+// Five processes: the world node, an owners node, a stations node and two robots nodes; the robots
+// start at 33 % and charge (at 22 to 36 s in one process). The stations node is killed at 26 s, while a
+// robot charges there: its stations are
+// traced down and taken over by the world node, afresh (their spots went down with them, as after a
+// crash in one process); the robot asks again and charges there; nothing lost, nothing run twice.
+TEST(Nodes, AKilledStationsNodeMidChargeLosesNothingAndTheWorldNodeTakesTheStationsOver) {
+  const fs::path dir = out_dir("stations_killed");
+  const auto r = test::run_hemuro({"run", "test/cluster/low_battery.yaml", "--nodes", "5", "--owners-node",
+                                   "--stations-node", factor, "--quiet", "--out", dir.string(), "--node-fault",
+                                   "kill stations at 26"},
+                                  deadline(120));
+  ASSERT_EQ(r.exit_code, 0) << why(r);
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["verdict"]["ok"].get<bool>()) << summary["verdict"].dump(2);
+  EXPECT_EQ(summary["missions_completed"], 4);
+  EXPECT_EQ(summary["missions_lost"], 0);
+  const auto nodes = read_json(dir / "nodes.json");
+  ASSERT_EQ(nodes.size(), 4u) << nodes.dump();
+  const auto node = node_named(nodes, "stations");
+  ASSERT_EQ(node["state"], "lost") << node.dump();
+  EXPECT_EQ(node["stations"], nlohmann::json::array({"CStation1", "CStation2"})) << node.dump();
+  EXPECT_EQ(node_named(nodes, "owners")["state"], "ended") << nodes.dump();
+  const double lost_at = node["lost_at_s"].get<double>();
+  const auto history = history::read_jsonl(dir / "history.jsonl");
+  bool charging_then = false, down = false, taken_over = false, charged_after = false;
+  for (const auto& e : history) {
+    if (e.time < lost_at && e.kind == history::Kind::spot_occupied) charging_then = true;
+    if (e.time < lost_at && e.kind == history::Kind::charge_ended) charging_then = false;
+    down = down || (e.kind == history::Kind::actor_down && e.name == "CStation1");
+    taken_over = taken_over || (e.kind == history::Kind::actor_restarted && e.name == "CStation1" &&
+                                e.detail.find("taken over by the world node") != std::string::npos);
+    charged_after = charged_after || (e.time > lost_at && e.kind == history::Kind::charge_ended && e.reason == "full");
+  }
+  EXPECT_TRUE(charging_then) << "no robot was charging when the stations node was lost at " << lost_at << " s";
+  EXPECT_TRUE(down);
+  EXPECT_TRUE(taken_over);
+  EXPECT_TRUE(charged_after) << "no robot charged to full at a taken-over station";
+}
+
 // A node process of our own, its output in files, ended by its pid.
 class Node {
 public:
