@@ -134,7 +134,14 @@ private:
     }
     const bool restarted = !facts.empty();
     const bool forgets = restarted && run_context().sabotage.owner_forgets_missions;
-    if (restarted) carry_out(book_.restore(forgets ? forget_open(std::move(facts)) : facts, now()));
+    if (restarted) {
+      // The submissions again, before anything else: an owner on a node that was lost may have journaled
+      // a mission and gone before its trace left the process (the recorder and the checker count each
+      // submission once, whoever traces it).
+      for (const auto& f : facts)
+        if (f.kind == BookFact::Kind::submitted) trace(history_of(f, agent()));
+      carry_out(book_.restore(forgets ? forget_open(std::move(facts)) : facts, now()));
+    }
     for (const auto& spec : config_.missions) {
       if (book_.status(spec.offer.mission) || forgets) continue;
       auto r = book_.submit(spec, now());

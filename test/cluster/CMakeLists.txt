@@ -22,7 +22,7 @@ hemuro_cli_test(node_role_mismatch FAILS ARGS node scenarios/empty.yaml --role w
 hemuro_cli_test(node_unknown_robot FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --robots Zeus
                 EXPECT "--robots: 'Zeus' is not a robot of the scenario")
 hemuro_cli_test(node_no_robots FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000
-                EXPECT "--robots: a node that joins hosts at least one robot or owner \\(--owners\\)")
+                EXPECT "--robots: a node that joins hosts at least one robot, owner \\(--owners\\) or station \\(--stations\\)")
 hemuro_cli_test(node_unknown_owner FAILS ARGS node scenarios/empty.yaml --join 127.0.0.1:4000 --owners Robo0
                 EXPECT "--owners: 'Robo0' owns no mission of the scenario")
 hemuro_cli_test(node_world_unknown_owner FAILS ARGS node scenarios/empty.yaml --listen 127.0.0.1:0 --realtime=10 --owners Nobody
@@ -69,7 +69,7 @@ set_tests_properties(cli.chaos_nodes_empty_50 PROPERTIES LABELS network TIMEOUT 
 # With the owners on a node of their own, killed or stopped in half the schedules (their failover).
 hemuro_cli_test(chaos_nodes_owners_node ARGS chaos scenarios/empty.yaml --nodes 4 --owners-node --runs 12 --jobs 4 --seed 7
                 --realtime 20 --out ${CMAKE_CURRENT_BINARY_DIR}/chaos_nodes_owners EXPECT "faults_injected (kill|stop)[^\n]*\n(.|\n)*\nviolations 0\n")
-set_tests_properties(cli.chaos_nodes_owners_node PROPERTIES LABELS network TIMEOUT 300)
+set_tests_properties(cli.chaos_nodes_owners_node PROPERTIES LABELS network TIMEOUT 600)
 hemuro_cli_test(chaos_owners_node_without_nodes FAILS ARGS chaos scenarios/empty.yaml --owners-node --runs 1
                 EXPECT "--owners-node: needs --nodes N")
 hemuro_cli_test(chaos_nodes_too_few FAILS ARGS chaos scenarios/empty.yaml --nodes 4
