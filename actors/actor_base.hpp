@@ -104,11 +104,12 @@ public:
     if (logs(LogLevel::debug)) this->send(env_.services.logger, proto::LogLine{agent_, std::move(text)});
   }
 
-  // An event for the run's history, stamped now.
-  void trace(history::Event event) {
+  // An event for the run's history, stamped now; `again`: one that may have been traced before
+  // (protocols/trace.hpp).
+  void trace(history::Event event, bool again = false) {
     if (!env_.services.recorder || !traced(env_.run->trace_level, event.kind)) return;
     event.time = now();
-    this->send(env_.services.recorder, proto::Trace{std::move(event)});
+    this->send(env_.services.recorder, proto::Trace{std::move(event), again});
   }
 
   // An actor's life event (started, restarted, down) for the run's history.

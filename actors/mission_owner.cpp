@@ -135,12 +135,15 @@ private:
     const bool restarted = !facts.empty();
     const bool forgets = restarted && run_context().sabotage.owner_forgets_missions;
     if (restarted) {
-      // The submissions again, before anything else: an owner on a node that was lost may have journaled
-      // a mission and gone before its trace left the process (the recorder and the checker count each
-      // submission once, whoever traces it).
+      if (forgets) facts = forget_open(std::move(facts));
+      // The submissions and ends again, before anything else: an owner on a node that was lost may have
+      // journaled them and gone before their traces left the process (the recorder keeps them only if
+      // it lacks them, so the run's progress neither waits for them until max_time nor counts twice).
+      using K = BookFact::Kind;
       for (const auto& f : facts)
-        if (f.kind == BookFact::Kind::submitted) trace(history_of(f, agent()));
-      carry_out(book_.restore(forgets ? forget_open(std::move(facts)) : facts, now()));
+        if (f.kind == K::submitted || f.kind == K::completed || f.kind == K::failed || f.kind == K::cancelled)
+          trace(history_of(f, agent()), true);
+      carry_out(book_.restore(facts, now()));
     }
     for (const auto& spec : config_.missions) {
       if (book_.status(spec.offer.mission) || forgets) continue;

@@ -22,6 +22,10 @@ public:
     return {
       [this](proto::Trace& t) {
         const auto& e = t.event;
+        if (t.again && (e.kind == history::Kind::mission_submitted ? booked_.count(e.mission) > 0
+                        : is_end(e.kind)                          ? ended_.count(e.mission) > 0
+                                                                  : true))
+          return;
         if (e.kind == history::Kind::mission_submitted && booked_.insert(e.mission).second)
           progress_->booked.store(booked_.size(), std::memory_order_release);
         if (is_end(e.kind) && ended_.insert(e.mission).second)

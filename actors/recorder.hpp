@@ -1,6 +1,7 @@
 #pragma once
 // Recorder: the run's history (protocols/trace.hpp), kept with the run's driver.
-//   receives: Trace from every actor; GetHistory
+//   receives: Trace from every actor (one traced again is kept only if it is a submission or an end
+//             of a mission that the history does not yet hold as booked or ended); GetHistory
 //   replies:  the history so far, in the order it arrived
 //   owns:     the history; publishes the run's progress (missions booked and ended) to the driver,
 //             the one place where the actors' world meets the thread that drives the run; and, when

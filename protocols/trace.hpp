@@ -5,6 +5,9 @@
 // driver, and is the only way actors reach the host of a run.
 //
 //   any actor --Trace(event)-------> recorder   one-way; the recorder stamps nothing, the sender did
+//   owner     --Trace(event, again)-> recorder   a restarted owner's journaled submission or end, traced
+//                                                again (its first trace may have been lost with its node):
+//                                                kept only if the recorder holds no such event yet
 //   runtime   --GetHistory---------> recorder   reply the history so far, in order
 
 #include "history/event.hpp"
@@ -27,6 +30,7 @@ namespace hemuro::proto {
 
 struct Trace {
   history::Event event;
+  bool again = false;
 };
 
 struct GetHistory {};
@@ -35,7 +39,7 @@ using Recorder = caf::typed_actor<caf::reacts_to<Trace>, caf::replies_to<GetHist
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Trace& x) {
-  return f(caf::meta::type_name("Trace"), x.event);
+  return f(caf::meta::type_name("Trace"), x.event, x.again);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, GetHistory&) {

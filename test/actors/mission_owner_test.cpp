@@ -155,3 +155,39 @@ TEST_F(OwnerTest, MissionsOfferedTogetherShareOneRound) {
   run.run_until(60);
   EXPECT_EQ(history::count(run.history()).completed, 3u) << "one robot does all three, one after the other";
 }
+
+// An owner lost with its node after journaling a submission or an end, and before its trace left: the
+// owner that takes over from the journal traces them again, and the recorder keeps each once.
+TEST_F(OwnerTest, ARestartedOwnerTracesItsJournaledSubmissionsAndEndsAgainAndTheRecorderKeepsEachOnce) {
+  using planning::BookFact;
+  const auto m1 = mission("M1");
+  auto journal_of_owner = run.env.run->journals->open(actors::owner_actor_name("Owner"));
+  for (BookFact f : {BookFact{.kind = BookFact::Kind::submitted, .mission = "M1", .spec = m1},
+                     BookFact{.kind = BookFact::Kind::offered, .time = 1, .mission = "M1", .auction = 1},
+                     BookFact{.kind = BookFact::Kind::started, .time = 6, .mission = "M1", .auction = 1, .robot = "A",
+                              .value = 5.0, .begin_by = 6.0},
+                     BookFact{.kind = BookFact::Kind::completed, .time = 12, .mission = "M1", .auction = 1,
+                              .robot = "A", .value = 6.0}})
+    journal_of_owner->append(planning::encode(f), false);
+  owner({m1});
+  run.run_until(1);
+  EXPECT_EQ(run.count(history::Kind::mission_submitted), 1u) << "the journaled submission was not traced again";
+  EXPECT_EQ(run.count(history::Kind::mission_completed), 1u) << "the journaled completion was not traced again";
+  EXPECT_EQ(run.count(history::Kind::mission_offered), 0u) << "a completed mission was offered again";
+  EXPECT_EQ(run.progress->booked.load(), 1u);
+  EXPECT_EQ(run.progress->ended.load(), 1u);
+  EXPECT_EQ(row("M1").status, "Complete");
+
+  // Traced again once more (another takeover): the recorder already holds both.
+  history::Event submitted{.kind = history::Kind::mission_submitted, .mission = "M1"};
+  history::Event completed{.kind = history::Kind::mission_completed, .mission = "M1", .auction = 1};
+  for (const auto& e : {submitted, completed}) caf::anon_send(run.env.services.recorder, proto::Trace{e, true});
+  run.run_until(2);
+  EXPECT_EQ(run.count(history::Kind::mission_submitted), 1u);
+  EXPECT_EQ(run.count(history::Kind::mission_completed), 1u);
+  // A first trace is always kept: a second end traced as new is the checker's to catch.
+  caf::anon_send(run.env.services.recorder, proto::Trace{completed});
+  run.run_until(3);
+  EXPECT_EQ(run.count(history::Kind::mission_completed), 2u);
+  EXPECT_EQ(run.progress->ended.load(), 1u);
+}

@@ -67,8 +67,7 @@ function apply(e) {
     }
     case 'mission_submitted': {
       const m = mission(e.mission);
-      m.owner = e.owner || ''; m.task = e.name || ''; m.deadline = e.value || 0;
-      if (!m.status) m.status = 'submitted';  // an owner restarted from its journal traces its submissions again
+      m.owner = e.owner || ''; m.task = e.name || ''; m.deadline = e.value || 0; m.status = 'submitted';
       try { m.goals = e.detail ? JSON.parse(e.detail) : []; } catch (_) { m.goals = []; }
       break;
     }
