@@ -18,18 +18,28 @@ public:
   behavior_type make_behavior() override {
     send(this, report_atom::value);
     return {
-      [this](const proto::RobotSnapshot& s) { snapshot_ = s; },
+      [this](const proto::RobotSnapshot& s) {
+        // Taking work or giving it up is reported at once: owners choose whom to call from these.
+        const bool changed = s.status != snapshot_.status || s.accepting != snapshot_.accepting ||
+                             s.mission != snapshot_.mission;
+        snapshot_ = s;
+        if (changed) report();
+      },
       [](const proto::InjectFault& f) { crash(f); },
       [this](report_atom) {
-        send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position,
-                                                      snapshot_.yaw, snapshot_.battery, snapshot_.mission, now(),
-                                                      config_.entry, snapshot_.accepting, snapshot_.free_at});
+        report();
         delayed_send(this, after(config_.period), report_atom::value);
       },
     };
   }
 
 private:
+  void report() {
+    send(services().directory, proto::AgentStatus{snapshot_.name, snapshot_.status, snapshot_.position, snapshot_.yaw,
+                                                  snapshot_.battery, snapshot_.mission, now(), config_.entry,
+                                                  snapshot_.accepting, snapshot_.free_at});
+  }
+
   void release_handles() override {
     config_ = {};
     snapshot_ = {};

@@ -3,7 +3,8 @@
 // in a run that the world node drives (protocols/cluster.hpp).
 //
 //   1. connect to the world node's hub at --join (retrying until `connect_timeout`: the world node may
-//      start later), and send JoinNode with its robots and the scenario's digest
+//      start later), and send JoinNode with its robots and the scenario's digest; when the link breaks
+//      before the welcome, connect and join again (until the same deadline)
 //   2. on the welcome: anchor its clock to the run's origin, and start its robots under a fleet
 //      supervisor (actors/scenario_tree.hpp), handed the run's recorder, directory, logger and world:
 //      the same agents and modules as in one process, talking to the same services over BASP; its owners

@@ -521,6 +521,38 @@ TEST(Nodes, AWorldNodeWithItsOwnRobotRunsWithOneRobotsNode) {
   EXPECT_GT(summary["robots"]["Robo1"]["distance_m"].get<double>(), 0.0);
 }
 
+// A node whose link breaks while it waits for its welcome (here: the world node frozen past the
+// connection timeout) joins again; the world node forgets the node that left before the run started.
+TEST(Nodes, ANodeWhoseLinkBreaksBeforeItsWelcomeJoinsAgain) {
+  const fs::path dir = out_dir("rejoin-before-welcome");
+  Node world({"node", "scenarios/empty.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(), factor,
+              "--out", (dir / "out").string()},
+             dir / "world.log");
+  const int port = port_of(dir / "port", 20);
+  ASSERT_GT(port, 0) << world.output();
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  Node a({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo0", "--name", "a"}, dir / "a.log");
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // connected, its join with the hub
+  ASSERT_EQ(kill(world.pid(), SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // twice the connection timeout
+  ASSERT_EQ(kill(world.pid(), SIGCONT), 0);
+  const auto rejoined = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (a.output().find("joining again") == std::string::npos && std::chrono::steady_clock::now() < rejoined)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_NE(a.output().find("broke before its welcome"), std::string::npos) << a.output();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  Node b({"node", "scenarios/empty.yaml", "--join", at, "--robots", "Robo1", "--name", "b"}, dir / "b.log");
+  EXPECT_EQ(world.wait(60), 0) << world.output();
+  EXPECT_EQ(a.wait(10), 0) << a.output();
+  EXPECT_EQ(b.wait(10), 0) << b.output();
+  EXPECT_NE(a.output().find("joining again"), std::string::npos) << a.output();
+  EXPECT_EQ(a.output().find("already has a node"), std::string::npos) << "the hub still held the first join";
+  EXPECT_NE(world.output().find("4 offered, 4 completed, 0 failed, 0 lost"), std::string::npos) << world.output();
+  const auto nodes = read_json(dir / "out" / "nodes.json");
+  ASSERT_EQ(nodes.size(), 2u) << nodes.dump();
+  for (const auto& n : nodes) EXPECT_EQ(n["state"], "ended") << n.dump();
+}
+
 TEST(Nodes, AScenarioWithOtherSettingsIsRefused) {
   const fs::path dir = out_dir("digest");
   Node world({"node", "scenarios/hospital.yaml", "--listen", "127.0.0.1:0", "--port-file", (dir / "port").string(),
