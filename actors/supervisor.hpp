@@ -41,7 +41,7 @@ struct ChildSpec {
   // Non-null: a standby, held back while it is true (the child runs on another node). Whoever clears
   // it sends release_atom to the tree; from then on the child is started, and restarted, as any other
   // (a supervisor restarted later starts it too: the flag is shared with every copy of the spec).
-  std::shared_ptr<const std::atomic<bool>> standby;
+  std::shared_ptr<const std::atomic<bool>> standby = nullptr;
 };
 
 struct SupervisorSpec {
