@@ -22,10 +22,7 @@ public:
     return {
       [this](proto::Trace& t) {
         const auto& e = t.event;
-        if (t.again && (e.kind == history::Kind::mission_submitted ? booked_.count(e.mission) > 0
-                        : is_end(e.kind)                          ? ended_.count(e.mission) > 0
-                                                                  : true))
-          return;
+        if (t.again && holds(e)) return;
         if (e.kind == history::Kind::mission_submitted && booked_.insert(e.mission).second)
           progress_->booked.store(booked_.size(), std::memory_order_release);
         if (is_end(e.kind) && ended_.insert(e.mission).second)
@@ -40,6 +37,14 @@ public:
   }
 
 private:
+  // Whether the history already holds what an event traced again stands for (only submissions and
+  // ends are traced again: anything else counts as held).
+  bool holds(const history::Event& e) const {
+    if (e.kind == history::Kind::mission_submitted) return booked_.count(e.mission) > 0;
+    if (is_end(e.kind)) return ended_.count(e.mission) > 0;
+    return true;
+  }
+
   std::shared_ptr<RunProgress> progress_;
   std::shared_ptr<history::LiveFeed> feed_;
   history::History history_;

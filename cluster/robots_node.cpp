@@ -2,6 +2,7 @@
 
 #include "actors/scenario_tree.hpp"
 #include "cluster/middleman.hpp"
+#include "cluster/node_roles.hpp"
 #include "cluster/remote_journal.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "protocols/cluster.hpp"
@@ -220,18 +221,7 @@ RobotsNodeEnd join_and_run(caf::actor_system& sys, caf::actor hub, const RobotsN
 } // namespace
 
 RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeOptions& options) {
-  std::set<std::string> names;
-  for (const auto& r : run.scenario.robots) names.insert(r.name);
-  for (const auto& r : options.robots)
-    if (!names.count(r)) throw std::invalid_argument("--robots: '" + r + "' is not a robot of the scenario");
-  const std::vector<std::string> scenario_owners = runtime::owner_names(run.scenario);
-  for (const auto& o : options.owners)
-    if (std::find(scenario_owners.begin(), scenario_owners.end(), o) == scenario_owners.end())
-      throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
-  for (const auto& st : options.stations)
-    if (std::none_of(run.scenario.stations.begin(), run.scenario.stations.end(),
-                     [&](const auto& s) { return s.name == st; }))
-      throw std::invalid_argument("--stations: '" + st + "' is not a station of the scenario");
+  check_roles(scenario_roles(run.scenario), options.robots, options.owners, options.stations);
   if (options.robots.empty() && options.owners.empty() && options.stations.empty())
     throw std::invalid_argument("--robots: a node that joins hosts at least one robot, owner (--owners) or station "
                                 "(--stations)");

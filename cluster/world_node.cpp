@@ -3,6 +3,7 @@
 #include "cluster/basp_frame.hpp"
 #include "cluster/basp_guard.hpp"
 #include "cluster/middleman.hpp"
+#include "cluster/node_roles.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "runtime/run_actors.hpp"
 
@@ -47,10 +48,12 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
                                 "nodes is not built yet)");
   if (options.control)
     throw std::invalid_argument("the dashboard (--web) does not run on a world node yet");
-  std::set<std::string> scenario_robots;
-  for (const auto& r : run.scenario.robots) scenario_robots.insert(r.name);
-  for (const auto& r : node.robots)
-    if (!scenario_robots.count(r)) throw std::invalid_argument("--robots: '" + r + "' is not a robot of the scenario");
+  const ScenarioRoles roles = scenario_roles(run.scenario);
+  check_roles(roles, node.robots, node.owners.value_or(std::set<std::string>{}),
+              node.stations.value_or(std::set<std::string>{}));
+  const auto& scenario_robots = roles.robots;
+  const auto& scenario_owners = roles.owners;
+  const auto& scenario_stations = roles.stations;
   // Faults reach the actors of this process only (they are routed down its supervision tree).
   for (const auto& f : options.faults.faults)
     for (const auto& r : scenario_robots)
@@ -59,17 +62,6 @@ WorldNodeResult run_world_node(const runtime::PreparedRun& run, runtime::RunOpti
                                     " runs on another node, and faults reach only the world node's actors "
                                     "(--node-fault kills or stops a whole node)");
 
-  const std::vector<std::string> owners = runtime::owner_names(run.scenario);
-  const std::set<std::string> scenario_owners{owners.begin(), owners.end()};
-  if (node.owners)
-    for (const auto& o : *node.owners)
-      if (!scenario_owners.count(o)) throw std::invalid_argument("--owners: '" + o + "' owns no mission of the scenario");
-
-  std::set<std::string> scenario_stations;
-  for (const auto& st : run.scenario.stations) scenario_stations.insert(st.name);
-  if (node.stations)
-    for (const auto& st : *node.stations)
-      if (!scenario_stations.count(st)) throw std::invalid_argument("--stations: '" + st + "' is not a station of the scenario");
 
   auto shared = std::make_shared<HubShared>();
   HubConfig hub_config;
