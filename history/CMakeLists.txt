@@ -8,6 +8,7 @@ hemuro_layer(hemuro_history
     jsonl.cpp
     live_feed.cpp
     mission_goals.cpp
+    refusals.cpp
     robot_path.cpp
     missions.cpp
   DEPENDS nlohmann_json::nlohmann_json)

@@ -33,6 +33,8 @@ enum class Kind : std::uint8_t {
   mission_failed,      // mission, owner, reason (absolute_deadline | retry_limit | ...), detail
   mission_cancelled,   // mission, owner, detail
   mission_open,        // mission, owner, reason: still open when the run stopped, and why
+  mission_unallocated, // mission, owner, auction, value = rounds in a row without a bid, detail = every
+                       // robot's latest refusal (history/refusals.hpp): why the mission is waiting
   // -- a robot's own view of its work --
   execution_began,     // robot, mission, auction, owner
   execution_step,      // robot, mission, auction, name = atomic task, reason = travel | task | charge,
@@ -56,6 +58,11 @@ enum class Kind : std::uint8_t {
   step_closed,         // name = step id, owner, mission, auction, robot, reason = outcome
   // -- motion, as the world planned it --
   robot_path,          // robot, detail = the path it follows now (history/robot_path.hpp), value = its length [m]
+  // -- shared space --
+  near_miss,           // robot, name = the other robot, reason = air | ground, value = their distance [m],
+                       // position: the robot's; once per encounter, at its closest
+  place_waited,        // robot, name = place (a goal, a door, a corridor segment, a spot's approach),
+                       // value = how long it waited [s], detail = who held the place
 };
 
 std::string_view to_string(Kind kind);

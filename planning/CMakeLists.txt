@@ -18,6 +18,7 @@ hemuro_layer(hemuro_planning
     mission.cpp
     mission_book.cpp
     path_oracle.cpp
+    refusal.cpp
     schedule_problem.cpp
     work_log.cpp
     work_queue.cpp)
