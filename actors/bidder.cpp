@@ -21,14 +21,16 @@ public:
   }
 
 private:
-  proto::BidEstimate refuse(const std::string& mission, std::string why) {
-    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0, {}, 0};
+  proto::BidEstimate refuse(const std::string& mission, std::string why,
+                            planning::RefusalKind kind = planning::RefusalKind::other) {
+    return proto::BidEstimate{mission, false, std::move(why), 0, 0, 0, {}, 0, kind};
   }
 
   caf::result<proto::BidEstimate> estimate(const proto::EstimateOffer& q) {
     const planning::RobotModel& model = *config_.robot.model;
     const auto& offer = q.offer;
-    if (auto why = planning::filter_refusal(model, {offer.categories, offer.models})) return refuse(offer.mission, *why);
+    if (auto why = planning::filter_refusal(model, {offer.categories, offer.models}))
+      return refuse(offer.mission, *why, planning::RefusalKind::incapable);
     auto decomposed = planning::decompose(model, {offer.task, offer.goals}, config_.robot.base, q.robot.airborne);
     if (auto* err = std::get_if<planning::DecompositionError>(&decomposed)) return refuse(offer.mission, err->reason);
     auto plan = std::make_shared<planning::Plan>(std::get<planning::Plan>(std::move(decomposed)));
@@ -39,11 +41,11 @@ private:
       const auto est = planning::estimate(*config_.robot.model, *plan, start, lengths);
       const auto d = planning::decide_bid(est, start.battery, offer.deadline, config_.params);
       if (!d.propose) {
-        auto r = refuse(offer.mission, d.refusal);
+        auto r = refuse(offer.mission, d.refusal, d.kind);
         r.short_of_battery = d.short_of_battery;
         return r;
       }
-      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration, end, 0};
+      return proto::BidEstimate{offer.mission, true, {}, d.price, est.energy, est.duration, end, 0, {}};
     };
     if (legs.empty()) return decide({});
     proto::PlanLegs query{agent(), {}};

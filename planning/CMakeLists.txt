@@ -19,6 +19,7 @@ hemuro_layer(hemuro_planning
     mission_book.cpp
     path_oracle.cpp
     refusal.cpp
+    robot_book.cpp
     schedule_problem.cpp
     work_log.cpp
     work_queue.cpp)

@@ -19,19 +19,23 @@ std::optional<std::string> filter_refusal(const RobotModel& model, const OfferFi
 }
 
 BidDecision decide_bid(const Estimate& estimate, double battery, double deadline, const BidParams& params) {
-  if (!estimate.feasible) return {false, estimate.reason, 0.0};
+  using K = RefusalKind;
+  if (!estimate.feasible) return {false, estimate.reason, 0.0, 0.0, K::unreachable};
   if (battery <= params.low_battery)
-    return {false, "battery " + number_text(battery) + " % is at or below the low threshold " + number_text(params.low_battery) + " %", 0.0};
+    return {false, "battery " + number_text(battery) + " % is at or below the low threshold " + number_text(params.low_battery) + " %",
+            0.0, 0.0, K::battery};
   const double need = std::max(estimate.energy, 1e-9);
   if (estimate.energy + params.battery_reserve > battery)
-    return {false, "needs " + number_text(estimate.energy) + " % of battery, has " + number_text(battery) + " %", 0.0, need};
+    return {false, "needs " + number_text(estimate.energy) + " % of battery, has " + number_text(battery) + " %", 0.0, need,
+            K::battery};
   if (params.finish_above_low && battery - estimate.energy <= params.low_battery)
     return {false, "needs " + number_text(estimate.energy) + " % of battery: it would end at " +
                      number_text(battery - estimate.energy) + " %, at or below the low threshold " +
                      number_text(params.low_battery) + " %",
-            0.0, need};
+            0.0, need, K::battery};
   if (estimate.duration > deadline)
-    return {false, "needs " + number_text(estimate.duration) + " s, deadline " + number_text(deadline) + " s", 0.0};
+    return {false, "needs " + number_text(estimate.duration) + " s, deadline " + number_text(deadline) + " s", 0.0, 0.0,
+            K::deadline};
   return {true, {}, price(estimate.energy, estimate.duration, deadline, params.alpha)};
 }
 

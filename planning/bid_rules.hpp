@@ -5,6 +5,7 @@
 // and finish within the relative deadline.
 
 #include "planning/estimate.hpp"
+#include "planning/refusal.hpp"
 
 #include <optional>
 #include <string>
@@ -29,6 +30,7 @@ struct BidDecision {
   std::string refusal;  // why not, when !propose
   double price = 0.0;
   double short_of_battery = 0.0;  // [%] refused for its battery: the energy the mission needs; else 0
+  RefusalKind kind = RefusalKind::other;  // why not, as a kind
 };
 
 // Filters that need no estimate; returns the refusal reason.

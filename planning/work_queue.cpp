@@ -29,7 +29,7 @@ BidDecision decide_queued_bid(const Estimate& estimate, const ScheduleEnd& end, 
     char buf[160];
     std::snprintf(buf, sizeof buf, "queued work leaves %.2f %%, this one would take it to the low threshold",
                   end.battery);
-    return {false, buf, 0.0};
+    return {false, buf, 0.0, 0.0, RefusalKind::battery};
   }
   return d;
 }

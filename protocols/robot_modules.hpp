@@ -32,6 +32,8 @@
 #include "protocols/faults.hpp"
 #include "protocols/world.hpp"
 
+#include "planning/refusal.hpp"
+
 namespace hemuro::proto {
 
 struct RobotSnapshot {
@@ -64,6 +66,7 @@ struct BidEstimate {
   double duration = 0.0;       // [s]
   Position end;                // [m] where the plan leaves the robot
   double short_of_battery = 0.0;  // [battery %] refused for the battery: what the offer needs; else 0
+  planning::RefusalKind kind = planning::RefusalKind::other;  // why not, as a kind
 };
 
 struct ExecuteMission {
@@ -166,7 +169,7 @@ typename Inspector::result_type inspect(Inspector& f, EstimateOffer& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BidEstimate& x) {
   return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration, x.end,
-           x.short_of_battery);
+           x.short_of_battery, x.kind);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecuteMission& x) {

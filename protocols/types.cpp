@@ -4,17 +4,6 @@
 
 namespace hemuro::proto {
 
-std::string_view to_string(RobotStatus s) {
-  switch (s) {
-    case RobotStatus::available: return "available";
-    case RobotStatus::reserved: return "reserved";
-    case RobotStatus::executing: return "executing";
-    case RobotStatus::charging: return "charging";
-    case RobotStatus::failure: return "failure";
-  }
-  return "?";
-}
-
 std::string_view to_string(FaultKind k) {
   switch (k) {
     case FaultKind::crash: return "crash";

@@ -7,6 +7,7 @@
 #include "planning/decomposition.hpp"
 #include "planning/mission.hpp"
 #include "planning/position.hpp"
+#include "planning/robot_status.hpp"
 
 #include <caf/meta/type_name.hpp>
 
@@ -49,15 +50,6 @@ using planning::MissionSpec;
 using planning::Position;
 using planning::to_string;
 
-// A robot's own view of itself, as reported to the directory.
-enum class RobotStatus : std::uint8_t {
-  available,   // may bid
-  reserved,    // confirmed an award, waiting for start
-  executing,   // running a mission
-  charging,    // running its charging sequence
-  failure      // out of service (battery depleted, repeated crashes)
-};
-
-std::string_view to_string(RobotStatus s);
+using planning::RobotStatus;
 
 } // namespace hemuro::proto
