@@ -46,6 +46,7 @@ public:
     return {
       [this](const proto::MotionUpdate& u) {
         position_ = u.position;
+        airborne_ = u.airborne;
         set_level(u.battery);
       },
       [](const proto::InjectFault& f) { crash(f); },
@@ -62,7 +63,11 @@ public:
         const double rate = limit > 0 ? std::min(limit, model_rate) : model_rate;
         carry_out(session_.on_docked(d.request, (100.0 - level_) / rate, now()));
       },
-      [this](const proto::CancelCharge& c) { carry_out(session_.cancel(c.request, c.reason)); },
+      [this](const proto::CancelCharge& c) {
+        const bool active = session_.active();
+        carry_out(session_.cancel(c.request, c.reason));
+        if (active && !session_.active()) report();  // the agent takes work again
+      },
       [this](check_atom) {
         delayed_send(this, after(config_.check_period), check_atom::value);
         check();
@@ -78,6 +83,9 @@ public:
         close_if_answered();
       },
       [this](const proto::ChargeAccept& a) {
+        const bool again = a.request == session_.request() && a.spot_name == session_.reservation().spot &&
+                           (session_.phase() == Session::Phase::reserved || session_.phase() == Session::Phase::docked);
+        if (again) return;  // the reservation came twice: it is ours already
         const bool wanted = a.request == session_.request() && session_.phase() == Session::Phase::awarding;
         if (!wanted) {
           // A reservation that came too late (the robot moved on): free the spot now, not at its expiry.
@@ -209,11 +217,12 @@ private:
     std::vector<planning::Plan> plans;
     std::vector<std::size_t> first_leg;
     proto::PlanLegs query{agent(), {}};
-    const planning::StartState start{position_, false, false, level_};
+    const planning::StartState start{position_, airborne_, airborne_, level_};
     for (const auto& st : stations) {
-      auto d = planning::decompose(model, {"lowBattery", {{st.name, st.position}}}, config_.robot.base, false);
+      auto d = planning::decompose(model, {"lowBattery", {{st.name, st.position}}}, config_.robot.base, airborne_);
       if (!std::holds_alternative<planning::Plan>(d)) continue;
       plans.push_back(std::get<planning::Plan>(std::move(d)));
+      planning::start_at_the_spot(model, plans.back(), position_, airborne_);
       first_leg.push_back(query.legs.size());
       for (const auto& leg : planning::motion_legs(plans.back(), start)) query.legs.push_back({leg.from, leg.to, leg.airborne});
     }
@@ -245,6 +254,26 @@ private:
     checking_ = false;
     if (level_ <= 0.0) return;  // an empty robot cannot reach a spot: it is out of service
     const auto verdict = planning::check_battery(level_, reach, remaining_, config_.rule, wanted_);
+    // A landed UAV that cannot fly to any station stays where it is, safe, rather than fall on the way.
+    const bool stranded = config_.robot.model->category == planning::Category::uav && !airborne_ &&
+                          !run_context().sabotage.uav_ignores_reach &&
+                          verdict != planning::BatteryVerdict::ok && reach >= level_;
+    if (stranded) {
+      wanted_ = 0.0;
+      if (!stranded_) {
+        say("Battery " + fmt(level_) + " %: no station in reach (" + fmt(reach) + " % to the nearest); staying here");
+        history::Event e;
+        e.kind = history::Kind::out_of_reach;
+        e.robot = agent();
+        e.battery = level_;
+        e.value = reach;
+        e.detail = "no charging station in reach: it stays where it landed";
+        trace(std::move(e));
+      }
+      stranded_ = true;
+      return;
+    }
+    stranded_ = false;
     const double wanted = wanted_;
     wanted_ = 0.0;  // one check answers a shortage
     if (verdict == planning::BatteryVerdict::ok) return;
@@ -275,9 +304,11 @@ private:
   BatteryConfig config_;
   double level_;
   proto::Position position_;
+  bool airborne_ = false;
   double remaining_ = 0.0;
   double wanted_ = 0.0;  // [%] work declined for the battery, for the next check
   bool checking_ = false;
+  bool stranded_ = false;  // a landed UAV with no station in reach (said once)
   std::string reason_;
   Session session_;
   std::map<std::string, proto::ChargingStation> stations_;

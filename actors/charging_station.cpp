@@ -52,6 +52,9 @@ public:
         return {true, {}};
       },
       [this](const proto::ChargeArrived& a) {
+        // Arrived twice (a repeated message): it charges already.
+        if (a.request == reservation_.request() && reservation_.state() == planning::SpotReservation::State::occupied)
+          return;
         if (!reservation_.arrive(a.request)) {
           tell(a.robot, proto::ChargeComplete{a.request, spec_.name, false,
                                               "no reservation for request " + a.request + " (expired or taken)"});
@@ -253,6 +256,7 @@ private:
   }
 
   void on_award(const proto::ChargeAward& a) {
+    if (awarded_.count(a.request)) return;  // awarded twice (a repeated message): reserved, or being reserved
     auto req = requests_.find(a.request);
     if (req == requests_.end()) {
       tell(a.robot, proto::ChargeRefusal{a.request, config_.name, "unknown request"});
@@ -260,6 +264,9 @@ private:
     }
     const proto::ChargeRequest r = req->second.request;
     requests_.erase(req);
+    awarded_[a.request] = now();
+    for (auto it = awarded_.begin(); it != awarded_.end();)
+      it = now() - it->second > kRequestMemory ? awarded_.erase(it) : std::next(it);
     auto it = spots_.find(a.spot_name);
     const Spot* spot = (it != spots_.end() && it->second.free) ? &it->second : nearest_free(r);
     if (!spot) {
@@ -294,6 +301,7 @@ private:
     double time = 0.0;  // [s] when it came
   };
   static constexpr double kRequestMemory = 600.0;  // [s]
+  std::map<std::string, double> awarded_;          // requests awarded here, and when: a repeated award changes nothing
 
   StationConfig config_;
   void release_handles() override {

@@ -1,6 +1,7 @@
 #include "actors/directory.hpp"
 
 #include "planning/candidate_index.hpp"
+#include "planning/mission.hpp"
 
 #include <algorithm>
 #include <map>
@@ -55,7 +56,10 @@ public:
         out.reserve(q.queries.size());
         for (const auto& c : q.queries) {
           const planning::CandidateQuery query{c.near, c.categories, c.models, c.k, now()};
-          proto::CandidateList list{c.mission, {}, static_cast<std::uint32_t>(index_.capable(query))};
+          // Robots that went down count as capable: they may come back (a mission nobody can do is one that
+          // every robot of the fleet refused for good).
+          const auto capable = index_.capable(query) + departed_capable(c.categories, c.models);
+          proto::CandidateList list{c.mission, {}, static_cast<std::uint32_t>(capable)};
           for (const auto& name : index_.candidates(query)) list.robots.push_back(robots_.at(name).entry);
           out.push_back(std::move(list));
         }
@@ -116,6 +120,14 @@ private:
     const auto& s = r.status;
     index_.upsert({r.entry.name, r.entry.category, r.entry.model, s.position, s.status != proto::RobotStatus::failure,
                    s.accepting && s.status != proto::RobotStatus::failure, s.free_at});
+  }
+
+  std::size_t departed_capable(const std::vector<planning::Category>& categories,
+                               const std::vector<std::string>& models) const {
+    std::size_t n = 0;
+    for (const auto& [name, last] : departed_)
+      if (planning::offer_admits({{}, {}, {}, 0.0, categories, models}, {name, last.entry.category, last.entry.model})) ++n;
+    return n;
   }
 
   void on_down(const caf::down_msg& down) {

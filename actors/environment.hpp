@@ -53,6 +53,10 @@ struct Sabotage {
   bool owner_forgets_missions = false;  // a restarted owner leaves its journal's open missions out
   bool robot_completes_twice = false;   // a robot runs each mission it completed once more
   bool spot_never_frees = false;        // a spot keeps its reservation after charging
+  bool robot_gives_up_silently = false; // a robot's lapsed reservation is not reported to its owner
+  bool owner_cancels_repeated_confirm = false;  // an owner cancels a mission whose Confirm came twice
+  bool uav_stays_airborne = false;      // a UAV with nothing to fly hovers instead of landing
+  bool uav_ignores_reach = false;       // a UAV flies to a charging spot out of its reach
 };
 
 // How much of the event log is written: below the level, lines are not even made.

@@ -105,6 +105,7 @@ private:
     if (auto* err = std::get_if<planning::DecompositionError>(&decomposed))
       return end(false, proto::FailureReason::failure, "cannot decompose: " + err->reason);
     run_->plan = std::get<planning::Plan>(std::move(decomposed));
+    if (cmd.charging) planning::start_at_the_spot(model, run_->plan, cmd.robot.position, cmd.robot.airborne);
     say("Executing " + cmd.offer.mission + " (" + cmd.offer.task + ", " + std::to_string(run_->plan.steps.size()) +
         " steps)");
     if (!cmd.charging)
@@ -239,7 +240,8 @@ private:
     run_.reset();
     const double took = now() - run.started;
     if (ok) say("Finished " + run.cmd.offer.mission + " in " + fmt(took) + " s");
-    send(config_.host, proto::ExecutionEnded{run.cmd.offer.mission, run.cmd.auction, ok, reason, std::move(detail), took});
+    send(config_.host,
+         proto::ExecutionEnded{run.cmd.offer.mission, run.cmd.auction, ok, reason, std::move(detail), took, run.airborne});
   }
 
   void release_handles() override {

@@ -1,6 +1,7 @@
 #include "actors/mission_owner.hpp"
 
 #include "history/mission_goals.hpp"
+#include "history/refusals.hpp"
 #include "protocols/task_module.hpp"
 #include "storage/journal.hpp"
 
@@ -50,6 +51,11 @@ history::Event history_of(const BookFact& f, const std::string& owner) {
   return e;
 }
 
+planning::BookSettings with_sabotage(planning::BookSettings s, const Sabotage& sabotage) {
+  s.sabotage_cancels_repeated_confirm = sabotage.owner_cancels_repeated_confirm;
+  return s;
+}
+
 proto::MissionEntry entry_of(const planning::MissionStatus& s) {
   return {s.spec, std::string{planning::to_string(s.phase)}, s.auction, s.executor, s.reallocations, s.end_reason};
 }
@@ -58,7 +64,7 @@ class MissionOwner : public ActorBase<OwnerIface> {
 public:
   MissionOwner(caf::actor_config& cfg, Environment env, OwnerConfig config)
     : ActorBase(cfg, std::move(env), ActorKind::owner, config.name), config_(std::move(config)),
-      book_(config_.name, config_.auction, config_.allocator) {}
+      book_(config_.name, with_sabotage(config_.auction, run_context().sabotage), config_.allocator) {}
 
   behavior_type make_behavior() override {
     set_down_handler([this](const caf::down_msg& down) { on_down(down); });
@@ -71,7 +77,8 @@ public:
         carry_out(book_.on_proposal({p.mission, p.auction, p.bidder_name, p.price, p.energy, p.duration, p.wait}, now()));
       },
       [this](const proto::Refusal& r) {
-        carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name, r.reason, now(), r.incapable));
+        carry_out(book_.on_refusal(r.mission, r.auction, r.bidder_name,
+                                   r.incapable ? planning::RefusalKind::incapable : r.kind, r.reason, now()));
       },
       [this](const proto::Confirm& c) {
         robots_[c.executor_name] = caf::actor_cast<caf::actor>(c.executor);
@@ -289,6 +296,17 @@ private:
   }
 
   void act(const planning::Note& n) { say(n.text); }
+
+  void act(const planning::Unallocated& u) {
+    history::Event e;
+    e.kind = history::Kind::mission_unallocated;
+    e.mission = u.mission;
+    e.auction = u.auction;
+    e.owner = agent();
+    e.value = u.rounds;
+    e.detail = history::refusals_detail(u.refusals);
+    trace(std::move(e));
+  }
 
   // -- robots by name --
 

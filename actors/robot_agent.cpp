@@ -41,7 +41,10 @@ planning::RobotBookSettings book_settings(const RobotAgentConfig& c, const Sabot
           .report_period = c.report_period,
           .max_reports = c.max_reports,
           .bid = c.bid,
-          .sabotage_completes_twice = sabotage.robot_completes_twice};
+          .sabotage_completes_twice = sabotage.robot_completes_twice,
+          .sabotage_gives_up_silently = sabotage.robot_gives_up_silently,
+          .sabotage_stays_airborne = sabotage.uav_stays_airborne,
+          .sabotage_ignores_reach = sabotage.uav_ignores_reach};
 }
 
 planning::RobotView view_of(const proto::RobotSnapshot& s) {
@@ -57,7 +60,7 @@ class RobotAgent : public ActorBase<AgentIface> {
 public:
   RobotAgent(caf::actor_config& cfg, Environment env, RobotAgentConfig config)
     : ActorBase(cfg, std::move(env), ActorKind::agent, config.robot.name), config_(std::move(config)),
-      book_({config_.robot.name, config_.robot.model, config_.robot.base, config_.robot.oracle},
+      book_({config_.robot.name, config_.robot.model, config_.robot.base, config_.robot.oracle, config_.landing_places},
             book_settings(config_, run_context().sabotage), view_of(config_.initial)) {}
 
   behavior_type make_behavior() override {
@@ -146,7 +149,7 @@ public:
         carry_out(book_.on_progress(p.mission, p.remaining_energy, p.docking, now()));
       },
       [this](const proto::ExecutionEnded& e) {
-        carry_out(book_.on_ended(e.mission, e.ok, e.reason, e.detail, e.execution_time, now()));
+        carry_out(book_.on_ended(e.mission, e.ok, e.reason, e.detail, e.execution_time, now(), e.airborne));
       },
       [this](const proto::BatteryLevel& b) { carry_out(book_.on_battery(b.level, b.charge_pending, now())); },
       [this](const proto::ChargeNeeded& n) {
@@ -205,7 +208,8 @@ private:
   }
   void act(const act::SendRefusal& r) {
     tell(owner(r.owner),
-         proto::Refusal{r.mission, r.auction, agent(), self_handle(), r.reason, r.kind == planning::RefusalKind::incapable},
+         proto::Refusal{r.mission, r.auction, agent(), self_handle(), r.reason, r.kind == planning::RefusalKind::incapable,
+                        r.kind},
          r.delay);
   }
   void act(const act::SendConfirm& c) {
@@ -304,7 +308,25 @@ private:
     e.mission = s.mission;
     trace(std::move(e));
   }
+  void act(const act::Lapsed& l) {
+    history::Event e;
+    e.kind = history::Kind::reservation_lapsed;
+    e.robot = agent();
+    e.mission = l.mission;
+    e.auction = l.auction;
+    e.owner = l.owner;
+    trace(std::move(e));
+  }
   void act(const act::Publish& p) { send(reporter_, snapshot_of(p.view)); }
+  void act(const act::OutOfReach& o) {
+    history::Event e;
+    e.kind = history::Kind::out_of_reach;
+    e.robot = agent();
+    e.battery = o.battery;
+    e.value = o.needed;
+    e.detail = o.detail;
+    trace(std::move(e));
+  }
   void act(const act::Note& n) {
     if (n.debug) say_debug(n.text);
     else say(n.text);

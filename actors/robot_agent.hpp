@@ -28,6 +28,7 @@ struct RobotAgentConfig {
   RobotIdentity robot;
   proto::RobotSnapshot initial;      // name, model, category, pose, battery
   planning::BidParams bid;
+  std::vector<planning::Goal> landing_places;  // UAVs: its base and the spots that charge it
   double bid_latency_min = 0.0;      // [s] proposals leave after uniform[min, max]
   double bid_latency_max = 0.0;
   double bid_window = 5.0;           // [s] used to bound the bidder

@@ -89,7 +89,8 @@ public:
         pc.timeout = cmd.timeout;
         r.command = pc;
         r.commanded_at = now();
-        if (r.battery && r.battery->level() <= 0.0)
+        // An empty robot cannot move; an empty UAV in the air can still come down.
+        if (r.battery && r.battery->level() <= 0.0 && cmd.kind != proto::MoveKind::land)
           return proto::MotionDone{cmd.robot_name, false, "battery depleted: the robot cannot move", 0, 0,
                                    pos(config_.world->robot(*i).pose.position)};
         auto promise = make_response_promise<proto::MotionDone>();
@@ -164,6 +165,7 @@ private:
     // Ground motion, accumulated step by step (the battery drains by it).
     double last_odometer = 0.0;     // [m] after the previous step
     bool was_airborne = false;
+    bool falling = false;           // an empty UAV coming down on its own
     double driving_distance = 0.0;  // [m]
     double driving_time = 0.0;      // [s] steps in which the robot moved on the ground
     std::optional<planning::BatteryPack> battery;
@@ -289,11 +291,14 @@ private:
         if (const auto measured = config_.world->measured_battery(i)) drained = follow_reading(*r.battery, *measured);
         else drained = r.battery->follow({r.driving_distance, r.driving_time, s.airborne_time}) > 0;
       }
-      if (drained && r.battery->level() <= 0.0 && r.pending) {
-        // An empty battery stops the robot where it is (a UAV falls to the floor below).
+      const bool empty = r.battery && r.battery->level() <= 0.0;
+      if (empty && ((drained && r.pending) || (s.airborne && !r.falling))) {
+        // An empty battery stops the robot where it is (a UAV falls to the floor below, moving or hovering).
+        r.falling = s.airborne;
         config_.world->command(i, physics::MotionCommand{s.airborne ? physics::MotionKind::land : physics::MotionKind::hold});
-        finish(i, false, "battery depleted on the way");
+        if (r.pending) finish(i, false, "battery depleted on the way");
       }
+      if (!s.airborne) r.falling = false;
       const bool pending = r.pending && !settle(i);
       const bool moved = s.odometer != r.reported_odometer;
       if (!pending && !s.airborne && !moved && s.velocity.squaredNorm() == 0.0) {

@@ -40,6 +40,16 @@ void print_summary(const runtime::RunResult& result, const config::Scenario& sce
   std::printf("  missions        %zu offered, %zu completed, %zu failed, %zu lost, %zu unfinished (%s)\n",
               s.missions_offered, s.missions_completed, s.missions_failed, s.missions_lost, s.missions_unfinished,
               s.end_reason.c_str());
+  if (!s.failed_by_reason.empty()) {
+    std::printf("  failed          ");
+    for (const auto& [reason, n] : s.failed_by_reason) std::printf("%s %llu  ", reason.c_str(), static_cast<unsigned long long>(n));
+    std::printf("\n");
+  }
+  for (const auto& [mission, reasons] : s.waiting_reasons) {
+    std::printf("  %-15s no robot took it:", mission.c_str());
+    for (const auto& r : reasons) std::printf(" %s (%s: %s);", r.robot.c_str(), std::string{planning::to_string(r.kind)}.c_str(), r.reason.c_str());
+    std::printf("\n");
+  }
   std::printf("  reallocations   %llu", static_cast<unsigned long long>(s.reallocations));
   for (const auto& [reason, n] : s.reallocations_by_reason)
     std::printf("  %s %llu", reason.c_str(), static_cast<unsigned long long>(n));

@@ -90,6 +90,8 @@ struct AuctionParams {
   std::uint32_t offer_to = 0;             // call the k best candidates (directory's ranking); 0: every robot
   int queue = 1;                          // missions a robot may hold (running, reserved, queued); 1: the thesis
   bool close_when_answered = false;       // a round closes once every robot called has answered
+  // [s] a mission without a bid while no robot called is busy fails (unallocated) after this; 0: never
+  double unallocated_wait = 600.0;
   // estimates: calibrated: robots estimate travel at their speed limit and energy from their battery's
   // drain (planning::calibrated_estimates), bid only for work that ends above the low threshold, and
   // charge between missions when they decline work for it; thesis (false): the model's figures.

@@ -294,7 +294,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
 void read_auction(const Entry& e, AuctionParams& a) {
   e.only_keys({"bid_window", "award_window", "reoffer_interval", "alpha", "allocator", "max_reallocations",
                "watchdog_grace", "bid_latency", "battery_reserve", "aging", "scarcity", "expires_after", "offer_to", "queue",
-               "close_when_answered", "estimates"});
+               "close_when_answered", "estimates", "unallocated_wait"});
   if (auto v = e.find("bid_window")) a.bid_window = v->duration();
   if (auto v = e.find("award_window")) a.award_window = v->duration();
   if (auto v = e.find("reoffer_interval")) a.reoffer_interval = v->duration();
@@ -319,6 +319,7 @@ void read_auction(const Entry& e, AuctionParams& a) {
   }
   if (auto v = e.find("max_reallocations")) a.max_reallocations = static_cast<int>(v->in_range(0, 1000));
   if (auto v = e.find("watchdog_grace")) a.watchdog_grace = v->instant();
+  if (auto v = e.find("unallocated_wait")) a.unallocated_wait = v->instant();
   if (auto v = e.find("bid_latency")) {
     const auto range = v->as_doubles();
     if (range.size() != 2 || range[0] < 0 || range[1] < range[0]) v->fail("expected [min, max] seconds with 0 <= min <= max");

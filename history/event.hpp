@@ -63,6 +63,13 @@ enum class Kind : std::uint8_t {
                        // position: the robot's; once per encounter, at its closest
   place_waited,        // robot, name = place (a goal, a door, a corridor segment, a spot's approach),
                        // value = how long it waited [s], detail = who held the place
+  // -- a robot's battery and where it stands --
+  out_of_reach,        // robot, battery, value = energy to the nearest charging spot or landing place [%],
+                       // detail: no spot (or no landing place) was in reach; what it did instead
+  robot_final,         // robot, position, battery (its last known), ok = airborne: where each robot is when
+                       // the run stops
+  reservation_lapsed,  // robot, mission, auction, owner: no start came for the award it confirmed; it told
+                       // the owner (Failure no_start)
 };
 
 std::string_view to_string(Kind kind);

@@ -1,11 +1,15 @@
 #include "history/invariants.hpp"
 
+#include "planning/decomposition.hpp"
+#include "planning/mission.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace hemuro::history {
 
@@ -49,6 +53,10 @@ public:
     spots_released();
     steps_bounded();
     battery_in_range();
+    charged_in_reach();
+    grounded_at_end();
+    outcomes_heard();
+    failures_explained();
     terminated();
     verdict_.events = h_.size();
     verdict_.missions = submitted_.size();
@@ -292,6 +300,90 @@ private:
       }
   }
 
+  void charged_in_reach() {
+    struct Since {
+      bool out_of_reach = false;     // since its last full charge, nothing it could go to was in reach
+      double drained_at = -1.0;      // [s] a drain injected into it
+      double stalled_until = -1.0;   // [s] the end of a stall injected into it
+      bool depleted = false;
+    };
+    std::map<std::string, Since> robots;
+    for (const auto& e : h_) {
+      if (e.kind == Kind::charge_ended && e.ok) robots[e.robot] = {};
+      else if (e.kind == Kind::out_of_reach) robots[e.robot].out_of_reach = true;
+      // Out of reach excuses a robot that stays where it is, or comes down: not one that sets off again.
+      else if (e.kind == Kind::execution_began && e.name != planning::land_at_task && e.name != "emergencyLanding")
+        robots[e.robot].out_of_reach = false;
+      else if (e.kind == Kind::fault_injected && e.reason == "drain") robots[e.name].drained_at = e.time;
+      else if (e.kind == Kind::fault_injected && e.reason == "stall")
+        robots[e.name].stalled_until = std::max(robots[e.name].stalled_until, e.time + e.value + b_.slack);
+      if (e.robot.empty()) continue;
+      const bool empty = (e.battery != -1.0 && e.battery <= 0.0) ||
+                         (e.kind == Kind::execution_ended && e.reason == "battery_depleted");
+      if (!empty) continue;
+      auto& r = robots[e.robot];
+      if (r.depleted) continue;
+      r.depleted = true;
+      // Excused: nothing was in reach, a drain emptied it at once, or a stall held it where it was.
+      const bool excused = r.out_of_reach || (r.drained_at >= 0 && e.time <= r.drained_at + epsilon) ||
+                           e.time <= r.stalled_until;
+      if (!excused)
+        fail("charged_in_reach", e.time, e.robot + "'s battery reached 0 % while a charging spot was in reach");
+    }
+  }
+
+  // A run stopped by its time limit (or a signal) may stop a UAV in the middle of a flight: only a run whose
+  // missions all ended owes every UAV on the ground.
+  void grounded_at_end() {
+    if (!ended_ || ended_->reason != "all_missions_done") return;
+    for (const auto& e : h_)
+      if (e.kind == Kind::robot_final && e.ok)
+        fail("grounded_at_end", e.time,
+             e.robot + " is airborne when the run stops, at " + fmt(e.position.x) + ", " + fmt(e.position.y) + ", " +
+               fmt(e.position.z) + " m");
+  }
+
+  void outcomes_heard() {
+    // Every time a robot left a mission unfinished, by mission, auction and robot, in order.
+    std::map<std::tuple<std::string, std::uint32_t, std::string>, std::vector<const Event*>> unfinished;
+    for (const auto& e : h_)
+      if ((e.kind == Kind::execution_ended && !e.ok) || e.kind == Kind::reservation_lapsed)
+        unfinished[{e.mission, e.auction, e.robot}].push_back(&e);
+    for (const auto& [id, events] : lifecycle_) {
+      for (std::size_t i = 0; i < events.size(); ++i) {
+        const Event& start = *events[i];
+        if (start.kind != Kind::mission_started) continue;
+        const Event* next = nullptr;  // the owner's next word on the mission
+        for (std::size_t j = i + 1; j < events.size() && !next; ++j)
+          if (events[j]->kind == Kind::mission_reallocated || is_end(events[j]->kind)) next = events[j];
+        const Event* gave_up = nullptr;
+        if (auto it = unfinished.find({id, start.auction, start.robot}); it != unfinished.end())
+          for (const Event* e : it->second)
+            if (e->time >= start.time && (!next || e->time <= next->time)) {
+              gave_up = e;
+              break;
+            }
+        if (!gave_up) continue;
+        const double by = gave_up->time + b_.outcome_bound();
+        if (next ? next->time > by : by < end_)
+          fail("outcomes_heard", gave_up->time,
+               id + ": " + start.robot + " gave auction " + std::to_string(start.auction) + " up at " + fmt(gave_up->time) +
+                 " (" + (gave_up->kind == Kind::reservation_lapsed ? std::string{"no start"} : gave_up->reason) +
+                 "), but its owner had it running until " + (next ? fmt(next->time) : std::string{"the end"}));
+      }
+    }
+  }
+
+  void failures_explained() {
+    for (const auto& e : h_) {
+      if (e.kind == Kind::mission_failed && !planning::is_mission_failure_reason(e.reason))
+        fail("failures_explained", e.time, e.mission + " failed with '" + e.reason + "', which is no documented reason");
+      else if (e.kind == Kind::mission_reallocated && !planning::parse_failure_reason(e.reason))
+        fail("failures_explained", e.time,
+             e.mission + " was reallocated for '" + e.reason + "', which is no documented reason");
+    }
+  }
+
   void terminated() {
     if (!ended_) return fail("terminated", end_, "the history has no end of run");
     if (ended_->reason != "all_missions_done")
@@ -317,7 +409,8 @@ Verdict check(const History& history, const Bounds& bounds) { return Checker{his
 
 std::vector<std::string_view> invariant_names() {
   return {"mission_ends_once", "single_executor", "completed_by_live_robot", "spots_released",
-          "steps_bounded",     "battery_in_range", "terminated"};
+          "steps_bounded",     "battery_in_range", "charged_in_reach", "grounded_at_end", "outcomes_heard",
+          "failures_explained", "terminated"};
 }
 
 } // namespace hemuro::history

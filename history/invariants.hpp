@@ -18,6 +18,16 @@
 //                            node was frozen meanwhile: fault_injected frozen-with-node), or the run
 //                            stopped first
 //   battery_in_range         battery levels stay within [0, 100] %
+//   charged_in_reach         no robot's battery reaches 0 % while a charging spot was in reach: a depletion
+//                            since its last charge is excused only by an out_of_reach (nothing it could
+//                            fly or drive to was in reach) or by a drain or stall injected into it
+//   grounded_at_end          no UAV is airborne when a run whose missions all ended stops (robot_final)
+//   outcomes_heard           a mission its executor gave up (ended it unfinished, or let its reservation
+//                            lapse) while its owner had it running is not shown as running past one protocol
+//                            timeout (Bounds::outcome_bound): the give-up reached the owner
+//   failures_explained       every failed mission names a reason of the documented list
+//                            (planning/mission.hpp: absolute_deadline, retry_limit, no_capable_robot,
+//                            unallocated), every reallocation a FailureReason
 //   terminated               the run ended because every mission had ended
 
 #include "history/event.hpp"
@@ -36,6 +46,9 @@ struct Bounds {
   double charge_bid_window = 5.0;
   double charge_award_window = 2.0;
   double slack = 5.0;             // message latencies, link delays, restart delays
+  double report_period = 3.0;     // a robot repeats an unacknowledged outcome this often
+  // How long an outcome may take to reach its owner: the robot repeats it five times meanwhile.
+  double outcome_bound() const { return 2.0 * award_window + 5.0 * report_period + slack; }
 };
 
 struct Violation {

@@ -48,6 +48,9 @@ charge::Actions ChargingSession::begin(const std::string& why, double now) {
 charge::Actions ChargingSession::on_offer(const SpotOffer& offer) {
   charge::Actions out;
   if (phase_ != Phase::bidding) return out;
+  if (std::any_of(offers_.begin(), offers_.end(),
+                  [&](const SpotOffer& o) { return o.station == offer.station && o.spot == offer.spot; }))
+    return out;  // the same offer twice (a repeated message)
   answered_.insert(offer.station);
   SpotOffer o = offer;
   o.arrival = arrivals_++;

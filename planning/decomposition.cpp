@@ -1,5 +1,7 @@
 #include "planning/decomposition.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace hemuro::planning {
@@ -80,16 +82,77 @@ std::optional<std::string> check_consistency(const RobotModel& model, const Deco
   return std::nullopt;
 }
 
+std::optional<DecompositionSpec> landing_spec(const RobotModel& model) {
+  if (auto it = model.tasks.find(land_at_task); it != model.tasks.end()) return it->second;
+  if (model.category != Category::uav) return std::nullopt;
+  auto first = [&](ActionKind kind) -> std::optional<std::string> {
+    for (const auto& [name, spec] : model.atomic_tasks)
+      if (spec.action == kind) return name;
+    return std::nullopt;
+  };
+  const auto fly = first(ActionKind::fly), land = first(ActionKind::land), disarm = first(ActionKind::disarm);
+  if (!fly || !land || !disarm) return std::nullopt;
+  DecompositionSpec spec{land_at_task, {*fly, *land, *disarm}};
+  spec.starts_airborne = true;
+  return spec;
+}
+
+std::optional<std::string> adapt_to_state(const RobotModel& model, DecompositionSpec& spec, bool airborne) {
+  if (spec.starts_airborne == airborne) return std::nullopt;
+  auto action = [&](std::size_t i) {
+    auto it = model.atomic_tasks.find(spec.steps[i]);
+    return it == model.atomic_tasks.end() ? std::optional<ActionKind>{} : it->second.action;
+  };
+  if (airborne) {
+    // Up already: the steps up to the first take-off are done, if they are only arming and taking off.
+    std::size_t i = 0;
+    while (i < spec.steps.size() && action(i) == ActionKind::arm) ++i;
+    if (i < spec.steps.size() && action(i) == ActionKind::take_off) {
+      spec.steps.erase(spec.steps.begin(), spec.steps.begin() + static_cast<std::ptrdiff_t>(i + 1));
+    } else {
+      auto land = landing_spec(model);
+      if (!land || land->steps.size() < 3)
+        return "task '" + spec.task + "' starts on the ground, the robot is airborne, and model '" + model.name +
+               "' has no land and disarm steps to come down first";
+      spec.steps.insert(spec.steps.begin(), land->steps.end() - 2, land->steps.end());
+    }
+  } else {
+    // On the ground already: an opening landing is done.
+    std::size_t i = 0;
+    while (i < spec.steps.size() && action(i) == ActionKind::land) ++i;
+    if (i == 0)
+      return "task '" + spec.task + "' starts airborne, the robot is on the ground";
+    spec.steps.erase(spec.steps.begin(), spec.steps.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  spec.starts_airborne = airborne;
+  return std::nullopt;
+}
+
+void start_at_the_spot(const RobotModel& model, Plan& plan, const Position& here, bool airborne) {
+  if (airborne || model.category != Category::uav) return;  // a UGV's drive of 0 m costs nothing
+  std::size_t charge = 0;
+  while (charge < plan.steps.size() && plan.steps[charge].spec.action != ActionKind::charge) ++charge;
+  if (charge == 0 || charge == plan.steps.size()) return;
+  const AtomicStep* last_goal = nullptr;
+  for (std::size_t i = 0; i < charge; ++i)
+    if (plan.steps[i].goal) last_goal = &plan.steps[i];
+  if (!last_goal) return;
+  const double tolerance = std::max(model.motion.arrival_tolerance, 0.3);
+  if (std::hypot(last_goal->goal->position.x - here.x, last_goal->goal->position.y - here.y) > tolerance) return;
+  plan.steps.erase(plan.steps.begin(), plan.steps.begin() + static_cast<std::ptrdiff_t>(charge));
+}
+
 std::variant<Plan, DecompositionError> decompose(const RobotModel& model, const TaskRequest& request,
                                                  const Position& base, bool airborne) {
-  auto found = model.tasks.find(request.task);
-  if (found == model.tasks.end())
-    return DecompositionError{"model '" + model.name + "' cannot do task '" + request.task + "'"};
-  const DecompositionSpec& spec = found->second;
-  if (auto why = check_consistency(model, spec)) return DecompositionError{*why};
-  if (spec.starts_airborne != airborne)
-    return DecompositionError{"task '" + request.task + "' starts " + (spec.starts_airborne ? "airborne" : "on the ground") +
-                              ", the robot is " + (airborne ? "airborne" : "on the ground")};
+  std::optional<DecompositionSpec> declared;
+  if (auto found = model.tasks.find(request.task); found != model.tasks.end()) declared = found->second;
+  else if (request.task == land_at_task) declared = landing_spec(model);
+  if (!declared) return DecompositionError{"model '" + model.name + "' cannot do task '" + request.task + "'"};
+  if (auto why = check_consistency(model, *declared)) return DecompositionError{*why};
+  DecompositionSpec spec = *declared;
+  if (auto why = adapt_to_state(model, spec, airborne)) return DecompositionError{*why};
+  if (spec.steps != declared->steps && !spec.steps.empty())
+    if (auto why = check_consistency(model, spec)) return DecompositionError{*why};
   const std::size_t needed = goals_needed(model, spec);
   if (request.goals.size() != needed) {
     std::ostringstream os;

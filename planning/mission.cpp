@@ -13,9 +13,9 @@ bool offer_admits(const MissionOffer& offer, const Candidate& robot) {
 }
 
 namespace {
-constexpr std::array<std::string_view, 11> reason_names{
+constexpr std::array<std::string_view, 12> reason_names{
   "low_battery", "timeout",          "failure",       "unreachable", "stuck",    "preempted",
-  "cancelled",   "executor_lost",    "battery_depleted", "owner_timeout", "restarted"};
+  "cancelled",   "executor_lost",    "battery_depleted", "owner_timeout", "restarted", "no_start"};
 }
 
 std::string_view to_string(FailureReason r) {
@@ -27,6 +27,14 @@ std::optional<FailureReason> parse_failure_reason(std::string_view text) {
   for (std::size_t i = 0; i < reason_names.size(); ++i)
     if (reason_names[i] == text) return static_cast<FailureReason>(i);
   return std::nullopt;
+}
+
+} // namespace hemuro::planning
+
+namespace hemuro::planning {
+
+bool is_mission_failure_reason(std::string_view reason) {
+  return reason == absolute_deadline || reason == retry_limit || reason == no_capable_robot || reason == unallocated;
 }
 
 } // namespace hemuro::planning

@@ -53,14 +53,18 @@ enum class FailureReason : std::uint8_t {
   executor_lost,    // the executor disappeared (its actor went down)
   battery_depleted, // the battery reached 0 % on the way
   owner_timeout,    // the owner's watchdog heard nothing past deadline + grace
-  restarted         // the executor's agent restarted and lost the mission
+  restarted,        // the executor's agent restarted and lost the mission
+  no_start          // the robot's reservation lapsed: no StartMission reached it in time
 };
 
 std::string_view to_string(FailureReason r);
 std::optional<FailureReason> parse_failure_reason(std::string_view text);
 
-// Why an owner gave a mission up (history's mission_failed reason).
-inline constexpr std::string_view absolute_deadline = "absolute_deadline";
-inline constexpr std::string_view retry_limit = "retry_limit";
+// Why an owner gave a mission up (history's mission_failed reason): the documented list.
+inline constexpr std::string_view absolute_deadline = "absolute_deadline";  // its absolute deadline passed
+inline constexpr std::string_view retry_limit = "retry_limit";              // reallocated past the limit
+inline constexpr std::string_view no_capable_robot = "no_capable_robot";    // no robot of the fleet can ever do it
+inline constexpr std::string_view unallocated = "unallocated";              // nobody took it within the wait bound
+bool is_mission_failure_reason(std::string_view reason);
 
 } // namespace hemuro::planning

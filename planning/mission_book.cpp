@@ -426,12 +426,11 @@ Actions MissionBook::on_proposal(const Proposal& p, double now) {
     out.emplace_back(SendReject{p.mission, p.auction, p.robot});
     return out;
   }
-  const bool first = std::none_of(m->bids.begin(), m->bids.end(), [&](const Bid& b) { return b.bidder == p.robot; });
+  // A robot's bid counts once: a repeated proposal changes nothing.
+  if (std::any_of(m->bids.begin(), m->bids.end(), [&](const Bid& b) { return b.bidder == p.robot; })) return out;
   m->bids.push_back(Bid{p.mission, p.robot, p.price, p.energy, p.duration, arrivals_++, p.wait});
-  if (first) {
-    ++m->answered;
-    answered(out, *m, now);
-  }
+  ++m->answered;
+  answered(out, *m, now);
   return out;
 }
 
@@ -460,6 +459,14 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
     m->candidates = ranking.at(id);
     m->candidate = 0;
     if (m->bids.empty() && settings_.offer_to > 0 && m->widen < 20) ++m->widen;
+    if (!m->bids.empty()) {
+      m->unbid_rounds = 0;
+      m->stuck_since = -1.0;
+      m->refusals.clear();
+      m->explained.clear();
+    } else if (without_bids(out, *m, now)) {
+      continue;
+    }
     if (m->candidates.empty()) {
       wait_and_reoffer(out, *m, now,
                        m->bids.empty() ? "No bids for mission " + id
@@ -470,6 +477,58 @@ void MissionBook::close_round(Actions& out, std::uint64_t round_id, double now) 
     m->phase = Phase::awarding;
     award_next(out, *m, now);
   }
+}
+
+bool MissionBook::without_bids(Actions& out, Mission& m, double now) {
+  const std::string& id = m.spec.offer.mission;
+  ++m.unbid_rounds;
+  std::vector<RobotRefusal> reasons;
+  bool busy = false, forever = !m.refusals.empty();
+  for (const auto& [robot, r] : m.refusals) {
+    reasons.push_back(r);
+    busy = busy || r.kind == RefusalKind::busy;
+    forever = forever && permanent(r.kind);
+  }
+  if (reasons.empty())
+    reasons.push_back({"-", RefusalKind::other,
+                       m.capable > 0 ? "none of the " + std::to_string(m.capable) + " robots that pass its filters is in service"
+                                     : "no robot passes its filters"});
+  std::string kinds, summary;
+  for (const auto& r : reasons) {
+    kinds += r.robot + ":" + std::string{to_string(r.kind)} + " ";
+    summary += (summary.empty() ? "" : "; ") + (r.robot == "-" ? r.reason : r.robot + ": " + r.reason);
+  }
+  // Every robot that passes its filters refused it for good: no robot of the fleet can ever do it.
+  if (forever && m.capable > 0 && m.refusals.size() >= m.capable) {
+    out.emplace_back(Unallocated{id, m.auction, m.unbid_rounds, reasons});
+    give_up(out, m, no_capable_robot, "no robot can do it: " + summary, now);
+    return true;
+  }
+  // Busy robots will be free again; anything else (a refusal, or nobody in service to call) is no progress.
+  if (busy) m.stuck_since = -1.0;
+  else if (m.stuck_since < 0) m.stuck_since = now;
+  if (m.unbid_rounds >= settings_.explain_after && kinds != m.explained) {
+    m.explained = kinds;
+    out.emplace_back(Unallocated{id, m.auction, m.unbid_rounds, reasons});
+    // Waiting for busy robots is the queue at work: the event log tells only of other waits.
+    if (!busy || !std::all_of(reasons.begin(), reasons.end(), [](const RobotRefusal& r) { return r.kind == RefusalKind::busy; }))
+      note(out, "Mission " + id + " has had no bid for " + std::to_string(m.unbid_rounds) + " rounds: " + summary);
+  }
+  if (settings_.unallocated_wait > 0 && m.stuck_since >= 0 && now - m.stuck_since >= settings_.unallocated_wait - epsilon) {
+    out.emplace_back(Unallocated{id, m.auction, m.unbid_rounds, reasons});
+    give_up(out, m, unallocated, "no bid for " + seconds(now - m.stuck_since) + " while no robot was busy: " + summary,
+            now);
+    return true;
+  }
+  return false;
+}
+
+std::vector<RobotRefusal> MissionBook::refusals(const std::string& mission) const {
+  std::vector<RobotRefusal> out;
+  auto it = missions_.find(mission);
+  if (it == missions_.end() || it->second.unbid_rounds == 0) return out;
+  for (const auto& [robot, r] : it->second.refusals) out.push_back(r);
+  return out;
 }
 
 void MissionBook::award_next(Actions& out, Mission& m, double now) {
@@ -489,13 +548,19 @@ void MissionBook::award_next(Actions& out, Mission& m, double now) {
 
 Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
                                 const std::string& reason, double now, bool incapable) {
+  return on_refusal(mission, auction, robot, incapable ? RefusalKind::incapable : RefusalKind::other, reason, now);
+}
+
+Actions MissionBook::on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
+                                RefusalKind kind, const std::string& reason, double now) {
   Actions out;
-  if (incapable)
+  if (kind == RefusalKind::incapable)
     if (auto it = missions_.find(mission); it != missions_.end()) incapable_[kind_of(it->second.spec)].insert(robot);
   if (Mission* called = find(mission, auction, Phase::announced)) {
     if (!called->refused_by.insert(robot).second ||
         std::any_of(called->bids.begin(), called->bids.end(), [&](const Bid& b) { return b.bidder == robot; }))
       return out;
+    called->refusals[robot] = RobotRefusal{robot, kind, reason};
     ++called->answered;
     answered(out, *called, now);
     return out;
@@ -514,6 +579,14 @@ Actions MissionBook::on_confirm(const std::string& mission, std::uint32_t auctio
   Actions out;
   Mission* m = find(mission, auction, Phase::awarding);
   if (!m || m->direct || m->candidates[m->candidate].bidder != robot) {
+    // A Confirm that came twice: the mission runs on that robot under that auction (or it ran it to its end).
+    if (auto it = missions_.find(mission); it != missions_.end() && !settings_.sabotage_cancels_repeated_confirm) {
+      const Mission& held = it->second;
+      const auto ran = held.executors.find(auction);
+      if (ran != held.executors.end() && ran->second == robot &&
+          ((held.phase == Phase::executing && held.auction == auction) || held.phase == Phase::completed))
+        return out;
+    }
     out.emplace_back(SendCancel{mission, auction, robot, FailureReason::cancelled});
     return out;
   }

@@ -22,6 +22,7 @@
 #include "planning/allocation.hpp"
 #include "planning/book_fact.hpp"
 #include "planning/mission.hpp"
+#include "planning/refusal.hpp"
 
 #include <map>
 #include <memory>
@@ -42,6 +43,12 @@ struct BookSettings {
   std::uint32_t offer_to = 0;      // call the k best candidates (the directory's ranking); 0: every robot
   bool close_when_answered = false; // close a round once every robot called has answered (else: the bid window)
   double queue_slack = 30.0;       // [s] a mission queued behind others must begin by start + 2 x wait + this
+  int explain_after = 3;           // rounds in a row without a bid before the robots' reasons are recorded
+  // [s] how long a mission may go without a bid while no robot called is busy (every one declined it for
+  // its battery, its deadline or another reason that waiting on other work does not explain): then it
+  // fails (unallocated) with their reasons. 0: no bound.
+  double unallocated_wait = 600.0;
+  bool sabotage_cancels_repeated_confirm = false;  // tests only: a Confirm that came twice cancels the mission
 };
 
 // -- actions: what the owner actor does for the book --
@@ -91,9 +98,11 @@ struct Step {
   std::string outcome;                    // closed: confirmed | refused | timeout | closed | down | ended
 };
 struct Note { std::string text; };        // a line for the event log
+// Why a mission is waiting: every robot's latest refusal (history's mission_unallocated).
+struct Unallocated { std::string mission; std::uint32_t auction = 0; int rounds = 0; std::vector<RobotRefusal> refusals; };
 
 using Action = std::variant<Timer, FindCandidates, SendCall, SendAward, SendReject, SendStart, SendCancel, SendAck,
-                            SendAssign, SendQuery, Watch, Unwatch, Record, Step, Note>;
+                            SendAssign, SendQuery, Watch, Unwatch, Record, Step, Note, Unallocated>;
 using Actions = std::vector<Action>;
 
 // -- what comes in --
@@ -158,9 +167,15 @@ public:
   Actions on_candidates(std::uint64_t round, const std::vector<Candidate>& robots, double now);
   Actions on_candidates_failed(std::uint64_t round, const std::string& why, double now);
   Actions on_proposal(const Proposal& proposal, double now);
-  // incapable: the robot can never do the mission (the book then counts missions like it scarce).
+  // `kind` says why (planning/refusal.hpp): incapable, the robot can never do the mission (the book then
+  // counts missions like it scarce); a mission every capable robot refuses for good (incapable or
+  // unreachable) fails at once (no_capable_robot).
+  Actions on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot, RefusalKind kind,
+                     const std::string& reason, double now);
   Actions on_refusal(const std::string& mission, std::uint32_t auction, const std::string& robot,
                      const std::string& reason, double now, bool incapable = false);
+  // Why the mission waits: every robot's latest refusal (empty when it is not waiting for want of bids).
+  std::vector<RobotRefusal> refusals(const std::string& mission) const;
   // wait: [s] until the robot can begin it (what it holds before it); 0: at once.
   Actions on_confirm(const std::string& mission, std::uint32_t auction, const std::string& robot, double estimate,
                      double now, double wait = 0.0);
@@ -204,6 +219,10 @@ private:
     std::map<std::uint32_t, std::string> executors;  // auction -> who ran it: a late InformDone still counts
     std::string end_reason;
     bool reconciling = false;         // restored executing: waiting for the executor's answer
+    std::map<std::string, RobotRefusal> refusals;  // each robot's latest refusal, since the last bid
+    int unbid_rounds = 0;             // rounds in a row that closed without a bid
+    double stuck_since = -1.0;        // [s] first round of the rounds in a row with no bid and no busy robot
+    std::string explained;            // the reasons last recorded (Unallocated), by robot and kind
   };
 
   Mission* find(const std::string& id, std::uint32_t auction, Phase phase);
@@ -232,6 +251,8 @@ private:
   void arm_award(Actions& out, const Mission& m, double now);
   void awards_due(Actions& out, double now);
   void answered(Actions& out, Mission& m, double now);
+  // A round closed without a bid for `m`: explain, give up, or wait.
+  bool without_bids(Actions& out, Mission& m, double now);
   std::vector<Mission*> take_round(std::uint64_t round);  // its missions still announced; the round is closed
   std::uint32_t call_size(const Mission& m) const;
 

@@ -4,6 +4,8 @@
 #include "planning/number_text.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace hemuro::planning {
 
@@ -19,6 +21,7 @@ using robot::Execute;
 using robot::FindOwner;
 using robot::Journal;
 using robot::MissionEnergy;
+using robot::OutOfReach;
 using robot::Publish;
 using robot::SendConfirm;
 using robot::SendDone;
@@ -63,10 +66,12 @@ void RobotBook::set_status(Out& out, RobotStatus s, double now) {
 
 void RobotBook::journal(Out& out, const WorkRecord& r) const { out.push_back(Journal{r}); }
 
-bool RobotBook::has_owner(const Job& job) const { return job.kind != JobKind::charging && !job.owner.empty(); }
+bool RobotBook::has_owner(const Job& job) const {
+  return job.kind != JobKind::charging && job.kind != JobKind::landing && !job.owner.empty();
+}
 
 bool RobotBook::holds_mission(const std::optional<Job>& job) {
-  return job && job->kind != JobKind::charging && job->kind != JobKind::emergency;
+  return job && (job->kind == JobKind::auctioned || job->kind == JobKind::direct);
 }
 
 std::size_t RobotBook::held() const {
@@ -75,6 +80,7 @@ std::size_t RobotBook::held() const {
 
 bool RobotBook::can_take_work() const {
   if (saving_for_scarce_ && !view_.charge_pending) return false;
+  if (settings_.sabotage_stays_airborne && view_.airborne) return false;  // the broken variant only hovers
   if (settings_.queue <= 1)
     return view_.status == RobotStatus::available && !view_.charge_pending && !reserved_ && !running_ && !next_;
   if (view_.status == RobotStatus::failure || view_.status == RobotStatus::charging) return false;
@@ -319,6 +325,7 @@ robot::Actions RobotBook::on_award(const MissionOffer& offer, std::uint32_t auct
     out.push_back(SendConfirm{owner, offer.mission, auction, 0.0, 0.0, 0.0});
     return out;
   }
+  if (holds(offer.mission, auction) || owes(offer.mission, auction)) return out;  // started already: a repeat
   if (!can_take_work()) {
     refuse(out, owner, offer.mission, auction, RefusalKind::busy, busy_reason());
     return out;
@@ -332,7 +339,8 @@ robot::Actions RobotBook::on_award(const MissionOffer& offer, std::uint32_t auct
 
 robot::Actions RobotBook::on_start(const std::string& mission, std::uint32_t auction, double begin_by, double now) {
   Out out;
-  if (running_ && running_->offer.mission == mission && running_->auction == auction) return out;  // repeated
+  if (holds(mission, auction) && !(reserved_ && reserved_->offer.mission == mission && reserved_->auction == auction))
+    return out;  // repeated: it runs, or waits in the queue
   if (unacked_.count({mission, auction})) return out;  // already done: the outcome is on its way
   if (!reserved_ || reserved_->offer.mission != mission || reserved_->auction != auction) {
     out.push_back(SendFailure{{}, mission, auction, FailureReason::cancelled,
@@ -355,7 +363,13 @@ robot::Actions RobotBook::on_start(const std::string& mission, std::uint32_t auc
 void RobotBook::unlock(Out& out, const std::string& mission, std::uint32_t auction, double now) {
   if (!reserved_ || reserved_->offer.mission != mission || reserved_->auction != auction) return;
   note(out, "No start for " + mission + " in time; available again");
+  // The owner hears it (it may have sent a start that was lost): it offers the mission again at once.
+  const Job lapsed = std::move(*reserved_);
   reserved_.reset();
+  out.push_back(robot::Lapsed{lapsed.offer.mission, lapsed.auction, lapsed.owner});
+  if (!settings_.sabotage_gives_up_silently)
+    report(out, lapsed, false, FailureReason::no_start,
+           "no start within " + number_text(2.0 * settings_.award_window, "%g") + " s of the confirmation", 0.0, now);
   if (!running_) set_status(out, RobotStatus::available, now);
   else publish(out, now);
 }
@@ -528,14 +542,20 @@ robot::Actions RobotBook::on_progress(const std::string& mission, double remaini
 }
 
 robot::Actions RobotBook::on_ended(const std::string& mission, bool ok, FailureReason reason, const std::string& detail,
-                                   double took, double now) {
+                                   double took, double now, std::optional<bool> airborne) {
   Out out;
   if (!running_ || running_->offer.mission != mission) return out;
+  if (airborne) view_.airborne = *airborne;
   Job job = std::move(*running_);
   running_.reset();
   out.push_back(Ended{job.offer.mission, job.auction, has_owner(job) ? job.owner : std::string{}, ok, reason, detail, took});
   if (job.kind == JobKind::charging) {
     if (!ok) out.push_back(CancelCharge{job.ticket.request, detail});
+  } else if (job.kind == JobKind::landing) {
+    if (!ok && view_.airborne && !landing_retry_armed_) {
+      landing_retry_armed_ = true;
+      out.push_back(RobotTimer{RobotTimerKind::landing, now + settings_.landing_retry, {}, 0});
+    }
   } else {
     out.push_back(MissionEnergy{0.0, 0.0});
     if (has_owner(job) && !job.cancelled_by_owner) report(out, job, ok, reason, detail, took, now);
@@ -568,6 +588,68 @@ void RobotBook::run_next(Out& out, double now) {
     return run(out, std::move(q.job), q.plan, true, now);
   }
   if (reserved_) set_status(out, RobotStatus::reserved, now);
+  if (idle_in_the_air() && !landing_retry_armed_) come_down(out, now);
+}
+
+// -- coming down --
+
+bool RobotBook::idle_in_the_air() const {
+  return view_.airborne && !running_ && !next_ && !settings_.sabotage_stays_airborne;
+}
+
+// The energy [battery %] to fly `offer`'s plan from where the robot is, up to its charging step (straight lines
+// where the oracle cannot tell: flights are straight).
+double RobotBook::landing_energy(const MissionOffer& offer) const {
+  const RobotModel& model = *self_.model;
+  auto decomposed = decompose(model, {offer.task, offer.goals}, self_.base, view_.airborne);
+  if (!std::holds_alternative<Plan>(decomposed)) return std::numeric_limits<double>::infinity();
+  auto& plan = std::get<Plan>(decomposed);
+  start_at_the_spot(model, plan, view_.position, view_.airborne);
+  const StartState start{view_.position, view_.airborne, view_.airborne, view_.battery};
+  const auto legs = motion_legs(plan, start);
+  auto lengths = self_.oracle ? oracle_lengths(*self_.oracle, legs) : std::nullopt;
+  const auto est = estimate(model, plan, start, lengths ? *lengths : straight_line_lengths(legs));
+  if (!est.feasible) return std::numeric_limits<double>::infinity();
+  std::size_t charge = 0;
+  while (charge < plan.steps.size() && plan.steps[charge].spec.action != ActionKind::charge) ++charge;
+  return est.energy_between(0, charge);
+}
+
+double RobotBook::nearest_landing_energy() const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& place : self_.landing_places)
+    least = std::min(least, landing_energy({{}, land_at_task, {place}, 0.0, {}, {}}));
+  return least;
+}
+
+std::optional<Goal> RobotBook::nearest_landing_in_reach() const {
+  std::vector<Goal> places = self_.landing_places;
+  auto distance = [&](const Goal& g) {
+    return std::hypot(g.position.x - view_.position.x, g.position.y - view_.position.y);
+  };
+  std::stable_sort(places.begin(), places.end(), [&](const Goal& a, const Goal& b) { return distance(a) < distance(b); });
+  for (const auto& place : places)
+    if (landing_energy({{}, land_at_task, {place}, 0.0, {}, {}}) <= view_.battery - settings_.landing_reserve)
+      return place;
+  return std::nullopt;
+}
+
+// Lands at the nearest safe place in reach, or at once where it is.
+void RobotBook::come_down(Out& out, double now) {
+  const RobotModel& model = *self_.model;
+  auto place = nearest_landing_in_reach();
+  MissionOffer landing;
+  if (place) {
+    landing = {self_.name + ":landing", land_at_task, {*place}, 600.0, {}, {}};
+    note(out, "Airborne with nothing to fly: landing at " + (place->name.empty() ? std::string{"a safe place"} : place->name));
+  } else {
+    landing = model.can_do("emergencyLanding")
+                ? MissionOffer{self_.name + ":emergencyLanding", "emergencyLanding", {}, 600.0, {}, {}}
+                : MissionOffer{self_.name + ":emergencyLanding", land_at_task, {{"here", view_.position}}, 600.0, {}, {}};
+    note(out, "Airborne with no landing place in reach (battery " + fmt(view_.battery) + " %): landing here");
+    out.push_back(OutOfReach{view_.battery, nearest_landing_energy(), "no landing place in reach: an emergency landing"});
+  }
+  run(out, Job{JobKind::landing, std::move(landing), 0, {}, {}, false, false}, Planned{}, false, now);
 }
 
 // Gives back every mission queued behind the running one (its owners offer them again).
@@ -614,12 +696,16 @@ void RobotBook::deplete(Out& out, double now) {
   if (reserved_) reserved_.reset();
   next_.reset();
   return_queue(out, FailureReason::battery_depleted, "battery at 0 %", now);
-  if (running_) out.push_back(Abort{running_->offer.mission, FailureReason::battery_depleted, "battery at 0 %"});
+  const bool landing = running_ && running_->kind == JobKind::landing;
+  if (running_ && !landing) out.push_back(Abort{running_->offer.mission, FailureReason::battery_depleted, "battery at 0 %"});
   set_status(out, RobotStatus::failure, now);
-  if (view_.airborne && self_.model->can_do("emergencyLanding"))
-    next_ = Job{JobKind::emergency,
-                MissionOffer{self_.name + ":emergencyLanding", "emergencyLanding", {}, 600.0, {}, {}},
-                0, {}, {}, false, false};
+  if (!view_.airborne || landing) return;  // on the ground, or coming down already
+  // In the air: it comes down where it is, once what it runs has stopped.
+  MissionOffer here = self_.model->can_do("emergencyLanding")
+                        ? MissionOffer{self_.name + ":emergencyLanding", "emergencyLanding", {}, 600.0, {}, {}}
+                        : MissionOffer{self_.name + ":emergencyLanding", land_at_task, {{"here", view_.position}}, 600.0, {}, {}};
+  if (running_) next_ = Job{JobKind::landing, std::move(here), 0, {}, {}, false, false};
+  else come_down(out, now);
 }
 
 robot::Actions RobotBook::on_charge_needed(const ChargeTicket& ticket, double battery, const std::string& reason,
@@ -630,6 +716,22 @@ robot::Actions RobotBook::on_charge_needed(const ChargeTicket& ticket, double ba
     return out;
   }
   MissionOffer offer{ticket.request, "lowBattery", {{ticket.spot, ticket.position}}, 3600.0, {}, {}};
+  // A UAV flies to its spot only when it gets there: one that cannot comes down (or stays down) where it is safe.
+  const double needed =
+    self_.model->category == Category::uav && !settings_.sabotage_ignores_reach ? landing_energy(offer) : 0.0;
+  if (needed > view_.battery - settings_.landing_reserve) {
+    out.push_back(CancelCharge{ticket.request, "out of reach of the UAV"});
+    out.push_back(OutOfReach{view_.battery, needed, "the charging spot " + ticket.spot + " is out of reach"});
+    if (!view_.airborne) {
+      note(out, "The charging spot " + ticket.spot + " is out of reach at " + fmt(view_.battery) + " %; staying here");
+      return out;
+    }
+    note(out, "The charging spot " + ticket.spot + " is out of reach at " + fmt(view_.battery) + " %; landing first");
+    if (running_ && running_->kind != JobKind::landing)
+      out.push_back(Abort{running_->offer.mission, FailureReason::low_battery, "battery " + fmt(battery) + " %: landing"});
+    else if (!running_) come_down(out, now);
+    return out;
+  }
   queue_first(out, Job{JobKind::charging, std::move(offer), 0, {}, ticket, false, false}, FailureReason::low_battery,
               "battery " + fmt(battery) + " % (" + reason + "): going to charge", now);
   return out;
@@ -676,6 +778,7 @@ robot::Actions RobotBook::on_motion(const Position& position, double yaw, bool a
   view_.airborne = airborne;
   Out out;
   publish(out, now);
+  if (idle_in_the_air() && !landing_retry_armed_) come_down(out, now);
   return out;
 }
 
@@ -687,14 +790,20 @@ robot::Actions RobotBook::on_timer(const RobotTimer& t, double now) {
     case RobotTimerKind::unlock: unlock(out, t.mission, t.auction, now); break;
     case RobotTimerKind::report: report_again(out, t.mission, t.auction, now); break;
     case RobotTimerKind::shortage: on_shortage(out, now); break;
+    case RobotTimerKind::landing:
+      landing_retry_armed_ = false;
+      if (idle_in_the_air()) come_down(out, now);
+      break;
   }
   return out;
 }
 
+// A robot that does not answer (mute) keeps its timers for when it answers again: each comes back after a
+// report period (a report only while it is owed).
 robot::Actions RobotBook::postpone(const RobotTimer& t, double now) {
   Out out;
-  if (t.kind == RobotTimerKind::report && unacked_.count({t.mission, t.auction}))
-    out.push_back(RobotTimer{RobotTimerKind::report, now + settings_.report_period, t.mission, t.auction});
+  if (t.kind != RobotTimerKind::report || unacked_.count({t.mission, t.auction}))
+    out.push_back(RobotTimer{t.kind, now + settings_.report_period, t.mission, t.auction});
   return out;
 }
 

@@ -12,7 +12,9 @@
 //   (call) --incapable | busy | priced, no--> Refusal(kind, reason)
 //   (call) --priced, yes--> Proposal
 //   available --award, re-priced ok--> reserved --start--> executing --ended--> available
-//   reserved --no start within twice the award window--> available
+//   reserved --no start within twice the award window--> available, Failure(no_start) to the owner
+// Repeated messages change nothing: a repeated award of what it runs or owes, a repeated start, a repeated
+// cancel or acknowledgement.
 //   executing --ended--> the outcome is kept and reported every report period until OutcomeAck
 //   executing --cancel--> aborted (nothing reported: the owner withdrew it)
 //   executing --battery manager asks to charge--> Failure(low_battery), then the charging sequence
@@ -20,8 +22,13 @@
 //   any --battery at 0 %--> out of service (failure): what it held is given back
 // With a queue (`queue` > 1) the robot bids while it works: confirmed missions wait behind the
 // running one and begin in order, or are reported Failure(timeout) when they cannot begin in time.
-// Idle and short of battery for the work it declined (calibrated estimates), it asks its battery
-// manager to charge between missions.
+// Idle and short of battery for the work it declined (calibrated estimates, and always for a UAV), it
+// asks its battery manager to charge between missions.
+// A UAV never stays in the air without a job: whenever it is airborne and holds nothing to fly (its
+// mission ended or was given back in the air, its agent restarted in the air), it lands: at its
+// charging spot when its charging sequence runs and the spot is in reach, else at the nearest safe
+// landing place in reach (its base, a spot that charges it), else at once where it is (an emergency
+// landing). A landing that fails (a stalled body) is tried again after `landing_retry`.
 
 #include "planning/bid_rules.hpp"
 #include "planning/mission_book.hpp"
@@ -49,6 +56,8 @@ struct RobotSelf {
   std::shared_ptr<const RobotModel> model;  // with the estimates it bids on (calibrated or the thesis's)
   Position base;                            // where goToBasis returns [m]
   std::shared_ptr<const PathOracle> oracle; // leg lengths without asking the world; null: the bidder asks it
+  // UAVs: where it may come down safely (its base, the spots that charge it), nearest first when chosen.
+  std::vector<Goal> landing_places;
 };
 
 struct RobotBookSettings {
@@ -57,8 +66,13 @@ struct RobotBookSettings {
   double shortage_wait = 5.0;       // [s] idle and short for declined work: how long before it charges
   double report_period = 3.0;       // [s] between reports of an unacknowledged outcome
   int max_reports = 200;            // then the outcome is given up (the owner's watchdog decides)
+  double landing_reserve = 2.0;     // [battery %] a landing place is in reach when it leaves this much
+  double landing_retry = 2.0;       // [s] after a landing that failed (a stalled body), before trying again
   BidParams bid;
   bool sabotage_completes_twice = false;  // tests only: a completed mission runs once more
+  bool sabotage_gives_up_silently = false;  // tests only: a lapsed reservation is not reported
+  bool sabotage_stays_airborne = false;     // tests only: a UAV with nothing to fly hovers
+  bool sabotage_ignores_reach = false;      // tests only: a UAV flies to a spot out of its reach
 };
 
 // The robot's blackboard as the book keeps it: what it reports of itself.
@@ -96,7 +110,7 @@ struct BidderAnswer {
 
 namespace robot {
 
-enum class TimerKind : std::uint8_t { unlock, report, shortage };
+enum class TimerKind : std::uint8_t { unlock, report, shortage, landing };
 struct Timer { TimerKind kind{}; double at = 0.0; std::string mission; std::uint32_t auction = 0; };
 
 // To owners. `delay` [s]: the bid latency, after which the message leaves.
@@ -125,12 +139,15 @@ struct Journal { WorkRecord record; };
 struct Began { std::string mission; std::uint32_t auction = 0; std::string owner, task; };   // owner "": its own job
 struct Ended { std::string mission; std::uint32_t auction = 0; std::string owner; bool ok = false; FailureReason reason{}; std::string detail; double took = 0; };
 struct StatusChanged { RobotStatus status{}; std::string mission; };
+struct Lapsed { std::string mission; std::uint32_t auction = 0; std::string owner; };  // a reservation without start
 struct Publish { RobotView view; };   // the blackboard changed: tell the status reporter
+// Nothing it could fly to was in reach (history's out_of_reach): `needed` [battery %] to the nearest.
+struct OutOfReach { double battery = 0, needed = 0; std::string detail; };
 struct Note { std::string text; bool debug = false; };
 
 using Action = std::variant<Timer, SendProposal, SendRefusal, SendConfirm, SendDone, SendFailure, SendState, AnswerTask,
                             FindOwner, Execute, Abort, ChargingDone, MissionEnergy, Docked, CancelCharge, AskBidder,
-                            Journal, Began, Ended, StatusChanged, Publish, Note>;
+                            Journal, Began, Ended, StatusChanged, Lapsed, Publish, OutOfReach, Note>;
 using Actions = std::vector<Action>;
 
 } // namespace robot
@@ -176,8 +193,9 @@ public:
   // -- modules --
   robot::Actions on_bidder(std::uint64_t token, const BidderAnswer& answer, double now);
   robot::Actions on_progress(const std::string& mission, double remaining_energy, bool docking, double now);
+  // `airborne`: where the executor left the robot (a landing's end is on the ground), when it says.
   robot::Actions on_ended(const std::string& mission, bool ok, FailureReason reason, const std::string& detail,
-                          double took, double now);
+                          double took, double now, std::optional<bool> airborne = std::nullopt);
   robot::Actions on_battery(double level, bool charge_pending, double now);
   robot::Actions on_charge_needed(const ChargeTicket& ticket, double battery, const std::string& reason, double now);
   robot::Actions on_charge_finished(const std::string& request, bool full, double battery, double now);
@@ -199,7 +217,7 @@ public:
   bool can_take_work() const;
 
 private:
-  enum class JobKind { auctioned, direct, emergency, charging };
+  enum class JobKind { auctioned, direct, emergency, charging, landing };
 
   struct Job {
     JobKind kind = JobKind::auctioned;
@@ -281,6 +299,11 @@ private:
   void return_queue(Out& out, FailureReason reason, const std::string& why, double now);
   void redirect_for_charging(Out& out, double now);
   void deplete(Out& out, double now);
+  bool idle_in_the_air() const;
+  double landing_energy(const MissionOffer& offer) const;
+  std::optional<Goal> nearest_landing_in_reach() const;
+  double nearest_landing_energy() const;
+  void come_down(Out& out, double now);
 
   RobotSelf self_;
   RobotBookSettings settings_;
@@ -300,6 +323,7 @@ private:
   std::map<Key, Outcome> unacked_;
   std::map<std::uint64_t, PriceFor> pricing_;  // asked of the bidder, by token
   std::uint64_t tokens_ = 0;
+  bool landing_retry_armed_ = false;
 };
 
 } // namespace hemuro::planning

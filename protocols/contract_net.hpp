@@ -18,9 +18,11 @@
 //     |<-- MissionState -----------------------------|
 //
 // The owner's side is planning::MissionBook (planning/mission_book.hpp, with
-// its state diagram); the robot's, the robot agent:
+// its state diagram); the robot's, planning::RobotBook (planning/robot_book.hpp), which the robot
+// agent carries out:
 //   available --AcceptProposal, re-check ok--> reserved --StartMission--> executing --> available
-//   reserved --no StartMission within twice the award window--> available
+//   reserved --no StartMission within twice the award window--> available, Failure(no_start)
+//   a repeated AcceptProposal or StartMission for a mission held, running or owed changes nothing
 // A robot may hold a queue of missions (the scenario's `queue`, 1 = the thesis's rule): it then bids
 // while it works, Confirm says how long until it can begin (`wait`), and StartMission says by when it
 // must begin (`begin_by`); one it cannot begin by then it reports as Failure(timeout) without running
@@ -32,6 +34,7 @@
 // cancelled), repeated messages change nothing, and outcomes are kept by the
 // robot until the owner acknowledges them, so a restarted owner still gets them.
 
+#include "planning/refusal.hpp"
 #include "protocols/types.hpp"
 
 #include <caf/replies_to.hpp>
@@ -94,6 +97,7 @@ struct Refusal {
   MissionParticipant bidder;
   std::string reason;          // e.g. "busy", "needs 42.00 % of battery, has 35.10 %"
   bool incapable = false;      // never: its model lacks the task, or the offer's filters exclude it
+  planning::RefusalKind kind = planning::RefusalKind::other;  // why, as a kind (incapable: kind incapable)
 };
 
 struct AcceptProposal {
@@ -181,7 +185,7 @@ typename Inspector::result_type inspect(Inspector& f, Proposal& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, Refusal& x) {
-  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason, x.incapable);
+  return f(caf::meta::type_name("Refusal"), x.mission, x.auction, x.bidder_name, x.bidder, x.reason, x.incapable, x.kind);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AcceptProposal& x) {

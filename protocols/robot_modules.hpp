@@ -93,6 +93,7 @@ struct ExecutionEnded {
   FailureReason reason = FailureReason::failure;
   std::string detail;
   double execution_time = 0.0; // [s]
+  bool airborne = false;       // where the run left the robot (a UAV: in the air, or landed)
 };
 
 struct AbortExecution {
@@ -182,7 +183,8 @@ typename Inspector::result_type inspect(Inspector& f, ExecutionProgress& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecutionEnded& x) {
-  return f(caf::meta::type_name("ExecutionEnded"), x.mission, x.auction, x.ok, x.reason, x.detail, x.execution_time);
+  return f(caf::meta::type_name("ExecutionEnded"), x.mission, x.auction, x.ok, x.reason, x.detail, x.execution_time,
+           x.airborne);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AbortExecution& x) {

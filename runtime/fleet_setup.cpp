@@ -2,6 +2,7 @@
 
 #include "physics/route_oracle.hpp"
 #include "physics/world.hpp"
+#include "planning/charging.hpp"
 #include "planning/estimate.hpp"
 #include "planning/path_oracle.hpp"
 
@@ -45,6 +46,16 @@ private:
 
 actors::Intensity intensity(const config::SupervisionParams::Intensity& i) { return {i.restarts, i.period}; }
 
+// Where a UAV may come down safely: its base, then every spot that charges it.
+std::vector<planning::Goal> landing_places(const config::Scenario& s, const planning::RobotModel& model,
+                                           const planning::Position& base) {
+  std::vector<planning::Goal> out{{"base", base}};
+  for (const auto& st : s.stations)
+    for (const auto& spot : st.spots)
+      if (planning::spot_accepts(spot.spec, model.category, model.name)) out.push_back({spot.spec.name, spot.spec.position});
+  return out;
+}
+
 } // namespace
 
 actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_after) {
@@ -80,8 +91,12 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     c.initial.position = r.start.value;
     c.initial.yaw = r.yaw;
     c.initial.battery = r.battery;
+    // A UAV that would end a mission at or below the low threshold would have to come down in the middle of
+    // the next one: it declines such work and charges first, whatever the estimates.
+    const bool uav = model->category == planning::Category::uav;
     c.bid = planning::BidParams{s.auction.alpha, s.auction.battery_reserve, s.battery.low_threshold,
-                                s.auction.calibrated_estimates};
+                                s.auction.calibrated_estimates || uav};
+    if (uav) c.landing_places = landing_places(s, *model, c.robot.base);
     c.bid_latency_min = s.auction.bid_latency_min;
     c.bid_latency_max = s.auction.bid_latency_max;
     c.bid_window = s.auction.bid_window;
@@ -106,10 +121,14 @@ actors::ScenarioTree make_scenario_tree(const PreparedRun& run, double expires_a
     auto& o = owners[m.owner];
     o.name = m.owner;
     o.allocator = allocator;
-    o.auction = planning::BookSettings{s.auction.bid_window,       s.auction.award_window,
-                                       s.auction.reoffer_interval, s.auction.max_reallocations,
-                                       s.auction.watchdog_grace,   s.auction.offer_to,
-                                       s.auction.close_when_answered};
+    o.auction = planning::BookSettings{.bid_window = s.auction.bid_window,
+                                       .award_window = s.auction.award_window,
+                                       .reoffer_interval = s.auction.reoffer_interval,
+                                       .max_reallocations = s.auction.max_reallocations,
+                                       .watchdog_grace = s.auction.watchdog_grace,
+                                       .offer_to = s.auction.offer_to,
+                                       .close_when_answered = s.auction.close_when_answered,
+                                       .unallocated_wait = s.auction.unallocated_wait};
     o.missions.push_back(spec_of(m, s.auction.expires_after > 0 ? s.auction.expires_after : expires_after));
   }
   for (auto& [name, o] : owners) fleet.owners.push_back(std::move(o));

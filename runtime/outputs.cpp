@@ -84,6 +84,14 @@ std::string summary_json(const RunSummary& s) {
   j["missions_cancelled"] = s.missions_cancelled;
   j["missions_lost"] = s.missions_lost;
   j["missions_unfinished"] = s.missions_unfinished;
+  j["failed_by_reason"] = s.failed_by_reason;
+  nlohmann::ordered_json waiting = nlohmann::ordered_json::object();
+  for (const auto& [mission, reasons] : s.waiting_reasons) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& r : reasons) list.push_back({{"robot", r.robot}, {"kind", planning::to_string(r.kind)}, {"reason", r.reason}});
+    waiting[mission] = list;
+  }
+  j["waiting_reasons"] = waiting;
   nlohmann::ordered_json realloc;
   realloc["total"] = s.reallocations;
   for (const auto& [reason, n] : s.reallocations_by_reason) realloc[reason] = n;

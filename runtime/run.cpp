@@ -2,6 +2,8 @@
 
 #include "history/jsonl.hpp"
 #include "physics/world.hpp"
+
+#include <map>
 #include "protocols/registry.hpp"
 #include "runtime/control_gateway.hpp"
 #include "runtime/fleet_setup.hpp"
@@ -36,6 +38,25 @@ config::FaultSchedule faults_of(const PreparedRun& run, const RunOptions& option
 }
 
 // Every declared mission has a row, even one that was never booked.
+// Where each robot stands when the run stops (robot_final), with its last known battery.
+void append_final_states(history::History& h, const physics::World& world, double at) {
+  std::map<std::string, double> battery;
+  for (const auto& e : h)
+    if (!e.robot.empty() && e.battery != -1.0) battery[e.robot] = e.battery;
+  at = std::max(at, h.empty() ? 0.0 : h.back().time);
+  for (physics::RobotIndex i = 0; i < world.robot_count(); ++i) {
+    const auto& state = world.robot(i);
+    history::Event e;
+    e.time = at;
+    e.kind = history::Kind::robot_final;
+    e.robot = world.robot_name(i);
+    e.position = {state.pose.position.x(), state.pose.position.y(), state.pose.position.z()};
+    e.ok = state.airborne;
+    if (auto it = battery.find(e.robot); it != battery.end()) e.battery = it->second;
+    h.push_back(std::move(e));
+  }
+}
+
 std::vector<history::MissionRow> missions_of(const PreparedRun& run, const history::History& h) {
   auto rows = history::mission_rows(h);
   for (const auto& m : run.scenario.missions)
@@ -152,6 +173,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
 
     std::stable_sort(result.history.begin(), result.history.end(),
                      [](const history::Event& a, const history::Event& b) { return a.time < b.time; });
+    append_final_states(result.history, *world, end.sim_end);
     summary = summarise(run, seed, options.realtime, result.history, *context->counters, *world,
                         *actors.directory_front_counters, *actors.logger_front_counters);
     summary.end_reason = end.reason;

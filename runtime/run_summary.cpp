@@ -2,9 +2,12 @@
 
 #include "actors/service_front.hpp"
 #include "history/missions.hpp"
+#include "history/refusals.hpp"
 #include "physics/world.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+
+#include <set>
 
 namespace hemuro::runtime {
 
@@ -50,7 +53,22 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
     if (e.kind == history::Kind::fault_injected) ++s.faults_injected[e.reason];
     if (e.kind == history::Kind::mission_completed) ++s.robots[e.robot].missions_completed;
     if (e.kind == history::Kind::robot_sample && e.battery >= 0) s.robots[e.robot].battery_end = e.battery;
+    if (e.kind == history::Kind::mission_failed) ++s.failed_by_reason[e.reason];
   }
+  // Why the missions that ended without a robot, or were still open, waited: their last explanation.
+  std::map<std::string, std::vector<planning::RobotRefusal>> explained;
+  std::set<std::string> ended_with_a_robot;
+  for (const auto& e : h) {
+    if (e.kind == history::Kind::mission_unallocated) {
+      if (auto r = history::refusals_of_detail(e.detail)) explained[e.mission] = *r;
+    } else if (e.kind == history::Kind::mission_completed || e.kind == history::Kind::mission_cancelled ||
+               (e.kind == history::Kind::mission_failed && e.reason != planning::unallocated &&
+                e.reason != planning::no_capable_robot)) {
+      ended_with_a_robot.insert(e.mission);
+    }
+  }
+  for (auto& [mission, reasons] : explained)
+    if (!ended_with_a_robot.count(mission)) s.waiting_reasons[mission] = std::move(reasons);
   s.messages = counters.total();
   for (std::size_t k = 0; k < actors::actor_kind_count; ++k) {
     const auto n = counters.received[k].load();

@@ -4,6 +4,8 @@
 #include "history/invariants.hpp"
 
 #include <cstdint>
+#include "planning/refusal.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -43,8 +45,12 @@ struct RunSummary {
   std::size_t missions_cancelled = 0;
   std::size_t missions_lost = 0;        // never ended and no owner held them when the run stopped
   std::size_t missions_unfinished = 0;  // still held, open, by a live owner when the run stopped
+  std::map<std::string, std::uint64_t> failed_by_reason;  // history's mission_failed reasons
   std::uint64_t reallocations = 0;
   std::map<std::string, std::uint64_t> reallocations_by_reason;
+  // Missions that failed for want of a robot, or were still waiting for one at the stop: every robot's
+  // latest reason (history's mission_unallocated), by mission.
+  std::map<std::string, std::vector<planning::RobotRefusal>> waiting_reasons;
 
   std::uint64_t charging_requests = 0;
   std::uint64_t charging_granted = 0;

@@ -86,7 +86,7 @@ TEST(Invariants, ACleanRunHoldsThemAll) {
   const auto v = check(good(), Bounds{});
   EXPECT_TRUE(v.ok()) << joined(good());
   EXPECT_EQ(v.missions, 1u);
-  EXPECT_EQ(invariant_names().size(), 7u);
+  EXPECT_EQ(invariant_names().size(), 11u);
 }
 
 TEST(Invariants, AMissionThatEndsTwiceOrNeverIsCaught) {
@@ -223,4 +223,107 @@ TEST(Invariants, AHistoryWithoutAnEndIsCaught) {
   auto h = good();
   h.pop_back();
   EXPECT_THAT(joined(h), HasSubstr("terminated: the history has no end of run"));
+}
+
+namespace {
+
+Event battery_at(double t, std::string robot, double level) {
+  Event e = ev(t, Kind::robot_sample);
+  e.robot = std::move(robot);
+  e.battery = level;
+  return e;
+}
+
+Event final_state(double t, std::string robot, bool airborne) {
+  Event e = ev(t, Kind::robot_final);
+  e.robot = std::move(robot);
+  e.ok = airborne;
+  e.position = {1, 2, airborne ? 1.5 : 0.0};
+  return e;
+}
+
+History with(History h, std::vector<Event> more) {
+  const Event end = h.back();
+  h.pop_back();
+  h.insert(h.end(), more.begin(), more.end());
+  h.push_back(end);
+  return h;
+}
+
+} // namespace
+
+TEST(Invariants, ABatteryEmptyWhileASpotWasInReachIsAViolation) {
+  EXPECT_TRUE(broken(with(good(), {battery_at(10, "A", 20.0)})).empty());
+  EXPECT_THAT(joined(with(good(), {battery_at(10, "A", 0.0)})),
+              HasSubstr("charged_in_reach: A's battery reached 0 % while a charging spot was in reach"));
+  Event depleted = exec(12, Kind::execution_ended, "A", "M9", 1, false);
+  depleted.reason = "battery_depleted";
+  EXPECT_THAT(joined(with(good(), {depleted})), HasSubstr("charged_in_reach"));
+}
+
+TEST(Invariants, ABatteryEmptyWhereNothingWasInReachOrAfterAnInjectedDrainIsExcused) {
+  Event far = ev(8, Kind::out_of_reach);
+  far.robot = "A";
+  far.battery = 3.0;
+  EXPECT_TRUE(broken(with(good(), {far, battery_at(10, "A", 0.0)})).empty());
+  EXPECT_TRUE(broken(with(good(), {named(10, Kind::fault_injected, "A", "drain"), battery_at(10, "A", 0.0)})).empty());
+  EXPECT_THAT(joined(with(good(), {named(8, Kind::fault_injected, "A", "drain"), battery_at(10, "A", 0.0)})),
+              HasSubstr("charged_in_reach")) << "a drain that left it something to get to a spot with";
+  Event stall = named(8, Kind::fault_injected, "A", "stall");
+  stall.value = 30;
+  EXPECT_TRUE(broken(with(good(), {stall, battery_at(10, "A", 0.0)})).empty());
+  // A full charge since the excuse makes the next depletion count again.
+  Event charged = ev(9, Kind::charge_ended);
+  charged.robot = "A";
+  charged.ok = true;
+  EXPECT_THAT(joined(with(good(), {far, charged, battery_at(10, "A", 0.0)})), HasSubstr("charged_in_reach"));
+}
+
+TEST(Invariants, AUavAirborneWhenTheRunStopsIsAViolation) {
+  EXPECT_TRUE(broken(with(good(), {final_state(20, "A", false)})).empty());
+  EXPECT_THAT(joined(with(good(), {final_state(20, "A", true)})),
+              HasSubstr("grounded_at_end: A is airborne when the run stops"));
+}
+
+TEST(Invariants, EveryFailureNamesADocumentedReason) {
+  History h = good();
+  h[6] = mission(20, Kind::mission_failed, "M1");
+  h[6].reason = "no_capable_robot";
+  EXPECT_TRUE(broken(h).empty());
+  h[6].reason = "gave up";
+  EXPECT_THAT(joined(h), HasSubstr("failures_explained: M1 failed with 'gave up', which is no documented reason"));
+  Event moved = mission(10, Kind::mission_reallocated, "M1", "A");
+  moved.reason = "felt like it";
+  EXPECT_THAT(joined(with(good(), {moved})), HasSubstr("failures_explained: M1 was reallocated for 'felt like it'"));
+}
+
+TEST(Invariants, AMissionItsExecutorGaveUpIsNotShownRunningPastOneProtocolTimeout) {
+  Bounds b;
+  // A gives M1 up at 10 (cancelled under it); the owner reallocates only at its watchdog, 45 s later.
+  History h = good();
+  Event aborted = exec(10, Kind::execution_ended, "A", "M1", 1, false);
+  aborted.reason = "cancelled";
+  h[5] = aborted;
+  h[6] = mission(55, Kind::mission_reallocated, "M1", "A");
+  h[6].reason = "owner_timeout";
+  h.insert(h.begin() + 7, mission(60, Kind::mission_failed, "M1"));
+  h[7].reason = "retry_limit";
+  h.back().time = 60;
+  EXPECT_THAT(joined(h), HasSubstr("outcomes_heard: M1: A gave auction 1 up at 10.000 (cancelled), but its owner had it "
+                                   "running until 55.000"));
+  // Heard within the bound: fine.
+  h[6].time = 10 + b.outcome_bound() - 1;
+  EXPECT_THAT(joined(h), ::testing::Not(HasSubstr("outcomes_heard")));
+}
+
+TEST(Invariants, AReservationThatLapsedWithoutTellingTheOwnerIsCaught) {
+  History h = good();
+  Event lapsed = exec(9, Kind::reservation_lapsed, "A", "M1");
+  h.erase(h.begin() + 4, h.begin() + 6);   // A never ran it
+  h.insert(h.begin() + 4, lapsed);
+  h[5] = mission(70, Kind::mission_reallocated, "M1", "A");
+  h[5].reason = "owner_timeout";
+  h.insert(h.begin() + 6, mission(80, Kind::mission_cancelled, "M1"));
+  h.back().time = 80;
+  EXPECT_THAT(joined(h), HasSubstr("outcomes_heard: M1: A gave auction 1 up at 9.000 (no start)"));
 }

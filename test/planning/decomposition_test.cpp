@@ -145,14 +145,53 @@ TEST(Decomposition, GroundGoToBasisReturnsToTheBaseWithoutConsumingAGoal) {
   EXPECT_EQ(std::get<Plan>(result).steps[2].goal->position, (Position{4, 7, 0}));
 }
 
-TEST(Decomposition, AirborneStartIsDeclaredAndMustMatchTheRobot) {
+std::vector<std::string> step_names(const std::variant<Plan, DecompositionError>& result) {
+  std::vector<std::string> out;
+  if (auto* err = std::get_if<DecompositionError>(&result)) {
+    ADD_FAILURE() << err->reason;
+    return out;
+  }
+  for (const auto& s : std::get<Plan>(result).steps) out.push_back(s.spec.name);
+  return out;
+}
+
+TEST(Decomposition, AnAirborneStartIsDeclaredAndChecked) {
   RobotModel model = fixtures::clover();
   model.tasks["emergencyLanding"] = DecompositionSpec{"emergencyLanding", {"land"}, true};
   EXPECT_EQ(check_consistency(model, model.tasks.at("emergencyLanding")), std::nullopt);
-  EXPECT_TRUE(std::holds_alternative<Plan>(decompose(model, {"emergencyLanding", {}}, {}, true)));
-  auto grounded = decompose(model, {"emergencyLanding", {}}, {}, false);
-  ASSERT_TRUE(std::holds_alternative<DecompositionError>(grounded));
-  EXPECT_THAT(std::get<DecompositionError>(grounded).reason, HasSubstr("starts airborne, the robot is on the ground"));
+  EXPECT_EQ(step_names(decompose(model, {"emergencyLanding", {}}, {}, true)), (std::vector<std::string>{"land"}));
   model.tasks["land"] = DecompositionSpec{"land", {"land"}, false};
   EXPECT_THAT(check_consistency(model, model.tasks.at("land")).value_or(""), HasSubstr("lands while not airborne"));
+}
+
+TEST(Decomposition, ALandedRobotSkipsATasksOpeningLanding) {
+  RobotModel model = fixtures::clover();
+  model.tasks["emergencyLanding"] = DecompositionSpec{"emergencyLanding", {"land"}, true};
+  EXPECT_TRUE(step_names(decompose(model, {"emergencyLanding", {}}, {}, false)).empty());
+}
+
+TEST(Decomposition, AnAirborneRobotEntersAGroundTaskAfterItsTakeOff) {
+  const RobotModel model = fixtures::clover();
+  const auto steps = step_names(decompose(model, {"checkPosition", {goal("A", 1, 1)}}, {}, true));
+  EXPECT_EQ(steps, (std::vector<std::string>{"goTo", "goToBasis", "land"}));
+}
+
+TEST(Decomposition, AnAirborneRobotLandsFirstWhereAGroundTaskNeedsTheGround) {
+  RobotModel model = fixtures::clover();
+  add_task(model, "pictureThenFly", {"arm", "takePicture", "takeOff", "goTo", "land"});
+  const auto steps = step_names(decompose(model, {"pictureThenFly", {goal("A", 1, 1)}}, {}, true));
+  EXPECT_EQ(steps, (std::vector<std::string>{"land", "disarm", "arm", "takePicture", "takeOff", "goTo", "land"}));
+}
+
+TEST(Decomposition, TheLandingTaskIsMadeOfTheModelsOwnSteps) {
+  const RobotModel model = fixtures::clover();
+  const auto spec = landing_spec(model);
+  ASSERT_TRUE(spec);
+  EXPECT_TRUE(spec->starts_airborne);
+  EXPECT_EQ(check_consistency(model, *spec), std::nullopt);
+  EXPECT_EQ(step_names(decompose(model, {land_at_task, {goal("Base", 0, 0)}}, {}, true)),
+            (std::vector<std::string>{"goTo", "land", "disarm"}));
+  EXPECT_FALSE(landing_spec(fixtures::generic_robot())) << "a UGV never lands";
+  EXPECT_TRUE(std::holds_alternative<DecompositionError>(
+    decompose(fixtures::generic_robot(), {land_at_task, {goal("Base", 0, 0)}}, {}, false)));
 }

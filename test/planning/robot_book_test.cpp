@@ -424,3 +424,156 @@ TEST_F(RobotBookTest, ARestartedAgentReportsWhatItLostAndRepeatsWhatWasNotAcknow
 }
 
 } // namespace
+
+// -- repeated and lost messages --
+
+namespace {
+
+TEST_F(RobotBookTest, AnAwardRepeatedAfterTheStartChangesNothing) {
+  award_and_start(offer("M1"));
+  EXPECT_TRUE(book->on_award(offer("M1"), 1, "Owner", 1.0).empty());
+  book->on_ended("M1", true, FailureReason::failure, {}, 11.0, 11.0);
+  EXPECT_TRUE(book->on_award(offer("M1"), 1, "Owner", 12.0).empty()) << "done, the outcome on its way";
+}
+
+TEST_F(RobotBookTest, AStartRepeatedWhileQueuedChangesNothing) {
+  RobotBookSettings s;
+  s.queue = 3;
+  make(s);
+  award_and_start(offer("M1"));
+  book->on_award(offer("M2"), 1, "Owner", 0.0);
+  book->on_start("M2", 1, 100.0, 0.0);
+  EXPECT_TRUE(book->on_start("M2", 1, 100.0, 0.5).empty());
+}
+
+TEST_F(RobotBookTest, ALapsedReservationIsReportedToTheOwnerAsNoStart) {
+  const auto t = only<act::Timer>(book->on_award(offer("M1"), 1, "Owner", 0.0));
+  const auto out = book->on_timer(t, t.at);
+  const auto f = only<act::SendFailure>(out);
+  EXPECT_EQ(f.owner, "Owner");
+  EXPECT_EQ(f.reason, FailureReason::no_start);
+  EXPECT_EQ(only<act::Lapsed>(out).mission, "M1");
+  EXPECT_TRUE(book->owes("M1", 1)) << "repeated until acknowledged";
+  RobotBookSettings silent;
+  silent.sabotage_gives_up_silently = true;
+  make(silent);
+  const auto t2 = only<act::Timer>(book->on_award(offer("M1"), 1, "Owner", 0.0));
+  EXPECT_FALSE(has<act::SendFailure>(book->on_timer(t2, t2.at))) << "the broken variant says nothing";
+}
+
+// -- drones --
+
+RobotModel clover_with_charging() {
+  RobotModel m = fixtures::clover();
+  AtomicTaskSpec charge;
+  charge.name = "chargeBattery";
+  charge.action = ActionKind::charge;
+  fixtures::add(m, charge);
+  fixtures::add_task(m, "lowBattery", {"arm", "takeOff", "goTo", "land", "disarm", "chargeBattery", "arm", "takeOff",
+                                       "goToBasis", "land", "disarm"});
+  m.tasks["emergencyLanding"] = DecompositionSpec{"emergencyLanding", {"land"}, true};
+  return m;
+}
+
+struct DroneBookTest : ::testing::Test {
+  RobotBookSettings settings;
+  std::unique_ptr<RobotBook> book;
+  const Goal base{"base", {0, 0, 0}};
+  const Goal far_spot{"S/Spot2", {200, 0, 0}};
+
+  void make(double battery, bool airborne, RobotBookSettings s = {}) {
+    settings = s;
+    RobotView v;
+    v.battery = battery;
+    v.airborne = airborne;
+    v.position = {20, 0, 1.5};
+    book = std::make_unique<RobotBook>(
+      RobotSelf{"H", std::make_shared<RobotModel>(clover_with_charging()), base.position, std::make_shared<TestOracle>(),
+                {base, far_spot}},
+      settings, v);
+  }
+};
+
+TEST_F(DroneBookTest, AnAirborneDroneWithNothingToFlyLandsAtTheNearestPlaceInReach) {
+  make(60.0, true);
+  const auto out = book->on_motion({20, 0, 1.5}, 0.0, true, 1.0);
+  const auto e = only<act::Execute>(out);
+  EXPECT_EQ(e.offer.task, land_at_task);
+  ASSERT_EQ(e.offer.goals.size(), 1u);
+  EXPECT_EQ(e.offer.goals[0].name, "base");
+  EXPECT_FALSE(book->can_take_work()) << "it takes no work while it comes down";
+  // Landed: available again.
+  const auto done = book->on_ended(e.offer.mission, true, FailureReason::failure, {}, 30.0, 31.0, false);
+  EXPECT_EQ(only<act::StatusChanged>(done).status, RobotStatus::available);
+  EXPECT_TRUE(book->on_motion({0, 0, 0}, 0.0, false, 31.0).size() == 1) << "on the ground: it only publishes";
+}
+
+TEST_F(DroneBookTest, AMissionThatEndsInTheAirIsFollowedByALanding) {
+  make(60.0, false);
+  book->on_award(offer("M1", {5, 0, 0}, 300, "checkPosition"), 1, "Owner", 0.0);
+  book->on_start("M1", 1, 0.0, 0.0);
+  book->on_motion({5, 0, 1.5}, 0.0, true, 5.0);
+  const auto out = book->on_ended("M1", false, FailureReason::stuck, "stuck", 5.0, 5.0);
+  EXPECT_EQ(only<act::SendFailure>(out).reason, FailureReason::stuck);
+  EXPECT_EQ(only<act::Execute>(out).offer.task, land_at_task);
+}
+
+TEST_F(DroneBookTest, WithNoLandingPlaceInReachItLandsWhereItIs) {
+  make(1.0, true);
+  const auto out = book->on_motion({20, 0, 1.5}, 0.0, true, 1.0);
+  EXPECT_EQ(only<act::Execute>(out).offer.task, "emergencyLanding");
+  EXPECT_LT(only<act::OutOfReach>(out).battery, only<act::OutOfReach>(out).needed);
+}
+
+TEST_F(DroneBookTest, AFailedLandingIsTriedAgainAfterARetryDelay) {
+  make(60.0, true);
+  const auto e = only<act::Execute>(book->on_motion({20, 0, 1.5}, 0.0, true, 1.0));
+  const auto out = book->on_ended(e.offer.mission, false, FailureReason::stuck, "stalled", 20.0, 21.0);
+  EXPECT_FALSE(has<act::Execute>(out)) << "not at once";
+  const auto t = only<act::Timer>(out);
+  EXPECT_EQ(t.kind, act::TimerKind::landing);
+  EXPECT_DOUBLE_EQ(t.at, 21.0 + settings.landing_retry);
+  EXPECT_EQ(only<act::Execute>(book->on_timer(t, t.at)).offer.task, land_at_task);
+}
+
+TEST_F(DroneBookTest, AChargingSpotOutOfReachIsGivenUpAndTheDroneLandsInstead) {
+  make(20.0, true);
+  const auto e = only<act::Execute>(book->on_motion({20, 0, 1.5}, 0.0, true, 1.0));
+  const auto out = book->on_charge_needed({"H#1", far_spot.name, far_spot.position}, 20.0, "low", 2.0);
+  EXPECT_EQ(only<act::CancelCharge>(out).request, "H#1");
+  EXPECT_FALSE(has<act::Abort>(out)) << "it is landing already";
+  EXPECT_NE(e.offer.task, "lowBattery");
+  // On the ground, a spot out of reach is given up too, and it stays where it is.
+  make(20.0, false);
+  const auto ground = book->on_charge_needed({"H#2", far_spot.name, far_spot.position}, 20.0, "low", 2.0);
+  EXPECT_TRUE(has<act::CancelCharge>(ground));
+  EXPECT_TRUE(has<act::OutOfReach>(ground));
+  EXPECT_FALSE(has<act::Execute>(ground));
+}
+
+TEST_F(DroneBookTest, ASpotInReachIsFlownToFromTheAirSkippingTheTakeOff) {
+  make(60.0, true);
+  book->on_motion({20, 0, 1.5}, 0.0, true, 1.0);  // landing at the base
+  auto out = book->on_charge_needed({"H#1", base.name, base.position}, 60.0, "low", 2.0);
+  const auto landing = only<act::Abort>(out);
+  out = book->on_ended(landing.mission, false, FailureReason::low_battery, "going to charge", 2.0, 2.0);
+  const auto e = only<act::Execute>(out);
+  EXPECT_TRUE(e.charging);
+  EXPECT_TRUE(e.from.airborne);
+}
+
+TEST_F(DroneBookTest, AnEmptyBatteryInTheAirIsAnEmergencyLanding) {
+  make(30.0, true);
+  book->on_motion({20, 0, 1.5}, 0.0, true, 1.0);  // landing
+  const auto out = book->on_battery(0.0, false, 5.0);
+  EXPECT_FALSE(has<act::Abort>(out)) << "it is coming down already";
+  EXPECT_EQ(all<act::StatusChanged>(out).back().status, RobotStatus::failure);
+  make(30.0, true, [] {
+    RobotBookSettings s;
+    s.sabotage_stays_airborne = true;
+    return s;
+  }());
+  EXPECT_FALSE(has<act::Execute>(book->on_motion({20, 0, 1.5}, 0.0, true, 1.0))) << "the broken variant hovers";
+}
+
+} // namespace

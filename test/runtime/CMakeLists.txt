@@ -1,6 +1,8 @@
 hemuro_test(runtime_test SOURCES batch_test.cpp run_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
 hemuro_test(parallel_test SOURCES asset_cache_test.cpp parallel_test.cpp LIBS hemuro)
 hemuro_test(faults_test SOURCES faults_test.cpp LIBS hemuro)
+hemuro_test(drones_test SOURCES drones_test.cpp LIBS hemuro)
+hemuro_test(liveness_test SOURCES liveness_test.cpp LIBS hemuro)
 hemuro_test(run_control_test SOURCES run_control_test.cpp LIBS hemuro)
 hemuro_test(compare_test SOURCES compare_test.cpp LIBS hemuro)
 hemuro_test(realtime_test SOURCES realtime_test.cpp LIBS hemuro LABELS realtime)

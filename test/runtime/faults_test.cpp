@@ -10,6 +10,7 @@
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 #include "storage/journal.hpp"
+#include "test/runtime/run_helpers.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -22,39 +23,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string source = HEMURO_SOURCE_DIR;
+using test::fault;
+using test::source;
+using test::verdict;
 
-const runtime::PreparedRun& empty() {
-  static const auto run = runtime::prepare_run(source + "/scenarios/empty.yaml");
-  return run;
-}
-
-const runtime::PreparedRun& hospital() {
-  static const auto run = runtime::prepare_run(source + "/scenarios/hospital.yaml");
-  return run;
-}
-
-config::FaultSpec fault(const std::string& text) {
-  auto f = config::parse_fault(text);
-  if (auto* why = std::get_if<std::string>(&f)) ADD_FAILURE() << *why;
-  return std::get<config::FaultSpec>(f);
-}
+const runtime::PreparedRun& empty() { return test::shipped("empty"); }
+const runtime::PreparedRun& hospital() { return test::shipped("hospital"); }
 
 runtime::RunResult run(const runtime::PreparedRun& prepared, std::vector<std::string> faults,
                        config::LinkFaultSpec link = {}, actors::Sabotage sabotage = {}, fs::path out = {}) {
-  runtime::RunOptions o;
-  for (const auto& f : faults) o.faults.faults.push_back(fault(f));
+  auto o = test::test_options(faults);
   o.faults.link = link;
   o.sabotage = sabotage;
   o.out_dir = out;
-  o.journal_sync = false;
   return runtime::run_scenario(prepared, o);
-}
-
-std::string verdict(const runtime::RunResult& r) {
-  std::string out;
-  for (const auto& v : r.summary.verdict.violations) out += v.invariant + ": " + v.detail + "\n";
-  return out;
 }
 
 const history::MissionRow& row(const runtime::RunResult& r, const std::string& id) {
