@@ -50,6 +50,21 @@ struct RunArgs {
   bool stations_node = false; // with nodes: the charging stations on a node of their own ("stations")
 };
 
+// A batch split over machines (docs/design.md, "Batches on many machines"; README, "Running a sweep on a cluster").
+struct ShardArgs {
+  std::string shard;           // "I/N": only the runs of shard I of N ("" = every run)
+  bool resume = false;         // keep the runs whose folder holds a complete result of the same run
+};
+
+// `hemuro batch --slurm`: the sweep as a Slurm job array of `shards` tasks.
+struct SlurmArgs {
+  bool submit = false;
+  std::string partition;       // "" = the cluster's default
+  std::size_t shards = 4;      // array tasks
+  std::string time;            // a task's time limit, as sbatch --time takes it ("" = the partition's)
+  bool wait = false;           // wait for the array, submit failed tasks once more, then merge
+};
+
 struct BatchArgs {
   std::vector<std::string> scenarios;
   std::string sweep_file;      // "" = none
@@ -58,6 +73,9 @@ struct BatchArgs {
   unsigned jobs = 0;           // 0 = the number of cores
   std::string out;             // "" = out/batch
   bool quiet = false;
+  ShardArgs shards;
+  SlurmArgs slurm;
+  std::vector<std::string> merge;   // --merge OUT [DIR...]: the shards in the DIRs (default OUT) as one batch in OUT
 };
 
 int run_command(const RunArgs& args);
@@ -92,6 +110,7 @@ struct CompareArgs {
   unsigned jobs = 0;
   std::string out;             // "" = out/compare
   double milp_time_limit = 20.0;  // [s]
+  ShardArgs shards;
 };
 // A table per allocator beside the exact baseline (runtime/compare.hpp).
 int compare_command(const CompareArgs& args);

@@ -1,6 +1,7 @@
 // hemuro: the command-line entry point.
 
 #include "cli/arguments.hpp"
+#include "cli/batch_options.hpp"
 #include "cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -212,6 +213,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs", batch.jobs, "Runs at once (default: the number of cores)");
   batch_cmd->add_option("--out", batch.out, "Output folder (default: out/batch)");
   batch_cmd->add_flag("--quiet", batch.quiet, "Print only the summary, no progress bar");
+  add_shard_options(*batch_cmd, batch.shards);
+  add_cluster_options(*batch_cmd, batch);
 
   CompareArgs compare;
   auto* compare_cmd = app.add_subcommand("compare", "Run a scenario under several allocators and seeds and compare "
@@ -224,6 +227,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.out, "Output folder for the runs (default: out/compare)");
   compare_cmd->add_option("--milp-time", compare.milp_time_limit, "Time limit of the exact baseline [s] (default 20)")
     ->check(CLI::Range(0.01, 3600.0));
+  add_shard_options(*compare_cmd, compare.shards);
 
   std::string check_file;
   Settings check_settings;

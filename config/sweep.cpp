@@ -2,6 +2,7 @@
 
 #include "config/yaml_entry.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -42,6 +43,33 @@ std::vector<SweepAxis> read_axes(const Entry& e) {
   return axes;
 }
 
+// `cost: 2.5`, `cost: [robots, rounds]` or `cost: {factor: 2, by: [rounds]}`; every name in `by`
+// must be one of `swept` (the axes that apply where the cost does).
+SweepCost read_cost(const Entry& e, const std::vector<std::string>& swept) {
+  SweepCost cost;
+  if (e.is_scalar()) {
+    cost.factor = e.in_range(1e-6, 1e9);
+    return cost;
+  }
+  if (e.is_map()) {
+    e.only_keys({"factor", "by"});
+    if (auto f = e.find("factor")) cost.factor = f->in_range(1e-6, 1e9);
+    if (auto by = e.find("by")) cost.by = by->as_strings();
+  } else {
+    cost.by = e.as_strings();
+  }
+  for (const auto& name : cost.by)
+    if (std::find(swept.begin(), swept.end(), name) == swept.end())
+      e.fail("cost by '" + name + "': not a swept parameter here (a cost multiplies swept values)");
+  return cost;
+}
+
+std::vector<std::string> names_of(const std::vector<SweepAxis>& axes) {
+  std::vector<std::string> out;
+  for (const auto& a : axes) out.push_back(a.name);
+  return out;
+}
+
 } // namespace
 
 SweepAxis parse_sweep_axis(const std::string& text) {
@@ -75,20 +103,30 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
 
 Sweep load_sweep_file(const std::string& file) {
   const Entry root = Entry::load_file(file);
-  root.only_keys({"runs", "sweep", "seeds"});
+  root.only_keys({"runs", "sweep", "seeds", "cost"});
   Sweep sweep;
+  if (auto axes = root.find("sweep")) sweep.axes = read_axes(*axes);
   for (const Entry& item : root.at("runs").items()) {
-    item.only_keys({"scenario", "sweep"});
+    item.only_keys({"scenario", "sweep", "cost"});
     SweepGroup g;
     std::filesystem::path p = item.at("scenario").as_string();
     if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
     g.scenario = p.lexically_normal().string();
     if (!std::filesystem::is_regular_file(g.scenario)) item.at("scenario").fail("no such file '" + g.scenario + "'");
     if (auto axes = item.find("sweep")) g.axes = read_axes(*axes);
+    auto swept = names_of(g.axes);
+    for (const auto& name : names_of(sweep.axes)) swept.push_back(name);
+    if (auto cost = item.find("cost")) g.cost = read_cost(*cost, swept);
     sweep.groups.push_back(std::move(g));
   }
   if (sweep.groups.empty()) root.at("runs").fail("a sweep needs at least one run");
-  if (auto axes = root.find("sweep")) sweep.axes = read_axes(*axes);
+  if (auto cost = root.find("cost")) {
+    auto swept = names_of(sweep.axes);
+    for (const auto& g : sweep.groups)
+      if (!g.cost)
+        for (const auto& name : names_of(g.axes)) swept.push_back(name);
+    sweep.cost = read_cost(*cost, swept);
+  }
   if (auto seeds = root.find("seeds")) {
     try {
       sweep.seeds = parse_seeds(seeds->is_scalar() ? seeds->as_string() : [&] {

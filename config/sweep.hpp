@@ -5,6 +5,7 @@
 // values of every axis runs once per seed.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,15 +16,25 @@ struct SweepAxis {
   std::vector<std::string> values;  // in the order given
 };
 
+// What a run is expected to cost, relative to the others (`cost:` in a sweep file), for
+// balancing shards (runtime/shards.hpp): `factor` times the product of the values of the
+// swept parameters named in `by` (each must be swept, with numbers as values).
+struct SweepCost {
+  double factor = 1.0;
+  std::vector<std::string> by;
+};
+
 struct SweepGroup {
   std::string scenario;             // scenario file
   std::vector<SweepAxis> axes;      // this group's own axes
+  std::optional<SweepCost> cost;    // none: the sweep's
 };
 
 struct Sweep {
   std::vector<SweepGroup> groups;
   std::vector<SweepAxis> axes;           // applied to every group, after its own
   std::vector<std::uint64_t> seeds;      // empty: each run with its scenario's seed
+  std::optional<SweepCost> cost;         // of the groups without their own; none: every run costs 1
 };
 
 // `name=v1,v2,...`. Throws std::invalid_argument naming the text.

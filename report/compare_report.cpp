@@ -9,8 +9,8 @@
 namespace hemuro::report {
 namespace {
 
-std::string baseline_text(const runtime::CompareResult& r) {
-  const auto& e = r.exact;
+std::string baseline_text(const Comparison& r) {
+  const auto& e = r.baseline.exact;
   if (e.optimal) return "optimum " + num(e.best.makespan) + " s (proven)";
   return "best schedule " + num(e.best.makespan) + " s, proven lower bound " + num(e.lower_bound) + " s (time limit)";
 }
@@ -19,7 +19,7 @@ std::string percent(double share) { return num(std::round(1000.0 * share) / 10.0
 
 } // namespace
 
-std::string compare_markdown(const runtime::CompareResult& r) {
+std::string compare_markdown(const Comparison& r) {
   std::string out = "Exact baseline (MILP of the missions with approaches and charging): " + baseline_text(r) + "\n\n";
   out += "| allocator | runs complete | makespan median [min, max] [s] | energy median [%] | idle share | "
          "redirections per run | messages | gap to the baseline |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -31,7 +31,7 @@ std::string compare_markdown(const runtime::CompareResult& r) {
   return out;
 }
 
-std::string compare_html(const runtime::CompareResult& r) {
+std::string compare_html(const Comparison& r) {
   std::string body = "<h2>Allocators beside the exact baseline</h2>\n<p class=\"how\">The baseline is the MILP of "
                      "this scenario's missions: planned path lengths at the robots' top speeds, each mission reached "
                      "from the robot's start or the end of another of its missions, and the charging a robot's drain "
@@ -52,9 +52,10 @@ std::string compare_html(const runtime::CompareResult& r) {
   return body;
 }
 
-void write_compare_report(const std::filesystem::path& dir, const runtime::CompareResult& result) {
-  write_batch_report(dir, result.batch, compare_html(result));
-  write_file(dir / "compare.md", compare_markdown(result));
+void write_compare_report(const std::filesystem::path& dir, const Comparison& comparison, const BatchFacts& facts,
+                          const runtime::RecordSource& records) {
+  write_batch_report(dir, facts, records, compare_html(comparison));
+  write_file(dir / "compare.md", compare_markdown(comparison));
 }
 
 } // namespace hemuro::report

@@ -1,12 +1,11 @@
 #include "runtime/batch_table.hpp"
 
-#include "config/reference_results.hpp"
 #include "runtime/outputs.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <set>
+#include <map>
 #include <stdexcept>
 
 namespace hemuro::runtime {
@@ -19,114 +18,126 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+double median_of_sorted(const std::vector<double>& xs) {
+  const std::size_t n = xs.size();
+  return n % 2 ? xs[n / 2] : (xs[n / 2 - 1] + xs[n / 2]) / 2.0;
+}
+
 } // namespace
 
-BatchTable batch_table(const BatchResult& batch) {
-  std::vector<std::string> parameters;
-  std::set<std::string> reasons;
-  for (const auto& r : batch.runs) {
-    for (const auto& p : r.prepared->scenario.parameters)
-      if (std::find(parameters.begin(), parameters.end(), p.decl.name) == parameters.end())
-        parameters.push_back(p.decl.name);
-    for (const auto& [reason, n] : r.result.summary.reallocations_by_reason) reasons.insert(reason);
-  }
+RecordSource records_of(const std::vector<RunRecord>& records) {
+  return [&records](const RecordVisitor& visit) {
+    for (const auto& r : records) visit(r);
+  };
+}
 
-  BatchTable t;
-  t.columns = {"run", "folder", "scenario"};
-  t.columns.insert(t.columns.end(), parameters.begin(), parameters.end());
-  for (const char* c : {"seed", "end_reason", "makespan_s", "reference_makespan_s", "reference", "missions", "completed",
-                        "failed", "lost", "unfinished", "reallocations"})
-    t.columns.emplace_back(c);
-  for (const auto& reason : reasons) t.columns.push_back("realloc_" + reason);
-  for (const char* c : {"charging_requests", "charging_completed", "collisions_robot_world", "collisions_robot_robot",
-                        "energy_used_pct", "distance_m", "wall_s", "realtime_factor", "messages"})
-    t.columns.emplace_back(c);
+std::vector<std::string> TableColumns::names() const {
+  std::vector<std::string> c{"run", "folder", "scenario"};
+  c.insert(c.end(), parameters.begin(), parameters.end());
+  for (const char* name : {"seed", "end_reason", "makespan_s", "reference_makespan_s", "reference", "missions",
+                           "completed", "failed", "lost", "unfinished", "reallocations"})
+    c.emplace_back(name);
+  for (const auto& reason : reasons) c.push_back("realloc_" + reason);
+  for (const char* name : {"charging_requests", "charging_completed", "collisions_robot_world", "collisions_robot_robot",
+                           "energy_used_pct", "distance_m", "wall_s", "realtime_factor", "messages"})
+    c.emplace_back(name);
+  return c;
+}
 
-  for (const auto& r : batch.runs) {
-    const auto& s = r.result.summary;
-    const auto& scenario = r.prepared->scenario;
-    std::vector<std::string> row{std::to_string(r.index + 1), r.folder.generic_string(), scenario.name};
-    for (const auto& name : parameters) {
-      std::string value;
-      for (const auto& p : scenario.parameters)
-        if (p.decl.name == name) value = p.value;
-      row.push_back(value);
-    }
-    const auto* reference = config::matching_reference(scenario.references, scenario.parameters);
-    double distance = 0.0;
-    for (const auto& [robot, figures] : s.robots) distance += figures.distance_m;
-    row.push_back(std::to_string(r.seed));
-    row.push_back(s.end_reason);
-    row.push_back(fixed(s.makespan_s, 3));
-    row.push_back(reference ? fixed(reference->makespan_s, 3) : "");
-    row.push_back(reference ? reference->source : "");
-    for (const auto n : {s.missions_declared, s.missions_completed, s.missions_failed, s.missions_lost,
-                         s.missions_unfinished})
-      row.push_back(std::to_string(n));
-    row.push_back(std::to_string(s.reallocations));
-    for (const auto& reason : reasons) {
-      auto it = s.reallocations_by_reason.find(reason);
-      row.push_back(std::to_string(it == s.reallocations_by_reason.end() ? 0 : it->second));
-    }
-    for (const auto n : {s.charging_requests, s.charging_completed, s.collisions_robot_world, s.collisions_robot_robot})
-      row.push_back(std::to_string(n));
-    row.push_back(r.energy_used_pct ? fixed(*r.energy_used_pct, 2) : "");
-    row.push_back(fixed(distance, 2));
-    row.push_back(fixed(s.wall_s, 4));
-    row.push_back(fixed(s.realtime_factor, 1));
-    row.push_back(std::to_string(s.messages));
-    t.rows.push_back(std::move(row));
-  }
+TableColumns table_columns(const RecordSource& records) {
+  TableColumns t;
+  records([&](const RunRecord& r) {
+    for (const auto& [name, value] : r.parameters)
+      if (std::find(t.parameters.begin(), t.parameters.end(), name) == t.parameters.end()) t.parameters.push_back(name);
+    for (const auto& [reason, n] : r.reallocations_by_reason) t.reasons.insert(reason);
+  });
   return t;
 }
 
-std::vector<BatchConfiguration> batch_configurations(const BatchResult& batch) {
-  std::vector<BatchConfiguration> out;
-  for (const auto& r : batch.runs) {
-    const std::string& name = r.prepared->scenario.name;
-    auto it = std::find_if(out.begin(), out.end(),
-                           [&](const BatchConfiguration& c) { return c.scenario == name && c.settings == r.run.settings; });
-    if (it == out.end()) {
-      BatchConfiguration c;
-      c.scenario = name;
-      c.settings = r.run.settings;
-      const auto& scenario = r.prepared->scenario;
-      if (const auto* ref = config::matching_reference(scenario.references, scenario.parameters)) {
-        c.reference_makespan_s = ref->makespan_s;
-        c.reference = ref->source;
-      }
-      out.push_back(std::move(c));
-      it = std::prev(out.end());
-    }
-    it->runs.push_back(r.index);
-    const auto& s = r.result.summary;
-    it->missions += s.missions_declared;
-    it->completed += s.missions_completed;
-    it->failed += s.missions_failed;
-    it->lost += s.missions_lost;
-    it->unfinished += s.missions_unfinished;
+std::vector<std::string> table_row(const RunRecord& r, const TableColumns& columns) {
+  std::vector<std::string> row{std::to_string(r.index + 1), r.folder, r.scenario};
+  for (const auto& name : columns.parameters) {
+    std::string value;
+    for (const auto& [n, v] : r.parameters)
+      if (n == name) value = v;
+    row.push_back(value);
   }
-  for (auto& c : out) {
-    std::vector<double> makespans;
-    for (auto i : c.runs) makespans.push_back(batch.runs[i].result.summary.makespan_s);
-    std::sort(makespans.begin(), makespans.end());
-    c.makespan_min = makespans.front();
-    c.makespan_max = makespans.back();
-    const std::size_t n = makespans.size();
-    c.makespan_median = n % 2 ? makespans[n / 2] : (makespans[n / 2 - 1] + makespans[n / 2]) / 2.0;
+  row.push_back(std::to_string(r.seed));
+  row.push_back(r.end_reason);
+  row.push_back(fixed(r.makespan_s, 3));
+  row.push_back(r.reference_makespan_s ? fixed(*r.reference_makespan_s, 3) : "");
+  row.push_back(r.reference);
+  for (const auto n : {r.missions, r.completed, r.failed, r.lost, r.unfinished}) row.push_back(std::to_string(n));
+  row.push_back(std::to_string(r.reallocations));
+  for (const auto& reason : columns.reasons) {
+    const auto it = r.reallocations_by_reason.find(reason);
+    row.push_back(std::to_string(it == r.reallocations_by_reason.end() ? 0 : it->second));
   }
-  return out;
+  for (const auto n : {r.charging_requests, r.charging_completed, r.collisions_robot_world, r.collisions_robot_robot})
+    row.push_back(std::to_string(n));
+  row.push_back(r.energy_used_pct ? fixed(*r.energy_used_pct, 2) : "");
+  row.push_back(fixed(r.distance_m, 2));
+  row.push_back(fixed(r.wall_s, 4));
+  row.push_back(fixed(r.realtime_factor, 1));
+  row.push_back(std::to_string(r.messages));
+  return row;
 }
 
-void write_csv(const std::filesystem::path& file, const BatchTable& table) {
+BatchTable batch_table(const RecordSource& records) {
+  const auto columns = table_columns(records);
+  BatchTable t;
+  t.columns = columns.names();
+  records([&](const RunRecord& r) { t.rows.push_back(table_row(r, columns)); });
+  return t;
+}
+
+void write_table_csv(const std::filesystem::path& file, const RecordSource& records) {
+  const auto columns = table_columns(records);
   std::ofstream out(file, std::ios::trunc);
   if (!out) throw std::runtime_error(file.string() + ": cannot be written");
   auto line = [&](const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) out << (i ? "," : "") << csv_field(fields[i]);
     out << '\n';
   };
-  line(table.columns);
-  for (const auto& row : table.rows) line(row);
+  line(columns.names());
+  records([&](const RunRecord& r) { line(table_row(r, columns)); });
+  out.close();
+  if (!out) throw std::runtime_error(file.string() + ": cannot be written (is the disk full?)");
+}
+
+std::vector<BatchConfiguration> batch_configurations(const RecordSource& records) {
+  std::vector<BatchConfiguration> out;
+  std::vector<std::vector<double>> makespans;
+  std::map<std::pair<std::string, config::ParameterSettings>, std::size_t> index;
+  records([&](const RunRecord& r) {
+    auto [it, added] = index.try_emplace({r.scenario, r.settings}, out.size());
+    if (added) {
+      BatchConfiguration c;
+      c.scenario = r.scenario;
+      c.settings = r.settings;
+      c.missions_per_run = r.missions;
+      c.reference_makespan_s = r.reference_makespan_s;
+      c.reference = r.reference;
+      out.push_back(std::move(c));
+      makespans.emplace_back();
+    }
+    auto& c = out[it->second];
+    c.runs.push_back(r.index);
+    c.missions += r.missions;
+    c.completed += r.completed;
+    c.failed += r.failed;
+    c.lost += r.lost;
+    c.unfinished += r.unfinished;
+    makespans[it->second].push_back(r.makespan_s);
+  });
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    auto& m = makespans[i];
+    std::sort(m.begin(), m.end());
+    out[i].makespan_min = m.front();
+    out[i].makespan_max = m.back();
+    out[i].makespan_median = median_of_sorted(m);
+  }
+  return out;
 }
 
 } // namespace hemuro::runtime

@@ -1,9 +1,16 @@
 #include "runtime/compare.hpp"
 
 #include "optimize/milp_schedule.hpp"
+#include "physics/cache_folder.hpp"
+#include "runtime/batch_manifest.hpp"
 #include "runtime/schedule_bound.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace hemuro::runtime {
@@ -16,17 +23,46 @@ double median(std::vector<double> xs) {
   return n % 2 ? xs[n / 2] : 0.5 * (xs[n / 2 - 1] + xs[n / 2]);
 }
 
-// The share of the fleet's time up to the makespan that no robot spent executing a mission.
-double idle_share(const RunResult& r, std::size_t robots) {
-  const double span = r.summary.makespan_s;
-  if (span <= 0 || robots == 0) return 0.0;
-  double busy = 0.0;
-  for (const auto& m : r.missions)
-    if (m.actual > 0) busy += m.actual;
-  return std::clamp(1.0 - busy / (span * static_cast<double>(robots)), 0.0, 1.0);
-}
-
 } // namespace
+
+std::vector<CompareRow> compare_rows(const std::vector<std::string>& allocators, const RecordSource& records,
+                                     double bound) {
+  struct Figures {
+    std::vector<double> spans, energy, idle, messages;
+    double redirections = 0.0;
+    CompareRow row;
+  };
+  std::map<std::string, Figures> by_allocator;
+  records([&](const RunRecord& r) {
+    const auto it = r.settings.find("allocator");
+    if (it == r.settings.end()) return;
+    auto& f = by_allocator[it->second];
+    ++f.row.runs;
+    f.row.complete_runs += r.completed == r.missions;
+    f.spans.push_back(r.makespan_s);
+    if (r.energy_used_pct) f.energy.push_back(*r.energy_used_pct);
+    f.idle.push_back(r.idle_share);
+    f.messages.push_back(static_cast<double>(r.messages));
+    if (auto low = r.reallocations_by_reason.find("low_battery"); low != r.reallocations_by_reason.end())
+      f.redirections += static_cast<double>(low->second);
+  });
+  std::vector<CompareRow> rows;
+  for (const auto& allocator : allocators) {
+    auto& f = by_allocator[allocator];
+    CompareRow row = f.row;
+    row.allocator = allocator;
+    row.makespan_median = median(f.spans);
+    row.makespan_min = f.spans.empty() ? 0.0 : *std::min_element(f.spans.begin(), f.spans.end());
+    row.makespan_max = f.spans.empty() ? 0.0 : *std::max_element(f.spans.begin(), f.spans.end());
+    row.energy_median = median(f.energy);
+    row.idle_share = median(f.idle);
+    row.messages_median = median(f.messages);
+    row.redirections = row.runs ? f.redirections / static_cast<double>(row.runs) : 0.0;
+    row.gap = bound > 0 ? row.makespan_median / bound : 0.0;
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 CompareResult compare_allocators(const std::string& scenario_file, const CompareOptions& options) {
   if (options.allocators.empty()) throw std::invalid_argument("compare: name at least one allocator");
@@ -43,40 +79,57 @@ CompareResult compare_allocators(const std::string& scenario_file, const Compare
   BatchOptions batch_options;
   batch_options.jobs = options.jobs;
   batch_options.out_dir = options.out_dir;
+  batch_options.shard = options.shard;
+  batch_options.resume = options.resume;
+  batch_options.kind = "compare";
+  batch_options.allocators = options.allocators;
   batch_options.after_run = options.after_run;
+  batch_options.on_progress = options.on_progress;
   CompareResult out;
   out.batch = run_batch(plan, batch_options);
-  const auto problem = schedule_problem(*out.batch.runs.front().prepared);
-  out.exact = optimize::make_milp_solver()->solve(problem, options.milp_time_limit_s);
-  const double bound = out.exact.optimal ? out.exact.best.makespan : out.exact.lower_bound;
-  for (const auto& allocator : options.allocators) {
-    CompareRow row;
-    row.allocator = allocator;
-    std::vector<double> spans, energy, idle, messages;
-    double redirections = 0.0;
-    for (const auto& r : out.batch.runs) {
-      if (r.run.settings.at("allocator") != allocator) continue;
-      const auto& s = r.result.summary;
-      ++row.runs;
-      row.complete_runs += s.missions_completed == s.missions_declared;
-      spans.push_back(s.makespan_s);
-      if (r.energy_used_pct) energy.push_back(*r.energy_used_pct);
-      idle.push_back(idle_share(r.result, r.prepared->scenario.robots.size()));
-      messages.push_back(static_cast<double>(s.messages));
-      if (auto it = s.reallocations_by_reason.find("low_battery"); it != s.reallocations_by_reason.end())
-        redirections += static_cast<double>(it->second);
-    }
-    row.makespan_median = median(spans);
-    row.makespan_min = spans.empty() ? 0.0 : *std::min_element(spans.begin(), spans.end());
-    row.makespan_max = spans.empty() ? 0.0 : *std::max_element(spans.begin(), spans.end());
-    row.energy_median = median(energy);
-    row.idle_share = median(idle);
-    row.messages_median = median(messages);
-    row.redirections = row.runs ? redirections / static_cast<double>(row.runs) : 0.0;
-    row.gap = bound > 0 ? row.makespan_median / bound : 0.0;
-    out.rows.push_back(row);
+  if (options.shard && options.shard->index != 0) return out;
+
+  auto settings = plan.front().settings;
+  const auto problem = schedule_problem(prepare_run(scenario_file, settings));
+  if (options.before_baseline) options.before_baseline(problem.robots.size(), problem.missions.size());
+  Baseline baseline;
+  baseline.exact = optimize::make_milp_solver()->solve(problem, options.milp_time_limit_s);
+  baseline.robots = problem.robots.size();
+  baseline.missions = problem.missions.size();
+  out.baseline = baseline;
+  if (options.shard) {
+    write_baseline(shard_dir(options.out_dir, *options.shard), baseline);
+    return out;
   }
+  out.rows = compare_rows(options.allocators, records_of(out.batch.runs), baseline.bound());
   return out;
+}
+
+void write_baseline(const std::filesystem::path& folder, const Baseline& b) {
+  const nlohmann::json j = {{"optimal", b.exact.optimal}, {"best_makespan_s", b.exact.best.makespan},
+                            {"lower_bound_s", b.exact.lower_bound}, {"robots", b.robots}, {"missions", b.missions}};
+  const auto file = folder / "baseline.json";
+  if (!physics::write_file_atomically(file, j.dump(1) + "\n")) throw std::runtime_error(file.string() + ": cannot be written");
+}
+
+Baseline read_baseline(const std::filesystem::path& folder) {
+  const auto file = folder / "baseline.json";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const auto j = nlohmann::json::parse(text.str());
+    Baseline b;
+    b.exact.optimal = j.at("optimal").get<bool>();
+    b.exact.best.makespan = j.at("best_makespan_s").get<double>();
+    b.exact.lower_bound = j.at("lower_bound_s").get<double>();
+    b.robots = j.at("robots").get<std::size_t>();
+    b.missions = j.at("missions").get<std::size_t>();
+    return b;
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error(file.string() + ": missing or damaged (the compare's first shard writes it once it has "
+                             "solved the baseline)");
+  }
 }
 
 } // namespace hemuro::runtime

@@ -4,14 +4,19 @@
 // (schedule_bound.hpp, solved by the MILP of optimize/): per allocator, the
 // makespan, energy, idle time, redirections and messages, and the gap of its
 // median makespan to the optimum or proven lower bound.
+//
+// As a shard (CompareOptions::shard), the first shard also solves the baseline
+// and keeps it as shards/1-of-N/baseline.json, for `hemuro batch --merge`.
 
 #include "config/parameters.hpp"
 #include "planning/schedule_problem.hpp"
 #include "runtime/batch.hpp"
+#include "runtime/batch_table.hpp"
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +29,11 @@ struct CompareOptions {
   unsigned jobs = 0;
   std::filesystem::path out_dir;                 // the batch's runs (energy needs their histories)
   double milp_time_limit_s = 20.0;
+  std::optional<Shard> shard;                    // as BatchOptions
+  bool resume = false;
   std::function<void(const BatchRunResult&)> after_run;  // as BatchOptions::after_run (a run's own report)
+  std::function<void(const BatchProgress&)> on_progress;
+  std::function<void(std::size_t robots, std::size_t missions)> before_baseline;  // the solve may take a while
 };
 
 struct CompareRow {
@@ -38,12 +47,28 @@ struct CompareRow {
   double gap = 0.0;                              // makespan_median / the bound (1 = optimal)
 };
 
+// The exact baseline of the scenario's missions.
+struct Baseline {
+  planning::SolvedSchedule exact;                // best schedule (its makespan), bound, proven optimal
+  std::size_t robots = 0, missions = 0;
+  double bound() const { return exact.optimal ? exact.best.makespan : exact.lower_bound; }
+};
+
 struct CompareResult {
-  std::vector<CompareRow> rows;                  // in the order of the allocators
-  planning::SolvedSchedule exact;                // the baseline: best schedule, bound, proven optimal
+  std::vector<CompareRow> rows;                  // in the order of the allocators (none for a shard)
+  std::optional<Baseline> baseline;              // none for a shard other than the first
   BatchResult batch;
 };
 
 CompareResult compare_allocators(const std::string& scenario_file, const CompareOptions& options);
+
+// The rows of the allocators from the runs' records (a compare's, or its merged shards').
+std::vector<CompareRow> compare_rows(const std::vector<std::string>& allocators, const RecordSource& records,
+                                     double bound);
+
+// <shard folder>/baseline.json. write throws std::runtime_error naming the file, read MergeError-like
+// std::runtime_error when it is missing or damaged.
+void write_baseline(const std::filesystem::path& shard_folder, const Baseline& baseline);
+Baseline read_baseline(const std::filesystem::path& shard_folder);
 
 } // namespace hemuro::runtime

@@ -14,11 +14,11 @@ using namespace hemuro;
 
 namespace {
 
-runtime::CompareResult two_allocators(bool optimal) {
-  runtime::CompareResult r;
-  r.exact.best.makespan = 400.0;
-  r.exact.lower_bound = optimal ? 400.0 : 350.0;
-  r.exact.optimal = optimal;
+report::Comparison two_allocators(bool optimal) {
+  report::Comparison r;
+  r.baseline.exact.best.makespan = 400.0;
+  r.baseline.exact.lower_bound = optimal ? 400.0 : 350.0;
+  r.baseline.exact.optimal = optimal;
   runtime::CompareRow a;
   a.allocator = "joint";
   a.runs = 5, a.complete_runs = 5;
@@ -52,7 +52,8 @@ TEST(CompareReport, TheMarkdownHasARowPerAllocatorAndNamesTheBaseline) {
 TEST(CompareReport, TheBatchReportCarriesTheTableAndCompareMdIsWritten) {
   const auto dir = std::filesystem::temp_directory_path() / ("hemuro_compare_report_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  report::write_compare_report(dir, two_allocators(false));
+  const std::vector<runtime::RunRecord> no_runs;
+  report::write_compare_report(dir, two_allocators(false), {}, runtime::records_of(no_runs));
   const auto html = read(dir / "report.html");
   EXPECT_NE(html.find("<table class=\"compare\">"), std::string::npos);
   EXPECT_NE(html.find("data-allocator=\"joint\""), std::string::npos);

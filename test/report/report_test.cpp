@@ -12,6 +12,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <regex>
 #include <string>
 
@@ -225,32 +228,94 @@ TEST(RunReport, TheCommentedPageNeedsNothingFromTheNetwork) {
   EXPECT_THAT(report::run_report_html({scenario, result, {}, world}), HasSubstr("This run has no history"));
 }
 
-TEST(BatchReport, AWhiskerPerConfigurationAndAMarkPerPublishedResult) {
-  runtime::BatchResult batch;
-  auto scenario = std::make_shared<runtime::PreparedRun>();
-  scenario->scenario = two_robots();
-  const std::shared_ptr<const runtime::PreparedRun> prepared = scenario;
+namespace {
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs of the fixture's params_2 (fleet 2, published as 'another', 20 s): joint and contract_net, seeds 1 and 2.
+std::vector<runtime::RunRecord> four_records() {
+  std::vector<runtime::RunRecord> records;
   const double makespans[] = {30, 50, 40, 20};
   for (std::size_t i = 0; i < 4; ++i) {
-    runtime::BatchRunResult r;
+    runtime::RunRecord r;
     r.index = i;
-    r.run.settings = {{"allocator", i < 2 ? "joint" : "contract_net"}};
-    r.prepared = prepared;
+    r.scenario = "params_2";
+    r.settings = {{"allocator", i < 2 ? "joint" : "contract_net"}};
     r.seed = i % 2 + 1;
-    r.folder = runtime::run_folder(i, 4, "params", r.run.settings, r.seed);
-    r.result.summary.scenario = "params_2";
-    r.result.summary.makespan_s = makespans[i];
-    r.result.summary.missions_declared = 1;
-    batch.runs.push_back(r);
+    r.folder = runtime::run_folder(i, 4, "params", r.settings, r.seed).generic_string();
+    r.makespan_s = makespans[i];
+    r.missions = 1;
+    r.reference_makespan_s = 20.0;
+    r.reference = "another";
+    records.push_back(r);
   }
-  const auto svg = report::makespan_svg(batch);
+  return records;
+}
+
+} // namespace
+
+TEST(BatchReport, AWhiskerPerConfigurationAndAMarkPerPublishedResult) {
+  const auto records = four_records();
+  const auto configurations = runtime::batch_configurations(runtime::records_of(records));
+  const auto svg = report::makespan_svg(configurations);
   EXPECT_EQ(occurrences(svg, "<g class=\"configuration\""), 2u);
   EXPECT_THAT(svg, HasSubstr("data-series=\"joint\" data-median=\"40\""));
   EXPECT_THAT(svg, HasSubstr("data-series=\"contract_net\" data-median=\"30\""));
   EXPECT_EQ(occurrences(svg, "<g class=\"reference\""), 1u) << "fleet 2: the fixture's 'another', 20 s";
   EXPECT_THAT(svg, HasSubstr("data-value=\"20\""));
-  const auto html = report::batch_report_html(batch);
-  EXPECT_EQ(occurrences(html, "<tr class=\"run\""), 4u);
-  EXPECT_THAT(html, HasSubstr("href=\"runs/001_params_allocator=joint_seed=1/report.html\""));
+  report::BatchFacts facts;
+  facts.runs = 4;
+  const auto html = report::batch_report_html(facts, configurations);
   EXPECT_THAT(html, HasSubstr("<td class=\"n\">+100 %</td>")) << "median 40 s against 20 s";
+  EXPECT_THAT(html, HasSubstr("href=\"runs.html\"")) << "the runs are on pages of their own";
+  EXPECT_EQ(occurrences(html, "<tr class=\"run\""), 0u);
+
+  const auto dir = std::filesystem::temp_directory_path() / ("hemuro_batch_report_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  report::write_batch_report(dir, facts, runtime::records_of(records));
+  const auto runs = read_text(dir / "runs.html");
+  EXPECT_EQ(occurrences(runs, "<tr class=\"run\""), 4u);
+  EXPECT_THAT(runs, HasSubstr("href=\"runs/001_params_allocator=joint_seed=1/report.html\""));
+  std::filesystem::remove_all(dir);
+}
+
+// 10,000 runs: report.html is as small as for four (it aggregates the configurations), the runs are on
+// pages of a thousand, and no page is large.
+TEST(BatchReport, TenThousandRunsMakeASmallReportAndPagesOfAThousandRuns) {
+  std::vector<runtime::RunRecord> records;
+  for (std::size_t i = 0; i < 10000; ++i) {
+    runtime::RunRecord r;
+    r.index = i;
+    r.scenario = "empty";
+    r.seed = i + 1;
+    r.folder = runtime::run_folder(i, 10000, "empty", {}, r.seed).generic_string();
+    r.makespan_s = 50.0 + static_cast<double>(i % 7);
+    r.missions = r.completed = 4;
+    records.push_back(r);
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("hemuro_batch_report_10k_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  report::BatchFacts facts;
+  facts.runs = records.size();
+  const auto configurations = report::write_batch_report(dir, facts, runtime::records_of(records));
+  ASSERT_EQ(configurations.size(), 1u);
+  EXPECT_EQ(configurations[0].makespan_median, 53.0);
+  const auto html = read_text(dir / "report.html");
+  EXPECT_LT(html.size(), 40'000u);
+  EXPECT_THAT(html, HasSubstr("10000 in 1 configurations"));
+  for (std::size_t page = 1; page <= 10; ++page) {
+    const auto file = dir / (page == 1 ? std::string{"runs.html"} : "runs-" + std::to_string(page) + ".html");
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    const auto text = read_text(file);
+    EXPECT_EQ(occurrences(text, "<tr class=\"run\""), 1000u) << file;
+    EXPECT_LT(text.size(), 500'000u) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "runs-11.html"));
+  EXPECT_THAT(read_text(dir / "runs-10.html"), HasSubstr("runs/10000_empty_seed=10000/report.html"));
+  std::filesystem::remove_all(dir);
 }

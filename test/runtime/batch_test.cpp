@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 #include <unistd.h>
@@ -83,10 +85,16 @@ TEST(Batch, EachRunGivesExactlyWhatASingleRunGives) {
   runtime::BatchOptions options;
   options.jobs = 2;
   options.out_dir = out / "batch";
+  std::mutex worlds_mutex;
+  std::set<const physics::StaticWorld*> worlds;
+  options.after_run = [&](const runtime::BatchRunResult& r) {
+    std::lock_guard lock{worlds_mutex};
+    worlds.insert(r.prepared->world.get());
+  };
   const auto batch = runtime::run_batch(runtime::plan_batch(sweep), options);
   ASSERT_EQ(batch.runs.size(), 2u);
   EXPECT_EQ(batch.world_loads, 1u) << "the hospital is loaded once for both runs";
-  EXPECT_EQ(batch.runs[0].prepared->world, batch.runs[1].prepared->world);
+  EXPECT_EQ(worlds.size(), 1u) << "both runs on the one world";
 
   // The contract_net run, made while the joint one ran beside it, against `hemuro run --set allocator=contract_net`.
   const auto& r = batch.runs[0];
@@ -100,13 +108,14 @@ TEST(Batch, EachRunGivesExactlyWhatASingleRunGives) {
   EXPECT_EQ(read(folder / "missions.csv"), read(single.out_dir / "missions.csv")) << r.folder;
   EXPECT_EQ(without_first_line(read(folder / "events.log")), without_first_line(read(single.out_dir / "events.log")));
   EXPECT_GT(without_first_line(read(folder / "events.log")).size(), 1000u);
-  EXPECT_EQ(r.result.summary.makespan_s, result.summary.makespan_s);
-  EXPECT_EQ(r.result.summary.messages, result.summary.messages);
-  EXPECT_EQ(r.result.summary.missions_completed, 8u);
-  EXPECT_EQ(r.result.summary.robots.size(), 4u);
-  EXPECT_EQ(r.result.summary.allocator, "contract_net");
+  EXPECT_EQ(r.makespan_s, result.summary.makespan_s);
+  EXPECT_EQ(r.messages, result.summary.messages);
+  EXPECT_EQ(r.completed, 8u);
+  EXPECT_EQ(r.robots, 4u);
+  EXPECT_EQ(r.settings.at("allocator"), "contract_net");
   EXPECT_TRUE(fs::exists(folder / "summary.json"));
-  EXPECT_NE(batch.runs[0].result.summary.allocator, batch.runs[1].result.summary.allocator);
+  EXPECT_TRUE(fs::exists(folder / "run.json"));
+  EXPECT_NE(batch.runs[0].settings.at("allocator"), batch.runs[1].settings.at("allocator"));
 }
 
 TEST(Batch, TheTableHasARowPerRunAndAColumnPerParameter) {
@@ -116,7 +125,7 @@ TEST(Batch, TheTableHasARowPerRunAndAColumnPerParameter) {
   runtime::BatchOptions options;
   options.jobs = 2;
   const auto batch = runtime::run_batch(runtime::plan_batch(sweep), options);
-  const auto table = runtime::batch_table(batch);
+  const auto table = runtime::batch_table(runtime::records_of(batch.runs));
   ASSERT_EQ(table.rows.size(), 6u);
   EXPECT_THAT(std::vector<std::string>(table.columns.begin(), table.columns.begin() + 11),
               ElementsAre("run", "folder", "scenario", "fleet", "start_battery", "rounds", "emergency", "pace", "deadline",
@@ -143,15 +152,15 @@ TEST(Batch, TheTableHasARowPerRunAndAColumnPerParameter) {
   EXPECT_EQ(empty[column(table, "scenario")], "empty");
   EXPECT_EQ(empty[column(table, "fleet")], "") << "the empty scenario has no parameters";
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const auto& s = batch.runs[i].result.summary;
-    EXPECT_EQ(table.rows[i][column(table, "completed")], std::to_string(s.missions_completed));
+    const auto& s = batch.runs[i];
+    EXPECT_EQ(table.rows[i][column(table, "completed")], std::to_string(s.completed));
     EXPECT_EQ(table.rows[i][column(table, "messages")], std::to_string(s.messages));
     EXPECT_EQ(table.rows[i][column(table, "lost")], "0");
     EXPECT_EQ(table.rows[i][column(table, "end_reason")], "all_missions_done");
   }
   EXPECT_EQ(empty[column(table, "missions")], "4");
 
-  const auto configurations = runtime::batch_configurations(batch);
+  const auto configurations = runtime::batch_configurations(runtime::records_of(batch.runs));
   ASSERT_EQ(configurations.size(), 3u);
   EXPECT_EQ(configurations[0].runs, (std::vector<std::size_t>{0, 1}));
   EXPECT_EQ(configurations[1].settings.at("fleet"), "2");

@@ -22,11 +22,15 @@ TEST(Compare, RowsPerAllocatorAboveTheExactBaseline) {
 
   ASSERT_EQ(result.rows.size(), 2u);
   EXPECT_EQ(result.batch.runs.size(), 4u);
-  EXPECT_LE(result.exact.lower_bound, result.exact.best.makespan + 1e-9);
-  EXPECT_GT(result.exact.lower_bound, 0.0);
-  const double bound = result.exact.optimal ? result.exact.best.makespan : result.exact.lower_bound;
+  ASSERT_TRUE(result.baseline.has_value());
+  const auto& exact = result.baseline->exact;
+  EXPECT_LE(exact.lower_bound, exact.best.makespan + 1e-9);
+  EXPECT_GT(exact.lower_bound, 0.0);
+  const double bound = result.baseline->bound();
+  EXPECT_EQ(bound, exact.optimal ? exact.best.makespan : exact.lower_bound);
+  EXPECT_EQ(result.baseline->robots, 2u);
   for (const auto& r : result.batch.runs)
-    EXPECT_GE(r.result.summary.makespan_s, bound) << "no run is shorter than the baseline: run " << r.index;
+    EXPECT_GE(r.makespan_s, bound) << "no run is shorter than the baseline: run " << r.index;
   for (std::size_t i = 0; i < result.rows.size(); ++i) {
     const auto& row = result.rows[i];
     SCOPED_TRACE(row.allocator);
@@ -41,8 +45,7 @@ TEST(Compare, RowsPerAllocatorAboveTheExactBaseline) {
     EXPECT_LT(row.idle_share, 1.0);
     // The baseline bounds every run from below: no allocator beats it.
     EXPECT_GE(row.gap, 1.0 - 1e-9);
-    EXPECT_NEAR(row.gap, row.makespan_median / (result.exact.optimal ? result.exact.best.makespan : result.exact.lower_bound),
-                1e-9);
+    EXPECT_NEAR(row.gap, row.makespan_median / bound, 1e-9);
   }
 }
 
