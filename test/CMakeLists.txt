@@ -31,6 +31,7 @@ add_subdirectory(web)
 add_subdirectory(ros)
 add_subdirectory(cli)
 add_subdirectory(cluster)
+add_subdirectory(slurm)
 add_test(NAME layers.includes_respect_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 add_test(NAME layers.check_fails_on_forbidden_includes
