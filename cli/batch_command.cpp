@@ -65,10 +65,10 @@ int print_batch_summary(const report::BatchFacts& facts, const std::vector<runti
   std::printf("; %zu world(s) and %zu URDF(s) loaded once%s\n", facts.world_loads, facts.urdf_loads,
               facts.shards > 1 ? " per shard" : "");
   if (facts.resumed > 0) std::printf("  resumed         %zu runs complete already, %zu made\n", facts.resumed, facts.made);
-  std::printf("  wall            %.2f s (%.2f s loading, %.2f s running)%s; %.1f runs per second\n",
-              facts.prepare_wall_s + facts.wall_s, facts.prepare_wall_s, facts.wall_s,
-              facts.shards > 1 ? " in the longest shard" : "",
-              facts.wall_s > 0 ? static_cast<double>(facts.made) / facts.wall_s : 0.0);
+  std::printf("  wall            %.2f s (%.2f s loading, %.2f s running)", facts.prepare_wall_s + facts.wall_s,
+              facts.prepare_wall_s, facts.wall_s);
+  if (facts.shards > 1) std::printf(" in the longest shard\n");
+  else std::printf("; %.1f runs per second\n", facts.wall_s > 0 ? static_cast<double>(facts.made) / facts.wall_s : 0.0);
   std::printf("  %-14s %-44s %5s %9s %9s %9s %9s %s\n", "scenario", "parameters", "runs", "min_s", "median_s", "max_s",
               "reference", "missions (completed/failed/lost/unfinished)");
   bool all_ended = true;

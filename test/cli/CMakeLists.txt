@@ -142,3 +142,9 @@ hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS u
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_hostile_test hemuro_cli)
+
+# Batches in shards, merged and resumed (issue 22), through the binary.
+hemuro_test(cli_batch_shards_test SOURCES batch_shards_test.cpp cli_process.cpp LIBS util nlohmann_json::nlohmann_json)
+target_include_directories(cli_batch_shards_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_batch_shards_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(cli_batch_shards_test hemuro_cli)

@@ -74,3 +74,19 @@ TEST(Sweep, FileErrorsNameTheEntry) {
   EXPECT_EQ(e.entry(), "seeds");
   EXPECT_THAT(e.message(), HasSubstr("'5-1' runs backwards"));
 }
+
+TEST(Sweep, CostsOfGroupsAndOfTheSweep) {
+  const Sweep s = load_sweep_file(sweeps + "costs.yaml");
+  ASSERT_EQ(s.groups.size(), 2u);
+  ASSERT_TRUE(s.groups[0].cost.has_value());
+  EXPECT_EQ(s.groups[0].cost->factor, 0.5);
+  EXPECT_THAT(s.groups[0].cost->by, ElementsAre("fleet", "rounds"));
+  EXPECT_FALSE(s.groups[1].cost.has_value()) << "the sweep's applies";
+  ASSERT_TRUE(s.cost.has_value());
+  EXPECT_EQ(s.cost->factor, 2.0);
+  EXPECT_TRUE(s.cost->by.empty());
+  const auto e = error_loading(sweeps + "bad_cost.yaml");
+  EXPECT_EQ(e.entry(), "runs[0].cost");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_THAT(e.message(), HasSubstr("cost by 'rounds': not a swept parameter here"));
+}
