@@ -80,14 +80,18 @@ async function checkBatch(browser) {
   const page = await open(browser, path.join(batchDir, 'report.html'), 'batch_report');
   const table = csvRows(path.join(batchDir, 'table.csv'));
   const count = (selector) => page.locator(selector).count();
-  equal(await count('table.runs tr.run'), table.length, 'per-run rows');
+  // The runs are on a page of their own (runs.html, 1,000 to a page), linked from the report.
+  equal(await count('a.runs[href="runs.html"]'), 1, 'a link to the runs');
+  const runsPage = await open(browser, path.join(batchDir, 'runs.html'), 'batch_runs');
+  equal(await runsPage.locator('table.runs tr.run').count(), table.length, 'per-run rows');
   const configurations = (await count('table.configurations tr')) - 1;
   equal(await count('svg.makespan g.configuration'), configurations, 'one whisker per configuration');
   const published = new Set(table.filter((r) => r.reference_makespan_s).map((r) => `${r.scenario} ${r.reference}`));
   equal(await count('svg.makespan g.reference'), published.size, 'published results drawn');
-  const links = await page.locator('table.runs a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
+  const links = await runsPage.locator('table.runs a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
   equal(links.length, table.length, 'a report link per run');
   for (const link of links) expect(fs.existsSync(path.join(batchDir, link)), `the linked ${link} exists`);
+  await runsPage.close();
   for (const row of table) {
     const medians = await page.locator(`svg.makespan g.configuration[data-scenario="${row.scenario}"]`).count();
     expect(medians > 0, `${row.scenario} is in the makespan chart`);
