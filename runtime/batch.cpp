@@ -150,7 +150,8 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
     r.result = run_scenario(*r.prepared, run_options);
     if (options.after_run) options.after_run(r);
     auto record = make_record(i, identities[i], r.folder, *r.prepared, plan[i].settings, r.seed, r.result);
-    if (!options.out_dir.empty()) write_record(run_options.out_dir, record);
+    // A run stopped by a signal is no result: without run.json, --resume makes it again.
+    if (!options.out_dir.empty() && record.end_reason != "interrupted") write_record(run_options.out_dir, record);
     std::lock_guard lock{progress_mutex};
     records[i] = std::move(record);
     ++done;

@@ -82,6 +82,17 @@ hemuro_cli_test(batch_unknown_parameter FAILS ARGS batch scenarios/empty.yaml --
                 EXPECT "empty.yaml: parameters: --set robots=2: unknown parameter 'robots' \\(declared: none\\)")
 hemuro_cli_test(batch_bad_seeds FAILS ARGS batch scenarios/empty.yaml --seeds 5-1 EXPECT "--seeds 5-1: '5-1' runs backwards")
 hemuro_cli_test(batch_nothing FAILS ARGS batch EXPECT "give scenario files or --sweep-file")
+hemuro_cli_test(batch_bad_shard FAILS ARGS batch scenarios/empty.yaml --shard 5/4 EXPECT "--shard 5/4: I must be 1 to N")
+hemuro_cli_test(batch_shard_text FAILS ARGS batch scenarios/empty.yaml --shard half EXPECT "--shard half: expected I/N")
+hemuro_cli_test(batch_slurm_with_shard FAILS ARGS batch scenarios/empty.yaml --slurm --shard 1/2
+                EXPECT "--slurm gives every array task its shard: leave out --shard")
+hemuro_cli_test(batch_wait_without_slurm FAILS ARGS batch scenarios/empty.yaml --wait EXPECT "--partition, --time and --wait go with --slurm")
+hemuro_cli_test(batch_merge_with_sweep FAILS ARGS batch scenarios/empty.yaml --merge out/x
+                EXPECT "--merge OUT \\[DIR...\\] takes no sweep")
+hemuro_cli_test(batch_merge_no_shards FAILS ARGS batch --merge ${CMAKE_CURRENT_BINARY_DIR}/merged scenarios
+                EXPECT "scenarios: holds no shard of a batch \\(no shard.json in it or in scenarios/shards/\\*/\\)")
+hemuro_cli_test(batch_merge_no_folder FAILS ARGS batch --merge ${CMAKE_CURRENT_BINARY_DIR}/merged no/such/folder
+                EXPECT "no/such/folder: no such folder")
 hemuro_cli_test(bad_realtime FAILS ARGS run scenarios/empty.yaml --realtime=-2 EXPECT "--realtime needs a finite factor > 0")
 
 # check-model / check-world, on the project's assets and on broken ones.
