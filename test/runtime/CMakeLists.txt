@@ -1,4 +1,4 @@
-hemuro_test(runtime_test SOURCES batch_test.cpp run_test.cpp shards_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
+hemuro_test(runtime_test SOURCES batch_test.cpp run_test.cpp shards_test.cpp slurm_script_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
 hemuro_test(parallel_test SOURCES asset_cache_test.cpp parallel_test.cpp LIBS hemuro)
 hemuro_test(faults_test SOURCES faults_test.cpp LIBS hemuro)
 hemuro_test(run_control_test SOURCES run_control_test.cpp LIBS hemuro)
