@@ -17,9 +17,11 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HemuroDependencies)
 include(HemuroWarnings)
 include(HemuroSanitizers)
+include(HemuroModules)
 
 # Each folder is one layer, built as an object library with only the
 # dependencies that layer may use; `hemuro` is the one library they make up.
+#   modules   : opening the parts built as shared modules (sdformat and assimp, GLPK, CAF's networking, ROS)
 #   planning  : pure C++ (tasks, decomposition, estimates, allocation, battery rules)
 #   input     : files that may be hostile, read within limits (YAML checked before it is built)
 #   physics   : Bullet, urdfdom, assimp, sdformat; never CAF
@@ -64,6 +66,9 @@ if(HEMURO_PHYSICS_ONLY)
   return()
 endif()
 
+# The `hemuro` command opens the parts that bring heavy libraries as modules (cmake/HemuroModules.cmake).
+set(HEMURO_MODULES ON)
+add_subdirectory(modules)
 add_subdirectory(planning)
 add_subdirectory(optimize)
 add_subdirectory(input)
@@ -81,7 +86,7 @@ add_subdirectory(cluster)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_modules hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web hemuro_ros hemuro_cluster)
 add_library(hemuro::hemuro ALIAS hemuro)
 

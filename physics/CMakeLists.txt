@@ -5,6 +5,7 @@
 
 set(HEMURO_PHYSICS_ASSET_SOURCES
   # -- assets: URDF, meshes, SDF worlds, named positions, inspection --
+  assets/assimp_import.cpp
   assets/inertia_check.cpp
   assets/inspect.cpp
   assets/library_output.cpp
@@ -18,6 +19,7 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/world_instancing.cpp
   assets/mesh_loader.cpp
   assets/shape_bounds.cpp
+  assets/sdf_output.cpp
   assets/static_world.cpp
   assets/uri_resolver.cpp
   assets/urdf_loader.cpp
@@ -57,3 +59,10 @@ hemuro_layer(hemuro_physics
   SOURCES ${HEMURO_PHYSICS_ASSET_SOURCES} ${HEMURO_PHYSICS_NAVIGATION_SOURCES} ${HEMURO_PHYSICS_BACKEND_SOURCES}
   DEPENDS hemuro_input Eigen3::Eigen PkgConfig::BULLET urdfdom::urdfdom_model assimp::assimp
           sdformat12::sdformat12 yaml-cpp spdlog::spdlog)
+
+# The `hemuro` command reads SDF worlds and assimp's meshes through the world_sources module
+# (physics/assets/world_sources_module.hpp), so that a run of a compiled world loads neither library.
+if(HEMURO_MODULES)
+  hemuro_front(hemuro_physics_front SOURCES assets/world_sources_front.cpp DEPENDS Eigen3::Eigen)
+  hemuro_module(world_sources SOURCES assets/world_sources_module.cpp LIBS hemuro)
+endif()

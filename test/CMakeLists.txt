@@ -17,6 +17,7 @@ if(HEMURO_PHYSICS_ONLY)
   return()
 endif()
 
+add_subdirectory(modules)
 add_subdirectory(planning)
 add_subdirectory(optimize)
 add_subdirectory(input)

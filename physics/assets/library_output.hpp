@@ -1,8 +1,7 @@
 #pragma once
-// While alive, collects what urdfdom (through console_bridge) and libsdformat
-// (through sdf::Console) print, instead of letting it reach stderr, so that
-// loaders can put it into their errors and warnings. Both consoles are
-// process-wide: a capture holds a global lock for its lifetime.
+// While alive, collects what urdfdom prints through console_bridge, instead of letting it reach
+// stderr, so that loaders can put it into their errors and warnings. The console is process-wide: a
+// capture holds a global lock for its lifetime. (libsdformat's console: sdf_output.hpp.)
 
 #include <memory>
 #include <string>
@@ -15,6 +14,9 @@ struct CapturedMessage {
   std::string text;   // without colour codes and source-location prefixes
 };
 
+// The errors among `messages`.
+std::vector<std::string> errors_of(const std::vector<CapturedMessage>& messages);
+
 class LibraryOutputCapture {
 public:
   LibraryOutputCapture();
@@ -22,9 +24,9 @@ public:
   LibraryOutputCapture(const LibraryOutputCapture&) = delete;
   LibraryOutputCapture& operator=(const LibraryOutputCapture&) = delete;
 
-  // Everything printed so far: console_bridge's messages, then sdformat's, each in order.
+  // Everything console_bridge printed so far, in order.
   std::vector<CapturedMessage> messages() const;
-  std::vector<std::string> errors() const;
+  std::vector<std::string> errors() const { return errors_of(messages()); }
 
 private:
   struct State;

@@ -2,7 +2,7 @@
 
 #include "physics/assets/file_guard.hpp"
 #include "physics/assets/include_walk.hpp"
-#include "physics/assets/library_output.hpp"
+#include "physics/assets/sdf_output.hpp"
 #include "physics/assets/shape_bounds.hpp"
 #include "physics/assets/world_instancing.hpp"
 #include "physics/load_error.hpp"
@@ -127,7 +127,7 @@ private:
     mesh_failure_order_.clear();
     sdf::Root root;
     {
-      LibraryOutputCapture capture;
+      SdfOutputCapture capture;
       const sdf::Errors errors = root.Load(file_.string(), config());
       check_errors(errors, capture, false);
     }
@@ -151,7 +151,7 @@ private:
       for (std::size_t b = 0; b < plan.batches.size(); ++b) {
         sdf::Root root;
         {
-          LibraryOutputCapture capture;
+          SdfOutputCapture capture;
           const sdf::Errors errors = root.LoadSdfString(plan.batches[b], config());
           check_errors(errors, capture, true);
         }
@@ -201,7 +201,7 @@ private:
       warn("world name 'world' is reserved by SDFormat 1.7 (libsdformat refuses it): tolerated, the world loads");
   }
 
-  void check_errors(const sdf::Errors& errors, const LibraryOutputCapture& capture, bool shared) {
+  void check_errors(const sdf::Errors& errors, const SdfOutputCapture& capture, bool shared) {
     std::vector<const sdf::Error*> fatal;
     bool tolerated = false;
     for (const auto& e : errors) {

@@ -2,15 +2,16 @@
 set(HEMURO_CLI $<TARGET_FILE:hemuro_cli>)
 set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
 
+# ENV: more NAME=VALUE for the environment (a list).
 function(hemuro_cli_test name)
-  cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS;ENV" ${ARGN})
+  set(environment "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache" ${C_ENV})
   add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "${environment}")
   if(C_FAILS)
     # A non-zero exit whose message matches: both must hold.
     add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120
-                         ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120 ENVIRONMENT "${environment}")
   endif()
   if(C_EXPECT)
     set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
@@ -142,3 +143,29 @@ hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS u
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_hostile_test hemuro_cli)
+
+# Only what a command needs (cmake/HemuroModules.cmake): `--help` and a run of a compiled world load no module
+# and none of the libraries that the modules bring (the loader's LD_DEBUG=libs names every library it
+# initialises); a missing module is a clear error naming what needs it; an installed hemuro finds its own.
+set(heavy "calling init: [^\n]*(libsdformat|libignition|libassimp|libglpk|libroscpp|librosconsole|liblog4cxx|libicu|libboost|libcaf_io|libcaf_openssl|libhemuro_)")
+add_test(NAME cli.help_loads_no_module COMMAND ${HEMURO_CLI} --help)
+set_tests_properties(cli.help_loads_no_module PROPERTIES ENVIRONMENT "LD_DEBUG=libs" FAIL_REGULAR_EXPRESSION "${heavy}"
+                     PASS_REGULAR_EXPRESSION "calling init: [^\n]*libcaf_core")
+add_test(NAME cli.compile_hospital_for_the_lean_run COMMAND ${HEMURO_CLI} check scenarios/hospital.yaml WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.run_of_a_compiled_world_loads_no_module
+         COMMAND ${HEMURO_CLI} run scenarios/hospital.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_lean
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.compile_hospital_for_the_lean_run PROPERTIES FIXTURES_SETUP lean_run
+                     ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+set_tests_properties(cli.run_of_a_compiled_world_loads_no_module PROPERTIES FIXTURES_REQUIRED lean_run TIMEOUT 120
+                     ENVIRONMENT "LD_DEBUG=libs;HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
+                     FAIL_REGULAR_EXPRESSION "${heavy}" PASS_REGULAR_EXPRESSION "8 offered, 8 completed")
+set(no_modules "HEMURO_MODULE_PATH=${CMAKE_CURRENT_BINARY_DIR}/no_modules")
+hemuro_cli_test(world_sources_module_missing FAILS ENV ${no_modules} HEMURO_CACHE_DIR=off ARGS check scenarios/hospital.yaml
+  EXPECT "hospital.yaml: world: [^\n]*hospital.sdf: reading an SDF world \\(libsdformat\\) needs hemuro's world_sources module, which is missing: no [^\n]*no_modules/libhemuro_world_sources.so")
+hemuro_cli_test(nodes_module_missing FAILS ENV ${no_modules} ARGS node scenarios/empty.yaml --listen 0 --realtime=10
+  EXPECT "a world node \\(CAF's networking\\) needs hemuro's nodes module, which is missing")
+add_test(NAME cli.installed_finds_its_modules
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed.cmake)
+set_tests_properties(cli.installed_finds_its_modules PROPERTIES TIMEOUT 300)
