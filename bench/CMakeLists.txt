@@ -38,3 +38,8 @@ add_dependencies(bench_remote hemuro_cli)
 
 # -- the BASP guard: a remote round trip straight to the middleman and through the guard --
 hemuro_bench(bench_basp_guard SOURCES bench_basp_guard.cpp LIBS hemuro)
+
+# -- the command as a user runs it, a process each time: its start, and the hospital 4 x 32's whole-process real-time factor --
+hemuro_bench(bench_startup SOURCES bench_startup.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_startup PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_startup hemuro_cli)
