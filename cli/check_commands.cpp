@@ -6,7 +6,9 @@
 #include "physics/urdf_loader.hpp"
 #include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
+#include "report/plan_page.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/work_check.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -23,8 +25,19 @@ std::string count(std::size_t n, const char* noun) {
 
 } // namespace
 
-int check_scenario_command(const std::string& scenario, const Settings& settings) {
+int check_scenario_command(const std::string& scenario, const Settings& settings, const std::string& plan) {
   const runtime::PreparedRun run = runtime::prepare_run(scenario, parse_settings(settings));
+  const auto problems = runtime::check_work(run);
+  if (!plan.empty()) {
+    report::write_plan_page(plan, run, problems);
+    std::printf("plan: %s\n", plan.c_str());
+  }
+  if (!problems.empty()) {
+    for (const auto& p : problems) std::fprintf(stderr, "hemuro: error: %s\n", p.error.what());
+    std::fprintf(stderr, "hemuro: %s: %zu problem%s with the work\n", scenario.c_str(), problems.size(),
+                 problems.size() == 1 ? "" : "s");
+    return 1;
+  }
   const auto& s = run.scenario;
   std::printf("%s: ok\n", scenario.c_str());
   std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));

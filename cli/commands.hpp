@@ -116,7 +116,9 @@ int chaos_command(const ChaosArgs& args);
 // Replays a finished run (its history.jsonl and scene.json) in the dashboard, until interrupted.
 int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
-int check_scenario_command(const std::string& scenario, const Settings& settings);
+// Loads the scenario as a run would and checks its work (runtime/work_check.hpp): 1 with every problem on
+// stderr. `plan`: also writes the drawing of where the robots can go there (report/plan_page.hpp).
+int check_scenario_command(const std::string& scenario, const Settings& settings, const std::string& plan = "");
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints, bool compile = false);

@@ -230,6 +230,9 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
   check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
+  std::string check_plan;
+  check_cmd->add_option("--plan", check_plan,
+                        "Also draw where each robot model can go, with every named position, into FILE (HTML)");
 
   std::string urdf;
   std::vector<std::string> package_paths;
@@ -278,7 +281,7 @@ int main(int argc, char** argv) {
     }
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
-    if (*check_cmd) return check_scenario_command(check_file, check_settings);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings, check_plan);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {

@@ -52,6 +52,7 @@ set(HEMURO_PHYSICS_BACKEND_SOURCES
   bullet/bullet_world.cpp
   bullet/bullet_yield.cpp
   bullet/contact_counter.cpp
+  bullet/free_space.cpp
   bullet/start_check.cpp
 )
 

@@ -3,6 +3,7 @@
 hemuro_layer(hemuro_runtime
   SOURCES asset_cache.cpp batch.cpp batch_table.cpp chaos.cpp clock_driver.cpp compare.cpp control_gateway.cpp fleet_setup.cpp
           outputs.cpp parallel.cpp prepared_run.cpp run.cpp run_actors.cpp run_control.cpp run_summary.cpp schedule_bound.cpp
+          work_check.cpp
   DEPENDS hemuro_actors hemuro_optimize hemuro_config hemuro_history hemuro_physics hemuro_protocols hemuro_storage CAF::core
           nlohmann_json::nlohmann_json
           spdlog::spdlog)

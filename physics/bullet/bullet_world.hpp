@@ -130,6 +130,8 @@ public:
 
   // start_check.cpp: why the robot cannot start where it is, or "".
   std::string start_problem(RobotIndex robot);
+  // free_space.cpp: the planner of the robot's ground map (built now if need be); null when the map holds no obstacles.
+  GridPlanner* ground_planner(RobotIndex robot);
 
 private:
   BulletRobot& at(RobotIndex robot);

@@ -169,3 +169,28 @@ add_test(NAME cli.installed_finds_its_modules
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed.cmake)
 set_tests_properties(cli.installed_finds_its_modules PROPERTIES TIMEOUT 300)
+
+# `hemuro check` checks the work (runtime/work_check.hpp): goals, starts and spots free and reachable on the
+# occupancy grid by a robot that may go there; each problem names the mission, the goal and the robots tried.
+set(WORK ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+hemuro_cli_test(check_goal_in_wall FAILS ARGS check ${WORK}/goal_in_wall.yaml
+  EXPECT "goal_in_wall.yaml:5: missions\\[1\\].goals\\[0\\]: goal 1 \\(10.00, 3.00\\) of mission M02 \\(deliverSmallSample\\): no robot that can do deliverSmallSample reaches it: p3dx \\(Afrodite\\): goal \\(10.00, 3.00\\) is closer than 0.[0-9]+ m to an obstacle; rosbot2 \\(Thor\\): goal \\(10.00, 3.00\\) is closer than")
+hemuro_cli_test(check_goal_outside_world FAILS ARGS check ${WORK}/goal_outside_world.yaml
+  EXPECT "goal_outside_world.yaml:5: missions\\[1\\].goals\\[0\\]: goal 1 \\(42.00, 7.00\\) of mission M02 \\(inspectPlace\\): lies outside the world, whose geometry spans x -12.60..12.60, y -5.00..21.00 m")
+hemuro_cli_test(check_goal_cut_off FAILS ARGS check ${WORK}/goal_cut_off.yaml
+  EXPECT "goal_cut_off.yaml:6: missions\\[1\\].goals\\[0\\]: [^\n]*p3dx \\(Afrodite\\): no path from \\(-2.00, 7.00\\) to \\(11.40, 3.60\\): no free cells connect them")
+hemuro_cli_test(check_start_in_wall FAILS ARGS check ${WORK}/start_in_wall.yaml
+  EXPECT "start_in_wall.yaml:5: robot 'Thor': starts at \\(10.00, 3.00\\) inside an obstacle")
+# --plan draws the free space per robot model, every position named; also when the work has problems.
+set(plan_script ${CMAKE_CURRENT_SOURCE_DIR}/plan_names.cmake)
+add_test(NAME cli.check_plan_names_every_position
+         COMMAND ${CMAKE_COMMAND} -DHEMURO=${HEMURO_CLI} -DSOURCE=${PROJECT_SOURCE_DIR} -DPLAN=${CMAKE_CURRENT_BINARY_DIR}/plan.html
+                 -DWAYPOINTS=${PROJECT_SOURCE_DIR}/worlds/hospital/hospital.waypoints.yaml
+                 "-DNAMES=Afrodite\;Thor\;Athena\;Zeus\;CStation1/Spot1\;CStation1/Spot3\;CStation2/Spot1" -DEXIT=0
+                 -P ${plan_script} -- scenarios/hospital.yaml --set robots=4)
+add_test(NAME cli.check_plan_shows_the_problems
+         COMMAND ${CMAKE_COMMAND} -DHEMURO=${HEMURO_CLI} -DSOURCE=${PROJECT_SOURCE_DIR} -DPLAN=${CMAKE_CURRENT_BINARY_DIR}/plan_bad.html
+                 -DWAYPOINTS=${PROJECT_SOURCE_DIR}/worlds/hospital/hospital.waypoints.yaml "-DNAMES=Afrodite\;Thor" -DEXIT=1
+                 "-DPROBLEM=missions[1].goals[0]: goal 1 (10.00, 3.00) of mission M02" -P ${plan_script} -- ${WORK}/goal_in_wall.yaml)
+set_tests_properties(cli.check_plan_names_every_position cli.check_plan_shows_the_problems PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
