@@ -40,8 +40,8 @@ void DashboardSession::start(const WebArgs& args, web::Scene scene, std::shared_
   options.endpoint = std::get<web::Endpoint>(endpoint);
   options.token = args.token;
   if (options.token.empty() && !web::is_loopback(options.endpoint.host)) options.token = web::new_token();
-  dashboard_ = std::make_unique<web::Dashboard>(std::move(scene), log_, std::move(control), options);
   try {
+    dashboard_ = web::make_dashboard_server(std::move(scene), log_, std::move(control), options);
     dashboard_->start();
   } catch (...) {
     if (feed_) feed_->close();  // the pump ends with it

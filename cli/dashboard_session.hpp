@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "history/live_feed.hpp"
 #include "runtime/run.hpp"
-#include "web/dashboard.hpp"
+#include "web/dashboard_server.hpp"
 #include "web/live_pump.hpp"
 
 #include <memory>
@@ -32,7 +32,7 @@ private:
   std::shared_ptr<history::LiveFeed> feed_;
   std::shared_ptr<web::EventLog> log_;
   std::unique_ptr<web::LivePump> pump_;
-  std::unique_ptr<web::Dashboard> dashboard_;
+  std::unique_ptr<web::DashboardServer> dashboard_;
 };
 
 } // namespace hemuro::cli

@@ -7,6 +7,7 @@
 //   milp            libhemuro_milp.so           GLPK                           the exact baseline of `hemuro compare`
 //   nodes           libhemuro_nodes.so          CAF's networking and OpenSSL   `hemuro node`, the nodes of `run --nodes` and `chaos --nodes`
 //   ros1            libhemuro_ros1.so           roscpp, actionlib              the ros backend
+//   dashboard       libhemuro_dashboard.so      cpp-httplib and OpenSSL        `run --web`, `serve`
 //
 // A module exports two C functions: hemuro_module_abi(), the build it belongs to, and
 // hemuro_module_table(), a table of C++ function pointers (its header names it: e.g.

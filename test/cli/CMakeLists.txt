@@ -147,7 +147,7 @@ add_dependencies(cli_hostile_test hemuro_cli)
 # Only what a command needs (cmake/HemuroModules.cmake): `--help` and a run of a compiled world load no module
 # and none of the libraries that the modules bring (the loader's LD_DEBUG=libs names every library it
 # initialises); a missing module is a clear error naming what needs it; an installed hemuro finds its own.
-set(heavy "calling init: [^\n]*(libsdformat|libignition|libassimp|libglpk|libroscpp|librosconsole|liblog4cxx|libicu|libboost|libcaf_io|libcaf_openssl|libhemuro_)")
+set(heavy "calling init: [^\n]*(libsdformat|libignition|libassimp|libglpk|libroscpp|librosconsole|liblog4cxx|libicu|libboost|libcaf_io|libcaf_openssl|libcpp-httplib|libssl|libcrypto|libhemuro_)")
 add_test(NAME cli.help_loads_no_module COMMAND ${HEMURO_CLI} --help)
 set_tests_properties(cli.help_loads_no_module PROPERTIES ENVIRONMENT "LD_DEBUG=libs" FAIL_REGULAR_EXPRESSION "${heavy}"
                      PASS_REGULAR_EXPRESSION "calling init: [^\n]*libcaf_core")
@@ -163,6 +163,8 @@ set_tests_properties(cli.run_of_a_compiled_world_loads_no_module PROPERTIES FIXT
 set(no_modules "HEMURO_MODULE_PATH=${CMAKE_CURRENT_BINARY_DIR}/no_modules")
 hemuro_cli_test(world_sources_module_missing FAILS ENV ${no_modules} HEMURO_CACHE_DIR=off ARGS check scenarios/hospital.yaml
   EXPECT "hospital.yaml: world: [^\n]*hospital.sdf: reading an SDF world \\(libsdformat\\) needs hemuro's world_sources module, which is missing: no [^\n]*no_modules/libhemuro_world_sources.so")
+hemuro_cli_test(dashboard_module_missing FAILS ENV ${no_modules} ARGS run scenarios/empty.yaml --web 0 --quiet
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_no_dashboard EXPECT "the dashboard \\(cpp-httplib\\) needs hemuro's dashboard module, which is missing")
 hemuro_cli_test(nodes_module_missing FAILS ENV ${no_modules} ARGS node scenarios/empty.yaml --listen 0 --realtime=10
   EXPECT "a world node \\(CAF's networking\\) needs hemuro's nodes module, which is missing")
 add_test(NAME cli.installed_finds_its_modules

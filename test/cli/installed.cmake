@@ -26,6 +26,8 @@ expect(milp EXIT 0 MATCH "Exact baseline \\(MILP" ARGS compare scenarios/hospita
        --out ${PREFIX}/compare)
 expect(nodes EXIT 1 MATCH "--tls no/such/folder: not a folder" ARGS run scenarios/empty.yaml --nodes 2 --realtime=10 --tls no/such/folder)
 expect(run EXIT 0 MATCH "4 offered, 4 completed" ARGS run scenarios/empty.yaml --quiet --out ${PREFIX}/empty)
+expect(dashboard EXIT 0 MATCH "Dashboard: http://127.0.0.1:[0-9]+/" ARGS run scenarios/empty.yaml --web 0 --web-linger 0 --quiet
+       --out ${PREFIX}/empty_web)
 
 file(GLOB sources_module ${PREFIX}/lib*/hemuro/libhemuro_world_sources.so)
 if(NOT sources_module)
