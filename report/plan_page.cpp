@@ -184,7 +184,7 @@ std::string legend() {
 
 std::string plan_page(const runtime::PreparedRun& run, const std::vector<runtime::WorkProblem>& problems) {
   const auto& s = run.scenario;
-  const bool grid = run.backend == "bullet" || (run.backend == "ros" && s.world.kind == "sdf");
+  const bool grid = runtime::plans_on_the_grid(run);
   std::vector<ModelSpace> models;
   std::vector<ModelSpace> flying;
   for (const auto& [name, body] : run.bodies) {

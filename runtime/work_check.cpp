@@ -30,9 +30,7 @@ std::string joined(const std::vector<std::string>& items, const char* separator 
 
 class WorkCheck {
 public:
-  explicit WorkCheck(const PreparedRun& run) : run_(run), s_(run.scenario) {
-    grid_ = run.backend == "bullet" || (run.backend == "ros" && s_.world.kind == "sdf");
-  }
+  explicit WorkCheck(const PreparedRun& run) : run_(run), s_(run.scenario), grid_(plans_on_the_grid(run)) {}
 
   std::vector<WorkProblem> problems() {
     for (const auto& r : s_.robots) check_robot(r);
@@ -167,7 +165,7 @@ private:
 
   const PreparedRun& run_;
   const config::Scenario& s_;
-  bool grid_ = false;
+  bool grid_;
   std::map<std::pair<std::string, double>, std::shared_ptr<const physics::GroundFreeSpace>> spaces_;
   std::vector<WorkProblem> problems_;
 };
@@ -175,5 +173,9 @@ private:
 } // namespace
 
 std::vector<WorkProblem> check_work(const PreparedRun& run) { return WorkCheck(run).problems(); }
+
+bool plans_on_the_grid(const PreparedRun& run) {
+  return run.backend == "bullet" || (run.backend == "ros" && run.scenario.world.kind == "sdf");
+}
 
 } // namespace hemuro::runtime

@@ -25,4 +25,8 @@ struct WorkProblem {
 // Every problem found, in the scenario's order (robots, stations, missions).
 std::vector<WorkProblem> check_work(const PreparedRun& run);
 
+// Whether the run's ground robots plan on the occupancy grid: the Bullet backend, or the ros backend's model of
+// an SDF world (else they drive straight lines).
+bool plans_on_the_grid(const PreparedRun& run);
+
 } // namespace hemuro::runtime
