@@ -3,7 +3,7 @@
 // --set robots=4 --set rounds=4`) with a warm cache of compiled worlds (one run first), whole-process
 // real-time factor = simulated makespan / the process's wall time (issue 19: goal 10,000x, at least
 // 3,000x). The machine may be shared: each figure is the minimum and the median of --repeat runs, with
-// the 1-minute load average beside it.
+// the 1-minute load average beside it; the processes' CPU time (user + system) is less sensitive to the load.
 //
 //   bench_startup [--hemuro PATH] [--repeat N] [--out DIR]
 //     --hemuro  the command to measure (default: this build's)
@@ -15,6 +15,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,9 +44,13 @@ double load_average() {
   return one;
 }
 
-// Runs `program args` in the source folder with stdout and stderr to `log`; its wall time [s]. Throws
-// when it fails.
-double timed_run(const std::string& program, const std::vector<std::string>& args, const fs::path& log) {
+struct Timing {
+  double wall = 0.0;  // [s] from its start to its exit
+  double cpu = 0.0;   // [s] user + system, of the process itself
+};
+
+// Runs `program args` in the source folder with stdout and stderr to `log`; its times. Throws when it fails.
+Timing timed_run(const std::string& program, const std::vector<std::string>& args, const fs::path& log) {
   std::vector<std::string> words{program};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -62,14 +67,16 @@ double timed_run(const std::string& program, const std::vector<std::string>& arg
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) throw std::runtime_error("cannot start " + program);
   int status = 0;
-  waitpid(pid, &status, 0);
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec / 1e6; };
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
     const std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     throw std::runtime_error(program + " " + args.front() + " failed (status " + std::to_string(status) + "):\n" + output);
   }
-  return wall;
+  return {wall, seconds(usage.ru_utime) + seconds(usage.ru_stime)};
 }
 
 struct Figure {
@@ -110,20 +117,26 @@ int main(int argc, char** argv) {
   const fs::path log = out / "output.log";
   try {
     std::printf("load_1min_at_start %.2f\n", load_average());
-    Figure help;
+    Figure help, help_cpu;
     for (int i = 0; i < repeat; ++i) {
-      help.values.push_back(timed_run(hemuro, {"--help"}, log));
+      const Timing t = timed_run(hemuro, {"--help"}, log);
+      help.values.push_back(t.wall);
+      help_cpu.values.push_back(t.cpu);
       help.loads.push_back(load_average());
+      help_cpu.loads.push_back(help.loads.back());
     }
     print("help_wall", help, 1e3, "ms");
+    print("help_cpu", help_cpu, 1e3, "ms");
 
     const std::vector<std::string> run{"run", "scenarios/hospital.yaml", "--set", "robots=4", "--set", "rounds=4",
                                        "--quiet", "--out", (out / "hospital").string()};
     timed_run(hemuro, run, log);  // the cache of compiled worlds warm, as for a user's second run
-    Figure wall, rtf, run_phase;
+    Figure wall, cpu, rtf, run_phase;
     double makespan = 0.0;
     for (int i = 0; i < repeat; ++i) {
-      const double w = timed_run(hemuro, run, log);
+      const Timing t = timed_run(hemuro, run, log);
+      const double w = t.wall;
+      cpu.values.push_back(t.cpu);
       std::ifstream summary_file(out / "hospital" / "summary.json");
       const auto summary = nlohmann::json::parse(summary_file);
       if (summary.at("missions_completed").get<int>() != 32)
@@ -133,10 +146,11 @@ int main(int argc, char** argv) {
       rtf.values.push_back(makespan / w);
       run_phase.values.push_back(summary.at("wall_s").get<double>());
       const double l = load_average();
-      for (auto* f : {&wall, &rtf, &run_phase}) f->loads.push_back(l);
+      for (auto* f : {&wall, &cpu, &rtf, &run_phase}) f->loads.push_back(l);
     }
     std::printf("hospital_4x32_makespan %.2f s\n", makespan);
     print("hospital_4x32_process_wall", wall, 1.0, "s");
+    print("hospital_4x32_process_cpu", cpu, 1.0, "s");
     print("hospital_4x32_run_phase_wall", run_phase, 1.0, "s");
     std::sort(rtf.values.begin(), rtf.values.end());
     std::printf("hospital_4x32_process_realtime_factor_best %.0f x\n", rtf.values.back());
