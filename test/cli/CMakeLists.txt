@@ -2,15 +2,16 @@
 set(HEMURO_CLI $<TARGET_FILE:hemuro_cli>)
 set(FIXTURES ${PROJECT_SOURCE_DIR}/test/config/fixtures)
 
+# ENV: more NAME=VALUE for the environment (a list).
 function(hemuro_cli_test name)
-  cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "FAILS" "EXPECT" "ARGS;ENV" ${ARGN})
+  set(environment "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache" ${C_ENV})
   add_test(NAME cli.${name} COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "${environment}")
   if(C_FAILS)
     # A non-zero exit whose message matches: both must hold.
     add_test(NAME cli.${name}.exit COMMAND ${HEMURO_CLI} ${C_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120
-                         ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+    set_tests_properties(cli.${name}.exit PROPERTIES WILL_FAIL TRUE TIMEOUT 120 ENVIRONMENT "${environment}")
   endif()
   if(C_EXPECT)
     set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${C_EXPECT}")
@@ -159,3 +160,56 @@ hemuro_test(cli_batch_shards_test SOURCES batch_shards_test.cpp cli_process.cpp 
 target_include_directories(cli_batch_shards_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_batch_shards_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_batch_shards_test hemuro_cli)
+
+# Only what a command needs (cmake/HemuroModules.cmake): `--help` and a run of a compiled world load no module
+# and none of the libraries that the modules bring (the loader's LD_DEBUG=libs names every library it
+# initialises); a missing module is a clear error naming what needs it; an installed hemuro finds its own.
+set(heavy "calling init: [^\n]*(libsdformat|libignition|libassimp|libglpk|libroscpp|librosconsole|liblog4cxx|libicu|libboost|libcaf_io|libcaf_openssl|libcpp-httplib|libssl|libcrypto|libhemuro_)")
+add_test(NAME cli.help_loads_no_module COMMAND ${HEMURO_CLI} --help)
+set_tests_properties(cli.help_loads_no_module PROPERTIES ENVIRONMENT "LD_DEBUG=libs" FAIL_REGULAR_EXPRESSION "${heavy}"
+                     PASS_REGULAR_EXPRESSION "calling init: [^\n]*libcaf_core")
+add_test(NAME cli.compile_hospital_for_the_lean_run COMMAND ${HEMURO_CLI} check scenarios/hospital.yaml WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.run_of_a_compiled_world_loads_no_module
+         COMMAND ${HEMURO_CLI} run scenarios/hospital.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_lean
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.compile_hospital_for_the_lean_run PROPERTIES FIXTURES_SETUP lean_run
+                     ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+set_tests_properties(cli.run_of_a_compiled_world_loads_no_module PROPERTIES FIXTURES_REQUIRED lean_run TIMEOUT 120
+                     ENVIRONMENT "LD_DEBUG=libs;HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
+                     FAIL_REGULAR_EXPRESSION "${heavy}" PASS_REGULAR_EXPRESSION "8 offered, 8 completed")
+set(no_modules "HEMURO_MODULE_PATH=${CMAKE_CURRENT_BINARY_DIR}/no_modules")
+hemuro_cli_test(world_sources_module_missing FAILS ENV ${no_modules} HEMURO_CACHE_DIR=off ARGS check scenarios/hospital.yaml
+  EXPECT "hospital.yaml: world: [^\n]*hospital.sdf: reading an SDF world \\(libsdformat\\) needs hemuro's world_sources module, which is missing: no [^\n]*no_modules/libhemuro_world_sources.so")
+hemuro_cli_test(dashboard_module_missing FAILS ENV ${no_modules} ARGS run scenarios/empty.yaml --web 0 --quiet
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_no_dashboard EXPECT "the dashboard \\(cpp-httplib\\) needs hemuro's dashboard module, which is missing")
+hemuro_cli_test(nodes_module_missing FAILS ENV ${no_modules} ARGS node scenarios/empty.yaml --listen 0 --realtime=10
+  EXPECT "a world node \\(CAF's networking\\) needs hemuro's nodes module, which is missing")
+add_test(NAME cli.installed_finds_its_modules
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed.cmake)
+set_tests_properties(cli.installed_finds_its_modules PROPERTIES TIMEOUT 300)
+
+# `hemuro check` checks the work (runtime/work_check.hpp): goals, starts and spots free and reachable on the
+# occupancy grid by a robot that may go there; each problem names the mission, the goal and the robots tried.
+set(WORK ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+hemuro_cli_test(check_goal_in_wall FAILS ARGS check ${WORK}/goal_in_wall.yaml
+  EXPECT "goal_in_wall.yaml:5: missions\\[1\\].goals\\[0\\]: goal 1 \\(10.00, 3.00\\) of mission M02 \\(deliverSmallSample\\): no robot that can do deliverSmallSample reaches it: p3dx \\(Afrodite\\): goal \\(10.00, 3.00\\) is closer than 0.[0-9]+ m to an obstacle; rosbot2 \\(Thor\\): goal \\(10.00, 3.00\\) is closer than")
+hemuro_cli_test(check_goal_outside_world FAILS ARGS check ${WORK}/goal_outside_world.yaml
+  EXPECT "goal_outside_world.yaml:5: missions\\[1\\].goals\\[0\\]: goal 1 \\(42.00, 7.00\\) of mission M02 \\(inspectPlace\\): lies outside the world, whose geometry spans x -12.60..12.60, y -5.00..21.00 m")
+hemuro_cli_test(check_goal_cut_off FAILS ARGS check ${WORK}/goal_cut_off.yaml
+  EXPECT "goal_cut_off.yaml:6: missions\\[1\\].goals\\[0\\]: [^\n]*p3dx \\(Afrodite\\): no path from \\(-2.00, 7.00\\) to \\(11.40, 3.60\\): no free cells connect them")
+hemuro_cli_test(check_start_in_wall FAILS ARGS check ${WORK}/start_in_wall.yaml
+  EXPECT "start_in_wall.yaml:5: robot 'Thor': starts at \\(10.00, 3.00\\) inside an obstacle")
+# --plan draws the free space per robot model, every position named; also when the work has problems.
+set(plan_script ${CMAKE_CURRENT_SOURCE_DIR}/plan_names.cmake)
+add_test(NAME cli.check_plan_names_every_position
+         COMMAND ${CMAKE_COMMAND} -DHEMURO=${HEMURO_CLI} -DSOURCE=${PROJECT_SOURCE_DIR} -DPLAN=${CMAKE_CURRENT_BINARY_DIR}/plan.html
+                 -DWAYPOINTS=${PROJECT_SOURCE_DIR}/worlds/hospital/hospital.waypoints.yaml
+                 "-DNAMES=Afrodite\;Thor\;Athena\;Zeus\;CStation1/Spot1\;CStation1/Spot3\;CStation2/Spot1" -DEXIT=0
+                 -P ${plan_script} -- scenarios/hospital.yaml --set robots=4)
+add_test(NAME cli.check_plan_shows_the_problems
+         COMMAND ${CMAKE_COMMAND} -DHEMURO=${HEMURO_CLI} -DSOURCE=${PROJECT_SOURCE_DIR} -DPLAN=${CMAKE_CURRENT_BINARY_DIR}/plan_bad.html
+                 -DWAYPOINTS=${PROJECT_SOURCE_DIR}/worlds/hospital/hospital.waypoints.yaml "-DNAMES=Afrodite\;Thor" -DEXIT=1
+                 "-DPROBLEM=missions[1].goals[0]: goal 1 (10.00, 3.00) of mission M02" -P ${plan_script} -- ${WORK}/goal_in_wall.yaml)
+set_tests_properties(cli.check_plan_names_every_position cli.check_plan_shows_the_problems PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
