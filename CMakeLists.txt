@@ -28,7 +28,7 @@ include(HemuroSanitizers)
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
-#   web       : the live dashboard and replays (cpp-httplib)
+#   web       : the live dashboard and replays (a poll-based HTTP server of its own, web/http/)
 #   cluster   : distributed runs over CAF's networking (nodes, their hub, the local launcher)
 #   ros       : the ros backend (robots behind a middleware; ROS 1 in ros/ros1, optional) and hemuro's ROS face
 

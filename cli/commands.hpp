@@ -26,6 +26,8 @@ struct WebArgs {
   std::string token;          // "" = a fresh one where the host is not loopback, none otherwise
   double linger = -1.0;       // [s] serving after the run has ended; < 0 = until interrupted (Ctrl-C)
   bool paused = false;        // the run's clock held at 0 until the page resumes it (virtual time)
+  double intake_rate = 2.0;   // [missions/s] a client may add on average (5 s worth at once): 429 beyond
+  std::size_t intake_open = 100;  // missions added from outside that may be open at once: 429 beyond
 };
 
 // --set name=value, repeated.

@@ -94,6 +94,12 @@ int main(int argc, char** argv) {
   };
   add_web(run_cmd, run.web);
   run_cmd->add_flag("--paused", run.web.paused, "With --web: hold the clock at 0 until the page resumes it");
+  run_cmd->add_option("--web-intake-rate", run.web.intake_rate,
+                      "With --web: missions per second one client may add (5 s worth at once; 429 beyond)")
+    ->check(CLI::Range(0.01, 1000.0));
+  run_cmd->add_option("--web-intake-open", run.web.intake_open,
+                      "With --web: missions added from outside that may be open at once (429 beyond)")
+    ->check(CLI::Range(1, 100000));
   run_cmd->add_option("--nodes", run.nodes,
                       "Run on N local node processes: the world node and N-1 robots nodes, over CAF's networking on "
                       "loopback (needs --realtime)")

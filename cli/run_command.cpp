@@ -260,6 +260,7 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
 } // namespace
 
 int run_command(const RunArgs& args) {
+  if (!args.web.listen.empty()) (void)DashboardSession::options_of(args.web);  // before anything starts
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   check_realtime(args, run);
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
@@ -372,6 +373,7 @@ int node_command(const NodeArgs& args) {
 }
 
 int serve_command(const std::string& out_dir, const WebArgs& web) {
+  (void)DashboardSession::options_of(web);  // before anything is read
   const std::filesystem::path dir(out_dir);
   if (!std::filesystem::is_directory(dir)) throw std::invalid_argument(out_dir + ": not a folder of a run's outputs");
   web::Scene scene = web::read_scene(dir / "scene.json");

@@ -40,7 +40,8 @@ if(NOT TARGET GLPK::glpk)
   add_library(GLPK::glpk UNKNOWN IMPORTED)
   set_target_properties(GLPK::glpk PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${GLPK_INCLUDE_DIR})
 endif()
-# The dashboard's web server (web/): Debian builds cpp-httplib as a shared library.
+# cpp-httplib's client, for the dashboard's tests and bench_web (the dashboard serves on its own web/http/):
+# Debian builds cpp-httplib as a shared library.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 if(HEMURO_BUILD_TESTS)
   find_package(GTest REQUIRED)

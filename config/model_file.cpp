@@ -103,9 +103,10 @@ planning::DecompositionSpec read_task(const std::string& name, const Entry& e) {
   if (e.is_sequence()) {
     append_steps(e, spec.steps);
   } else {
-    e.only_keys({"steps", "starts_airborne"});
+    e.only_keys({"steps", "starts_airborne", "internal"});
     append_steps(e.at("steps"), spec.steps);
     spec.starts_airborne = e.get_bool("starts_airborne", false);
+    spec.internal = e.get_bool("internal", false);
   }
   return spec;
 }

@@ -8,6 +8,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hemuro::planning {
@@ -41,7 +42,17 @@ struct DecompositionSpec {
   std::string task;                // e.g. "inspectArea"
   std::vector<std::string> steps;  // atomic task names, in order
   bool starts_airborne = false;    // run from the air (emergencyLanding); otherwise from the ground
+  bool internal = false;           // the robot runs it of its own accord; never offered as a mission
 };
+
+// The tasks a robot runs of its own accord: its charging sequence and its emergency landing always,
+// and any a model file marks `internal: true`. No mission may ask for one (the dashboard's and the
+// ROS interface's requests are refused).
+inline constexpr std::string_view charging_task = "lowBattery";
+inline constexpr std::string_view emergency_task = "emergencyLanding";
+inline bool is_internal(const DecompositionSpec& spec) {
+  return spec.internal || spec.task == charging_task || spec.task == emergency_task;
+}
 
 struct RobotModel {
   std::string name;                                  // e.g. "rosbot2"

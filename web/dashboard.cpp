@@ -1,14 +1,14 @@
 #include "web/dashboard.hpp"
 
+#include "web/http/listener.hpp"
 #include "web/page_assets.hpp"
 #include "web/page_requests.hpp"
 
-#include <httplib.h>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include <charconv>
 #include <future>
+#include <optional>
 #include <stdexcept>
 
 namespace hemuro::web {
@@ -16,16 +16,13 @@ namespace hemuro::web {
 namespace {
 
 using nlohmann::json;
+using http::Request;
+using http::Response;
 constexpr auto answer_timeout = std::chrono::seconds(10);  // [wall] for the run to answer a request
 constexpr char token_cookie[] = "hemuro_token";
 
-void reply_json(httplib::Response& res, int status, const json& body) {
-  res.status = status;
-  res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
-}
-
-void reply_error(httplib::Response& res, int status, const std::string& message) {
-  reply_json(res, status, {{"error", message}});
+Response json_response(int status, const json& body) {
+  return Response::json(status, body.dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
 std::uint64_t number_or(const std::string& text, std::uint64_t fallback) {
@@ -35,11 +32,11 @@ std::uint64_t number_or(const std::string& text, std::uint64_t fallback) {
 }
 
 // The token a request carries, where it carries one.
-std::string token_of(const httplib::Request& req) {
-  if (req.has_param("token")) return req.get_param_value("token");
-  const std::string auth = req.get_header_value("Authorization");
+std::string token_of(const Request& req) {
+  if (req.has_param("token")) return req.param("token");
+  const std::string auth = req.header("Authorization");
   if (auth.rfind("Bearer ", 0) == 0) return auth.substr(7);
-  const std::string cookies = req.get_header_value("Cookie");
+  const std::string cookies = req.header("Cookie");
   const std::string key = std::string(token_cookie) + "=";
   for (std::size_t at = 0; (at = cookies.find(key, at)) != std::string::npos; at += key.size()) {
     if (at > 0 && cookies[at - 1] != ' ' && cookies[at - 1] != ';') continue;
@@ -64,16 +61,23 @@ json mission_json(const runtime::OwnedMission& m) {
           {"end_reason", m.end_reason}};
 }
 
+double steady_seconds() {
+  return std::chrono::duration<double>(http::Clock::now().time_since_epoch()).count();
+}
+
 } // namespace
 
 Dashboard::Dashboard(Scene scene, std::shared_ptr<EventLog> log, std::shared_ptr<runtime::RunControl> control,
                      DashboardOptions options)
   : scene_(std::move(scene)), log_(std::move(log)), control_(std::move(control)), options_(std::move(options)),
-    server_(std::make_unique<httplib::Server>()) {
+    gate_(options_.gate ? options_.gate : std::make_shared<IntakeGate>(options_.intake)) {
+  if (auto why = token_problem(options_.token); !options_.token.empty() && why)
+    throw std::invalid_argument("the dashboard's token " + *why);
   json j = json::parse(to_json(scene_));
   j["mode"] = control_ ? "live" : "replay";
   scene_json_ = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  route();
+  server_ = std::make_unique<http::Server>(
+    routes(), [this](const Request& req) { return check_token(req); }, options_.server);
 }
 
 Dashboard::~Dashboard() { stop(); }
@@ -85,192 +89,179 @@ std::string Dashboard::status_json() const {
   j["can_pause"] = control_ && control_->can_pause() && !control_->ended();
   j["ended"] = log_->finished();
   j["events"] = log_->size();
-  j["streams_open"] = counters_.streams_open.load();
-  j["events_dropped"] = counters_.events_dropped.load();
+  j["streams_open"] = streams_->open.load();
+  j["events_dropped"] = streams_->events_dropped.load();
+  j["intake"] = {{"open", gate_->open()},
+                 {"max_open", gate_->limits().max_open},
+                 {"rate", gate_->limits().rate},
+                 {"burst", gate_->limits().burst}};
   return j.dump();
 }
 
-void Dashboard::route() {
-  httplib::Server& s = *server_;
-  const std::size_t threads = options_.threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-  s.set_payload_max_length(max_request_body);
-  s.set_keep_alive_timeout(2);
-  s.set_read_timeout(5);
-  s.set_write_timeout(5);
+std::optional<Response> Dashboard::check_token(const Request& req) {
+  ++requests_;
+  if (options_.token.empty() || token_matches(options_.token, token_of(req))) return std::nullopt;
+  ++refused_;
+  return Response::error(401, "this dashboard needs its token (printed when it started): add ?token=... to the address");
+}
 
-  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    ++counters_.requests;
-    if (options_.token.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    if (!token_matches(options_.token, token_of(req))) {
-      ++counters_.refused;
-      reply_error(res, 401, "this dashboard needs its token (printed when it started): add ?token=... to the address");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.has_param("token"))
-      res.set_header("Set-Cookie", std::string(token_cookie) + "=" + options_.token + "; HttpOnly; SameSite=Strict; Path=/");
-    return httplib::Server::HandlerResponse::Unhandled;
-  });
-  s.set_exception_handler([this](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
-    ++counters_.bad_requests;
-    std::string what = "unknown error";
-    try {
-      std::rethrow_exception(e);
-    } catch (const std::exception& x) {
-      what = x.what();
-    } catch (...) {
-    }
-    spdlog::warn("dashboard: a request failed: {}", what);
-    reply_error(res, 500, "the request failed: " + what);
-  });
-
+std::vector<http::Route> Dashboard::routes() {
+  using http::Dispatch;
+  std::vector<http::Route> r;
+  // The token given in the address becomes a cookie, so that the page's own requests carry it.
+  auto add = [&](std::string method, std::string path, Dispatch dispatch, http::Handler handler) {
+    r.push_back({std::move(method), std::move(path), dispatch,
+                 [this, handler = std::move(handler)](const Request& req) {
+                   Response res = handler(req);
+                   if (!options_.token.empty() && req.has_param("token"))
+                     res.headers.emplace_back("Set-Cookie", std::string(token_cookie) + "=" + options_.token +
+                                                               "; HttpOnly; SameSite=Strict; Path=/");
+                   return res;
+                 }});
+  };
   auto asset = [](const std::string& name) {
-    return [name](const httplib::Request&, httplib::Response& res) {
+    return [name](const Request&) {
       const auto a = page_asset(name);
-      res.set_content(std::string(a->content), std::string(a->type).c_str());
-      res.set_header("Cache-Control", "no-cache");
+      Response res;
+      res.content_type = std::string(a->type);
+      res.body = std::string(a->content);
+      res.headers.emplace_back("Cache-Control", "no-cache");
+      return res;
     };
   };
-  s.Get("/", asset("index.html"));
-  s.Get("/index.html", asset("index.html"));
-  s.Get("/app.js", asset("app.js"));
-  s.Get("/style.css", asset("style.css"));
-  s.Get("/api/scene", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(scene_json_, "application/json");
-  });
-  s.Get("/api/status", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(status_json(), "application/json");
-  });
-
-  s.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
-    auto cursor = std::make_shared<std::uint64_t>(number_or(req.get_header_value("Last-Event-ID"), 0));
-    if (req.has_param("from")) *cursor = number_or(req.get_param_value("from"), 0);
-    ++counters_.streams_opened;
-    ++counters_.streams_open;
-    res.set_header("Cache-Control", "no-cache");
-    res.set_chunked_content_provider(
-      "text/event-stream",
-      [this, cursor, last = std::chrono::steady_clock::time_point{}](std::size_t, httplib::DataSink& sink) mutable {
-        if (stopping_) return false;
-        std::this_thread::sleep_until(last + options_.interval);
-        last = std::chrono::steady_clock::now();
-        const LogBatch batch = log_->read(*cursor, options_.batch, options_.max_lag, std::chrono::milliseconds(500));
-        std::string message;
-        if (batch.skipped > 0) {
-          counters_.events_dropped += batch.skipped;
-          message += "event: dropped\ndata: {\"count\":" + std::to_string(batch.skipped) + "}\n\n";
-        }
-        if (!batch.events.empty()) {
-          message += "id: " + std::to_string(*cursor) + "\nevent: events\ndata: {\"first\":" + std::to_string(batch.first) +
-                     ",\"events\":[";
-          for (std::size_t i = 0; i < batch.events.size(); ++i) (message += i ? "," : "") += batch.events[i];
-          message += "]}\n\n";
-        }
-        if (batch.finished) {
-          message += "event: finished\ndata: {}\n\n";
-          if (batch.events.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        }
-        if (message.empty()) message = ": waiting\n\n";
-        return sink.write(message.data(), message.size());
-      },
-      [this](bool) { --counters_.streams_open; });
+  add("GET", "/", Dispatch::now, asset("index.html"));
+  add("GET", "/index.html", Dispatch::now, asset("index.html"));
+  add("GET", "/app.js", Dispatch::now, asset("app.js"));
+  add("GET", "/style.css", Dispatch::now, asset("style.css"));
+  add("GET", "/api/scene", Dispatch::now, [this](const Request&) { return Response::json(200, scene_json_); });
+  add("GET", "/api/status", Dispatch::now, [this](const Request&) { return Response::json(200, status_json()); });
+  add("GET", "/api/events", Dispatch::now, [this](const Request& req) {
+    std::uint64_t cursor = number_or(req.header("Last-Event-ID"), 0);
+    if (req.has_param("from")) cursor = number_or(req.param("from"), 0);
+    Response res;
+    res.stream = std::make_shared<LogStream>(log_, cursor, options_.stream, streams_);
+    return res;
   });
 
-  auto live_only = [this](httplib::Response& res) {
-    if (control_) return true;
-    reply_error(res, 409, "this is a replay of a finished run: nothing can change it");
-    return false;
+  auto live_only = [this]() -> std::optional<Response> {
+    if (control_) return std::nullopt;
+    return Response::error(409, "this is a replay of a finished run: nothing can change it");
   };
-  auto json_body = [this](const httplib::Request& req, httplib::Response& res) {
-    if (req.get_header_value("Content-Type").rfind("application/json", 0) == 0) return true;
-    ++counters_.bad_requests;
-    reply_error(res, 415, "the request body must be JSON (Content-Type: application/json)");
-    return false;
+  auto json_body = [this](const Request& req) -> std::optional<Response> {
+    if (req.header("Content-Type").rfind("application/json", 0) == 0) return std::nullopt;
+    ++bad_requests_;
+    return Response::error(415, "the request body must be JSON (Content-Type: application/json)");
   };
-  auto bad = [this](httplib::Response& res, const std::string& message) {
-    ++counters_.bad_requests;
-    reply_error(res, 400, message);
+  auto bad = [this](const std::string& message) {
+    ++bad_requests_;
+    return Response::error(400, message);
   };
-  auto run_ended = [](httplib::Response& res) { reply_error(res, 409, "the run has ended: it takes no more requests"); };
-  auto no_answer = [](httplib::Response& res) { reply_error(res, 504, "the run did not answer in time"); };
+  auto run_ended = [] { return Response::error(409, "the run has ended: it takes no more requests"); };
+  auto no_answer = [] { return Response::error(504, "the run did not answer in time"); };
 
-  s.Get("/api/missions", [this, live_only, run_ended, no_answer](const httplib::Request&, httplib::Response& res) {
-    if (!live_only(res)) return;
+  add("GET", "/api/missions", Dispatch::worker, [this, live_only, run_ended, no_answer](const Request&) {
+    if (auto refused = live_only()) return *refused;
     try {
       const auto missions = await(control_->missions());
-      if (!missions) return no_answer(res);
+      if (!missions) return no_answer();
       json out = json::array();
       for (const auto& m : *missions) out.push_back(mission_json(m));
-      reply_json(res, 200, out);
+      return json_response(200, out);
     } catch (const runtime::RunEnded&) {
-      run_ended(res);
+      return run_ended();
     }
   });
 
-  auto intake = [this, run_ended, no_answer](httplib::Response& res, std::future<runtime::IntakeReply> answer) {
-    try {
-      const auto reply = await(std::move(answer));
-      if (!reply) return no_answer(res);
-      reply_json(res, reply->accepted ? 200 : 422,
-                 {{"mission", reply->mission}, {"accepted", reply->accepted}, {"reason", reply->reason}});
-    } catch (const runtime::RunEnded&) {
-      run_ended(res);
-    }
+  auto reply_of = [](const runtime::IntakeReply& reply) {
+    return json_response(reply.accepted ? 200 : 422,
+                         {{"mission", reply.mission}, {"accepted", reply.accepted}, {"reason", reply.reason}});
   };
-  s.Post("/api/missions", [this, live_only, json_body, bad, intake](const httplib::Request& req, httplib::Response& res) {
-    if (!live_only(res) || !json_body(req, res)) return;
-    auto parsed = parse_add_mission(req.body, scene_);
-    if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(res, why->message);
-    auto& add = std::get<AddMission>(parsed);
-    add.spec.offer.mission = "W" + std::to_string(next_mission_++);
-    intake(res, control_->submit(add.owner, add.spec));
-  });
-  s.Post("/api/missions/cancel",
-         [this, live_only, json_body, bad, intake](const httplib::Request& req, httplib::Response& res) {
-           if (!live_only(res) || !json_body(req, res)) return;
-           auto parsed = parse_cancel_mission(req.body, scene_);
-           if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(res, why->message);
-           const auto& cancel = std::get<CancelMission>(parsed);
-           intake(res, control_->withdraw(cancel.owner, cancel.mission, "cancelled from the dashboard"));
-         });
-  s.Post("/api/clock", [this, live_only, json_body, bad, run_ended](const httplib::Request& req, httplib::Response& res) {
-    if (!live_only(res) || !json_body(req, res)) return;
+  add("POST", "/api/missions", Dispatch::worker,
+      [this, live_only, json_body, bad, reply_of, run_ended, no_answer](const Request& req) {
+        if (auto refused = live_only()) return *refused;
+        if (auto refused = json_body(req)) return *refused;
+        auto parsed = parse_add_mission(req.body, scene_);
+        if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(why->message);
+        auto& add = std::get<AddMission>(parsed);
+        const std::string id = "W" + std::to_string(next_mission_++);
+        add.spec.offer.mission = id;
+        if (auto limited = gate_->reserve(req.remote, id, steady_seconds())) {
+          ++intake_limited_;
+          return Response::error(429, *limited);
+        }
+        try {
+          const auto reply = await(control_->submit(add.owner, add.spec));
+          if (!reply) return no_answer();  // still counted open: the run may yet book it
+          if (!reply->accepted) gate_->release(id);
+          return reply_of(*reply);
+        } catch (const runtime::RunEnded&) {
+          gate_->release(id);
+          return run_ended();
+        }
+      });
+  add("POST", "/api/missions/cancel", Dispatch::worker,
+      [this, live_only, json_body, bad, reply_of, run_ended, no_answer](const Request& req) {
+        if (auto refused = live_only()) return *refused;
+        if (auto refused = json_body(req)) return *refused;
+        auto parsed = parse_cancel_mission(req.body, scene_);
+        if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(why->message);
+        const auto& cancel = std::get<CancelMission>(parsed);
+        try {
+          const auto reply = await(control_->withdraw(cancel.owner, cancel.mission, "cancelled from the dashboard"));
+          return reply ? reply_of(*reply) : no_answer();
+        } catch (const runtime::RunEnded&) {
+          return run_ended();
+        }
+      });
+  add("POST", "/api/clock", Dispatch::now, [this, live_only, json_body, bad, run_ended](const Request& req) {
+    if (auto refused = live_only()) return *refused;
+    if (auto refused = json_body(req)) return *refused;
     auto parsed = parse_set_paused(req.body);
-    if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(res, why->message);
-    if (control_->ended()) return run_ended(res);
+    if (auto* why = std::get_if<BadRequest>(&parsed)) return bad(why->message);
+    if (control_->ended()) return run_ended();
     if (!control_->pause(std::get<SetPaused>(parsed).paused))
-      return reply_error(res, 409, "this run's clock cannot pause (a real-time run)");
-    res.set_content(status_json(), "application/json");
+      return Response::error(409, "this run's clock cannot pause (a real-time run)");
+    return Response::json(200, status_json());
   });
+  return r;
 }
 
 int Dashboard::start() {
-  const auto& e = options_.endpoint;
-  port_ = e.port == 0 ? server_->bind_to_any_port(e.host) : (server_->bind_to_port(e.host, e.port) ? e.port : -1);
-  if (port_ <= 0)
-    throw std::runtime_error("the dashboard cannot listen on " + e.host + ":" + std::to_string(e.port) +
-                             " (address in use or not this machine's)");
-  listener_ = std::thread([this] { server_->listen_after_bind(); });
+  port_ = server_->start(options_.endpoint.host, options_.endpoint.port);
   return port_;
 }
 
 void Dashboard::stop() {
-  stopping_ = true;
   if (server_) server_->stop();
-  if (listener_.joinable()) listener_.join();
 }
 
-std::string Dashboard::url() const {
+std::vector<std::string> Dashboard::urls() const {
   const auto& host = options_.endpoint.host;
-  std::string url = "http://" + (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" +
-                    std::to_string(port_) + "/";
-  if (!options_.token.empty()) url += "?token=" + options_.token;
-  return url;
+  std::vector<std::string> hosts;
+  if (http::is_wildcard(host)) hosts = http::host_addresses(host != "0.0.0.0");
+  if (hosts.empty()) hosts.push_back(host);
+  std::vector<std::string> out;
+  for (const auto& h : hosts) {
+    std::string url = "http://" + (h.find(':') != std::string::npos ? "[" + h + "]" : h) + ":" + std::to_string(port_) + "/";
+    if (!options_.token.empty()) url += "?token=" + options_.token;
+    out.push_back(std::move(url));
+  }
+  return out;
 }
+
+std::string Dashboard::url() const { return urls().front(); }
 
 DashboardCounters Dashboard::counters() const {
-  return {counters_.requests.load(),       counters_.refused.load(),     counters_.bad_requests.load(),
-          counters_.streams_opened.load(), counters_.streams_open.load(), counters_.events_dropped.load()};
+  DashboardCounters c;
+  c.requests = requests_.load();
+  c.refused = refused_.load();
+  c.bad_requests = bad_requests_.load();
+  c.intake_limited = intake_limited_.load();
+  c.streams_opened = streams_->opened.load();
+  c.streams_open = streams_->open.load();
+  c.events_dropped = streams_->events_dropped.load();
+  c.server = server_->counters();
+  return c;
 }
 
 } // namespace hemuro::web

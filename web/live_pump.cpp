@@ -10,8 +10,8 @@ namespace {
 constexpr auto batch_interval = std::chrono::milliseconds(20);
 }
 
-LivePump::LivePump(std::shared_ptr<history::LiveFeed> feed, std::shared_ptr<EventLog> log)
-  : feed_(std::move(feed)), log_(std::move(log)), thread_([this] { pump(); }) {}
+LivePump::LivePump(std::shared_ptr<history::LiveFeed> feed, std::shared_ptr<EventLog> log, Observer observer)
+  : feed_(std::move(feed)), log_(std::move(log)), observer_(std::move(observer)), thread_([this] { pump(); }) {}
 
 LivePump::~LivePump() {
   if (thread_.joinable()) thread_.join();
@@ -32,6 +32,7 @@ void LivePump::pump() {
       if (fed.index > next) gaps_ += fed.index - next;
       next = fed.index + 1;
       lines.push_back(history::to_json_line(fed.event));
+      if (observer_) observer_(fed.event);
     }
     log_->append(std::move(lines));
     // Collect for a moment before the next take: the run then publishes without waking this thread

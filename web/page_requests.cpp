@@ -55,6 +55,9 @@ std::variant<AddMission, BadRequest> parse_add_mission(std::string_view body, co
   if (known == scene.tasks.end()) {
     std::vector<std::string> tasks;
     for (const auto& [name, counts] : scene.tasks) tasks.push_back(name);
+    if (scene.internal_tasks.count(add.spec.offer.task))
+      return BadRequest{"'task': '" + add.spec.offer.task + "' is one the robots run of their own accord (charging, "
+                        "an emergency landing), not a mission (tasks: " + listed(tasks) + ")"};
     return BadRequest{"'task': no robot of this run can do '" + add.spec.offer.task + "' (tasks: " + listed(tasks) + ")"};
   }
 
@@ -77,8 +80,9 @@ std::variant<AddMission, BadRequest> parse_add_mission(std::string_view body, co
   if (!j.contains("deadline") || !j["deadline"].is_number())
     return BadRequest{"'deadline' must be a number of seconds"};
   const double deadline = j["deadline"].get<double>();
-  if (!std::isfinite(deadline) || deadline <= 0 || deadline > max_deadline)
-    return BadRequest{"'deadline' must be more than 0 and at most " + std::to_string(static_cast<long>(max_deadline)) + " s"};
+  if (!std::isfinite(deadline) || deadline < min_deadline || deadline > max_deadline)
+    return BadRequest{"'deadline' must be from " + std::to_string(static_cast<long>(min_deadline)) + " to " +
+                      std::to_string(static_cast<long>(max_deadline)) + " s (got " + j["deadline"].dump() + ")"};
   add.spec.offer.deadline = deadline;
 
   auto owner = text_field(j, "owner");

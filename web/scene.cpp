@@ -31,7 +31,10 @@ Scene scene_of(const config::Scenario& scenario, const physics::StaticWorld& wor
   for (const auto& r : scenario.robots) {
     const auto& model = scenario.models.at(r.model);
     s.robots.push_back({r.name, r.model, std::string(planning::to_string(model.category))});
-    for (const auto& [task, spec] : model.tasks) s.tasks[task].insert(planning::goals_needed(model, spec));
+    for (const auto& [task, spec] : model.tasks) {
+      if (planning::is_internal(spec)) s.internal_tasks.insert(task);
+      else s.tasks[task].insert(planning::goals_needed(model, spec));
+    }
   }
   for (const auto& [name, p] : world.waypoints) s.positions[name] = {p.x(), p.y(), p.z()};
   for (const auto& [name, p] : scenario.positions) s.positions[name] = p;
@@ -62,6 +65,7 @@ std::string to_json(const Scene& scene) {
   j["owners"] = scene.owners;
   j["tasks"] = json::object();
   for (const auto& [task, counts] : scene.tasks) j["tasks"][task] = counts;
+  j["internal_tasks"] = scene.internal_tasks;
   j["map_svg"] = scene.map_svg;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -85,6 +89,10 @@ Scene read_scene(const std::filesystem::path& file) {
     }
     s.owners = j.at("owners").get<std::vector<std::string>>();
     for (const auto& [task, counts] : j.at("tasks").items()) s.tasks[task] = counts.get<std::set<std::size_t>>();
+    // Written since the internal tasks were left out of `tasks`; an older scene.json listed them there.
+    if (j.contains("internal_tasks")) s.internal_tasks = j.at("internal_tasks").get<std::set<std::string>>();
+    for (const auto own : {planning::charging_task, planning::emergency_task})
+      if (s.tasks.erase(std::string(own))) s.internal_tasks.insert(std::string(own));
     s.map_svg = j.at("map_svg").get<std::string>();
     return s;
   } catch (const json::exception& e) {

@@ -41,6 +41,8 @@ struct Scene {
   std::vector<SceneStation> stations;
   std::vector<std::string> owners;                         // agents that take missions (protocols/intake.hpp)
   std::map<std::string, std::set<std::size_t>> tasks;      // task -> goal counts some robot model needs for it
+                                                           // (missions may ask for these)
+  std::set<std::string> internal_tasks;                    // the robots' own (planning::is_internal): never a mission
   std::string map_svg;                                     // with g.frame[data-x0][data-y1][data-ppm]
 };
 

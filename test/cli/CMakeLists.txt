@@ -142,3 +142,9 @@ hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS u
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_hostile_test hemuro_cli)
+
+# The dashboard's options through the binary (issue 21): refused at once, a taken port refused.
+hemuro_test(cli_dashboard_test SOURCES dashboard_cli_test.cpp cli_process.cpp LIBS util)
+target_include_directories(cli_dashboard_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_dashboard_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(cli_dashboard_test hemuro_cli)

@@ -1,4 +1,6 @@
-hemuro_test(web_test SOURCES access_test.cpp dashboard_test.cpp event_log_test.cpp page_requests_test.cpp scene_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
+# cpp-httplib's client plays the browsers and the hostile clients.
+hemuro_test(web_test SOURCES access_test.cpp dashboard_test.cpp event_log_test.cpp http_request_test.cpp http_server_test.cpp
+            intake_gate_test.cpp page_requests_test.cpp raw_client.cpp scene_test.cpp LIBS hemuro nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 # The dashboard in headless Chromium: a live run steered from the page, then its replay
 # (skipped without chromium, node or npm's registry).
 add_test(NAME web.dashboard_steers_a_run_in_chromium

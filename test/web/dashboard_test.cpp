@@ -3,6 +3,7 @@
 // cancelled through the owners' intake).
 
 #include "history/jsonl.hpp"
+#include "test/web/raw_client.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
 #include "web/dashboard.hpp"
@@ -15,8 +16,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <atomic>
 #include <future>
 #include <random>
+#include <thread>
 
 using namespace hemuro;
 using ::testing::HasSubstr;
@@ -236,4 +241,131 @@ TEST(Dashboard, ALiveRunTakesMissionsAndCancellationsFromThePageThroughItsOwners
   EXPECT_EQ(result.summary.end_reason, "all_missions_done");
   EXPECT_GE(events.size(), result.history.size() - 2);
   EXPECT_EQ(post(c, "/api/clock", R"({"paused":true})")->status, 409) << "the run has ended";
+}
+
+TEST(Dashboard, ASecondDashboardOnItsPortFailsToStartNamingTheCause) {
+  web::Dashboard first(small_scene(), finished_log(1), nullptr, loopback());
+  const int port = first.start();
+  web::DashboardOptions same = loopback();
+  same.endpoint.port = port;
+  web::Dashboard second(small_scene(), finished_log(1), nullptr, same);
+  try {
+    second.start();
+    FAIL() << "two dashboards listen on port " << port;
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("127.0.0.1:" + std::to_string(port) + ": Address already in use"));
+  }
+  auto c = client(port);
+  EXPECT_EQ(c.Get("/api/status")->status, 200) << "the first one still serves";
+}
+
+TEST(Dashboard, ATokenGivenByHandIsLongEnough) {
+  EXPECT_THROW(web::Dashboard(small_scene(), finished_log(1), nullptr, loopback("abc")), std::invalid_argument);
+  EXPECT_THROW(web::Dashboard(small_scene(), finished_log(1), nullptr, loopback("long enough; but=spaced")),
+               std::invalid_argument);
+  EXPECT_NO_THROW(web::Dashboard(small_scene(), finished_log(1), nullptr, loopback("sixteen-chars_ok")));
+}
+
+TEST(Dashboard, TheApiRefusesTheRobotsOwnTasksAndDeadlinesTooShort) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  const web::Scene scene = web::scene_of(prepared.scenario, *prepared.world);
+  EXPECT_FALSE(scene.tasks.count("lowBattery")) << "not offered in the add form";
+  EXPECT_TRUE(scene.internal_tasks.count("lowBattery"));
+  auto control = std::make_shared<runtime::RunControl>();  // no run behind it: nothing may reach it
+  web::Dashboard d(scene, finished_log(1), control, loopback());
+  auto c = client(d.start());
+  auto low = post(c, "/api/missions", R"({"task":"lowBattery","goals":["Room01"],"deadline":300,"owner":"CStation1"})");
+  ASSERT_TRUE(low);
+  EXPECT_EQ(low->status, 400);
+  EXPECT_THAT(json::parse(low->body)["error"].get<std::string>(),
+              HasSubstr("'lowBattery' is one the robots run of their own accord"));
+  auto quick = post(c, "/api/missions", R"({"task":"inspectPlace","goals":["Room01"],"deadline":0.001,"owner":"CStation1"})");
+  EXPECT_EQ(quick->status, 400);
+  EXPECT_THAT(json::parse(quick->body)["error"].get<std::string>(), HasSubstr("'deadline' must be from 1 to 1000000 s"));
+  EXPECT_FALSE(control->has_requests());
+  EXPECT_FALSE(json::parse(c.Get("/api/scene")->body)["tasks"].contains("lowBattery"));
+}
+
+// 100 stream clients that never read and 500 idle connections, from 200 addresses, against a log
+// that keeps growing: the status still answers within the client's 1 s timeouts, every time.
+TEST(Dashboard, ManyStreamsAndIdleConnectionsDoNotStarveTheStatus) {
+  auto log = std::make_shared<web::EventLog>();
+  std::atomic<bool> feeding{true};
+  std::thread feeder([&] {
+    history::Event e;
+    e.kind = history::Kind::robot_sample;
+    e.robot = "Robo0";
+    for (int i = 0; feeding; ++i) {
+      e.time = i;
+      std::vector<std::string> lines(50, history::to_json_line(e));
+      log->append(std::move(lines));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  });
+  web::Dashboard d(small_scene(), log, nullptr, loopback());
+  const int port = d.start();
+  std::vector<int> sockets;
+  for (int i = 0; i < 100; ++i) {
+    sockets.push_back(test::connect_from("127.0.0." + std::to_string(2 + i), port));
+    test::send_all(sockets.back(), "GET /api/events HTTP/1.1\r\nHost: x\r\n\r\n");
+  }
+  for (int i = 0; i < 500; ++i) sockets.push_back(test::connect_from("127.0.0." + std::to_string(102 + i % 100), port));
+  for (int probe = 0; probe < 5; ++probe) {
+    httplib::Client c("127.0.0.1", port);
+    c.set_connection_timeout(1);
+    c.set_read_timeout(1);
+    auto status = c.Get("/api/status");
+    ASSERT_TRUE(status) << "probe " << probe << ": no answer within 1 s (" << httplib::to_string(status.error()) << ")";
+    EXPECT_EQ(status->status, 200);
+    EXPECT_LE(json::parse(status->body)["streams_open"].get<int>(), 64);
+  }
+  const auto k = d.counters();
+  EXPECT_EQ(k.server.streams_open, 64u) << "the bound; the others were told 503";
+  EXPECT_EQ(k.server.streams_refused, 36u);
+  EXPECT_GT(k.server.connections_evicted, 0u) << "idle connections made room for the probes";
+  feeding = false;
+  feeder.join();
+  for (int fd : sockets) close(fd);
+}
+
+// 1,000 missions as fast as a client can post them: those beyond the bound on open missions added
+// from outside are answered 429, and the owners hold no more than the bound allows.
+TEST(Dashboard, AFloodOfMissionsIsAnswered429BeyondTheBound) {
+  const auto prepared = runtime::prepare_run(source + "/scenarios/empty.yaml");
+  auto feed = std::make_shared<history::LiveFeed>();
+  auto log = std::make_shared<web::EventLog>();
+  auto control = std::make_shared<runtime::RunControl>();
+  control->pause(true);
+  web::DashboardOptions o = loopback();
+  o.intake = {1000.0, 1000.0, 20};
+  web::Dashboard d(web::scene_of(prepared.scenario, *prepared.world), log, control, o);
+  web::LivePump pump(feed, log, [gate = d.gate()](const history::Event& e) { gate->observe(e); });
+  auto c = client(d.start());
+  runtime::RunOptions options;
+  options.live_feed = feed;
+  options.control = control;
+  auto running = std::async(std::launch::async, [&] { return runtime::run_scenario(prepared, options); });
+  std::map<int, int> answers;
+  std::string limited;
+  for (int i = 0; i < 1000; ++i) {
+    auto res = post(c, "/api/missions", R"({"task":"inspectPlace","goals":["BigRoom02"],"deadline":300,"owner":"CStation1"})");
+    ASSERT_TRUE(res);
+    ++answers[res->status];
+    if (res->status == 429) limited = json::parse(res->body)["error"];
+  }
+  EXPECT_EQ(answers[200], 20);
+  EXPECT_EQ(answers[429], 980);
+  EXPECT_THAT(limited, HasSubstr("at most 20 missions added from outside may be open at once"));
+  auto held = c.Get("/api/missions");
+  ASSERT_TRUE(held);
+  EXPECT_EQ(json::parse(held->body).size(), prepared.scenario.missions.size() + 20) << "the run holds no more";
+  EXPECT_EQ(d.counters().intake_limited, 980u);
+  // Once they have ended, missions may be added again.
+  control->pause(false);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (d.gate()->open() > 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(d.gate()->open(), 0u) << "every added mission ended and was counted out";
+  control->stop();
+  running.get();
 }
