@@ -1,5 +1,6 @@
 #include "report/charts.hpp"
 
+#include "report/palette.hpp"
 #include "report/svg.hpp"
 
 #include <algorithm>
@@ -15,10 +16,33 @@ constexpr double chart_width = 960;
 constexpr double label_width = 110;
 
 std::string step_colour(const std::string& kind) {
-  if (kind == "travel") return "#6baed6";
-  if (kind == "task") return "#fd8d3c";
-  if (kind == "charge") return "#74c476";
+  if (kind == "travel") return colours::travel;
+  if (kind == "task") return colours::task;
+  if (kind == "charge") return colours::charging;
   return "#bdbdbd";
+}
+
+// The frame of an execution bar: how it ended, or what it was.
+std::string frame_colour(const Execution& e) {
+  if (e.kind == "charging") return colours::charging_frame;
+  if (e.kind == "emergency") return colours::emergency;
+  if (e.completed) return colours::completed;
+  if (e.outcome == "running") return colours::running;
+  return colours::given_back;
+}
+
+std::string label_of(const Execution& e) {
+  if (e.kind == "charging") return "charging";
+  if (e.kind == "emergency") return "landing";
+  return e.mission;
+}
+
+std::string title_of(const Execution& e) {
+  const std::string when = ": " + num(e.start) + " to " + num(e.end) + " s, ";
+  if (e.kind == "charging")
+    return e.robot + "'s trip to charge (request " + e.mission + ")" + when + (e.ok ? "done" : e.outcome.empty() ? "ended" : e.outcome);
+  if (e.kind == "emergency") return e.robot + "'s emergency landing" + when + (e.ok ? "landed" : e.outcome);
+  return e.mission + " by " + e.robot + when + (e.completed ? "completed" : e.outcome.empty() ? "ended" : e.outcome);
 }
 
 std::size_t robot_index(const RunStory& story, const std::string& robot) {
@@ -44,6 +68,10 @@ void legend(Svg& svg, double x, double y, const std::vector<std::pair<std::strin
   }
 }
 
+std::string colour_of(const BarPanel& panel, std::size_t s) {
+  return panel.series[s].colour.empty() ? series_colour(s) : panel.series[s].colour;
+}
+
 } // namespace
 
 std::string timeline_svg(const RunStory& story) {
@@ -51,53 +79,80 @@ std::string timeline_svg(const RunStory& story) {
   const double height = top + row * static_cast<double>(story.robots.size()) + 50;
   Svg svg(chart_width, height, "timeline");
   const double end = std::max(story.end_time, 1.0);
+  svg.set("data-end", num(end));
+  svg.set("data-stopped", num(story.stopped_at));
   const Scale x{0, end, label_width, chart_width - 20};
   legend(svg, label_width, 16,
-         {{"travel", step_colour("travel")}, {"task step", step_colour("task")}, {"charging", step_colour("charge")},
-          {"mission (steps not recorded)", "#9ecae1"}, {"idle", "#f3f3f3"}, {"redirected", "#d62728"}});
+         {{"travel", step_colour("travel")}, {"task step", step_colour("task")}, {"charging", colours::charging},
+          {"completed", colours::completed}, {"given back", colours::given_back}, {"idle", colours::idle},
+          {"waited for a place", colours::waited}, {"near miss", colours::near_miss}});
   for (std::size_t i = 0; i < story.robots.size(); ++i) {
     const double y = top + row * static_cast<double>(i);
     svg.text(8, y + row / 2 + 4, story.robots[i].name, {{"font-weight", "bold"}});
-    svg.rect(x.p0, y + 4, x.p1 - x.p0, row - 8, {{"fill", "#f3f3f3"}, {"class", "idle"}});
+    svg.rect(x.p0, y + 4, x.p1 - x.p0, row - 8, {{"fill", colours::idle}, {"class", "idle"}});
   }
+  auto row_of = [&](const std::string& robot) { return robot_index(story, robot); };
   for (const auto& e : story.executions) {
-    const std::size_t i = robot_index(story, e.robot);
+    const std::size_t i = row_of(e.robot);
     if (i == story.robots.size()) continue;
     const double y = top + row * static_cast<double>(i) + 6, h = row - 12;
-    svg.open("g", {{"class", e.completed ? "execution completed" : "execution"}, {"data-robot", e.robot},
-                   {"data-mission", e.mission}});
-    svg.title(e.mission + " by " + e.robot + ": " + num(e.start) + " to " + num(e.end) + " s, " +
-              (e.completed ? "completed" : e.outcome.empty() ? "ended" : e.outcome));
-    svg.rect(x(e.start), y, x(e.end) - x(e.start), h,
-             {{"fill", e.steps.empty() ? "#9ecae1" : "none"}, {"stroke", e.completed ? "#08519c" : "#d62728"},
-              {"stroke-width", "1"}});
+    const std::string cls = e.kind != "mission" ? "execution own " + e.kind : e.completed ? "execution completed" : "execution";
+    svg.open("g", {{"class", cls}, {"data-robot", e.robot}, {"data-mission", e.mission}, {"data-kind", e.kind}});
+    svg.title(title_of(e));
+    Attributes frame{{"fill", e.steps.empty() ? (e.kind == "charging" ? colours::charging : colours::running) : "none"},
+                     {"stroke", frame_colour(e)}, {"stroke-width", "1"}};
+    if (e.outcome == "running") frame.emplace_back("stroke-dasharray", "4 2");
+    svg.rect(x(e.start), y, x(e.end) - x(e.start), h, frame);
     for (const auto& s : e.steps)
       svg.rect(x(s.start), y + 1, x(s.end) - x(s.start), h - 2,
                {{"class", "step"}, {"data-kind", s.kind}, {"fill", step_colour(s.kind)}});
-    if (x(e.end) - x(e.start) > 8.0 * static_cast<double>(e.mission.size()))
-      svg.text((x(e.start) + x(e.end)) / 2, y + h / 2 + 4, e.mission, {{"text-anchor", "middle"}, {"font-size", "10"}});
+    const std::string label = label_of(e);
+    if (x(e.end) - x(e.start) > 8.0 * static_cast<double>(label.size()))
+      svg.text((x(e.start) + x(e.end)) / 2, y + h / 2 + 4, label, {{"text-anchor", "middle"}, {"font-size", "10"}});
     svg.close("g");
   }
   for (const auto& c : story.charging) {
-    const std::size_t i = robot_index(story, c.robot);
+    const std::size_t i = row_of(c.robot);
     if (i == story.robots.size()) continue;
     const double y = top + row * static_cast<double>(i) + 6;
     svg.open("g", {{"class", "charging-session"}, {"data-robot", c.robot}});
     svg.title(c.robot + " charging at " + c.spot + ": " + num(c.start) + " to " + num(c.end) + " s");
     svg.rect(x(c.start), y, x(c.end) - x(c.start), row - 12,
-             {{"class", "charging"}, {"fill", step_colour("charge")}, {"stroke", "#238b45"}});
+             {{"class", "charging"}, {"fill", colours::charging}, {"stroke", colours::charging_frame}});
+    svg.close("g");
+  }
+  for (const auto& w : story.place_waits) {
+    const std::size_t i = row_of(w.robot);
+    if (i == story.robots.size()) continue;
+    const double y = top + row * static_cast<double>(i) + row - 9;
+    svg.open("g", {{"class", "place-wait"}, {"data-robot", w.robot}, {"data-place", w.place}});
+    svg.title(w.robot + " waited " + num(w.end - w.start) + " s for " + w.place +
+              (w.holder.empty() ? "" : " (held by " + w.holder + ")") + ", until " + num(w.end) + " s");
+    svg.rect(x(w.start), y, std::max(1.0, x(w.end) - x(w.start)), 4, {{"fill", colours::waited}, {"stroke", "#a63603"}, {"stroke-width", "0.5"}});
+    svg.close("g");
+  }
+  for (const auto& n : story.near_misses) {
+    const std::size_t i = row_of(n.robot);
+    if (i == story.robots.size()) continue;
+    const double y = top + row * static_cast<double>(i) + row - 6, px = x(n.time);
+    svg.open("g", {{"class", "near-miss"}, {"data-robot", n.robot}, {"data-other", n.other}});
+    svg.title("near miss of " + n.robot + " and " + n.other + " at " + num(n.time) + " s: " + num(n.distance) + " m apart" +
+              (n.where.empty() ? "" : " (" + n.where + ")"));
+    svg.element("path", {{"d", "M" + num(px) + " " + num(y - 5) + " L" + num(px + 4) + " " + num(y) + " L" + num(px) +
+                                   " " + num(y + 5) + " L" + num(px - 4) + " " + num(y) + " Z"},
+                         {"fill", colours::near_miss}});
     svg.close("g");
   }
   for (const auto& r : story.redirections) {
-    const std::size_t i = robot_index(story, r.robot);
+    const std::size_t i = row_of(r.robot);
     if (i == story.robots.size()) continue;
     const double y = top + row * static_cast<double>(i) + 2, px = x(r.time);
     svg.open("g", {{"class", "redirection"}, {"data-robot", r.robot}, {"data-reason", r.reason}});
     svg.title(r.mission + " redirected by " + r.robot + " at " + num(r.time) + " s: " + r.reason);
     svg.element("path", {{"d", "M" + num(px - 5) + " " + num(y) + " L" + num(px + 5) + " " + num(y) + " L" + num(px) +
                                    " " + num(y + 8) + " Z"},
-                         {"fill", "#d62728"}});
-    svg.text(px + 6, y + 7, r.reason, {{"font-size", "9"}, {"fill", "#d62728"}});
+                         {"fill", colours::given_back}});
+    svg.text(px + 6, y + 7, r.reason, {{"font-size", "9"}, {"fill", colours::given_back}});
     svg.close("g");
   }
   time_axis(svg, x, top + row * static_cast<double>(story.robots.size()) + 4, end);
@@ -108,6 +163,7 @@ std::string battery_svg(const RunStory& story, double low_threshold) {
   constexpr double top = 30, plot = 260;
   Svg svg(chart_width, top + plot + 50, "battery");
   const double end = std::max(story.end_time, 1.0);
+  svg.set("data-end", num(end));
   const Scale x{0, end, label_width, chart_width - 20};
   const Scale y{0, 100, top + plot, top};
   for (double v : ticks(0, 100, 5)) {
@@ -115,21 +171,28 @@ std::string battery_svg(const RunStory& story, double low_threshold) {
     svg.text(x.p0 - 6, y(v) + 4, num(v) + " %", {{"text-anchor", "end"}});
   }
   svg.line(x.p0, y(low_threshold), x.p1, y(low_threshold),
-           {{"class", "threshold"}, {"stroke", "#d62728"}, {"stroke-dasharray", "6 4"}});
+           {{"class", "threshold"}, {"stroke", colours::given_back}, {"stroke-dasharray", "6 4"}});
   svg.text(x.p1, y(low_threshold) - 4, num(low_threshold) + " % threshold: go charging",
-           {{"text-anchor", "end"}, {"fill", "#d62728"}});
+           {{"text-anchor", "end"}, {"fill", colours::given_back}});
   std::vector<std::pair<std::string, std::string>> entries;
+  std::map<std::string, std::size_t> of_model;  // robots of each model drawn so far
   for (std::size_t i = 0; i < story.robots.size(); ++i) {
     const auto& r = story.robots[i];
-    entries.emplace_back(r.name, series_colour(i));
+    entries.emplace_back(r.name, colours::robot(i));
+    const std::string dashes = colours::dashes(of_model[r.model]++);
     if (r.battery.size() < 2) continue;
     std::string points;
-    for (const auto& s : r.battery) points += num(x(s.time)) + "," + num(y(s.value)) + " ";
-    // Held at its last level to the end of the run.
+    for (const auto& s : r.battery) {
+      if (s.time > end) break;
+      points += num(x(s.time)) + "," + num(y(s.value)) + " ";
+    }
+    // Held at its last level to the end of the chart.
     points += num(x(end)) + "," + num(y(r.battery.back().value));
-    svg.open("polyline", {{"class", "battery-series"}, {"data-robot", r.name}, {"points", points}, {"fill", "none"},
-                          {"stroke", series_colour(i)}, {"stroke-width", "2"}});
-    svg.title(r.name + ": battery [%]");
+    Attributes line{{"class", "battery-series"}, {"data-robot", r.name}, {"points", points}, {"fill", "none"},
+                    {"stroke", colours::robot(i)}, {"stroke-width", "2"}};
+    if (!dashes.empty()) line.emplace_back("stroke-dasharray", dashes);
+    svg.open("polyline", line);
+    svg.title(r.name + " (" + r.model + "): battery [%]");
     svg.close("polyline");
   }
   legend(svg, label_width, 16, entries);
@@ -159,7 +222,7 @@ void draw_bar_panel(Svg& svg, double x0, double y0, double width, double height,
       svg.open("g", {});
       svg.rect(gx + bar * static_cast<double>(s), y(v), bar - 2, bottom - y(v),
                {{"class", "bar"}, {"data-category", panel.categories[c]}, {"data-series", panel.series[s].name},
-                {"data-value", num(v)}, {"fill", series_colour(s)}});
+                {"data-value", num(v)}, {"fill", colour_of(panel, s)}});
       svg.title(panel.series[s].name + ", " + panel.categories[c] + ": " + num(v));
       svg.close("g");
     }
@@ -168,7 +231,7 @@ void draw_bar_panel(Svg& svg, double x0, double y0, double width, double height,
   svg.line(left, bottom, right, bottom, {{"stroke", "#444"}});
   double lx = left;
   for (std::size_t s = 0; s < panel.series.size() && panel.series.size() > 1; ++s) {
-    svg.rect(lx, bottom + 26, 10, 10, {{"fill", series_colour(s)}});
+    svg.rect(lx, bottom + 26, 10, 10, {{"fill", colour_of(panel, s)}});
     svg.text(lx + 14, bottom + 35, panel.series[s].name);
     lx += 24 + 7.0 * static_cast<double>(panel.series[s].name.size());
   }
@@ -184,7 +247,8 @@ std::string figures_svg(const RunStory& story, const runtime::RunResult& result)
   for (const auto& [owner, n] : offered) agents.push_back(owner);
   for (const auto& r : story.robots)
     if (!offered.count(r.name)) agents.push_back(r.name);
-  BarPanel a{"owners", "Missions offered and charging requests", agents, {{"missions offered", {}}, {"charging requests", {}}}};
+  BarPanel a{"owners", "Missions offered and charging requests", agents,
+             {{"missions offered", {}, colours::running}, {"charging requests", {}, colours::charging}}};
   for (const auto& agent : agents) {
     a.series[0].values.push_back(offered.count(agent) ? offered.at(agent) : 0.0);
     const auto it = story.charging_requests.find(agent);
@@ -193,8 +257,9 @@ std::string figures_svg(const RunStory& story, const runtime::RunResult& result)
   // (b), (c) per robot.
   std::vector<std::string> robots;
   for (const auto& r : story.robots) robots.push_back(r.name);
-  BarPanel b{"completions", "Missions completed per robot", robots, {{"completed", {}}}};
-  BarPanel c{"redirections", "Completed vs redirected per robot", robots, {{"completed", {}}, {"redirected", {}}}};
+  BarPanel b{"completions", "Missions completed per robot", robots, {{"completed", {}, colours::completed}}};
+  BarPanel c{"redirections", "Completed vs redirected per robot", robots,
+             {{"completed", {}, colours::completed}, {"redirected", {}, colours::given_back}}};
   for (const auto& name : robots) {
     const auto it = s.robots.find(name);
     const double done = it == s.robots.end() ? 0.0 : static_cast<double>(it->second.missions_completed);
@@ -204,7 +269,7 @@ std::string figures_svg(const RunStory& story, const runtime::RunResult& result)
       story.redirections.begin(), story.redirections.end(), [&](const Redirection& r) { return r.robot == name; })));
   }
   // (d) reasons, from the summary (always there).
-  BarPanel d{"reasons", "Redirection reasons", {}, {{"redirections", {}}}};
+  BarPanel d{"reasons", "Redirection reasons", {}, {{"redirections", {}, colours::given_back}}};
   for (const auto& [reason, n] : s.reallocations_by_reason) {
     d.categories.push_back(reason);
     d.series[0].values.push_back(static_cast<double>(n));

@@ -2,9 +2,11 @@
 // The charts of a run's report, each an SVG document (also written as a file
 // of its own). Elements carry classes and data- attributes naming what they
 // show, so that a test (or a user's script) can read the data back:
-//   timeline: g.execution[data-robot][data-mission] (.completed), its
-//             rect.step[data-kind], rect.charging, g.redirection[data-reason]
-//   battery:  polyline.battery-series[data-robot], line.threshold
+//   timeline: svg[data-end][data-stopped] (where the axis ends: the last thing a robot or a mission
+//             did; when the run stopped), g.execution[data-robot][data-mission][data-kind] (.completed;
+//             .own.charging: a trip to charge), its rect.step[data-kind], rect.charging,
+//             g.redirection[data-reason], g.near-miss[data-robot][data-other], g.place-wait[data-place]
+//   battery:  svg[data-end], polyline.battery-series[data-robot], line.threshold
 //   figures:  g.panel[data-panel] with rect.bar[data-category][data-series][data-value]
 //   map:      polyline.path[data-robot], g.position[data-name], path.geometry,
 //             g.frame[data-x0][data-y1][data-ppm] (world metres to pixels)
@@ -38,6 +40,7 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
 struct BarSeries {
   std::string name;
   std::vector<double> values;  // one per category
+  std::string colour;          // "" : series_colour of its place
 };
 struct BarPanel {
   std::string id;              // data-panel

@@ -2,6 +2,7 @@
 // height, projected to the floor plane; named positions; stations; paths.
 
 #include "report/charts.hpp"
+#include "report/palette.hpp"
 #include "report/svg.hpp"
 
 #include <Eigen/Geometry>
@@ -153,16 +154,16 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
     std::string points;
     for (const auto& p : r.path) points += num(px(p.x)) + "," + num(py(p.y)) + " ";
     svg.open("polyline", {{"class", "path"}, {"data-robot", r.name}, {"points", points}, {"fill", "none"},
-                          {"stroke", series_colour(i)}, {"stroke-width", "2"}, {"stroke-opacity", "0.75"}});
+                          {"stroke", colours::robot(i)}, {"stroke-width", "2"}, {"stroke-opacity", "0.75"}});
     svg.title(r.name + "'s path");
     svg.close("polyline");
     svg.element("circle", {{"cx", num(px(r.path.front().x))}, {"cy", num(py(r.path.front().y))}, {"r", "5"},
-                           {"fill", series_colour(i)}, {"class", "start"}, {"data-robot", r.name}});
+                           {"fill", colours::robot(i)}, {"class", "start"}, {"data-robot", r.name}});
   }
   for (const auto& st : scenario.stations) {
     svg.open("g", {{"class", "station"}, {"data-name", st.name}});
-    svg.rect(px(st.position.value.x) - 6, py(st.position.value.y) - 6, 12, 12, {{"fill", "#238b45"}});
-    svg.text(px(st.position.value.x) + 8, py(st.position.value.y) + 14, st.name, {{"fill", "#238b45"}, {"font-size", "11"}});
+    svg.rect(px(st.position.value.x) - 6, py(st.position.value.y) - 6, 12, 12, {{"fill", colours::charging_frame}});
+    svg.text(px(st.position.value.x) + 8, py(st.position.value.y) + 14, st.name, {{"fill", colours::charging_frame}, {"font-size", "11"}});
     svg.close("g");
   }
   for (const auto& [name, p] : positions) {
@@ -179,7 +180,7 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
   svg.text(14 + 5 * ppm, h + 18, "5 m");
   double lx = 40 + 5 * ppm;
   for (std::size_t i = 0; i < story.robots.size(); ++i) {
-    svg.rect(lx, h + 6, 12, 10, {{"fill", series_colour(i)}});
+    svg.rect(lx, h + 6, 12, 10, {{"fill", colours::robot(i)}});
     svg.text(lx + 16, h + 16, story.robots[i].name);
     lx += 30 + 7.0 * static_cast<double>(story.robots[i].name.size());
   }

@@ -1,15 +1,15 @@
 #include "report/run_report.hpp"
 
-#include "config/reference_results.hpp"
-#include "history/figures.hpp"
 #include "history/jsonl.hpp"
 #include "report/charts.hpp"
 #include "report/html.hpp"
+#include "report/run_facts.hpp"
 #include "report/run_story.hpp"
 #include "report/svg.hpp"
 
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 namespace hemuro::report {
@@ -17,49 +17,20 @@ namespace hemuro::report {
 namespace {
 
 struct Charts {
+  RunStory story;
   std::string timeline, battery, figures, map;
 };
 
 Charts charts_of(const RunReportInput& in) {
-  const RunStory story = story_of(in.scenario, in.result, in.history);
-  return {timeline_svg(story), battery_svg(story, in.scenario.battery.low_threshold), figures_svg(story, in.result),
-          map_svg(story, in.world, in.scenario)};
+  Charts c{story_of(in.scenario, in.result, in.history), {}, {}, {}, {}};
+  c.timeline = timeline_svg(c.story);
+  c.battery = battery_svg(c.story, in.scenario.battery.low_threshold);
+  c.figures = figures_svg(c.story, in.result);
+  c.map = map_svg(c.story, in.world, in.scenario);
+  return c;
 }
 
 std::string seconds(double s) { return s < 0 ? "" : num(s); }
-
-std::string facts(const RunReportInput& in) {
-  const auto& s = in.result.summary;
-  std::string out = "<table class=\"facts\">\n";
-  std::string parameters;
-  for (const auto& p : in.scenario.parameters) parameters += (parameters.empty() ? "" : ", ") + p.decl.name + " = " + p.value;
-  if (!parameters.empty()) out += row("parameters", parameters);
-  out += row("seed, allocator, backend", std::to_string(s.seed) + ", " + s.allocator + ", " + s.backend);
-  out += row("missions", std::to_string(s.missions_declared) + " declared: " + std::to_string(s.missions_completed) +
-                           " completed, " + std::to_string(s.missions_failed) + " failed, " +
-                           std::to_string(s.missions_lost) + " lost, " + std::to_string(s.missions_unfinished) +
-                           " unfinished (" + s.end_reason + ")");
-  out += row("makespan", num(s.makespan_s) + " s simulated (the last mission's end)");
-  if (const auto* ref = config::matching_reference(in.scenario.references, in.scenario.parameters))
-    out += row("published result", num(ref->makespan_s) + " s (" + ref->source + "); this run: " +
-                                      num((s.makespan_s - ref->makespan_s) / ref->makespan_s * 100.0) + " %");
-  std::string reasons;
-  for (const auto& [reason, n] : s.reallocations_by_reason) reasons += ", " + reason + " " + std::to_string(n);
-  out += row("redirections", std::to_string(s.reallocations) + reasons);
-  out += row("charging", std::to_string(s.charging_requests) + " requests, " + std::to_string(s.charging_completed) +
-                           " completed");
-  if (!in.history.empty()) {
-    double used = 0;
-    for (const auto& [robot, u] : history::energy_used(in.history)) used += u;
-    out += row("energy used", num(used) + " % of a battery, all robots together");
-  }
-  out += row("collisions", std::to_string(s.collisions_robot_world) + " robot-world, " +
-                             std::to_string(s.collisions_robot_robot) + " robot-robot");
-  out += row("messages", std::to_string(s.messages) + " between actors");
-  out += row("wall time", num(s.wall_s) + " s, " + std::to_string(static_cast<long long>(s.realtime_factor)) +
-                            " times real time");
-  return out + "</table>\n";
-}
 
 std::string robots_table(const RunReportInput& in) {
   std::string out = "<table>\n<tr><th>robot</th><th>model</th><th>start battery</th><th>completed</th>"
@@ -75,20 +46,31 @@ std::string robots_table(const RunReportInput& in) {
   return out + "</table>\n";
 }
 
-std::string missions_table(const RunReportInput& in) {
+std::string missions_table(const RunReportInput& in, const RunStory& story) {
   std::string out = "<table class=\"missions\">\n<tr><th>mission</th><th>task</th><th>owner</th><th>executor</th>"
                     "<th>offered [s]</th><th>started [s]</th><th>finished [s]</th><th>deadline [s]</th>"
-                    "<th>estimated [s]</th><th>actual [s]</th><th>status</th><th>auctions</th><th>redirections</th></tr>\n";
+                    "<th>estimated [s]</th><th>actual [s]</th><th>status</th><th>auctions</th><th>redirections</th>"
+                    "<th>why it waited</th></tr>\n";
+  const std::set<std::string> added(story.added.begin(), story.added.end());
   for (const auto& m : in.result.missions) {
     std::string reasons;
     for (const auto& r : m.reasons) reasons += (reasons.empty() ? "" : ", ") + r;
-    out += "<tr class=\"mission\" data-status=\"" + escape(m.status) + "\"><td>" + escape(m.id) + "</td><td>" +
+    const auto waited = story.waiting.find(m.id);
+    const bool was_added = added.count(m.id) > 0;
+    out += "<tr class=\"mission\" data-status=\"" + escape(m.status) + "\" data-source=\"" +
+           (was_added ? "added" : "declared") + "\"><td>" + escape(m.id) + (was_added ? " (added)" : "") + "</td><td>" +
            escape(m.task) + "</td><td>" + escape(m.owner) + "</td><td>" + escape(m.executor) + "</td><td class=\"n\">" +
            seconds(m.offered) + "</td><td class=\"n\">" + seconds(m.started) + "</td><td class=\"n\">" +
            seconds(m.finished) + "</td><td class=\"n\">" + num(m.deadline) + "</td><td class=\"n\">" +
            (m.allocated >= 0 ? num(m.estimated) : "") + "</td><td class=\"n\">" + seconds(m.actual) + "</td><td>" +
            escape(m.status) + "</td><td class=\"n\">" + std::to_string(m.auctions) + "</td><td>" +
-           std::to_string(m.reallocations) + (reasons.empty() ? "" : " (" + escape(reasons) + ")") + "</td></tr>\n";
+           std::to_string(m.reallocations) + (reasons.empty() ? "" : " (" + escape(reasons) + ")") + "</td>" +
+           (waited == story.waiting.end()
+              ? std::string("<td></td>")
+              : "<td class=\"waited\" data-rounds=\"" + std::to_string(waited->second.rounds) + "\">" +
+                  escape(describe(waited->second)) + " (at " + num(waited->second.time) + " s, " +
+                  std::to_string(waited->second.rounds) + " rounds without a bid)</td>") +
+           "</tr>\n";
   }
   return out + "</table>\n";
 }
@@ -102,13 +84,19 @@ std::string html_of(const RunReportInput& in, const Charts& c) {
     body += "<p class=\"note\">This run has no history (history.jsonl): the timeline shows each mission's last "
             "execution from missions.csv, without its steps, and the battery levels, paths and per-robot "
             "redirections are not known.</p>\n";
-  body += "<h2>Summary</h2>\n" + facts(in) + "<h3>Robots</h3>\n" + robots_table(in);
+  body += stop_note_html(in, c.story);
+  body += "<h2>Summary</h2>\n" + facts_html(in, c.story) + violations_html(in.result.summary.verdict) +
+          "<h3>Robots</h3>\n" + robots_table(in);
   body += "<h2>Timeline</h2>\n<p class=\"how\">One row per robot. A framed bar is one execution of a mission, from "
-          "its start to its end (blue frame: completed, red: given back); inside it, blue is travel, orange a task "
-          "step such as a pick-up or a picture, green charging. Grey is idle time. A red triangle marks a mission the "
-          "robot gave back, with the reason. Hover for details.</p>\n<div class=\"chart\">" +
+          "its start to its end (dark blue frame: completed, red: given back, dashed: still running when the run "
+          "stopped); inside it, light blue is travel, orange a task step such as a pick-up or a picture. A robot's "
+          "trip to charge is a bar with a green frame labelled charging, its time docked at a spot green. Grey is "
+          "idle time. A red triangle marks a mission the robot gave back, with the reason; a pink diamond a near "
+          "miss with another robot; a thin orange bar under a row a wait for a place another robot held. Hover for "
+          "details.</p>\n<div class=\"chart\">" +
           c.timeline + "</div>\n";
-  body += "<h2>Battery</h2>\n<p class=\"how\">Each robot's battery level over time. At or below the dashed red "
+  body += "<h2>Battery</h2>\n<p class=\"how\">Each robot's battery level over time, in its colour (robots of "
+          "the same model dashed differently, so that lines on top of each other show). At or below the dashed red "
           "line a robot stops taking missions and goes charging; rises are charging at a station's spot.</p>\n"
           "<div class=\"chart\">" + c.battery + "</div>\n";
   body += "<h2>Missions and redirections</h2>\n<p class=\"how\">The original HeMuRo's four figures: who offered "
@@ -117,7 +105,7 @@ std::string html_of(const RunReportInput& in, const Charts& c) {
   body += "<h2>Map</h2>\n<p class=\"how\">The world seen from above (north up): walls and furniture between the "
           "floor and 2 m in grey, named positions as dots, stations as green squares, each robot's driven (or "
           "flown) path in its colour from its start dot.</p>\n<div class=\"chart\">" + c.map + "</div>\n";
-  body += "<h2>Missions</h2>\n" + missions_table(in);
+  body += "<h2>Missions</h2>\n" + missions_table(in, c.story);
   body += "<p class=\"how\">Written by hemuro beside events.log, missions.csv and summary.json; the charts are also "
           "timeline.svg, battery.svg, figures.svg and map.svg.</p>\n";
   return page("hemuro: " + s.scenario + " (seed " + std::to_string(s.seed) + ")", body);

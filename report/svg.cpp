@@ -71,9 +71,12 @@ void Svg::text(double x, double y, const std::string& content, const Attributes&
 
 void Svg::title(const std::string& text) { element("title", {}, text); }
 
+void Svg::set(const std::string& name, const std::string& value) { attributes_.emplace_back(name, value); }
+
 std::string Svg::str() const {
   std::ostringstream out;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"" << escape(class_) << "\" width=\"" << num(width_)
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"" << escape(class_) << "\"" << attributes_text(attributes_)
+      << " width=\"" << num(width_)
       << "\" height=\"" << num(height_) << "\" viewBox=\"0 0 " << num(width_) << " " << num(height_)
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << body_.str() << "</svg>\n";

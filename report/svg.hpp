@@ -28,12 +28,16 @@ public:
   // A title child: the tooltip of the element it is put in.
   void title(const std::string& text);
 
+  // An attribute of the <svg> element itself (data- attributes naming what the chart shows).
+  void set(const std::string& name, const std::string& value);
+
   std::string str() const;  // the <svg> element, with its xmlns (a file of its own or inline)
 
 private:
   std::ostringstream body_;
   double width_, height_;
   std::string class_;
+  Attributes attributes_;
 };
 
 // A linear scale from a data range to pixels.

@@ -2,6 +2,7 @@
 
 #include "planning/decomposition.hpp"
 #include "report/charts.hpp"
+#include "report/palette.hpp"
 #include "runtime/run_actors.hpp"
 
 #include <nlohmann/json.hpp>
@@ -30,7 +31,7 @@ Scene scene_of(const config::Scenario& scenario, const physics::StaticWorld& wor
   s.scenario = scenario.name;
   for (const auto& r : scenario.robots) {
     const auto& model = scenario.models.at(r.model);
-    s.robots.push_back({r.name, r.model, std::string(planning::to_string(model.category))});
+    s.robots.push_back({r.name, r.model, std::string(planning::to_string(model.category)), report::colours::robot(s.robots.size())});
     for (const auto& [task, spec] : model.tasks) {
       if (planning::is_internal(spec)) s.internal_tasks.insert(task);
       else s.tasks[task].insert(planning::goals_needed(model, spec));
@@ -53,7 +54,10 @@ std::string to_json(const Scene& scene) {
   json j;
   j["scenario"] = scene.scenario;
   j["robots"] = json::array();
-  for (const auto& r : scene.robots) j["robots"].push_back({{"name", r.name}, {"model", r.model}, {"category", r.category}});
+  for (const auto& r : scene.robots)
+    j["robots"].push_back({{"name", r.name}, {"model", r.model}, {"category", r.category}, {"colour", r.colour}});
+  j["palette"] = json::object();
+  for (const auto& [state, colour] : report::colours::states()) j["palette"][state] = colour;
   j["positions"] = json::object();
   for (const auto& [name, p] : scene.positions) j["positions"][name] = position_json(p);
   j["stations"] = json::array();
@@ -80,7 +84,8 @@ Scene read_scene(const std::filesystem::path& file) {
     Scene s;
     s.scenario = j.at("scenario").get<std::string>();
     for (const auto& r : j.at("robots"))
-      s.robots.push_back({r.at("name").get<std::string>(), r.at("model").get<std::string>(), r.at("category").get<std::string>()});
+      s.robots.push_back({r.at("name").get<std::string>(), r.at("model").get<std::string>(), r.at("category").get<std::string>(),
+                          r.contains("colour") ? r.at("colour").get<std::string>() : report::colours::robot(s.robots.size())});
     for (const auto& [name, p] : j.at("positions").items()) s.positions[name] = position_of(p);
     for (const auto& st : j.at("stations")) {
       SceneStation station{st.at("name").get<std::string>(), position_of(st.at("at")), {}};

@@ -2,8 +2,10 @@
 // What the dashboard knows of a run besides its events: the robots (name,
 // model, category), the named positions and stations, the mission owners, the
 // tasks the fleet can do (with the goals each needs), and the map (SVG, from
-// the report's map, report/charts.hpp). Written beside a run's outputs as
-// scene.json so that `hemuro serve` can replay it without the scenario.
+// the report's map, report/charts.hpp), and the colours the report gives the
+// robots and the states (report/palette.hpp), so that a colour means the same on
+// the page and in the report. Written beside a run's outputs as scene.json so
+// that `hemuro serve` can replay it without the scenario.
 
 #include "config/scenario.hpp"
 #include "physics/static_world.hpp"
@@ -21,6 +23,7 @@ struct SceneRobot {
   std::string name;
   std::string model;
   std::string category;   // ugv | uav
+  std::string colour;     // its colour in the report too (report/palette.hpp)
 };
 
 struct SceneSpot {

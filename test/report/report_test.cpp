@@ -5,14 +5,18 @@
 #include "history/figures.hpp"
 #include "physics/static_world.hpp"
 #include "report/batch_report.hpp"
+#include "history/refusals.hpp"
 #include "report/charts.hpp"
+#include "report/palette.hpp"
 #include "report/run_report.hpp"
 #include "report/run_story.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
+#include <set>
 #include <string>
 
 using namespace hemuro;
@@ -253,4 +257,208 @@ TEST(BatchReport, AWhiskerPerConfigurationAndAMarkPerPublishedResult) {
   EXPECT_EQ(occurrences(html, "<tr class=\"run\""), 4u);
   EXPECT_THAT(html, HasSubstr("href=\"runs/001_params_allocator=joint_seed=1/report.html\""));
   EXPECT_THAT(html, HasSubstr("<td class=\"n\">+100 %</td>")) << "median 40 s against 20 s";
+}
+
+// -- reports that tell the truth about the run (issue 21) --
+
+namespace {
+
+// The scenario's one mission completed by R1, as a plain run has it.
+runtime::RunResult plain_result(const config::Scenario& scenario) {
+  runtime::RunResult r = built_result();
+  r.summary.missions_declared = scenario.missions.size();
+  r.summary.missions_completed = 1;
+  r.summary.end_reason = "all_missions_done";
+  r.missions.resize(1);
+  r.missions[0].id = scenario.missions.front().id;
+  return r;
+}
+
+std::string text_of_row(const std::string& html, const std::string& label) {
+  const auto at = html.find("<th>" + label + "</th><td>");
+  if (at == std::string::npos) return "(no row '" + label + "')";
+  const auto from = at + label.size() + 13;
+  return html.substr(from, html.find("</td>", from) - from);
+}
+
+} // namespace
+
+TEST(RunReport, APlainRunIsComparedWithThePublishedResult) {
+  const auto scenario = two_robots();
+  const auto result = plain_result(scenario);
+  physics::StaticWorld world;
+  const auto html = report::run_report_html({scenario, result, built_history(), world});
+  EXPECT_THAT(html, HasSubstr("data-compared=\"true\""));
+  EXPECT_THAT(html, HasSubstr("20 s (another); this run: +250 %"));
+  EXPECT_THAT(text_of_row(html, "missions"), HasSubstr("1 mission booked: 1 declared; 1 completed"));
+  EXPECT_THAT(html, Not(HasSubstr("added during the run")));
+}
+
+TEST(RunReport, ASteeredRunCountsAndNamesWhatWasAddedAndCancelledAndIsNotCompared) {
+  const auto scenario = two_robots();
+  auto result = plain_result(scenario);
+  history::MissionRow added = result.missions[0];
+  added.id = "W1";
+  history::MissionRow cancelled = added;
+  cancelled.id = "W2";
+  cancelled.status = "Cancelled";
+  result.missions = {result.missions[0], added, cancelled};
+  result.summary.missions_completed = 2;
+  result.summary.missions_cancelled = 1;
+  physics::StaticWorld world;
+  const auto html = report::run_report_html({scenario, result, built_history(), world});
+  EXPECT_THAT(text_of_row(html, "missions"),
+              HasSubstr("3 missions booked: 1 declared, 2 added during the run; 2 completed, 1 cancelled"));
+  EXPECT_EQ(text_of_row(html, "added during the run"), "W1, W2");
+  EXPECT_EQ(text_of_row(html, "cancelled"), "W2");
+  EXPECT_THAT(html, HasSubstr("data-compared=\"false\""));
+  EXPECT_THAT(html, HasSubstr("this run: not compared: it was steered from outside (2 missions added, 1 mission cancelled)"));
+  EXPECT_THAT(html, Not(HasSubstr("+250 %")));
+  EXPECT_EQ(occurrences(html, "data-source=\"added\""), 2u);
+  EXPECT_THAT(html, HasSubstr("<td>W1 (added)</td>"));
+}
+
+TEST(RunReport, ATimeLimitedRunSaysSoAndItsChartsEndAtTheLastEvent) {
+  const auto scenario = two_robots();
+  auto result = plain_result(scenario);
+  result.summary.end_reason = "max_time";
+  result.summary.sim_end_s = 36000;
+  result.summary.missions_completed = 0;
+  result.summary.missions_unfinished = 1;
+  auto history = built_history();
+  history::Event offered;  // offers nobody takes, until the time limit: not what the charts show
+  offered.kind = history::Kind::mission_offered;
+  offered.mission = "M09";
+  offered.time = 35990;
+  history.push_back(offered);
+  history::Event stop;
+  stop.kind = history::Kind::run_ended;
+  stop.reason = "max_time";
+  stop.time = 36000;
+  history.push_back(stop);
+  const auto story = report::story_of(scenario, result, history);
+  EXPECT_EQ(story.end_time, 70.0) << "the last thing a robot did";
+  EXPECT_EQ(story.stopped_at, 36000.0);
+  physics::StaticWorld world;
+  const auto html = report::run_report_html({scenario, result, history, world});
+  EXPECT_THAT(html, HasSubstr("this run: not compared: it stopped at its time limit, 36000 s, with 1 mission open"));
+  EXPECT_THAT(html, HasSubstr("This run stopped at its time limit at 36000 s with 1 mission open. The charts end at 70 s"));
+  const auto timeline = report::timeline_svg(story);
+  EXPECT_THAT(timeline, HasSubstr(">70</text>"));
+  EXPECT_THAT(timeline, Not(HasSubstr(">36000</text>")));
+  result.summary.end_reason = "interrupted";
+  EXPECT_THAT(report::run_report_html({scenario, result, history, world}),
+              HasSubstr("not compared: it was interrupted at 36000 s, with 1 mission open"));
+}
+
+TEST(RunReport, TheInvariantVerdictIsShown) {
+  const auto scenario = two_robots();
+  auto result = plain_result(scenario);
+  result.summary.verdict.missions = 1;
+  result.summary.verdict.events = 18;
+  physics::StaticWorld world;
+  auto html = report::run_report_html({scenario, result, built_history(), world});
+  EXPECT_THAT(html, HasSubstr("<tr class=\"verdict\" data-ok=\"true\"><th>invariants</th><td>all hold ("));
+  EXPECT_THAT(html, HasSubstr("1 mission, 18 events checked)"));
+  result.summary.verdict.violations = {{"terminated", 36000, "the run ended by max_time with missions open"},
+                                       {"single_executor", 12, "M01 ran on R1 and R2"}};
+  html = report::run_report_html({scenario, result, built_history(), world});
+  EXPECT_THAT(html, HasSubstr("data-ok=\"false\"><th>invariants</th><td>VIOLATED: single_executor 1, terminated 1"));
+  EXPECT_EQ(occurrences(html, "<tr class=\"violation\">"), 2u);
+  EXPECT_THAT(html, HasSubstr("M01 ran on R1 and R2"));
+}
+
+TEST(RunReport, ATripToChargeIsDrawnAsChargingWithTheRobotsName) {
+  auto history = built_history();
+  auto trip = event(16, history::Kind::execution_began, "R2", "R2#1");
+  trip.owner.clear();  // the robot's own job
+  trip.name = "lowBattery";
+  history.push_back(trip);
+  history.push_back(step(16, "R2", "R2#1", "goTo", "travel"));
+  auto back = ended(29, "R2", "R2#1", true);
+  back.owner.clear();
+  history.push_back(back);
+  std::stable_sort(history.begin(), history.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+  const auto story = report::story_of(two_robots(), built_result(), history);
+  const auto trip_it = std::find_if(story.executions.begin(), story.executions.end(),
+                                    [](const report::Execution& e) { return e.mission == "R2#1"; });
+  ASSERT_NE(trip_it, story.executions.end());
+  EXPECT_EQ(trip_it->kind, "charging");
+  EXPECT_TRUE(trip_it->ok);
+  EXPECT_FALSE(trip_it->completed) << "not a mission completed";
+  const auto svg = report::timeline_svg(story);
+  EXPECT_THAT(svg, HasSubstr("<g class=\"execution own charging\" data-robot=\"R2\" data-mission=\"R2#1\" data-kind=\"charging\">"));
+  EXPECT_THAT(svg, HasSubstr("R2&#39;s trip to charge (request R2#1): 16 to 29 s, done"));
+  EXPECT_THAT(svg, HasSubstr(">charging</text>"));
+  EXPECT_THAT(svg, Not(HasSubstr(">R2#1</text>")));
+  const auto frame = svg.substr(svg.find("data-mission=\"R2#1\""), 400);
+  EXPECT_THAT(frame, HasSubstr(std::string("stroke=\"") + report::colours::charging_frame + "\""));
+  EXPECT_THAT(frame, Not(HasSubstr(report::colours::given_back)));
+}
+
+TEST(RunReport, NearMissesAndWaitsForAPlaceAreCountedAndOnTheRobotsTimeline) {
+  auto history = built_history();
+  auto near = event(12, history::Kind::near_miss, "R1");
+  near.name = "R2";
+  near.reason = "ground";
+  near.value = 0.31;
+  history.push_back(near);
+  near.time = 44;
+  near.reason = "air";
+  near.value = 0.9;
+  history.push_back(near);
+  auto wait = event(48, history::Kind::place_waited, "R1");
+  wait.name = "Door3";
+  wait.value = 6;
+  wait.detail = "R2";
+  history.push_back(wait);
+  const auto scenario = two_robots();
+  const auto story = report::story_of(scenario, built_result(), history);
+  ASSERT_EQ(story.near_misses.size(), 2u);
+  ASSERT_EQ(story.place_waits.size(), 1u);
+  EXPECT_EQ(story.place_waits[0].start, 42.0);
+  physics::StaticWorld world;
+  const auto html = report::run_report_html({scenario, plain_result(scenario), history, world});
+  EXPECT_THAT(html, HasSubstr("data-count=\"2\"><th>near misses</th><td>2 (air 1, ground 1), the closest 0.31 m"));
+  EXPECT_THAT(html, HasSubstr("data-count=\"1\"><th>waits for a place</th><td>1, 6 s in all; the longest 6 s, R1 at Door3"));
+  const auto svg = report::timeline_svg(story);
+  EXPECT_EQ(occurrences(svg, "<g class=\"near-miss\" data-robot=\"R1\" data-other=\"R2\""), 2u);
+  EXPECT_THAT(svg, HasSubstr("near miss of R1 and R2 at 12 s: 0.31 m apart (ground)"));
+  EXPECT_EQ(occurrences(svg, "<g class=\"place-wait\" data-robot=\"R1\" data-place=\"Door3\""), 1u);
+  EXPECT_THAT(svg, HasSubstr("R1 waited 6 s for Door3 (held by R2), until 48 s"));
+}
+
+TEST(RunReport, AMissionThatWaitedSaysWhyInTheMissionList) {
+  const auto scenario = two_robots();
+  auto result = plain_result(scenario);
+  auto history = built_history();
+  auto waited = event(20, history::Kind::mission_unallocated, "", result.missions[0].id);
+  waited.value = 3;
+  waited.detail = history::refusals_detail({{"R1", planning::RefusalKind::unreachable, "no path to B"},
+                                            {"R2", planning::RefusalKind::busy, ""}});
+  history.push_back(waited);
+  physics::StaticWorld world;
+  auto html = report::run_report_html({scenario, result, history, world});
+  EXPECT_THAT(html, HasSubstr("<th>why it waited</th>"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"waited\" data-rounds=\"3\">R1: unreachable (no path to B); R2: busy (at 20 s, 3 "
+                              "rounds without a bid)</td>"));
+  EXPECT_THAT(text_of_row(html, "waited without a bid"), HasSubstr("1 mission"));
+  history.back().detail = "not a list";  // written by something else: shown as it is
+  html = report::run_report_html({scenario, result, history, world});
+  EXPECT_THAT(html, HasSubstr("data-rounds=\"3\">not a list (at 20 s"));
+}
+
+TEST(Charts, RobotsHaveDistinctColoursThatAreNoStateAndSameModelRobotsDistinctDashes) {
+  std::set<std::string> seen;
+  std::set<std::string> states;
+  for (const auto& [name, colour] : report::colours::states()) states.insert(colour);
+  for (std::size_t i = 0; i < 200; ++i) {
+    const auto c = report::colours::robot(i);
+    EXPECT_TRUE(seen.insert(c).second) << "robot " << i << " repeats " << c;
+    EXPECT_FALSE(states.count(c)) << "robot " << i << " has a state's colour " << c;
+  }
+  const auto svg = report::battery_svg(report::story_of(two_robots(), built_result(), built_history()), 30);
+  const auto second = svg.substr(svg.find("data-robot=\"R2\""), 300);
+  EXPECT_THAT(second, HasSubstr("stroke-dasharray=\"8 4\"")) << "R2 is R1's model";
+  EXPECT_THAT(svg.substr(svg.find("data-robot=\"R1\""), 300), Not(HasSubstr("stroke-dasharray")));
 }

@@ -6,7 +6,8 @@
 const token = new URLSearchParams(location.search).get('token');
 const api = (path) => (token ? `${path}${path.includes('?') ? '&' : '?'}token=${encodeURIComponent(token)}` : path);
 const $ = (id) => document.getElementById(id);
-const colours = ['#1b9e77', '#d95f02', '#7570b3', '#e7298a', '#66a61e', '#e6ab02', '#a6761d', '#1f78b4', '#b2df8a', '#fb9a99'];
+// The report's colours (report/palette.hpp), from the scene: one meaning on the page and in the report.
+let palette = { completed: '#08519c', given_back: '#d62728', running: '#9ecae1', charging: '#74c476' };
 const finalStates = new Set(['completed', 'failed', 'cancelled']);
 
 let scene = null;
@@ -21,9 +22,9 @@ let dirty = false;
 function freshState() {
   const s = { time: 0, robots: new Map(), missions: new Map(), executions: [], kinds: new Set(), spots: new Map() };
   for (const st of scene.stations) for (const spot of st.spots) s.spots.set(spot.name, { ...spot, state: 'free', robot: '' });
-  scene.robots.forEach((r, i) => s.robots.set(r.name, {
-    name: r.name, model: r.model, category: r.category, colour: colours[i % colours.length],
-    x: null, y: null, battery: null, status: '', mission: '', path: [], goal: '',
+  scene.robots.forEach((r) => s.robots.set(r.name, {
+    name: r.name, model: r.model, category: r.category, colour: r.colour || '#1f77b4',
+    x: null, y: null, battery: null, status: '', mission: '', own: '', path: [], goal: '',
   }));
   return s;
 }
@@ -31,7 +32,7 @@ function freshState() {
 function mission(id) {
   if (!state.missions.has(id)) {
     state.missions.set(id, { id, owner: '', executor: '', task: '', deadline: null, estimate: null, actual: null,
-                             status: '', reasons: [], goals: [] });
+                             status: '', reasons: [], goals: [], waiting: '' });
   }
   return state.missions.get(id);
 }
@@ -55,10 +56,13 @@ function apply(e) {
       }
       break;
     case 'execution_step': if (robot && e.detail) robot.goal = e.detail; break;
-    case 'execution_began':
-      if (robot) { robot.mission = e.mission || ''; robot.goal = ''; }
-      state.executions.push({ robot: e.robot, mission: e.mission, start: e.t, end: null, ok: null });
+    case 'execution_began': {
+      // A job without an owner is the robot's own (a trip to charge, an emergency landing): no mission.
+      const own = e.owner ? '' : (e.name === 'lowBattery' ? 'charging' : (e.name || 'own task'));
+      if (robot) { robot.mission = e.mission || ''; robot.own = own; robot.goal = ''; }
+      state.executions.push({ robot: e.robot, mission: e.mission, own, start: e.t, end: null, ok: null });
       break;
+    }
     case 'execution_ended': {
       if (robot && robot.mission === e.mission) robot.mission = '';
       const x = state.executions.findLast((x) => x.robot === e.robot && x.mission === e.mission && x.end === null);
@@ -79,28 +83,45 @@ function apply(e) {
       }
       break;
     }
-    case 'mission_offered': mission(e.mission).status = 'offered'; break;
-    case 'mission_awarded': { const m = mission(e.mission); m.status = 'awarded'; m.executor = e.robot || ''; break; }
+    // A new round: whoever was awarded it before refused or gave it back, and holds it no more.
+    case 'mission_offered': { const m = mission(e.mission); m.status = 'offered'; m.executor = ''; break; }
+    case 'mission_awarded': {
+      const m = mission(e.mission); m.status = 'awarded'; m.executor = e.robot || ''; m.waiting = '';
+      break;
+    }
     case 'mission_started': {
       const m = mission(e.mission);
-      m.status = 'executing'; m.executor = e.robot || ''; m.estimate = e.value || 0;
+      m.status = 'executing'; m.executor = e.robot || ''; m.estimate = e.value || 0; m.waiting = '';
       break;
     }
     case 'mission_reallocated': {
       const m = mission(e.mission);
-      m.status = 'reallocated'; m.reasons.push(e.reason || '?');
+      m.status = 'reallocated'; m.reasons.push(e.reason || '?'); m.executor = '';
       break;
     }
+    case 'mission_unallocated': mission(e.mission).waiting = whyWaiting(e); break;
     case 'mission_completed': {
       const m = mission(e.mission);
-      m.status = 'completed'; m.actual = e.value || 0; if (e.robot) m.executor = e.robot;
+      m.status = 'completed'; m.actual = e.value || 0; if (e.robot) m.executor = e.robot; m.waiting = '';
       break;
     }
-    case 'mission_failed': { const m = mission(e.mission); m.status = 'failed'; m.reasons.push(e.reason || '?'); break; }
-    case 'mission_cancelled': mission(e.mission).status = 'cancelled'; break;
+    case 'mission_failed': {
+      const m = mission(e.mission); m.status = 'failed'; m.reasons.push(e.reason || '?'); m.waiting = '';
+      break;
+    }
+    case 'mission_cancelled': { const m = mission(e.mission); m.status = 'cancelled'; m.waiting = ''; break; }
     case 'mission_open': mission(e.mission).status = `open at the end (${e.reason || ''})`; break;
     default: break;
   }
+}
+
+// Every robot's latest refusal (history/refusals.hpp: [{robot, kind, reason}, ...]), as the report says it.
+function whyWaiting(e) {
+  let refusals = null;
+  try { refusals = JSON.parse(e.detail || ''); } catch (_) { refusals = null; }
+  if (!Array.isArray(refusals)) return e.detail || '';
+  const text = refusals.map((r) => `${r.robot}: ${r.kind}${r.reason ? ` (${r.reason})` : ''}`).join('; ');
+  return `${text} (${e.value || 0} rounds without a bid)`;
 }
 
 // -- drawing --
@@ -198,7 +219,7 @@ function drawAgents() {
       battery.append(bar, ` ${fixed(r.battery, 0)} %`);
     }
     cell(row, r.status, 'status');
-    cell(row, r.mission, 'mission');
+    cell(row, r.own ? (r.mission ? r.own : '') : r.mission, 'mission');
   }
 }
 
@@ -219,6 +240,7 @@ function drawMissions() {
     cell(row, fixed(m.actual));
     cell(row, m.status, 'status');
     cell(row, m.reasons.length ? `${m.reasons.length}: ${m.reasons.join(', ')}` : '0', 'reallocations');
+    cell(row, m.waiting, 'waiting').title = m.waiting;
     const action = row.insertCell();
     if (live && !finalStates.has(m.status) && m.owner) {
       const button = document.createElement('button');
@@ -250,12 +272,13 @@ function drawTimeline() {
     const i = names.indexOf(e.robot);
     if (i < 0) continue;
     const end = e.end === null ? state.time : e.end;
-    const rect = svgElement('rect', { class: 'execution', 'data-robot': e.robot, 'data-mission': e.mission,
-                                      x: x(e.start), y: i * rowHeight + 3, width: Math.max(1, x(end) - x(e.start)),
-                                      height: rowHeight - 6,
-                                      fill: e.end === null ? '#1f78b4' : (e.ok ? '#2f7d32' : '#c62828') });
+    const fill = e.own ? palette.charging : (e.end === null ? palette.running : (e.ok ? palette.completed : palette.given_back));
+    const rect = svgElement('rect', { class: e.own ? 'execution own' : 'execution', 'data-robot': e.robot,
+                                      'data-mission': e.mission, x: x(e.start), y: i * rowHeight + 3,
+                                      width: Math.max(1, x(end) - x(e.start)), height: rowHeight - 6, fill });
     const title = svgElement('title', {});
-    title.textContent = `${e.mission} on ${e.robot}: ${fixed(e.start)}-${e.end === null ? 'now' : fixed(e.end)} s`;
+    const what = e.own ? `${e.robot}'s ${e.own === 'charging' ? 'trip to charge' : e.own}` : `${e.mission} on ${e.robot}`;
+    title.textContent = `${what}: ${fixed(e.start)}-${e.end === null ? 'now' : fixed(e.end)} s`;
     rect.append(title);
     svg.append(rect);
   }
@@ -441,6 +464,8 @@ function listen() {
 async function start() {
   const res = await fetch(api('api/scene'));
   scene = await res.json();
+  palette = { ...palette, ...(scene.palette || {}) };
+  for (const [name, colour] of Object.entries(palette)) document.documentElement.style.setProperty(`--${name.replace('_', '-')}`, colour);
   state = freshState();
   $('scenario').textContent = scene.scenario;
   $('mode').textContent = scene.mode;

@@ -1,13 +1,16 @@
 // Opens a run's and a batch's report.html in headless Chromium and checks that
 // they load offline without console errors and that their charts hold the
-// runs' data. Keeps a full-page screenshot of each.
-//   node check_reports.mjs CHROMIUM RUN_DIR BATCH_DIR SCREENSHOT_DIR
+// runs' data; and that the reports of a time-limited run and of a run steered
+// through its dashboard (which this script steers) say what happened instead of
+// comparing with the published result. Keeps a full-page screenshot of each.
+//   node check_reports.mjs CHROMIUM RUN_DIR BATCH_DIR SCREENSHOT_DIR HEMURO WORK_DIR
 import { launchChromium } from './chromium.mjs';
+import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-const [executablePath, runDir, batchDir, shots] = process.argv.slice(2);
+const [executablePath, runDir, batchDir, shots, hemuro, work] = process.argv.slice(2);
 const failures = [];
 const expect = (ok, what) => { if (!ok) failures.push(what); };
 const equal = (actual, expected, what) => expect(actual === expected, `${what}: got ${actual}, expected ${expected}`);
@@ -38,14 +41,24 @@ async function open(browser, file, name) {
   return page;
 }
 
-async function checkRun(browser) {
-  const page = await open(browser, path.join(runDir, 'report.html'), 'run_report');
+function readHistory(dir) {
+  const file = path.join(dir, 'history.jsonl');
+  return fs.existsSync(file) ? fs.readFileSync(file, 'utf8').trim().split('\n').map((l) => JSON.parse(l)) : null;
+}
+
+// The charts' end as the report defines it: the last thing a robot or a mission did.
+function lastEvent(history) {
+  const ends = new Set(['mission_completed', 'mission_failed', 'mission_cancelled']);
+  return Math.max(...history.filter((e) => (e.robot && e.kind !== 'mission_offered') || ends.has(e.kind)).map((e) => e.t || 0));
+}
+
+// Every run report: the charts hold the run's data. Returns the open page.
+async function checkRun(browser, runDir, name) {
+  const page = await open(browser, path.join(runDir, 'report.html'), name);
   const summary = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
   const missions = csvRows(path.join(runDir, 'missions.csv'));
   const robots = Object.keys(summary.robots);
-  const historyFile = path.join(runDir, 'history.jsonl');
-  const history = fs.existsSync(historyFile)
-    ? fs.readFileSync(historyFile, 'utf8').trim().split('\n').map((l) => JSON.parse(l)) : null;
+  const history = readHistory(runDir);
   const count = (selector) => page.locator(selector).count();
 
   const executed = history ? history.filter((e) => e.kind === 'execution_began').length
@@ -73,6 +86,79 @@ async function checkRun(browser) {
     expect(await page.getByText('This run has no history').count() === 1, 'the page says the history is missing');
   }
   equal(await count('svg.battery line.threshold'), 1, 'the battery threshold line');
+  equal(await count('tr.verdict'), 1, 'the invariant verdict');
+  equal(await page.locator('tr.verdict').getAttribute('data-ok'), String(summary.verdict.ok), 'the verdict as summary.json has it');
+  if (history) {
+    const trips = history.filter((e) => e.kind === 'execution_began' && !e.owner && e.name === 'lowBattery').length;
+    equal(await count('svg.timeline g.execution.own.charging'), trips, 'trips to charge drawn as charging');
+    const labels = await page.locator('svg.timeline g.execution.own.charging text').allTextContents();
+    expect(labels.every((l) => l === 'charging'), `trips to charge labelled charging: ${labels.join(', ')}`);
+  }
+  equal(await count('table.missions tr.mission[data-source="added"]'),
+        missions.filter((m) => !/^M\d+$/.test(m.mission)).length, 'missions added during the run');
+  return page;
+}
+
+async function checkPlain(browser) {
+  const page = await checkRun(browser, runDir, 'run_report');
+  equal(await page.locator('tr.reference').getAttribute('data-compared'), 'true', 'a plain run is compared');
+  await page.close();
+}
+
+async function checkTimeLimited(browser) {
+  const dir = path.join(work, 'time_limited');
+  const page = await checkRun(browser, dir, 'time_limited_report');
+  const summary = JSON.parse(fs.readFileSync(path.join(dir, 'summary.json'), 'utf8'));
+  equal(summary.end_reason, 'max_time', 'the fixture stops at its time limit');
+  equal(await page.locator('tr.reference').getAttribute('data-compared'), 'false', 'a time-limited run is not compared');
+  const said = await page.locator('tr.reference td').textContent();
+  expect(said.includes('not compared: it stopped at its time limit, 900 s, with 1 mission open'), `the reference row: ${said}`);
+  expect(!/this run: [-+]?\d/.test(said), 'no percentage against the published result');
+  equal(await page.locator('p.note.stop').count(), 1, 'the page says the run stopped at its limit');
+  const end = lastEvent(readHistory(dir));
+  equal(Number(await page.locator('svg.timeline').getAttribute('data-end')), Math.round(end * 100) / 100, 'the timeline ends at the last event');
+  equal(Number(await page.locator('svg.battery').getAttribute('data-end')), Math.round(end * 100) / 100, 'the battery chart too');
+  expect(end < 900, `the robots' last event (${end} s) before the time limit`);
+  await page.close();
+}
+
+// Starts hemuro and resolves with the dashboard's address once it prints it.
+function startHemuro(args) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(hemuro, args, { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    const timer = setTimeout(() => reject(new Error(`hemuro printed no address in 60 s:\n${out}`)), 60000);
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/Dashboard: (http:\/\/\S+)/);
+      if (m) { clearTimeout(timer); resolve({ child, url: m[1] }); }
+    });
+    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`hemuro exited (${code}):\n${out}`)); });
+  });
+}
+
+// A hospital run steered through its dashboard: one mission added, one of the scenario's cancelled.
+async function checkSteered(browser) {
+  const dir = path.join(work, 'steered');
+  const run = await startHemuro(['run', 'scenarios/hospital.yaml', '--quiet', '--out', dir, '--web', '127.0.0.1:0',
+                                 '--paused', '--web-linger', '0']);
+  const ended = new Promise((resolve) => { run.child.removeAllListeners('exit'); run.child.on('exit', resolve); });
+  const post = (p, body) => fetch(run.url + p, { method: 'POST', headers: { 'Content-Type': 'application/json' },
+                                                 body: JSON.stringify(body) }).then((r) => r.json());
+  const added = await post('api/missions', { task: 'inspectPlace', goals: ['Room01'], deadline: 160, owner: 'CStation1' });
+  equal(added.mission, 'W1', 'the added mission');
+  const cancelled = await post('api/missions/cancel', { owner: 'CStation1', mission: 'M08' });
+  equal(cancelled.accepted, true, 'M08 cancelled');
+  await post('api/clock', { paused: false });
+  equal(await ended, 0, 'the steered run ends with every mission ended');
+  const page = await checkRun(browser, dir, 'steered_report');
+  equal(await page.locator('tr.reference').getAttribute('data-compared'), 'false', 'a steered run is not compared');
+  const said = await page.locator('tr.reference td').textContent();
+  expect(said.includes('not compared: it was steered from outside (1 mission added, 1 mission cancelled)'), `the reference row: ${said}`);
+  const facts = await page.locator('table.facts').textContent();
+  expect(facts.includes('9 missions booked: 8 declared, 1 added during the run'), `the missions row: ${facts}`);
+  expect(facts.includes('added during the runW1'), 'the added mission named');
+  expect(facts.includes('cancelledM08'), 'the cancelled mission named');
   await page.close();
 }
 
@@ -97,8 +183,12 @@ async function checkBatch(browser) {
 
 const { browser, close } = await launchChromium(executablePath, { width: 1100, height: 900 });
 try {
-  await checkRun(browser);
+  await checkPlain(browser);
+  await checkTimeLimited(browser);
+  await checkSteered(browser);
   await checkBatch(browser);
+} catch (err) {
+  failures.push(`${err.stack || err}`);
 } finally {
   await close();
 }

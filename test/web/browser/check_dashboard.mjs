@@ -73,6 +73,10 @@ async function checkLive(browser) {
   equal(declared, 4, 'the scenario\'s missions');
   await page.screenshot({ path: path.join(shots, 'live_paused.png'), fullPage: true });
 
+  // The robots' own tasks are not offered (charging, the emergency landing).
+  const offered = await page.locator('#task option').evaluateAll((os) => os.map((o) => o.value));
+  expect(offered.includes('inspectPlace') && !offered.includes('lowBattery'), `the tasks offered: ${offered.join(', ')}`);
+
   // Bad input: a clear message, nothing added.
   await page.selectOption('#task', 'inspectPlace');
   await page.fill('#deadline', '-5');
@@ -149,10 +153,47 @@ async function checkReplay(browser) {
   await stop(serve.child);
 }
 
+// A history written by hand, with the events other parts of hemuro record: a mission nobody bids for
+// (mission_unallocated, every robot's refusal) shows why it waits; a mission offered again after an
+// award no longer shows the robot that refused it as its executor.
+async function checkHandMade(browser) {
+  const dir = `${outDir}-handmade`;
+  fs.mkdirSync(dir, { recursive: true });
+  fs.copyFileSync(path.join(outDir, 'scene.json'), path.join(dir, 'scene.json'));
+  const refusals = JSON.stringify([{ robot: 'Robo0', kind: 'unreachable', reason: 'no path to BigRoom01' },
+                                   { robot: 'Robo1', kind: 'busy', reason: '' }]);
+  const events = [
+    { kind: 'run_started', name: 'empty', t: 0 },
+    { kind: 'mission_submitted', mission: 'H1', owner: 'CStation1', name: 'inspectPlace', value: 50, t: 0 },
+    { kind: 'mission_offered', mission: 'H1', owner: 'CStation1', auction: 1, value: 2, t: 0 },
+    { kind: 'mission_unallocated', mission: 'H1', owner: 'CStation1', auction: 3, value: 3, detail: refusals, t: 15 },
+    { kind: 'mission_submitted', mission: 'H2', owner: 'CStation1', name: 'inspectPlace', value: 50, t: 0 },
+    { kind: 'mission_awarded', mission: 'H2', owner: 'CStation1', auction: 1, robot: 'Robo0', value: 1, t: 5 },
+    { kind: 'mission_offered', mission: 'H2', owner: 'CStation1', auction: 2, value: 2, t: 10 },
+    { kind: 'run_ended', reason: 'max_time', t: 20 },
+  ];
+  fs.writeFileSync(path.join(dir, 'history.jsonl'), events.map((e) => JSON.stringify(e)).join('\n') + '\n');
+  const serve = await startHemuro(['serve', dir, '--web', '127.0.0.1:0']);
+  const page = await browser.newPage();
+  const problems = watch(page, 'hand-made');
+  await page.goto(serve.url, { waitUntil: 'load' });
+  await page.locator('#replay').waitFor({ state: 'visible', ...within });
+  await missionRow(page, 'H1').waitFor(within);
+  equal(await missionRow(page, 'H1').locator('td.waiting').textContent(),
+        'Robo0: unreachable (no path to BigRoom01); Robo1: busy (3 rounds without a bid)', 'why H1 waits');
+  equal(await missionRow(page, 'H2').locator('td.executor').textContent(), '', 'H2 offered again: no executor');
+  equal(await missionRow(page, 'H2').locator('td.waiting').textContent(), '', 'H2 was not left without bids');
+  await page.screenshot({ path: path.join(shots, 'hand_made.png'), fullPage: true });
+  failures.push(...problems);
+  await page.close();
+  await stop(serve.child);
+}
+
 const { browser, close } = await launchChromium(executablePath, { width: 1400, height: 1000 });
 try {
   await checkLive(browser);
   await checkReplay(browser);
+  await checkHandMade(browser);
 } catch (err) {
   failures.push(`${err.stack || err}`);
 } finally {
