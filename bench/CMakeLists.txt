@@ -38,3 +38,8 @@ add_dependencies(bench_remote hemuro_cli)
 
 # -- the BASP guard: a remote round trip straight to the middleman and through the guard --
 hemuro_bench(bench_basp_guard SOURCES bench_basp_guard.cpp LIBS hemuro)
+# What a large run writes (history, events.log, report) as `hemuro run` writes it, and how long its
+# report takes to open in Chromium.
+hemuro_bench(bench_outputs SOURCES bench_outputs.cpp)
+target_compile_definitions(bench_outputs PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_outputs hemuro_cli)

@@ -11,4 +11,5 @@ hemuro_layer(hemuro_history
     refusals.cpp
     robot_path.cpp
     missions.cpp
+    thinning.cpp
   DEPENDS nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #include "report/charts.hpp"
 
+#include "report/chart_parts.hpp"
 #include "report/palette.hpp"
 #include "report/svg.hpp"
 
@@ -11,9 +12,6 @@
 namespace hemuro::report {
 
 namespace {
-
-constexpr double chart_width = 960;
-constexpr double label_width = 110;
 
 std::string step_colour(const std::string& kind) {
   if (kind == "travel") return colours::travel;
@@ -49,23 +47,6 @@ std::size_t robot_index(const RunStory& story, const std::string& robot) {
   for (std::size_t i = 0; i < story.robots.size(); ++i)
     if (story.robots[i].name == robot) return i;
   return story.robots.size();
-}
-
-void time_axis(Svg& svg, const Scale& x, double y, double end) {
-  svg.line(x.p0, y, x.p1, y, {{"stroke", "#444"}});
-  for (double t : ticks(0, end, 10)) {
-    svg.line(x(t), y, x(t), y + 4, {{"stroke", "#444"}});
-    svg.text(x(t), y + 16, num(t), {{"text-anchor", "middle"}});
-  }
-  svg.text((x.p0 + x.p1) / 2, y + 32, "simulated time [s]", {{"text-anchor", "middle"}});
-}
-
-void legend(Svg& svg, double x, double y, const std::vector<std::pair<std::string, std::string>>& entries) {
-  for (const auto& [label, colour] : entries) {
-    svg.rect(x, y - 9, 12, 10, {{"fill", colour}});
-    svg.text(x + 16, y, label);
-    x += 26 + 7.0 * static_cast<double>(label.size());
-  }
 }
 
 std::string colour_of(const BarPanel& panel, std::size_t s) {
@@ -166,14 +147,7 @@ std::string battery_svg(const RunStory& story, double low_threshold) {
   svg.set("data-end", num(end));
   const Scale x{0, end, label_width, chart_width - 20};
   const Scale y{0, 100, top + plot, top};
-  for (double v : ticks(0, 100, 5)) {
-    svg.line(x.p0, y(v), x.p1, y(v), {{"stroke", "#e5e5e5"}});
-    svg.text(x.p0 - 6, y(v) + 4, num(v) + " %", {{"text-anchor", "end"}});
-  }
-  svg.line(x.p0, y(low_threshold), x.p1, y(low_threshold),
-           {{"class", "threshold"}, {"stroke", colours::given_back}, {"stroke-dasharray", "6 4"}});
-  svg.text(x.p1, y(low_threshold) - 4, num(low_threshold) + " % threshold: go charging",
-           {{"text-anchor", "end"}, {"fill", colours::given_back}});
+  battery_grid(svg, x, y, low_threshold);
   std::vector<std::pair<std::string, std::string>> entries;
   std::map<std::string, std::size_t> of_model;  // robots of each model drawn so far
   for (std::size_t i = 0; i < story.robots.size(); ++i) {
@@ -269,8 +243,12 @@ std::string figures_svg(const RunStory& story, const runtime::RunResult& result)
       story.redirections.begin(), story.redirections.end(), [&](const Redirection& r) { return r.robot == name; })));
   }
   // (d) reasons, from the summary (always there).
+  return four_panels_svg(a, b, c, reasons_panel(s));
+}
+
+BarPanel reasons_panel(const runtime::RunSummary& summary) {
   BarPanel d{"reasons", "Redirection reasons", {}, {{"redirections", {}, colours::given_back}}};
-  for (const auto& [reason, n] : s.reallocations_by_reason) {
+  for (const auto& [reason, n] : summary.reallocations_by_reason) {
     d.categories.push_back(reason);
     d.series[0].values.push_back(static_cast<double>(n));
   }
@@ -278,6 +256,10 @@ std::string figures_svg(const RunStory& story, const runtime::RunResult& result)
     d.categories.push_back("none");
     d.series[0].values.push_back(0);
   }
+  return d;
+}
+
+std::string four_panels_svg(const BarPanel& a, const BarPanel& b, const BarPanel& c, const BarPanel& d) {
   constexpr double w = chart_width / 2, h = 250;
   Svg svg(chart_width, 2 * h, "figures");
   draw_bar_panel(svg, 0, 0, w, h, a);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace hemuro::report {
 
@@ -99,9 +100,55 @@ std::vector<std::vector<Vec2>> footprints(const physics::StaticWorld& world, dou
   return out;
 }
 
+// The cells (of density_cell pixels) that the fleet's paths cross, each as often as paths cross it.
+template <class Px, class Py>
+void draw_density(Svg& svg, const RunStory& story, const Bounds& b, double ppm, Px px, Py py) {
+  constexpr double density_cell = 6.0;  // [px]
+  const auto columns = static_cast<std::size_t>(std::ceil((b.x1 - b.x0) * ppm / density_cell)) + 1;
+  std::map<std::size_t, std::size_t> crossed;  // cell -> paths' visits
+  for (const auto& r : story.robots) {
+    std::size_t last = static_cast<std::size_t>(-1);
+    for (std::size_t k = 0; k + 1 < r.path.size(); ++k) {
+      const double x0 = px(r.path[k].x), y0 = py(r.path[k].y), x1 = px(r.path[k + 1].x), y1 = py(r.path[k + 1].y);
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(x1 - x0, y1 - y0) / (density_cell / 2))));
+      for (int s = 0; s <= steps; ++s) {
+        const double f = static_cast<double>(s) / steps;
+        const double x = x0 + f * (x1 - x0), y = y0 + f * (y1 - y0);
+        if (x < 0 || y < 0) continue;
+        const std::size_t cell = static_cast<std::size_t>(y / density_cell) * columns + static_cast<std::size_t>(x / density_cell);
+        if (cell != last) ++crossed[cell];
+        last = cell;
+      }
+    }
+  }
+  std::size_t most = 1;
+  for (const auto& [cell, n] : crossed) most = std::max(most, n);
+  // One path per shade (the visits' logarithm in density_levels steps): small, however many cells.
+  constexpr int density_levels = 8;
+  const std::string square = "h" + num(density_cell) + "v" + num(density_cell) + "h-" + num(density_cell) + "z";
+  std::vector<std::string> paths(density_levels);
+  std::vector<std::size_t> cells(density_levels, 0);
+  for (const auto& [cell, n] : crossed) {
+    const int level = std::min(density_levels - 1, static_cast<int>(density_levels * std::log1p(static_cast<double>(n)) /
+                                                                      (std::log1p(static_cast<double>(most)) + 1e-9)));
+    paths[level] += "M" + num(static_cast<double>(cell % columns) * density_cell) + " " +
+                    num(static_cast<double>(cell / columns) * density_cell) + square;
+    ++cells[level];
+  }
+  svg.open("g", {{"class", "density"}, {"data-cells", std::to_string(crossed.size())}, {"data-most", std::to_string(most)}});
+  for (int level = 0; level < density_levels; ++level) {
+    if (paths[level].empty()) continue;
+    svg.element("path", {{"class", "density"}, {"data-level", std::to_string(level)}, {"data-cells", std::to_string(cells[level])},
+                         {"d", paths[level]}, {"fill", colours::completed},
+                         {"fill-opacity", num(0.12 + 0.88 * (level + 1) / density_levels)}});
+  }
+  svg.close("g");
+}
+
 } // namespace
 
-std::string map_svg(const RunStory& story, const physics::StaticWorld& world, const config::Scenario& scenario) {
+std::string map_svg(const RunStory& story, const physics::StaticWorld& world, const config::Scenario& scenario,
+                    PathStyle style) {
   // The region where things happen: named positions, stations, paths, with a margin.
   Bounds b;
   std::map<std::string, planning::Position> positions;
@@ -148,7 +195,8 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
   if (!d.empty())
     svg.element("path", {{"class", "geometry"}, {"d", d}, {"fill", "#c9c9c9"}, {"stroke", "#8a8a8a"},
                          {"stroke-width", "0.6"}, {"stroke-linejoin", "round"}});
-  for (std::size_t i = 0; i < story.robots.size(); ++i) {
+  if (style == PathStyle::density) draw_density(svg, story, b, ppm, px, py);
+  for (std::size_t i = 0; style == PathStyle::lines && i < story.robots.size(); ++i) {
     const auto& r = story.robots[i];
     if (r.path.empty()) continue;
     std::string points;
@@ -179,7 +227,9 @@ std::string map_svg(const RunStory& story, const physics::StaticWorld& world, co
   svg.line(10, h + 14, 10 + 5 * ppm, h + 14, {{"stroke", "#333"}, {"stroke-width", "2"}});
   svg.text(14 + 5 * ppm, h + 18, "5 m");
   double lx = 40 + 5 * ppm;
-  for (std::size_t i = 0; i < story.robots.size(); ++i) {
+  if (style == PathStyle::density)
+    svg.text(lx, h + 16, std::to_string(story.robots.size()) + " robots' paths: the darker a cell, the more often robots drove through it");
+  for (std::size_t i = 0; i < story.robots.size() && style == PathStyle::lines; ++i) {
     svg.rect(lx, h + 6, 12, 10, {{"fill", colours::robot(i)}});
     svg.text(lx + 16, h + 16, story.robots[i].name);
     lx += 30 + 7.0 * static_cast<double>(story.robots[i].name.size());

@@ -1,6 +1,7 @@
 #include "runtime/run.hpp"
 
 #include "history/jsonl.hpp"
+#include "history/thinning.hpp"
 #include "physics/world.hpp"
 #include "protocols/registry.hpp"
 #include "runtime/control_gateway.hpp"
@@ -168,7 +169,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     write_missions_csv(options.out_dir / "missions.csv", result.missions);
     write_summary_json(options.out_dir / "summary.json", result.summary);
-    history::write_jsonl(options.out_dir / "history.jsonl", result.history);
+    history::write_jsonl(options.out_dir / "history.jsonl", history::thin(result.history));  // history/thinning.hpp
   }
   return result;
 }

@@ -7,6 +7,7 @@
 #include "report/batch_report.hpp"
 #include "history/refusals.hpp"
 #include "report/charts.hpp"
+#include "report/fleet_charts.hpp"
 #include "report/palette.hpp"
 #include "report/run_report.hpp"
 #include "report/run_story.hpp"
@@ -15,6 +16,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 #include <string>
@@ -461,4 +465,55 @@ TEST(Charts, RobotsHaveDistinctColoursThatAreNoStateAndSameModelRobotsDistinctDa
   const auto second = svg.substr(svg.find("data-robot=\"R2\""), 300);
   EXPECT_THAT(second, HasSubstr("stroke-dasharray=\"8 4\"")) << "R2 is R1's model";
   EXPECT_THAT(svg.substr(svg.find("data-robot=\"R1\""), 300), Not(HasSubstr("stroke-dasharray")));
+}
+
+// -- at scale: the fleet's aggregate, and a page per robot --
+
+TEST(RunReport, ALargeFleetGetsTheAggregateAndAPagePerRobot) {
+  auto scenario = two_robots();
+  const auto first = scenario.robots.front();
+  scenario.robots.clear();
+  for (int i = 0; i < 30; ++i) {
+    auto r = first;
+    r.name = i == 7 ? "R 7/odd" : "R" + std::to_string(i + 1);
+    scenario.robots.push_back(r);
+  }
+  const auto result = built_result();  // R1 and R2 ran, the others idled
+  const auto history = built_history();
+  physics::StaticWorld world;
+  const report::RunReportInput in{scenario, result, history, world};
+  ASSERT_TRUE(report::aggregate_report(in));
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "aggregate_report";
+  std::filesystem::remove_all(dir);
+  report::write_run_report(dir, in);
+  const auto html = [&] {
+    std::ifstream f(dir / "report.html");
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }();
+  EXPECT_THAT(html, HasSubstr("<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"activity\""));
+  EXPECT_THAT(html, HasSubstr("class=\"battery fleet\""));
+  EXPECT_THAT(html, HasSubstr("data-model=\"generic_ugv\" data-robots=\"30\""));
+  EXPECT_THAT(html, HasSubstr("data-panel=\"completions\""));
+  EXPECT_THAT(html, HasSubstr("<g class=\"density\""));
+  EXPECT_THAT(html, Not(HasSubstr("class=\"battery-series\""))) << "no line per robot";
+  EXPECT_THAT(html, Not(HasSubstr("<g class=\"execution")));
+  EXPECT_EQ(occurrences(html, "<tr class=\"robot\">"), 30u);
+  EXPECT_THAT(html, HasSubstr("<a href=\"robots/0000_R1.html\">R1</a>"));
+  EXPECT_THAT(html, HasSubstr("<a href=\"robots/0007_R_7_odd.html\">R 7/odd</a>")) << "a safe file name";
+  EXPECT_THAT(html, HasSubstr("Of 2 missions, 0 did not complete."));
+  for (const char* fetch : {"<script", "<link", "<img", "src="}) EXPECT_THAT(html, Not(HasSubstr(fetch)));
+  // The activity holds the robots on a mission: R1 and R2 at 6 to 15 s, R1 alone later.
+  const auto activity = report::activity_svg(report::story_of(scenario, result, history));
+  EXPECT_THAT(activity, HasSubstr("data-bins=\"200\""));
+  EXPECT_THAT(activity, HasSubstr("data-t=\"7\" data-missions=\"2\" data-charging=\"0\" data-idle=\"28\""));
+  EXPECT_THAT(activity, HasSubstr("data-t=\"49\" data-missions=\"1\""));
+  // Each robot's page: its figures, its own timeline and the missions it ran.
+  ASSERT_EQ(std::distance(std::filesystem::directory_iterator(dir / "robots"), {}), 30);
+  std::ifstream page(dir / "robots/0000_R1.html");
+  const std::string r1(std::istreambuf_iterator<char>(page), {});
+  EXPECT_THAT(r1, HasSubstr("<h1>R1 (generic_ugv)</h1>"));
+  EXPECT_THAT(r1, HasSubstr("<a href=\"../report.html\">"));
+  EXPECT_EQ(occurrences(r1, "<g class=\"execution completed\" data-robot=\"R1\""), 2u);
+  EXPECT_THAT(r1, Not(HasSubstr("data-robot=\"R2\"")));
+  EXPECT_EQ(occurrences(r1, "<tr class=\"mission\""), 2u);
 }

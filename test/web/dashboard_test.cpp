@@ -369,3 +369,20 @@ TEST(Dashboard, AFloodOfMissionsIsAnswered429BeyondTheBound) {
   control->stop();
   running.get();
 }
+
+TEST(Dashboard, AWildcardBindPrintsTheAddressesOfTheHostNotTheWildcard) {
+  web::DashboardOptions o = loopback(web::new_token());
+  o.endpoint.host = "0.0.0.0";
+  web::Dashboard d(small_scene(), finished_log(1), nullptr, o);
+  const int port = d.start();
+  const auto urls = d.urls();
+  ASSERT_FALSE(urls.empty());
+  for (const auto& url : urls) {
+    EXPECT_THAT(url, ::testing::Not(HasSubstr("0.0.0.0"))) << url;
+    EXPECT_THAT(url, HasSubstr(":" + std::to_string(port) + "/?token=" + o.token)) << url;
+  }
+  EXPECT_EQ(urls.back(), "http://127.0.0.1:" + std::to_string(port) + "/?token=" + o.token) << "loopback last";
+  EXPECT_EQ(d.url(), urls.front());
+  auto c = client(port);
+  EXPECT_EQ(c.Get(("/api/status?token=" + o.token).c_str())->status, 200) << "and it answers on them";
+}

@@ -45,7 +45,7 @@ function apply(e) {
     case 'robot_sample':
       if (robot) {
         const p = e.position || [0, 0, 0];
-        robot.x = p[0]; robot.y = p[1];
+        robot.x = p[0]; robot.y = p[1]; robot.sampledAt = e.t || 0;
         if (e.battery !== undefined) robot.battery = e.battery;
       }
       break;
@@ -412,7 +412,21 @@ async function pollStatus() {
 
 function replayTo(t) {
   state = freshState();
-  for (const e of allEvents) { if (e.t <= t) apply(e); else break; }
+  let next = 0;
+  for (; next < allEvents.length && allEvents[next].t <= t; ++next) apply(allEvents[next]);
+  // history.jsonl keeps a robot's samples where its way bends (history/thinning.hpp): between two kept
+  // samples of one run it moved straight and evenly, so the replay places it in between. Another event
+  // of the robot first (it stopped, or started anew) ends the run: it stays where it was.
+  const pending = new Set([...state.robots.values()].filter((r) => r.x !== null).map((r) => r.name));
+  for (let k = next; k < allEvents.length && pending.size; ++k) {
+    const e = allEvents[k];
+    if (!pending.has(e.robot) || e.kind === 'robot_path') continue;
+    pending.delete(e.robot);
+    if (e.kind !== 'robot_sample' || !e.position) continue;
+    const r = state.robots.get(e.robot);
+    const f = (t - r.sampledAt) / ((e.t || 0) - r.sampledAt);
+    if (f > 0 && f < 1) { r.x += f * (e.position[0] - r.x); r.y += f * (e.position[1] - r.y); }
+  }
   state.time = t;
   $('slider-time').textContent = `${fixed(t)} s`;
   redraw();
