@@ -1,5 +1,8 @@
 #include "actors/recorder.hpp"
 
+#include "history/thinning.hpp"
+
+#include <algorithm>
 #include <set>
 
 namespace hemuro::actors {
@@ -29,14 +32,58 @@ public:
           progress_->ended.store(ended_.size(), std::memory_order_release);
         progress_->sim_time.store(e.time, std::memory_order_relaxed);
         if (e.kind == history::Kind::actor_down && e.name == "scenario") progress_->gave_up.store(true);
-        if (feed_) feed_->publish(history_.size(), e);
-        history_.push_back(std::move(t.event));
+        keep(std::move(t.event));
       },
-      [this](const proto::GetHistory&) { return history_; },
+      [this](const proto::GetHistory&) {
+        history::History out;
+        out.reserve(history_.size() - gone_count_);
+        for (std::size_t i = 0; i < history_.size(); ++i)
+          if (!gone_[i]) out.push_back(history_[i]);
+        return out;
+      },
     };
   }
 
 private:
+  // Every event goes to the live feed (with its sequence number) and into the history, which the
+  // thinning rule (history/thinning.hpp) keeps bounded per mission: what it leaves out is emptied at
+  // once and compacted away now and then.
+  void keep(history::Event e) {
+    const std::uint64_t seq = next_seq_++;
+    if (feed_) feed_->publish(seq, e);
+    history_.push_back(std::move(e));
+    seqs_.push_back(seq);
+    gone_.push_back(false);
+    drops_.clear();
+    thinner_.take(history_.back(), seq, drops_);
+    for (const auto s : drops_) {
+      const auto it = std::lower_bound(seqs_.begin(), seqs_.end(), s);
+      if (it == seqs_.end() || *it != s) continue;
+      const auto i = static_cast<std::size_t>(it - seqs_.begin());
+      if (gone_[i]) continue;
+      gone_[i] = true;
+      history_[i] = history::Event{};  // frees what it held
+      ++gone_count_;
+    }
+    if (gone_count_ > 65536 && 2 * gone_count_ > history_.size()) compact();
+  }
+
+  void compact() {
+    std::size_t to = 0;
+    for (std::size_t i = 0; i < history_.size(); ++i) {
+      if (gone_[i]) continue;
+      if (to != i) {
+        history_[to] = std::move(history_[i]);
+        seqs_[to] = seqs_[i];
+      }
+      ++to;
+    }
+    history_.resize(to);
+    seqs_.resize(to);
+    gone_.assign(to, false);
+    gone_count_ = 0;
+  }
+
   // Whether the history already holds what an event traced again stands for (only submissions and
   // ends are traced again: anything else counts as held).
   bool holds(const history::Event& e) const {
@@ -48,6 +95,12 @@ private:
   std::shared_ptr<RunProgress> progress_;
   std::shared_ptr<history::LiveFeed> feed_;
   history::History history_;
+  std::vector<std::uint64_t> seqs_;  // each held event's sequence number, ascending
+  std::vector<bool> gone_;           // left out by the thinning rule, not compacted away yet
+  std::size_t gone_count_ = 0;
+  std::uint64_t next_seq_ = 0;
+  history::Thinner thinner_;
+  std::vector<std::uint64_t> drops_;
   std::set<std::string> booked_;
   std::set<std::string> ended_;
 };

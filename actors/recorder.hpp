@@ -3,7 +3,7 @@
 //   receives: Trace from every actor (one traced again is kept only if it is a submission or an end
 //             of a mission that the history does not yet hold as booked or ended); GetHistory
 //   replies:  the history so far, in the order it arrived
-//   owns:     the history; publishes the run's progress (missions booked and ended) to the driver,
+//   owns:     the history, bounded per mission by the thinning rule (history/thinning.hpp); publishes the run's progress (missions booked and ended) to the driver,
 //             the one place where the actors' world meets the thread that drives the run; and, when
 //             given a live feed, every event with its index to whoever watches the run (the dashboard),
 //             without ever waiting for them (history/live_feed.hpp: bounded, drops counted)

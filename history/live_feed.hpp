@@ -3,8 +3,9 @@
 // live (the dashboard): a bounded, thread-safe queue. The recorder never waits
 // for a watcher: publish() takes a short lock and returns; when the queue is
 // full, the named overflow policy says what is lost, and every loss is counted.
-// Each event carries its index in the run's history (the recorder's order), so
-// a consumer sees where events were lost and can fetch them from the history.
+// Each event carries its index in the recorder's order (every event recorded,
+// before the history is thinned: history/thinning.hpp), so a consumer sees
+// where events were lost.
 //
 //   recorder --publish(index, event)--> LiveFeed --take(max, wait)--> consumer thread
 //   runtime  --close()-----------------> (the run has ended: take() returns what is left, then nothing)
@@ -28,7 +29,7 @@ enum class Overflow : std::uint8_t {
 std::string_view to_string(Overflow policy);
 
 struct FedEvent {
-  std::uint64_t index = 0;   // position in the run's history, from 0
+  std::uint64_t index = 0;   // in the recorder's order, from 0: every event recorded counts
   Event event;
 };
 

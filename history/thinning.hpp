@@ -1,8 +1,10 @@
 #pragma once
-// What history.jsonl keeps of a run's history, so that it stays bounded per
-// mission at any size, without a trace level chosen by hand. The run itself,
-// its invariant checker, summary and report read the whole history; only the
-// file is thinned, by this rule (docs/design.md, "Outputs at scale"):
+// What a run's history keeps, so that it stays bounded per mission at any size
+// (in memory and in history.jsonl), without a trace level chosen by hand: the
+// recorder applies this rule as events arrive (Thinner), and history.jsonl is
+// written through it once more (thin(), which also thins the robots' last runs
+// of samples). The live feed sees every event. The rule (docs/design.md,
+// "Outputs at scale"):
 //
 //   robot samples   a robot's samples between two of its other events (a run of
 //                   samples while it moves or charges) keep the first and the last;
@@ -21,7 +23,9 @@
 //                   awards declined) are left out: missions.csv counts every one; and
 //                   in a round kept, of its awards one robot after another (an award,
 //                   and the bounded wait step_opened/closed named <id>#<auction>/award/<n>),
-//                   the first `awards_kept` and the last are kept
+//                   the first `awards_kept` and the last are kept; a bounded wait that was
+//                   never closed, or closed later than its own bound, is always kept (the
+//                   invariant checker's steps_bounded sees every one that could break it)
 //
 // Every other event is kept, in order. Thinning a thinned history changes nothing.
 
@@ -29,6 +33,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace hemuro::history {
 
@@ -44,6 +50,25 @@ struct ThinningCounts {
   std::size_t samples_dropped = 0;
   std::size_t paths_dropped = 0;
   std::size_t round_events_dropped = 0;
+};
+
+// The rule as events arrive: each taken event has the next sequence number (0, 1, ...); `take`
+// appends those of the events taken so far that the rule now leaves out (an event may be named more
+// than once). What it holds is bounded by the robots' open runs of samples and a few rounds per mission.
+class Thinner {
+public:
+  explicit Thinner(ThinningRule rule = {});
+  ~Thinner();
+  Thinner(Thinner&&) noexcept;
+  Thinner& operator=(Thinner&&) noexcept;
+
+  void take(const Event& event, std::uint64_t seq, std::vector<std::uint64_t>& drop);
+  // No more events: the robots' runs of samples still open are thinned too.
+  void finish(std::vector<std::uint64_t>& drop);
+
+private:
+  struct State;
+  std::unique_ptr<State> s_;
 };
 
 History thin(const History& history, const ThinningRule& rule = {}, ThinningCounts* counts = nullptr);

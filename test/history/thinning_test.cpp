@@ -121,9 +121,16 @@ TEST(Thinning, AMissionKeepsItsFirstRoundsAndThoseUpToEachMilestone) {
   for (std::uint32_t a = 1; a <= 30; ++a) {
     const double t = 5.0 * a;
     h.push_back(of(t, Kind::mission_offered, "M1", a));
-    h.push_back(of(t, Kind::step_opened, "M1", a));
+    Event opened = of(t, Kind::step_opened, "M1", a);
+    opened.name = "M1#" + std::to_string(a) + "/bids";
+    opened.value = 5;  // its bound [s]
+    h.push_back(opened);
     h.push_back(of(t + 1, Kind::mission_awarded, "M1", a, "R1"));
-    h.push_back(of(t + 2, Kind::step_closed, "M1", a));
+    Event closed = opened;
+    closed.kind = Kind::step_closed;
+    closed.time = t + (a == 20 ? 9 : 2);  // round 20's closes past its bound: the checker must see it
+    h.push_back(closed);
+    if (a == 22) h.pop_back();  // round 22's never closes
     if (a == 12) h.push_back(of(t + 3, Kind::mission_started, "M1", a, "R1"));
     if (a == 12) h.push_back(of(t + 4, Kind::mission_reallocated, "M1", a, "R1"));
   }
@@ -134,7 +141,13 @@ TEST(Thinning, AMissionKeepsItsFirstRoundsAndThoseUpToEachMilestone) {
   for (const auto& e : t)
     if (e.kind == Kind::mission_offered) rounds.insert(e.auction);
   EXPECT_EQ(rounds, (std::set<std::uint32_t>{1, 2, 3, 10, 11, 12, 28, 29, 30}));
-  EXPECT_EQ(c.round_events_dropped, 4u * (30u - 9u));
+  EXPECT_EQ(c.round_events_dropped, 4u * (30u - 9u) - 1 - 2 - 1)
+    << "round 22 closes nothing; round 20's late wait and round 22's open one stay";
+  std::vector<std::string> steps;
+  for (const auto& e : t)
+    if (e.kind == Kind::step_opened && (e.auction == 20 || e.auction == 22)) steps.push_back(e.name);
+  EXPECT_EQ(steps, (std::vector<std::string>{"M1#20/bids", "M1#22/bids"}));
+  EXPECT_EQ(count(t, Kind::step_closed), 9u + 1u) << "the nine rounds kept, and round 20's late close";
   for (const auto k : {Kind::mission_submitted, Kind::mission_started, Kind::mission_reallocated, Kind::mission_completed})
     EXPECT_EQ(count(t, k), 1u);
   for (std::size_t i = 1; i < t.size(); ++i) EXPECT_LE(t[i - 1].time, t[i].time) << "in order";

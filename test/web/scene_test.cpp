@@ -1,7 +1,10 @@
 // The scene: what the dashboard shows besides the events, from a scenario, and through scene.json.
 
+#include "config/model_file.hpp"
 #include "runtime/prepared_run.hpp"
 #include "web/scene.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -56,4 +59,37 @@ TEST(Scene, ABadSceneFileIsNamedWithWhatIsWrong) {
       EXPECT_THAT(e.what(), HasSubstr("bad.json")) << text;
     }
   }
+}
+
+TEST(Scene, TheRobotsOwnTasksAreNoMissionsToOffer) {
+  const auto file = scratch("own_tasks.yaml");
+  {
+    std::ifstream in(std::string(HEMURO_SOURCE_DIR) + "/models/generic_ugv.yaml");
+    std::ofstream out(file);
+    out << in.rdbuf() << "  selfTest: {internal: true, steps: [goTo, takePicture]}\n";  // appended under tasks:
+  }
+  const auto model = config::load_robot_model(file.string());
+  ASSERT_TRUE(model.tasks.count("selfTest"));
+  EXPECT_TRUE(model.tasks.at("selfTest").internal);
+  EXPECT_TRUE(planning::is_internal(model.tasks.at("lowBattery"))) << "always";
+  EXPECT_FALSE(planning::is_internal(model.tasks.at("inspectPlace")));
+
+  auto prepared = runtime::prepare_run(std::string(HEMURO_SOURCE_DIR) + "/scenarios/empty.yaml");
+  prepared.scenario.models.at("generic_ugv").tasks["selfTest"] = model.tasks.at("selfTest");
+  const web::Scene scene = web::scene_of(prepared.scenario, *prepared.world);
+  EXPECT_FALSE(scene.tasks.count("lowBattery"));
+  EXPECT_FALSE(scene.tasks.count("selfTest"));
+  EXPECT_TRUE(scene.tasks.count("inspectPlace"));
+  EXPECT_EQ(scene.internal_tasks, (std::set<std::string>{"lowBattery", "selfTest"}));
+  EXPECT_EQ(scene.robots[0].colour, "#1f77b4") << "the report's colour for the first robot";
+
+  // A scene.json written before the robots' own tasks were kept apart lists lowBattery as a task.
+  auto old = nlohmann::json::parse(web::to_json(scene));
+  old.erase("internal_tasks");
+  old["tasks"]["lowBattery"] = {1};
+  const auto old_file = scratch("old_scene.json");
+  std::ofstream(old_file) << old.dump();
+  const web::Scene read = web::read_scene(old_file);
+  EXPECT_FALSE(read.tasks.count("lowBattery"));
+  EXPECT_TRUE(read.internal_tasks.count("lowBattery"));
 }
