@@ -45,7 +45,7 @@ constexpr const char* timeline_how =
 constexpr const char* activity_how =
   "How many robots were on a mission (blue), on a trip to charge or docked at a spot (green) and idle (grey), on "
   "average over each of the chart's 200 columns; hover a column for its figures. Each robot's own timeline is on "
-  "its page (the robots table above links them).";
+  "its page (the robots table below links them).";
 constexpr const char* battery_how =
   "Each robot's battery level over time, in its colour (robots of the same model dashed differently, so that lines "
   "on top of each other show). At or below the dashed red line a robot stops taking missions and goes charging; "
