@@ -20,7 +20,7 @@ hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)
 hemuro_bench(bench_chaos SOURCES bench_chaos.cpp LIBS hemuro)
 hemuro_bench(bench_batch SOURCES bench_batch.cpp LIBS hemuro)
 hemuro_bench(bench_scale SOURCES bench_scale.cpp LIBS hemuro)
-hemuro_bench(bench_web SOURCES bench_web.cpp LIBS hemuro)
+hemuro_bench(bench_web SOURCES bench_web.cpp LIBS hemuro PkgConfig::HTTPLIB)
 
 # -- hostile input: `hemuro check` on issue 9's files, each in its own process --
 hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURCE_DIR}/test/cli/cli_process.cpp
@@ -43,3 +43,9 @@ hemuro_bench(bench_basp_guard SOURCES bench_basp_guard.cpp LIBS hemuro)
 hemuro_bench(bench_startup SOURCES bench_startup.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_startup PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(bench_startup hemuro_cli)
+
+# What a large run writes (history, events.log, report) as `hemuro run` writes it, and how long its
+# report takes to open in Chromium.
+hemuro_bench(bench_outputs SOURCES bench_outputs.cpp)
+target_compile_definitions(bench_outputs PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_outputs hemuro_cli)

@@ -2,8 +2,10 @@
 // What the dashboard knows of a run besides its events: the robots (name,
 // model, category), the named positions and stations, the mission owners, the
 // tasks the fleet can do (with the goals each needs), and the map (SVG, from
-// the report's map, report/charts.hpp). Written beside a run's outputs as
-// scene.json so that `hemuro serve` can replay it without the scenario.
+// the report's map, report/charts.hpp), and the colours the report gives the
+// robots and the states (report/palette.hpp), so that a colour means the same on
+// the page and in the report. Written beside a run's outputs as scene.json so
+// that `hemuro serve` can replay it without the scenario.
 
 #include "config/scenario.hpp"
 #include "physics/static_world.hpp"
@@ -21,6 +23,7 @@ struct SceneRobot {
   std::string name;
   std::string model;
   std::string category;   // ugv | uav
+  std::string colour;     // its colour in the report too (report/palette.hpp)
 };
 
 struct SceneSpot {
@@ -41,6 +44,8 @@ struct Scene {
   std::vector<SceneStation> stations;
   std::vector<std::string> owners;                         // agents that take missions (protocols/intake.hpp)
   std::map<std::string, std::set<std::size_t>> tasks;      // task -> goal counts some robot model needs for it
+                                                           // (missions may ask for these)
+  std::set<std::string> internal_tasks;                    // the robots' own (planning::is_internal): never a mission
   std::string map_svg;                                     // with g.frame[data-x0][data-y1][data-ppm]
 };
 

@@ -180,8 +180,6 @@ set_tests_properties(cli.run_of_a_compiled_world_loads_no_module PROPERTIES FIXT
 set(no_modules "HEMURO_MODULE_PATH=${CMAKE_CURRENT_BINARY_DIR}/no_modules")
 hemuro_cli_test(world_sources_module_missing FAILS ENV ${no_modules} HEMURO_CACHE_DIR=off ARGS check scenarios/hospital.yaml
   EXPECT "hospital.yaml: world: [^\n]*hospital.sdf: reading an SDF world \\(libsdformat\\) needs hemuro's world_sources module, which is missing: no [^\n]*no_modules/libhemuro_world_sources.so")
-hemuro_cli_test(dashboard_module_missing FAILS ENV ${no_modules} ARGS run scenarios/empty.yaml --web 0 --quiet
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_no_dashboard EXPECT "the dashboard \\(cpp-httplib\\) needs hemuro's dashboard module, which is missing")
 hemuro_cli_test(nodes_module_missing FAILS ENV ${no_modules} ARGS node scenarios/empty.yaml --listen 0 --realtime=10
   EXPECT "a world node \\(CAF's networking\\) needs hemuro's nodes module, which is missing")
 add_test(NAME cli.installed_finds_its_modules
@@ -213,3 +211,9 @@ add_test(NAME cli.check_plan_shows_the_problems
                  "-DPROBLEM=missions[1].goals[0]: goal 1 (10.00, 3.00) of mission M02" -P ${plan_script} -- ${WORK}/goal_in_wall.yaml)
 set_tests_properties(cli.check_plan_names_every_position cli.check_plan_shows_the_problems PROPERTIES TIMEOUT 120
                      ENVIRONMENT "HEMURO_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+
+# The dashboard's options through the binary (issue 21): refused at once, a taken port refused.
+hemuro_test(cli_dashboard_test SOURCES dashboard_cli_test.cpp cli_process.cpp LIBS util)
+target_include_directories(cli_dashboard_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_dashboard_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(cli_dashboard_test hemuro_cli)
