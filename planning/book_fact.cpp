@@ -9,8 +9,8 @@ namespace hemuro::planning {
 
 namespace {
 
-constexpr std::array<std::string_view, 8> kind_names{"submitted", "offered",   "awarded", "started",
-                                                     "reallocated", "completed", "failed",  "cancelled"};
+constexpr std::array<std::string_view, 9> kind_names{"submitted",   "offered",   "awarded", "started",  "reallocated",
+                                                     "completed",   "failed",    "cancelled", "in_doubt"};
 
 void put(std::string& out, std::string_view text) {
   if (!out.empty()) out += '\t';
@@ -82,7 +82,8 @@ constexpr std::uint64_t max_list = 100000;
 } // namespace
 
 bool BookFact::must_sync() const {
-  return kind == Kind::started || kind == Kind::completed || kind == Kind::failed || kind == Kind::cancelled;
+  return kind == Kind::started || kind == Kind::completed || kind == Kind::failed || kind == Kind::cancelled ||
+         kind == Kind::in_doubt;
 }
 
 std::string_view to_string(BookFact::Kind kind) { return kind_names.at(static_cast<std::size_t>(kind)); }

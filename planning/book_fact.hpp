@@ -22,6 +22,7 @@ struct BookFact {
     completed,   // auction, robot, value = execution time [s]
     failed,      // reason (absolute_deadline | retry_limit), detail: given up
     cancelled,   // detail: withdrawn by whoever submitted it
+    in_doubt,    // auction, robot: after a damaged journal record, the robot may run it: asked how it stands
   };
 
   Kind kind = Kind::submitted;

@@ -62,5 +62,6 @@ std::optional<FailureReason> parse_failure_reason(std::string_view text);
 // Why an owner gave a mission up (history's mission_failed reason).
 inline constexpr std::string_view absolute_deadline = "absolute_deadline";
 inline constexpr std::string_view retry_limit = "retry_limit";
+inline constexpr std::string_view journal_damaged = "journal_damaged";  // its submission was in a damaged record
 
 } // namespace hemuro::planning

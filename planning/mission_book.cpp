@@ -230,12 +230,104 @@ void MissionBook::apply(const BookFact& f) {
       m.phase = Phase::cancelled;
       m.end_reason = "cancelled";
       break;
+    case K::in_doubt:
+      m.phase = Phase::executing;
+      m.executor = f.robot;
+      m.executors[f.auction] = f.robot;
+      m.started_at = m.begin_by = f.time;
+      break;
   }
 }
 
-Actions MissionBook::restore(const std::vector<BookFact>& facts, double now) {
-  for (const auto& f : facts) apply(f);
+Actions MissionBook::restore(const std::vector<BookFact>& facts, double now) { return restore(facts, now, {}, {}); }
+
+namespace {
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string records_text(const JournalGap& g) {
+  return (g.first == g.last ? "record " + std::to_string(g.first)
+                            : "records " + std::to_string(g.first) + "-" + std::to_string(g.last)) +
+         (g.where.empty() ? "" : " " + g.where);
+}
+
+} // namespace
+
+Actions MissionBook::restore(const std::vector<BookFact>& facts, double now, const std::vector<JournalGap>& gaps,
+                             const std::vector<MissionSpec>& known) {
+  using K = BookFact::Kind;
   Actions out;
+  // Submissions first: a submission journaled again after a damaged record comes after the mission's facts.
+  for (const auto& f : facts)
+    if (f.kind == K::submitted) apply(f);
+  std::map<std::string, std::size_t> last_fact;    // by mission: the index of its last fact
+  std::map<std::string, std::string> may_run_on;   // by mission: the robot its latest auction named
+  std::set<std::string> spec_lost;                 // missions whose submission nobody can tell again
+  for (std::size_t i = 0; i < facts.size(); ++i) {
+    const BookFact& f = facts[i];
+    if (!missions_.count(f.mission)) {  // its submission was in a gap
+      const auto spec = std::find_if(known.begin(), known.end(),
+                                     [&](const MissionSpec& k) { return k.offer.mission == f.mission; });
+      Mission& m = missions_[f.mission];
+      if (spec != known.end()) {
+        m.spec = *spec;
+        BookFact again = base_fact(K::submitted, m, now);
+        again.spec = *spec;
+        out.emplace_back(Record{std::move(again), true});
+      } else {
+        m.spec.offer.mission = f.mission;
+        spec_lost.insert(f.mission);
+      }
+      m.due = m.spec.offer_at;
+    }
+    apply(f);
+    last_fact[f.mission] = i;
+    if (f.kind == K::awarded || f.kind == K::started || f.kind == K::in_doubt || (f.kind == K::offered && !f.robot.empty()))
+      may_run_on[f.mission] = f.robot;
+    else if (f.kind == K::offered || f.kind == K::reallocated)
+      may_run_on.erase(f.mission);
+  }
+  // A mission is in doubt at the first gap after its last fact, if it is still open.
+  std::vector<std::vector<std::string>> asked(gaps.size()), reoffered(gaps.size());
+  std::vector<std::string> asked_robots_of(gaps.size());
+  for (auto& [id, m] : missions_) {
+    if (!open(m)) continue;
+    const std::size_t last = last_fact.count(id) ? last_fact[id] : 0;
+    const auto gap = std::find_if(gaps.begin(), gaps.end(), [&](const JournalGap& g) { return g.after > last; });
+    if (gap == gaps.end()) continue;
+    const auto g = static_cast<std::size_t>(gap - gaps.begin());
+    const auto robot = may_run_on.find(id);
+    if (spec_lost.count(id) || robot == may_run_on.end()) {
+      reoffered[g].push_back(id);
+      continue;
+    }
+    asked[g].push_back(id);
+    if (m.phase != Phase::executing) {  // it may have started in the records lost
+      BookFact f = base_fact(K::in_doubt, m, now);
+      f.robot = robot->second;
+      apply(f);
+      fact(out, std::move(f));
+    }
+  }
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    std::string text = "Journal " + records_text(gaps[g]) + " damaged: ";
+    if (asked[g].empty() && reoffered[g].empty()) text += "every mission open then has later records";
+    if (!asked[g].empty()) text += "missions " + listed(asked[g]) + " may have advanced; asking their executors";
+    if (!reoffered[g].empty())
+      text += std::string{asked[g].empty() ? "" : "; "} + "missions " + listed(reoffered[g]) +
+              " may have advanced but had no executor yet";
+    note(out, text);
+  }
+  for (const auto& id : spec_lost) {
+    Mission& m = missions_[id];
+    if (!open(m)) continue;
+    give_up(out, m, journal_damaged, "its submission was in a damaged journal record and the scenario does not "
+                                     "declare it: it cannot be offered again", now);
+  }
   std::size_t open_missions = 0, executing = 0;
   for (auto& [id, m] : missions_) {
     if (!open(m)) continue;
@@ -685,6 +777,11 @@ Actions MissionBook::on_query_answer(const QueryAnswer& a, double now) {
       reallocate(out, *m, FailureReason::executor_lost, a.robot + " does not know the mission", now);
       break;
   }
+  // An end learnt after a restart may have been traced before the owner went down (or its record was lost).
+  for (auto& action : out)
+    if (auto* r = std::get_if<Record>(&action); r && (r->fact.kind == BookFact::Kind::completed ||
+                                                        r->fact.kind == BookFact::Kind::failed))
+      r->again = true;
   return out;
 }
 

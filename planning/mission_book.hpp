@@ -17,7 +17,8 @@
 //   a reallocation past the limit --> failed(retry_limit); cancel --> cancelled.
 // A restored book puts announced and awarding missions back to waiting (offered
 // again at once, under a new auction number) and asks each executor of an
-// executing mission how it stands.
+// executing mission how it stands; after a damaged journal record, also the
+// robot that may have taken a mission in the records lost (restore's gaps).
 
 #include "planning/allocation.hpp"
 #include "planning/book_fact.hpp"
@@ -78,7 +79,9 @@ struct SendAssign { std::string mission; std::uint32_t auction = 0; std::string 
 struct SendQuery { std::string mission; std::uint32_t auction = 0; std::string robot; };  // how does it stand?
 struct Watch { std::string robot; };      // tell me when it goes down
 struct Unwatch { std::string robot; };
-struct Record { BookFact fact; };         // journal it (synced first when fact.must_sync()), and trace it
+// Journal it (synced first when fact.must_sync()), and trace it; `again`: what it records may have been
+// traced before (an outcome a restored owner learns again), kept once (protocols/trace.hpp).
+struct Record { BookFact fact; bool again = false; };
 // A bounded wait of the protocol begins or ends (traced, so that a checker can tell none is left open).
 struct Step {
   bool opened = true;
@@ -130,6 +133,13 @@ struct CallList {
 enum class Phase : std::uint8_t { waiting, announced, awarding, executing, completed, failed, cancelled };
 std::string_view to_string(Phase phase);
 
+// Journal records that could not be read (storage/journal.hpp), between facts[after - 1] and facts[after].
+struct JournalGap {
+  std::size_t after = 0;
+  std::uint64_t first = 0, last = 0;   // their record numbers
+  std::string where;                   // for the notes: "at byte 10234 (its checksum does not match)"
+};
+
 // A mission as the book holds it, for reports and status queries.
 struct MissionStatus {
   MissionSpec spec;
@@ -151,6 +161,14 @@ public:
 
   // After a restart: rebuild from the journal's facts, in order, then resume.
   Actions restore(const std::vector<BookFact>& facts, double now);
+  // The same from a journal with gaps. A mission whose last fact comes before a gap and that is still
+  // open may have advanced in the lost records: the robot its latest auction named (awarded, assigned or
+  // started) is asked how it stands (an in_doubt fact, then QueryMission) rather than the mission
+  // offered again; the notes name the gap and those missions. A mission whose submission was lost takes
+  // its spec from `known` (the scenario's), journaled again; one that `known` lacks cannot be offered
+  // again and fails (journal_damaged).
+  Actions restore(const std::vector<BookFact>& facts, double now, const std::vector<JournalGap>& gaps,
+                  const std::vector<MissionSpec>& known);
 
   Actions on_timer(const Timer& timer, double now);
   Actions on_candidates(std::uint64_t round, const std::vector<CallList>& lists, double now);

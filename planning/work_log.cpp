@@ -80,8 +80,11 @@ WorkState replay(const std::vector<WorkRecord>& records) {
         std::erase_if(s.unacknowledged, [&](const WorkRecord& x) { return same(x, r); });
         s.unacknowledged.push_back(r);
         break;
-      case WorkRecord::Kind::acknowledged:
+      case WorkRecord::Kind::acknowledged:  // it ended, whether or not its ended record could be read
+        std::erase_if(s.interrupted, [&](const WorkRecord& x) { return same(x, r); });
         std::erase_if(s.unacknowledged, [&](const WorkRecord& x) { return same(x, r); });
+        std::erase_if(s.acknowledged, [&](const WorkRecord& x) { return same(x, r); });
+        s.acknowledged.push_back(r);
         break;
     }
   }

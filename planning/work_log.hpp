@@ -37,6 +37,7 @@ std::variant<WorkRecord, std::string> decode_work(std::string_view line);
 struct WorkState {
   std::vector<WorkRecord> unacknowledged;  // ended records whose owner has not acknowledged them
   std::vector<WorkRecord> interrupted;     // running records that never ended: lost with the old agent
+  std::vector<WorkRecord> acknowledged;    // outcomes their owners booked (a restored owner may ask again)
 };
 
 WorkState replay(const std::vector<WorkRecord>& records);

@@ -422,6 +422,153 @@ TEST_F(BookTest, EndedMissionsStayEndedAfterARestore) {
     << "a report repeated to the restarted owner is acknowledged";
 }
 
+// -- restore after a damaged journal record --
+
+namespace {
+
+// The journal's facts with those at `lost` (indices) taken out, and the gaps they leave.
+struct Damaged {
+  std::vector<BookFact> facts;
+  std::vector<JournalGap> gaps;
+};
+
+Damaged lose(const std::vector<BookFact>& journal, std::set<std::size_t> lost) {
+  Damaged d;
+  for (std::size_t i = 0; i < journal.size(); ++i) {
+    if (!lost.count(i)) {
+      d.facts.push_back(journal[i]);
+      continue;
+    }
+    if (!d.gaps.empty() && d.gaps.back().after == d.facts.size()) d.gaps.back().last = i + 1;
+    else d.gaps.push_back({d.facts.size(), i + 1, i + 1, "at byte 100"});
+  }
+  return d;
+}
+
+std::string notes(const Actions& actions) {
+  std::string out;
+  for (const auto& n : all<Note>(actions)) out += n.text + "\n";
+  return out;
+}
+
+std::size_t index_of(const std::vector<BookFact>& journal, BookFact::Kind kind, const std::string& mission) {
+  for (std::size_t i = 0; i < journal.size(); ++i)
+    if (journal[i].kind == kind && journal[i].mission == mission) return i;
+  ADD_FAILURE() << "no such fact";
+  return 0;
+}
+
+} // namespace
+
+TEST_F(BookTest, ALostStartIsAskedOfTheRobotTheAwardNamedNotOfferedAgain) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  keep(book.on_confirm("M1", 1, "A", 1.0, 5.0));  // the started fact is the last one
+  const auto d = lose(journal, {index_of(journal, BookFact::Kind::started, "M1")});
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(d.facts, 20.0, d.gaps, {});
+  EXPECT_TRUE(all<SendCall>(out).empty());
+  EXPECT_TRUE(all<FindCandidates>(out).empty()) << "a mission that may run is not offered again";
+  EXPECT_EQ(only<SendQuery>(out).robot, "A");
+  EXPECT_THAT(facts(out), ElementsAre(BookFact::Kind::in_doubt));
+  EXPECT_EQ(restored.status("M1")->phase, Phase::executing);
+  EXPECT_THAT(notes(out), ::testing::HasSubstr("record " + std::to_string(journal.size()) +
+                                               " at byte 100 damaged: missions M1 may have advanced; asking their executors"));
+
+  auto running = restored;
+  EXPECT_TRUE(facts(running.on_query_answer({"M1", 1, "A", ExecutorState::running}, 21.0)).empty());
+  EXPECT_EQ(running.status("M1")->phase, Phase::executing);
+  EXPECT_THAT(facts(running.on_done("M1", 1, "A", 3.0, 30.0)), ElementsAre(BookFact::Kind::completed));
+
+  auto never = restored;
+  EXPECT_THAT(facts(never.on_query_answer({"M1", 1, "A", ExecutorState::unknown}, 21.0)),
+              ElementsAre(BookFact::Kind::reallocated));
+  EXPECT_EQ(never.status("M1")->phase, Phase::waiting) << "the robot never had it: offered again";
+}
+
+TEST_F(BookTest, TheDoubtIsJournaledSoThatASecondRestartAsksAgain) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  keep(book.on_confirm("M1", 1, "A", 1.0, 5.0));
+  const auto d = lose(journal, {index_of(journal, BookFact::Kind::started, "M1")});
+  MissionBook restored{"Owner", settings, allocator};
+  std::vector<BookFact> recovered = d.facts;  // what the recovered journal holds, and what the restore adds
+  for (const auto& r : all<Record>(restored.restore(d.facts, 20.0, d.gaps, {}))) recovered.push_back(r.fact);
+  MissionBook again{"Owner", settings, allocator};
+  const auto out = again.restore(recovered, 25.0);
+  EXPECT_EQ(only<SendQuery>(out).robot, "A");
+  EXPECT_TRUE(all<FindCandidates>(out).empty());
+}
+
+TEST_F(BookTest, ALostCompletionIsAskedOfTheExecutorAndKeptOnceInTheHistory) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  keep(book.on_confirm("M1", 1, "A", 1.0, 5.0));
+  keep(book.on_done("M1", 1, "A", 3.0, 8.0));
+  const auto d = lose(journal, {index_of(journal, BookFact::Kind::completed, "M1")});
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(d.facts, 20.0, d.gaps, {});
+  EXPECT_EQ(only<SendQuery>(out).robot, "A");
+  const auto answer = restored.on_query_answer({"M1", 1, "A", ExecutorState::succeeded, FailureReason::failure, 3.0}, 21.0);
+  const auto record = only<Record>(answer);
+  EXPECT_EQ(record.fact.kind, BookFact::Kind::completed);
+  EXPECT_TRUE(record.again) << "the completion was traced when it happened: the history keeps it once";
+  EXPECT_EQ(restored.status("M1")->phase, Phase::completed);
+}
+
+TEST_F(BookTest, AMissionWithoutAnExecutorAtTheGapIsOfferedAgainAndNamed) {
+  submit(spec("M1"));
+  keep(book.on_timer(announce_at(0.0), 0.0));
+  keep(book.on_candidates(1, {robot("A")}, 0.0));  // announced: offered is its last fact
+  submit(spec("M2"));
+  const auto lost = lose(journal, {index_of(journal, BookFact::Kind::offered, "M1")});
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(lost.facts, 6.0, lost.gaps, {});
+  EXPECT_EQ(restored.status("M1")->phase, Phase::waiting);
+  EXPECT_TRUE(all<SendQuery>(out).empty());
+  EXPECT_THAT(notes(out), ::testing::HasSubstr("missions M1 may have advanced but had no executor yet"));
+}
+
+TEST_F(BookTest, AMissionWithRecordsAfterTheGapIsNotInDoubt) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  keep(book.on_confirm("M1", 1, "A", 1.0, 5.0));
+  const auto d = lose(journal, {index_of(journal, BookFact::Kind::awarded, "M1")});
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(d.facts, 20.0, d.gaps, {});
+  const auto recorded = facts(out);
+  EXPECT_TRUE(std::find(recorded.begin(), recorded.end(), BookFact::Kind::in_doubt) == recorded.end());
+  EXPECT_EQ(only<SendQuery>(out).robot, "A") << "executing: asked, as after any restart";
+  EXPECT_THAT(notes(out), ::testing::HasSubstr("every mission open then has later records"));
+}
+
+TEST_F(BookTest, ALostSubmissionTakesTheScenariosSpecAndIsJournaledAgain) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  keep(book.on_confirm("M1", 1, "A", 1.0, 5.0));
+  const auto d = lose(journal, {0});  // M1's submission: the first record
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(d.facts, 20.0, d.gaps, {spec("M1")});
+  ASSERT_TRUE(restored.status("M1"));
+  EXPECT_EQ(restored.status("M1")->phase, Phase::executing) << "its later facts count";
+  EXPECT_EQ(restored.spec("M1")->offer.task, "inspectPlace");
+  EXPECT_EQ(only<SendQuery>(out).robot, "A");
+  bool resubmitted = false;
+  for (const auto& r : all<Record>(out)) resubmitted |= r.fact.kind == BookFact::Kind::submitted && r.again;
+  EXPECT_TRUE(resubmitted) << "the recovered journal holds its submission again (traced once)";
+}
+
+TEST_F(BookTest, ALostSubmissionThatNobodyDeclaresFailsAsDamaged) {
+  announce_with_bids({{"A", 1.0}});
+  close();
+  const auto d = lose(journal, {0});
+  MissionBook restored{"Owner", settings, allocator};
+  const auto out = restored.restore(d.facts, 20.0, d.gaps, {});
+  EXPECT_EQ(restored.status("M1")->phase, Phase::failed);
+  EXPECT_EQ(restored.status("M1")->end_reason, journal_damaged);
+  EXPECT_TRUE(all<FindCandidates>(out).empty());
+}
+
 // -- facts as text --
 
 TEST(BookFacts, EveryFactSurvivesItsTextForm) {
