@@ -32,8 +32,8 @@ include(HemuroSanitizers)
 #   cluster   : distributed runs over CAF's networking (nodes, their hub, the local launcher)
 #   ros       : the ros backend (robots behind a middleware; ROS 1 in ros/ros1, optional) and hemuro's ROS face
 
-# The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
-option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
+# The fuzz build (scripts/fuzz): only the loaders, the journals and their libFuzzer targets, with clang.
+option(HEMURO_FUZZ "Build only the loaders, the journals and the libFuzzer targets of test/fuzz (clang)" OFF)
 if(HEMURO_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HEMURO_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
@@ -43,6 +43,7 @@ if(HEMURO_FUZZ)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(planning)
   add_subdirectory(input)
+  add_subdirectory(storage)
   add_subdirectory(physics)
   add_subdirectory(config)
   enable_testing()

@@ -1,5 +1,6 @@
 #include "actors/mission_owner.hpp"
 
+#include "actors/supervisor.hpp"
 #include "history/mission_goals.hpp"
 #include "protocols/task_module.hpp"
 #include "storage/journal.hpp"
@@ -46,6 +47,7 @@ history::Event history_of(const BookFact& f, const std::string& owner) {
     case K::completed: e.kind = history::Kind::mission_completed; break;
     case K::failed: e.kind = history::Kind::mission_failed; break;
     case K::cancelled: e.kind = history::Kind::mission_cancelled; break;
+    case K::in_doubt: break;  // the owner's own bookkeeping: not in the history
   }
   return e;
 }
@@ -124,15 +126,9 @@ private:
   // A first start books the scenario's missions; a restart replays the journal first.
   void start_book() {
     std::vector<BookFact> facts;
-    if (journal_) {
-      for (const auto& line : journal_->read()) {
-        auto f = planning::decode(line);
-        if (auto* why = std::get_if<std::string>(&f)) say("Skipping a journal record I cannot read: " + *why);
-        else facts.push_back(std::get<BookFact>(std::move(f)));
-      }
-      if (journal_->torn()) say("The journal's last record was torn; it was cut off");
-    }
-    const bool restarted = !facts.empty();
+    std::vector<planning::JournalGap> gaps;
+    if (journal_) read_journal(facts, gaps);
+    const bool restarted = !facts.empty() || !gaps.empty();
     const bool forgets = restarted && run_context().sabotage.owner_forgets_missions;
     if (restarted) {
       if (forgets) facts = forget_open(std::move(facts));
@@ -143,13 +139,43 @@ private:
       for (const auto& f : facts)
         if (f.kind == K::submitted || f.kind == K::completed || f.kind == K::failed || f.kind == K::cancelled)
           trace(history_of(f, agent()), true);
-      carry_out(book_.restore(facts, now()));
+      carry_out(book_.restore(facts, now(), gaps, config_.missions));
     }
     for (const auto& spec : config_.missions) {
       if (book_.status(spec.offer.mission) || forgets) continue;
       auto r = book_.submit(spec, now());
       if (auto* actions = std::get_if<planning::Actions>(&r)) carry_out(*actions);
     }
+  }
+
+  // The journal's facts, and the gaps where records could not be read (damaged, or not a fact). A
+  // header that cannot be read is a permanent fault: no restart would read it either.
+  void read_journal(std::vector<BookFact>& facts, std::vector<planning::JournalGap>& gaps) {
+    storage::JournalRecovery journal;
+    try {
+      journal = journal_->recover();
+    } catch (const storage::JournalHeaderError& e) {
+      throw PermanentFault(e.what());
+    }
+    auto damage = journal.damage.begin();
+    for (std::size_t i = 0; i <= journal.records.size(); ++i) {
+      for (; damage != journal.damage.end() && damage->after == i; ++damage)
+        gaps.push_back({facts.size(), damage->first, damage->last,
+                        "at byte " + std::to_string(damage->offset) + " (" + damage->what + ")"});
+      if (i == journal.records.size()) break;
+      auto f = planning::decode(journal.records[i]);
+      if (auto* why = std::get_if<std::string>(&f)) {
+        say("Journal record " + std::to_string(i + 1) + " is no fact I can read (" + *why + "); skipping it");
+        gaps.push_back({facts.size(), i + 1, i + 1, "(unreadable fact)"});
+      } else {
+        facts.push_back(std::get<BookFact>(std::move(f)));
+      }
+    }
+    for (const auto& d : journal.damage) say("My journal's " + storage::describe(d) + " is damaged; skipping it");
+    if (!journal.kept_aside.empty())
+      say("The damaged journal is kept as " + journal.kept_aside.filename().string() + "; its " +
+          std::to_string(journal.records.size()) + " intact records are written in its place and replayed");
+    if (journal.torn_bytes) say("The journal's last record was torn (an unfinished write); it was cut off");
   }
 
   // Sabotage: keeps only the missions that had ended.
@@ -272,7 +298,7 @@ private:
 
   void act(const planning::Record& r) {
     if (journal_) journal_->append(planning::encode(r.fact), r.fact.must_sync());
-    trace(history_of(r.fact, agent()));
+    if (r.fact.kind != BookFact::Kind::in_doubt) trace(history_of(r.fact, agent()), r.again);
   }
 
   void act(const planning::Step& s) {

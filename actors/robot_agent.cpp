@@ -1,5 +1,6 @@
 #include "actors/robot_agent.hpp"
 
+#include "actors/supervisor.hpp"
 #include "planning/estimate.hpp"
 #include "planning/work_log.hpp"
 #include "planning/work_queue.hpp"
@@ -327,17 +328,37 @@ private:
   }
 
   // A restarted agent: what it was running is lost (reported as failed), what it reported and
-  // was not acknowledged is reported again.
+  // was not acknowledged is reported again. A damaged stretch of the journal is named with the missions
+  // whose end it may have held (reported as the journal last had them); an unreadable header is a
+  // permanent fault.
   void recover() {
     if (!journal_) return;
+    storage::JournalRecovery read;
+    try {
+      read = journal_->recover();
+    } catch (const storage::JournalHeaderError& e) {
+      throw PermanentFault(e.what());
+    }
     std::vector<planning::WorkRecord> records;
-    for (const auto& line : journal_->read()) {
+    std::vector<std::size_t> decoded_before;  // records decoded before each record read
+    for (const auto& line : read.records) {
+      decoded_before.push_back(records.size());
       auto r = planning::decode_work(line);
       if (auto* why = std::get_if<std::string>(&r)) say("Skipping a journal record I cannot read: " + *why);
       else records.push_back(std::get<planning::WorkRecord>(r));
     }
+    for (const auto& d : read.damage) {
+      const auto open = planning::open_before(records, d.after < decoded_before.size() ? decoded_before[d.after] : records.size());
+      std::string missions;
+      for (const auto& m : open) missions += (missions.empty() ? "" : ", ") + m;
+      say("My journal's " + storage::describe(d) + " is damaged" +
+          (open.empty() ? std::string{"; no mission I held is in doubt"}
+                        : ": missions " + missions + " may have ended there; I report them as my journal last had them"));
+    }
+    if (!read.kept_aside.empty()) say("The damaged journal is kept as " + read.kept_aside.filename().string());
     if (records.empty()) return;
     const auto state = planning::replay(records);
+    for (const auto& r : state.acknowledged) acknowledged_[{r.mission, r.auction}] = r;
     for (const auto& r : state.unacknowledged) keep_outcome(r);
     for (const auto& r : state.interrupted) {
       say("I was running " + r.mission + " when I stopped; reporting it failed");
@@ -635,6 +656,7 @@ private:
     planning::WorkRecord r = it->second.record;
     r.kind = planning::WorkRecord::Kind::acknowledged;
     journal(r);
+    acknowledged_[it->first] = r;
     unacked_.erase(it);
   }
 
@@ -648,8 +670,8 @@ private:
       answer.state = proto::ExecutionState::running;
     else if (reserved_ && reserved_->offer.mission == q.mission && reserved_->auction == q.auction)
       answer.state = proto::ExecutionState::reserved;
-    else if (done != unacked_.end()) {
-      const auto& r = done->second.record;
+    else if (done != unacked_.end() || acknowledged_.count({q.mission, q.auction})) {
+      const auto& r = done != unacked_.end() ? done->second.record : acknowledged_.at({q.mission, q.auction});
       answer.state = r.ok ? proto::ExecutionState::succeeded : proto::ExecutionState::failed;
       answer.reason = r.reason;
       answer.execution_time = r.execution_time;
@@ -934,6 +956,7 @@ private:
   std::optional<proto::MotionUpdate> last_motion_;
   std::map<std::string, proto::MissionInitiator> owners_;  // latest handle of each owner, by name
   std::map<Key, Outcome> unacked_;
+  std::map<Key, planning::WorkRecord> acknowledged_;  // booked outcomes: a restored owner may ask again
   std::shared_ptr<storage::Journal> journal_;
   double muted_until_ = -1.0;
   std::set<caf::actor_addr> departed_;  // modules whose down message came before their exit message

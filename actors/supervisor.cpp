@@ -18,6 +18,8 @@ bool is_shutdown(const caf::error& reason) {
   return reason == caf::exit_reason::normal || reason == caf::exit_reason::user_shutdown;
 }
 
+constexpr std::string_view permanent_prefix = "permanent fault: ";
+
 class SupervisorActor : public ActorBase<SupervisorIface> {
 public:
   SupervisorActor(caf::actor_config& cfg, Environment env, SupervisorSpec spec)
@@ -101,6 +103,10 @@ private:
       const ChildSpec& spec = spec_.children[i];
       if (!spec.supervisor) trace_actor(history::Kind::actor_down, spec.name, to_string(msg.reason));
       if (is_shutdown(msg.reason) || spec.restart == Restart::temporary) return;
+      if (const std::string fault = permanent_fault(msg.reason); !fault.empty()) {
+        if (!spec.supervisor) say(spec.name + ": " + fault + "; a restart cannot mend it: giving up");
+        return give_up(fault);
+      }
       restarts_.push_back(now());
       while (!restarts_.empty() && restarts_.front() < now() - spec_.period) restarts_.pop_front();
       if (static_cast<int>(restarts_.size()) > spec_.intensity) {
@@ -126,11 +132,13 @@ private:
     delayed_send(this, after(spec_.restart_delay), restart_atom::value, i, ++children_[i].generation);
   }
 
-  void give_up() {
+  // `fault`: a permanent fault below, passed up as it is.
+  void give_up(const std::string& fault = {}) {
     for (auto& c : children_)
       if (c.handle) send_exit(c.handle, caf::exit_reason::kill);
-    trace_actor(history::Kind::actor_down, spec_.name, std::string{gave_up});
-    quit(caf::make_error(caf::sec::runtime_error, std::string{gave_up} + ": " + spec_.name));
+    trace_actor(history::Kind::actor_down, spec_.name, fault.empty() ? std::string{gave_up} : std::string{permanent_prefix} + fault);
+    quit(caf::make_error(caf::sec::runtime_error, fault.empty() ? std::string{gave_up} + ": " + spec_.name
+                                                                : std::string{permanent_prefix} + fault));
   }
 
   // A fault goes to the child it names, to the child whose name prefixes it ("Thor/executor" to "Thor"),
@@ -176,6 +184,15 @@ private:
 };
 
 } // namespace
+
+PermanentFault::PermanentFault(const std::string& why) : std::runtime_error(std::string{permanent_prefix} + why) {}
+
+std::string permanent_fault(const caf::error& reason) {
+  if (reason.category() != caf::atom("system") || !reason.context().match_element<std::string>(0)) return {};
+  const std::string& text = reason.context().get_as<std::string>(0);
+  if (text.rfind(permanent_prefix, 0) != 0) return {};
+  return text.substr(permanent_prefix.size());
+}
 
 Supervisor spawn_supervisor(caf::actor_system& sys, Environment env, SupervisorSpec spec) {
   return spawn_counted<SupervisorActor>(sys, std::move(env), std::move(spec));

@@ -11,6 +11,10 @@
 //   intensity: more than `intensity` restarts within `period` seconds and the supervisor ends itself
 //             abnormally, so that its own supervisor decides (OTP's default is 1 restart in 5 s; a
 //             robot's bad day lasts longer, so ours are scenario-sized)
+//   permanent faults: a child that ends with a PermanentFault (a journal whose header no restart can
+//             read) is not restarted: the supervisor says why, once, and gives up at once with the same
+//             fault, and so does every supervisor above it, up to the root (the run ends: the message
+//             is the scenario's actor_down reason)
 //   ends:     every child, when it is told to end (they are linked)
 
 #include "actors/actor_base.hpp"
@@ -20,6 +24,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,5 +68,14 @@ Supervisor spawn_supervisor(caf::actor_system& sys, Environment env, SupervisorS
 
 // The exit reason of a supervisor that gave up.
 inline constexpr std::string_view gave_up = "supervisor gave up";
+
+// A fault that no restart can mend: thrown by an actor (its exit reason then says "permanent fault: ...").
+class PermanentFault : public std::runtime_error {
+public:
+  explicit PermanentFault(const std::string& why);
+};
+
+// The fault's text when `reason` is a permanent fault's exit reason; empty otherwise.
+std::string permanent_fault(const caf::error& reason);
 
 } // namespace hemuro::actors

@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 
 #include "cli/terminal.hpp"
 #include "config/sweep.hpp"
@@ -6,6 +7,7 @@
 #include "report/run_report.hpp"
 #include "runtime/batch.hpp"
 #include "runtime/batch_table.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <unistd.h>
 
@@ -64,6 +66,7 @@ void print_summary(const runtime::BatchResult& batch, const std::filesystem::pat
 } // namespace
 
 int batch_command(const BatchArgs& args) {
+  stop_on_signals();
   const auto plan = runtime::plan_batch(sweep_of(args));
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / "batch" : std::filesystem::path(args.out);
   std::filesystem::create_directories(out);
@@ -81,6 +84,10 @@ int batch_command(const BatchArgs& args) {
   runtime::write_csv(out / "table.csv", runtime::batch_table(batch));
   report::write_batch_report(out, batch);
   print_summary(batch, out);
+  if (runtime::interrupt_requested()) {
+    std::printf("Interrupted: the table holds the %zu runs that ran to their end\n", batch.runs.size());
+    return interrupted_exit;
+  }
   const bool all_ended = std::all_of(batch.runs.begin(), batch.runs.end(), [](const runtime::BatchRunResult& r) {
     return r.result.summary.missions_lost + r.result.summary.missions_unfinished == 0;
   });

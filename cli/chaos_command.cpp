@@ -2,6 +2,7 @@
 #include "cli/settings.hpp"
 
 #include "cli/arguments.hpp"
+#include "cli/interrupt.hpp"
 #include "cluster/node_chaos.hpp"
 #include "runtime/chaos.hpp"
 #include "runtime/prepared_run.hpp"
@@ -18,6 +19,23 @@
 namespace hemuro::cli {
 
 namespace {
+
+// What the campaign's missions came to, and the share that failed against its threshold.
+void print_missions(const runtime::CampaignMissions& m, double max_failed_share) {
+  std::printf("missions %zu completed %zu failed %zu lost %zu unfinished %zu cancelled %zu\n", m.missions, m.completed,
+              m.failed, m.lost, m.unfinished, m.cancelled);
+  for (const auto& [reason, n] : m.failed_by_reason)
+    std::printf("failed_by_reason %s %llu\n", reason.c_str(), static_cast<unsigned long long>(n));
+  std::printf("failed_share %.4f (at most %g: --max-failed-share)%s\n", m.failed_share(), max_failed_share,
+              m.failed_share() > max_failed_share ? ": VIOLATED" : "");
+}
+
+// 3 above 2: a broken invariant (or too many failed missions) says more than missions left open.
+int campaign_exit(bool interrupted, std::size_t violations, const runtime::CampaignMissions& m) {
+  if (interrupted) return interrupted_exit;
+  if (violations > 0) return 3;
+  return m.lost + m.unfinished > 0 ? 2 : 0;
+}
 
 // `chaos --nodes N`: distributed runs under random node faults (cluster/node_chaos.hpp), --jobs at once.
 int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
@@ -38,7 +56,15 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   o.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   o.seed = args.seed;
   o.realtime = args.realtime;
-  o.horizon = std::max(10.0, runtime::undisturbed_makespan(run));
+  const double makespan = runtime::undisturbed_makespan(run);
+  o.horizon = std::max(10.0, makespan);
+  // Every mission has an absolute deadline, so every schedule has an end; past it (and a margin) the run
+  // is stopped and counted as failed.
+  o.expires_after = args.expires_after > 0 ? args.expires_after : 3.0 * makespan + 300.0;
+  double latest_offer = 0.0;
+  for (const auto& m : run.scenario.missions) latest_offer = std::max(latest_offer, m.offer_at);
+  o.wall_limit = (latest_offer + o.expires_after + 2.0 * run.scenario.auction.watchdog_grace + 60.0) / args.realtime + 30.0;
+  o.max_failed_share = args.max_failed_share;
   o.out = args.out.empty() ? std::filesystem::path("out") / ("chaos-nodes-" + run.scenario.name) : std::filesystem::path(args.out);
   const auto report = cluster::run_node_chaos(o, [](const cluster::NodeChaosRun& r) {
     std::string faults;
@@ -48,6 +74,7 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
   });
   std::printf("runs %zu\n", report.runs);
   std::printf("wall_s %.2f\n", report.wall_s);
+  print_missions(report.missions, report.max_failed_share);
   for (const auto& [kind, n] : report.faults_by_kind) std::printf("faults_injected %s %zu\n", kind.c_str(), n);
   std::printf("rejoins %zu\n", report.rejoins);
   for (const auto& f : report.failures) {
@@ -67,12 +94,13 @@ int node_chaos(const ChaosArgs& args, const runtime::PreparedRun& run) {
     std::printf("\n");
   }
   std::printf("violations %zu\n", report.violations);
-  return report.violations == 0 ? 0 : 3;
+  return campaign_exit(report.interrupted, report.violations, report.missions);
 }
 
 } // namespace
 
 int chaos_command(const ChaosArgs& args) {
+  stop_on_signals();
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   if (args.nodes > 0) return node_chaos(args, run);
   if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (node chaos)");
@@ -87,6 +115,7 @@ int chaos_command(const ChaosArgs& args) {
   options.expires_after = args.expires_after > 0 ? args.expires_after : 3.0 * makespan + 300.0;
   options.keep_dir = args.out.empty() ? std::filesystem::path("out") / ("chaos-" + run.scenario.name)
                                       : std::filesystem::path(args.out);
+  options.max_failed_share = args.max_failed_share;
   const bool tty = isatty(STDOUT_FILENO) != 0;
   std::mutex mutex;
   if (tty)
@@ -101,7 +130,7 @@ int chaos_command(const ChaosArgs& args) {
   std::printf("runs %zu\n", r.runs);
   std::printf("wall_s %.2f\n", r.wall_s);
   std::printf("schedules_per_second %.1f\n", r.wall_s > 0 ? static_cast<double>(r.runs) / r.wall_s : 0.0);
-  std::printf("missions %zu completed %zu failed %zu\n", r.missions, r.missions_completed, r.missions_failed);
+  print_missions(r.missions, r.max_failed_share);
   std::printf("restarts %llu\n", static_cast<unsigned long long>(r.restarts));
   for (const auto& [kind, n] : r.faults_by_kind)
     std::printf("faults_injected %s %llu\n", kind.c_str(), static_cast<unsigned long long>(n));
@@ -113,8 +142,9 @@ int chaos_command(const ChaosArgs& args) {
     if (!f.kept.empty()) std::printf("  kept in %s (history.jsonl, events.log, summary.json)\n", f.kept.string().c_str());
     std::printf("  replay: hemuro run %s %s\n", args.scenario.c_str(), f.replay.c_str());
   }
+  if (r.interrupted) std::printf("interrupted: the runs that ran to their end are counted\n");
   std::printf("violations %zu\n", r.violations);
-  return r.violations == 0 ? 0 : 3;
+  return campaign_exit(r.interrupted, r.violations, r.missions);
 }
 
 } // namespace hemuro::cli

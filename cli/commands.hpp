@@ -1,7 +1,8 @@
 #pragma once
 // The `hemuro` subcommands. Each returns the process exit code:
 // 0 success; 1 bad input or an error (a message on stderr names the file and
-// what is wrong); 2 (run only) the run ended with missions lost or unfinished.
+// what is wrong); 2 the run ended with missions lost or unfinished; 3 an
+// invariant was broken (ranked above 2); 130 interrupted (cli/interrupt.hpp).
 
 #include <cstdint>
 #include <map>
@@ -48,6 +49,9 @@ struct RunArgs {
   std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
   bool owners_node = false;   // with nodes: the mission owners on a node of their own ("owners"), not the world node
   bool stations_node = false; // with nodes: the charging stations on a node of their own ("stations")
+  std::string resume;         // "" or OUT: continue the run there whose process ended (OUT/run.json says how)
+  bool force = false;         // replace a run that --out already holds
+  std::vector<std::string> given;  // the options given, by name (--resume takes only a few)
 };
 
 struct BatchArgs {
@@ -108,9 +112,11 @@ struct ChaosArgs {
   unsigned nodes = 0;         // > 1: distributed runs on that many local node processes, under node faults
   double realtime = 10.0;     // with nodes: the runs' factor
   bool owners_node = false;   // with nodes: the mission owners on a node of their own, faulted too
+  double max_failed_share = 0.1;  // more of the campaign's missions failed than this share: a violation
 };
 
-// 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).
+// 0 when no run broke an invariant; 3 when one did (the command to replay it is printed) or more missions
+// failed than --max-failed-share; 2 when none did but missions were left open or lost; 130 interrupted.
 int chaos_command(const ChaosArgs& args);
 
 // Replays a finished run (its history.jsonl and scene.json) in the dashboard, until interrupted.

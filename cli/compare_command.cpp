@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 
 #include "cli/settings.hpp"
 #include "config/sweep.hpp"
@@ -6,6 +7,7 @@
 #include "report/run_report.hpp"
 #include "runtime/batch_table.hpp"
 #include "runtime/compare.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 namespace hemuro::cli {
 
 int compare_command(const CompareArgs& args) {
+  stop_on_signals();
   runtime::CompareOptions options;
   std::stringstream names(args.allocators);
   for (std::string name; std::getline(names, name, ',');)
@@ -29,6 +32,11 @@ int compare_command(const CompareArgs& args) {
   };
   const auto result = runtime::compare_allocators(args.scenario, options);
   runtime::write_csv(options.out_dir / "table.csv", runtime::batch_table(result.batch));
+  if (runtime::interrupt_requested()) {  // no baseline, no comparison: the table of the runs that ended
+    std::printf("Interrupted: table.csv in %s holds the %zu runs that ran to their end\n",
+                options.out_dir.string().c_str(), result.batch.runs.size());
+    return interrupted_exit;
+  }
   report::write_compare_report(options.out_dir, result);
   const auto& exact = result.exact;
   std::printf("Exact baseline (MILP, %zu robots x %zu missions; approaches from each robot's start or previous "

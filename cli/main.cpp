@@ -18,8 +18,10 @@ constexpr const char* exit_codes_help =
   "  0  success (run: every mission reached an end, completed or given up)\n"
   "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
   "  2  run, batch: some missions were still open or lost when a run stopped\n"
-  "  3  run: an invariant of the run was broken; chaos: some schedule broke one\n"
-  "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)";
+  "  3  run: an invariant of the run was broken (ranked above 2); chaos: some schedule broke one, or too many\n"
+  "     missions failed (--max-failed-share)\n"
+  "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)\n"
+  "  130  interrupted (Ctrl-C, SIGTERM): what ran was ended and its outputs written; a second Ctrl-C quits at once";
 
 // A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
 std::string printable(const std::string& text) {
@@ -53,7 +55,11 @@ int main(int argc, char** argv) {
   std::string seed, realtime;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario and write events.log, missions.csv and summary.json");
   run_cmd->footer(exit_codes_help);
-  run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)")->required();
+  run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)");
+  run_cmd->add_option("--resume", run.resume,
+                      "Continue the run in OUT whose process ended (killed, powered off, interrupted) from its "
+                      "journals, as it was started (OUT/run.json); takes no SCENARIO and no option that changes the run");
+  run_cmd->add_flag("--force", run.force, "Replace the run that --out already holds (its journals and outputs)");
   auto* seed_opt = run_cmd->add_option("--seed", seed, "Random seed, 0 to 2^64-1 (default: the scenario's)");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
   auto* realtime_opt =
@@ -201,6 +207,10 @@ int main(int argc, char** argv) {
                       "half of the schedules besides");
   chaos_cmd->add_option("--realtime", chaos.realtime, "With --nodes: the runs' factor (default 10)")
     ->check(CLI::Range(0.01, 100.0));
+  chaos_cmd->add_option("--max-failed-share", chaos.max_failed_share,
+                        "The share of the campaign's missions that may fail (given up: deadline, retry limit, ...) "
+                        "before that counts as a violation (default 0.1)")
+    ->check(CLI::Range(0.0, 1.0));
 
   BatchArgs batch;
   auto* batch_cmd = app.add_subcommand("batch", "Run scenarios over a sweep of parameters and seeds, in parallel; "
@@ -256,6 +266,10 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       if (seed_opt->count() > 0) run.seed = parse_seed(seed);
       if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
+      for (const auto* option : run_cmd->get_options())
+        if (option->count() > 0 && option->get_name() != "--help")
+          run.given.push_back(option->get_name().empty() ? "SCENARIO" : option->get_name());
+      if (!run.scenario.empty()) run.given.push_back("SCENARIO");
       return run_command(run);
     }
     if (*node_cmd) {

@@ -2,6 +2,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/dashboard_session.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/settings.hpp"
 #include "cli/terminal.hpp"
 #include "cluster/launcher.hpp"
@@ -14,7 +15,9 @@
 #include "ros/ros_run.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/run_actors.hpp"
+#include "runtime/run_manifest.hpp"
 #include "web/scene.hpp"
 
 #include <unistd.h>
@@ -40,6 +43,10 @@ void print_summary(const runtime::RunResult& result, const config::Scenario& sce
   std::printf("  missions        %zu offered, %zu completed, %zu failed, %zu lost, %zu unfinished (%s)\n",
               s.missions_offered, s.missions_completed, s.missions_failed, s.missions_lost, s.missions_unfinished,
               s.end_reason.c_str());
+  if (!s.end_detail.empty()) std::printf("  ended by        %s\n", s.end_detail.c_str());
+  for (const auto& g : s.gaps)
+    std::printf("  resumed         at %.3f s, after its process %s (%.1f s standing still)\n", g.at_s,
+                g.how == "interrupted" ? "was interrupted" : "died", g.wall_s);
   std::printf("  reallocations   %llu", static_cast<unsigned long long>(s.reallocations));
   for (const auto& [reason, n] : s.reallocations_by_reason)
     std::printf("  %s %llu", reason.c_str(), static_cast<unsigned long long>(n));
@@ -125,10 +132,60 @@ runtime::RunOptions run_options(const RunArgs& args, const runtime::PreparedRun&
   return options;
 }
 
+// Interrupted first (the run did not end), then a broken invariant, then missions left open.
 int exit_code_of(const runtime::RunResult& result) {
   const auto& s = result.summary;
-  if (s.missions_lost + s.missions_unfinished > 0) return 2;
-  return s.verdict.ok() ? 0 : 3;
+  if (s.end_reason == "interrupted") return interrupted_exit;
+  if (!s.verdict.ok()) return 3;
+  return s.missions_lost + s.missions_unfinished > 0 ? 2 : 0;
+}
+
+runtime::RunManifest manifest_of(const RunArgs& a) {
+  runtime::RunManifest m;
+  m.scenario = std::filesystem::absolute(a.scenario).lexically_normal().string();
+  m.settings = a.settings;
+  m.seed = a.seed;
+  m.realtime = a.realtime;
+  m.pace = a.pace;
+  m.log_level = a.log_level;
+  m.faults = a.faults.faults;
+  m.drop = a.faults.drop;
+  m.delay = a.faults.delay;
+  m.duplicate = a.faults.duplicate;
+  m.reorder = a.faults.reorder;
+  m.expires_after = a.expires_after;
+  return m;
+}
+
+// `run --resume OUT`: the run as OUT/run.json says it was started; only how it shows may change.
+RunArgs resumed_args(const RunArgs& given) {
+  for (const auto& option : given.given)
+    if (option != "--resume" && option != "--quiet" && option != "--web" && option != "--web-token" &&
+        option != "--web-linger")
+      throw UsageError("--resume continues the run as it was started (" + given.resume + "/run.json): " +
+                       (option == "SCENARIO" ? std::string{"give no SCENARIO"} : "it takes no " + option));
+  const runtime::RunManifest m = runtime::read_run_manifest(given.resume);
+  RunArgs a = given;
+  a.scenario = m.scenario;
+  a.settings = m.settings;
+  a.seed = m.seed;
+  a.realtime = m.realtime;
+  a.pace = m.pace;
+  a.log_level = m.log_level;
+  a.faults = {m.faults, m.drop, m.delay, m.duplicate, m.reorder};
+  a.expires_after = m.expires_after;
+  a.out = given.resume;
+  return a;
+}
+
+// A run never replaces another in silence.
+void check_out_is_free(const std::filesystem::path& out, bool force) {
+  const std::string held = runtime::run_held_in(out);
+  if (held.empty()) return;
+  if (!force)
+    throw UsageError(out.string() + " holds a run already (" + held + "): give --force to replace it (its journals "
+                     "and outputs), or --resume " + out.string() + " to continue it");
+  std::fprintf(stderr, "hemuro: --force: replacing the run in %s (its journals and outputs)\n", out.string().c_str());
 }
 
 std::vector<std::string> split_names(const std::string& option, const std::string& text) {
@@ -259,10 +316,16 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
 
 } // namespace
 
-int run_command(const RunArgs& args) {
+int run_command(const RunArgs& given) {
+  stop_on_signals();
+  if (given.resume.empty() && given.scenario.empty()) throw UsageError("run: give a SCENARIO (or --resume OUT)");
+  const RunArgs args = given.resume.empty() ? given : resumed_args(given);
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
   check_realtime(args, run);
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
+  std::shared_ptr<const runtime::ResumePoint> resume;
+  if (!given.resume.empty()) resume = std::make_shared<runtime::ResumePoint>(runtime::read_resume_point(out));
+  else check_out_is_free(out, args.force);
   if (args.nodes > 1) {
     // Bad faults stop the run before any node starts; the robots all run on robots nodes, which faults do not reach.
     for (const auto& f : fault_schedule(args.faults, run.scenario).faults)
@@ -281,6 +344,14 @@ int run_command(const RunArgs& args) {
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
   terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
   runtime::RunOptions options = run_options(args, run, terminal, out);
+  options.resume = resume;
+  if (resume)
+    std::printf("Resuming the run in %s at %.3f s (its process %s %.0f s ago)\n", out.string().c_str(),
+                resume->resume_at, resume->how == "interrupted" ? "was interrupted" : "died", resume->gap_wall_s);
+  else {
+    std::filesystem::create_directories(out);
+    runtime::write_run_manifest(out, manifest_of(args));
+  }
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   std::optional<DashboardSession> dashboard;
   if (!args.web.listen.empty()) dashboard.emplace(args.web, scene, options);
@@ -290,11 +361,12 @@ int run_command(const RunArgs& args) {
   report::write_run_report(out, {run.scenario, result, result.history, *run.world});
   web::write_scene(out / "scene.json", scene);
   print_summary(result, run.scenario, out, !args.quiet);
-  if (dashboard) dashboard->linger(args.web.linger);
+  if (dashboard && !runtime::interrupt_requested()) dashboard->linger(args.web.linger);
   return exit_code_of(result);
 }
 
 int node_command(const NodeArgs& args) {
+  stop_on_signals();  // SIGTERM (a launcher that died) ends the node's part as at the run's end
   std::string role = args.role;
   if (!args.listen.empty() && !args.join.empty()) throw UsageError("node: give --listen (the world node) or --join (a robots node), not both");
   if (args.listen.empty() && args.join.empty()) throw UsageError("node: give --listen [HOST:]PORT (the world node) or --join HOST:PORT (a robots node)");
@@ -361,6 +433,8 @@ int node_command(const NodeArgs& args) {
   const bool bar = !ra.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !ra.quiet);
   runtime::RunOptions options = run_options(ra, run, terminal, out);
+  std::filesystem::create_directories(out);
+  runtime::write_run_manifest(out, manifest_of(ra));  // `hemuro run --resume OUT` continues it in one process
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   const cluster::WorldNodeResult result = cluster::run_world_node(run, options, node);
   terminal->finish();

@@ -1,6 +1,7 @@
 #include "cluster/launcher.hpp"
 
 #include "cluster/relay.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -227,7 +228,25 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
 
   // The world node's exit ends the run; robots nodes that end earlier (killed by a node fault) are reaped.
   std::optional<std::int64_t> origin;
+  const auto started = wall::now();
+  bool told_to_stop = false;
+  std::string stopped_why;
   while (!exited(children[0])) {
+    const bool past_limit = plan.wall_limit > 0 && wall::now() - started > std::chrono::duration<double>(plan.wall_limit);
+    if (!told_to_stop && (runtime::interrupt_requested() || past_limit)) {
+      told_to_stop = true;
+      if (past_limit) {
+        char text[96];
+        std::snprintf(text, sizeof text, "the run did not end within its wall limit of %.0f s: stopped", plan.wall_limit);
+        stopped_why = text;
+      }
+      kill(children[0].pid, SIGCONT);
+      kill(children[0].pid, SIGTERM);  // it ends its run as interrupted, writes its outputs and tells its nodes
+    }
+    if (told_to_stop && past_limit && wall::now() - started > std::chrono::duration<double>(plan.wall_limit + 60.0)) {
+      kill(children[0].pid, SIGKILL);  // it did not end in a minute after it was told
+      break;
+    }
     for (std::size_t i = 1; i < children.size(); ++i) exited(children[i]);
     if (!origin && !cuts.empty() && (origin = origin_in(plan.port_file)))
       for (auto& c : cuts) {
@@ -255,6 +274,7 @@ LocalRunEnd run_local_nodes(const LocalRunPlan& plan) {
     result.cuts.push_back(c.report);
   }
   const Child& w = children[0];
+  result.message = stopped_why;
   if (WIFEXITED(w.status)) {
     result.exit_code = WEXITSTATUS(w.status);
   } else {

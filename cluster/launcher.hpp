@@ -11,7 +11,10 @@
 //      the summary (the children share this process's terminal)
 //   4. give the robots nodes 5 s to end by themselves (the world node tells them), then continue any
 //      that is stopped and end the rest (SIGTERM, then SIGKILL), each by its pid, and reap them all
-// Children die with the launcher (PR_SET_PDEATHSIG): nothing outlives it.
+// Children are told to stop when the launcher dies (PR_SET_PDEATHSIG: SIGTERM, which every node handles:
+// the world node ends its run as interrupted and writes its outputs, which `hemuro run --resume`
+// continues; a robots node ends its robots), and when the launcher is (SIGINT, SIGTERM: the world node
+// first, whose end tells the others), or past the plan's wall limit.
 //
 // Each robots node joins through its own link of a relay in this process (cluster/relay.hpp), which
 // makes the cuts (`cut NODE at T [for D]`, network partitions) on the world node's clock: T / F wall
@@ -44,6 +47,8 @@ struct LocalRunPlan {
   bool quiet = false;                                   // the children's standard output to /dev/null (stderr kept)
   std::vector<NodeFault> cuts;                          // made by the relay; give them to the world node too
   double time_scale = 1.0;                              // the world node's --realtime factor (for the cuts' times)
+  double wall_limit = 0.0;                              // [s] > 0: past it the world node is told to stop (SIGTERM:
+                                                        // it ends as interrupted, with its outputs), then killed
 };
 
 // What became of a cut's node.
@@ -57,7 +62,7 @@ struct CutReport {
 };
 
 struct LocalRunEnd {
-  int exit_code = 0;    // the world node's; 4 when it died by a signal; 1 when it could not start
+  int exit_code = 0;    // the world node's; 4 when it died by a signal; 1 when it could not start; 130 interrupted
   std::string message;  // "" when the world node ended by itself
   std::vector<CutReport> cuts;
 };

@@ -1,6 +1,7 @@
 #include "cluster/node_chaos.hpp"
 
 #include "cluster/launcher.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +64,15 @@ bool read_verdict(const std::filesystem::path& file, NodeChaosRun& r) {
   try {
     const auto j = nlohmann::json::parse(in);
     r.verdict_ok = j.at("verdict").at("ok").get<bool>();
+    auto& m = r.missions;
+    m.missions = j.at("missions_declared").get<std::size_t>();
+    m.completed = j.at("missions_completed").get<std::size_t>();
+    m.failed = j.at("missions_failed").get<std::size_t>();
+    m.cancelled = j.at("missions_cancelled").get<std::size_t>();
+    m.lost = j.at("missions_lost").get<std::size_t>();
+    m.unfinished = j.at("missions_unfinished").get<std::size_t>();
+    if (j.contains("missions_failed_by_reason"))
+      m.failed_by_reason = j.at("missions_failed_by_reason").get<std::map<std::string, std::uint64_t>>();
     for (const auto& v : j.at("verdict").at("violations")) {
       char text[64];
       std::snprintf(text, sizeof text, " at %.2f s: ", v.at("time_s").get<double>());
@@ -96,6 +106,12 @@ NodeChaosRun run_one(const NodeChaosOptions& o, std::size_t i) {
   char factor[64];
   std::snprintf(factor, sizeof factor, "--realtime=%g", o.realtime);
   plan.world = {"--out", dir.string(), factor, "--quiet"};
+  if (o.expires_after > 0) {
+    char expires[64];
+    std::snprintf(expires, sizeof expires, "%.17g", o.expires_after);
+    plan.world.insert(plan.world.end(), {"--expires-after", expires});
+  }
+  plan.wall_limit = o.wall_limit;
   if (!o.owners.empty()) plan.world.insert(plan.world.end(), {"--owners", "none"});
   plan.owners = o.owners;
   for (const auto& f : r.faults) {
@@ -128,10 +144,13 @@ NodeChaosReport run_node_chaos(const NodeChaosOptions& o, const std::function<vo
   std::exception_ptr error;
   const auto work = [&] {
     for (std::size_t i; (i = next++) < o.runs;) {
+      if (runtime::interrupt_requested()) return;
       try {
         NodeChaosRun r = run_one(o, i);
         std::lock_guard lock(mutex);
+        if (r.exit_code == 130 && runtime::interrupt_requested()) continue;  // interrupted: not counted
         ++report.runs;
+        report.missions.add(r.missions);
         for (const auto& f : r.faults) ++report.faults_by_kind[kind_name(parse_node_fault(f))];
         for (const auto& c : r.cuts) report.rejoins += !c.rejoined.empty();
         if (!r.ok()) {
@@ -154,6 +173,9 @@ NodeChaosReport run_node_chaos(const NodeChaosOptions& o, const std::function<vo
   std::sort(report.failures.begin(), report.failures.end(),
             [](const NodeChaosRun& a, const NodeChaosRun& b) { return a.index < b.index; });
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.interrupted = runtime::interrupt_requested();
+  report.max_failed_share = o.max_failed_share;
+  if (report.missions.failed_share() > o.max_failed_share) ++report.violations;
   return report;
 }
 

@@ -3,13 +3,16 @@
 // schedule kills (SIGKILL), freezes (SIGSTOP) or cuts off (a network partition, cluster/relay.hpp)
 // some robots nodes, for good or for a while, at random simulated times within the scenario's
 // undisturbed makespan, never all of them (at least one robots node stays up, so that every mission
-// can end); a cut node whose cut heals comes back as a new node (cluster/launcher.hpp). The runs go on
+// can end); a cut node whose cut heals comes back as a new node (cluster/launcher.hpp). Missions get
+// the campaign's absolute deadline (--expires-after), and a run still going past its wall limit is
+// stopped and fails, so that every schedule ends. The runs go on
 // local node processes in real time, `jobs` at once (they mostly wait on the clock); a schedule passes
 // when the run exits 0 and its checker's verdict is clean. Failing runs are kept with the command that
 // replays their schedule. The same seed draws the same schedules (not the same runs: real time
 // replays nothing).
 
 #include "cluster/launcher.hpp"
+#include "runtime/chaos.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -32,6 +35,9 @@ struct NodeChaosOptions {
   double horizon = 60.0;                  // [s] simulated: faults fall within it
   std::vector<std::string> owners;        // non-empty: an owners node ("owners") hosts these, and is faulted too
   std::filesystem::path out;              // failing runs are kept here (run-NNN)
+  double expires_after = 0.0;             // [s] > 0: the absolute deadline of missions the scenario leaves without
+  double wall_limit = 0.0;                // [s] > 0: a run still going then is stopped, and fails
+  double max_failed_share = 0.1;          // more of the campaign's missions failed: a violation
 };
 
 struct NodeChaosRun {
@@ -42,6 +48,7 @@ struct NodeChaosRun {
   bool verdict_ok = false;
   std::vector<std::string> violations;    // "invariant at T s: detail", or why the run failed
   std::filesystem::path kept;             // "" when it passed (its folder removed)
+  runtime::CampaignMissions missions;     // from its summary.json
   bool ok() const { return exit_code == 0 && verdict_ok; }
 };
 
@@ -52,6 +59,9 @@ struct NodeChaosReport {
   std::size_t rejoins = 0;                // cut nodes whose robots came back on a new node
   std::vector<NodeChaosRun> failures;     // by index
   double wall_s = 0.0;
+  runtime::CampaignMissions missions;
+  double max_failed_share = 0.1;
+  bool interrupted = false;               // the runs not started then are left out
 };
 
 // The node faults of schedule `run` (pure: the same seed and run draw the same).

@@ -297,6 +297,12 @@ struct Hub {
                        [](const auto& n) { return n.second.state == "welcomed" && !n.second.join.robots.empty(); });
   }
 
+  static proto::JournalAnswer refusal(std::string why) {
+    proto::JournalAnswer a;
+    a.refused = std::move(why);
+    return a;
+  }
+
   // The journal of one of the owners the node holding `lease` hosts, or why not.
   std::variant<std::shared_ptr<storage::Journal>, std::string> journal(std::uint64_t lease, const std::string& name) {
     if (!env || !env->run->journals) return std::string{"the world node keeps no journals yet"};
@@ -320,12 +326,12 @@ struct Hub {
     auto j = journal(a.lease, a.journal);
     if (auto* why = std::get_if<std::string>(&j)) {
       spdlog::warn("a journal record was refused: {}", *why);
-      return {*why, {}, 0};
+      return refusal(*why);
     }
     try {
       std::get<0>(j)->append(a.record, a.sync);
     } catch (const std::exception& e) {
-      return {e.what(), {}, 0};
+      return refusal(e.what());
     }
     return {};
   }
@@ -334,15 +340,25 @@ struct Hub {
     auto j = journal(r.lease, r.journal);
     if (auto* why = std::get_if<std::string>(&j)) {
       spdlog::warn("a journal read was refused: {}", *why);
-      return {*why, {}, 0};
+      return refusal(*why);
     }
     try {
       proto::JournalAnswer out;
-      out.records = std::get<0>(j)->read();
-      out.torn = std::get<0>(j)->torn();
+      storage::JournalRecovery read = std::get<0>(j)->recover();
+      out.records = std::move(read.records);
+      out.torn = read.torn_bytes > 0 ? 1 : 0;
+      for (const auto& d : read.damage) {
+        out.damage.insert(out.damage.end(), {d.after, d.first, d.last, d.offset, d.bytes});
+        out.damage_what.push_back(d.what);
+      }
+      out.kept_aside = read.kept_aside.string();
+      return out;
+    } catch (const storage::JournalHeaderError& e) {
+      proto::JournalAnswer out = refusal(e.what());
+      out.unreadable = true;
       return out;
     } catch (const std::exception& e) {
-      return {e.what(), {}, 0};
+      return refusal(e.what());
     }
   }
 

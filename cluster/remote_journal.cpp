@@ -19,11 +19,20 @@ public:
     ask(proto::JournalAppend{options_.lease, name_, std::string{record}, sync});
   }
 
-  std::vector<std::string> read() override {
+  std::vector<std::string> read() override { return recover().records; }
+
+  storage::JournalRecovery recover() override {
     std::lock_guard lock{mutex_};
     proto::JournalAnswer a = ask(proto::JournalRead{options_.lease, name_});
     torn_ = a.torn;
-    return std::move(a.records);
+    storage::JournalRecovery r;
+    r.records = std::move(a.records);
+    r.torn_bytes = a.torn;
+    for (std::size_t i = 0; i + 4 < a.damage.size() && i / 5 < a.damage_what.size(); i += 5)
+      r.damage.push_back({static_cast<std::size_t>(a.damage[i]), a.damage[i + 1], a.damage[i + 2], a.damage[i + 3],
+                          a.damage[i + 4], a.damage_what[i / 5]});
+    r.kept_aside = a.kept_aside;
+    return r;
   }
 
   std::size_t torn() const override { return torn_; }
@@ -38,6 +47,7 @@ private:
       .receive([&](proto::JournalAnswer& a) { answer = std::move(a); },
                [&](const caf::error& e) { failed = "the world node did not answer: " + sys_.render(e); });
     if (failed.empty() && !answer.refused.empty()) failed = "the world node refused it: " + answer.refused;
+    if (answer.unreadable) throw storage::JournalHeaderError("journal " + name_ + " (kept on the world node): " + failed);
     if (!failed.empty()) throw storage::JournalError("journal " + name_ + " (kept on the world node): " + failed);
     return answer;
   }

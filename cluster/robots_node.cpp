@@ -8,6 +8,7 @@
 #include "protocols/cluster.hpp"
 #include "protocols/registry.hpp"
 #include "runtime/fleet_setup.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/run_actors.hpp"
 #include "storage/journal.hpp"
 
@@ -113,7 +114,7 @@ RobotsNodeEnd join_and_run(caf::actor_system& sys, caf::actor hub, const RobotsN
   join.pid = static_cast<std::int32_t>(getpid());
   const auto supervision = tree.supervision;
 
-  sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
+  const caf::actor node = sys.spawn([=](caf::event_based_actor* self) mutable -> caf::behavior {
     auto fleet = std::make_shared<caf::actor>();
     auto owner_root = std::make_shared<caf::actor>();
     auto station_root = std::make_shared<caf::actor>();
@@ -215,6 +216,13 @@ RobotsNodeEnd join_and_run(caf::actor_system& sys, caf::actor hub, const RobotsN
       },
     };
   });
+  // SIGTERM or Ctrl-C (runtime/interrupt.hpp): the node ends its robots as at the run's end, and exits.
+  while (ended.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready)
+    if (runtime::interrupt_requested()) {
+      caf::anon_send(node, proto::EndNode{"interrupted"});
+      RobotsNodeEnd end = ended.get();
+      return end.exit_code == 0 ? RobotsNodeEnd{exit_interrupted, "interrupted"} : end;
+    }
   return ended.get();
 }
 
@@ -264,6 +272,7 @@ RobotsNodeEnd run_robots_node(const runtime::PreparedRun& run, const RobotsNodeO
   };
   for (;;) {
     auto hub = connect_to_hub(sys, options, deadline, last_error);
+    if (runtime::interrupt_requested()) return {exit_interrupted, "interrupted before it joined"};
     if (!hub) return gave_up();
     spdlog::info("node {}: connected to the world node at {}", options.name, where);
     RobotsNodeEnd end = join_and_run(sys, *hub, options, run, tree, robots, owners, stations);

@@ -11,7 +11,8 @@
 //      start under an owner supervisor when the hub says so (StartOwners), journaling on the world node
 //      under the node's lease (cluster/remote_journal.hpp)
 //   3. run until the hub says the run is over (exit 0), or until the world node is gone (exit 4: killed,
-//      frozen past the connection timeout, or its host unreachable), or its fleet gives up (exit 1)
+//      frozen past the connection timeout, or its host unreachable), or its fleet gives up (exit 1), or
+//      it is told to stop (SIGTERM, Ctrl-C: exit 130, its robots ended as at the run's end)
 //
 // Its robots' own journals are kept in its memory: a robot agent restarted by the node's fleet
 // supervisor reads them back; when the node dies they die with it, and the missions its robots held
@@ -43,6 +44,7 @@ struct RobotsNodeEnd {
 };
 
 inline constexpr int exit_world_lost = 4;
+inline constexpr int exit_interrupted = 130;  // SIGTERM or Ctrl-C (runtime/interrupt.hpp): it ended its robots
 
 // Throws std::invalid_argument for robots that are not the scenario's, owners that own none of its
 // missions, or a node that hosts neither.

@@ -5,6 +5,7 @@
 #include "cluster/middleman.hpp"
 #include "cluster/node_roles.hpp"
 #include "cluster/scenario_digest.hpp"
+#include "runtime/outputs.hpp"
 #include "runtime/run_actors.hpp"
 
 #include <caf/io/middleman.hpp>
@@ -210,9 +211,7 @@ void write_nodes_json(const std::filesystem::path& file, const std::vector<NodeR
     if (n.detection_s >= 0) j["detection_s"] = n.detection_s;
     out.push_back(std::move(j));
   }
-  std::ofstream f(file, std::ios::trunc);
-  f << out.dump(2) << "\n";
-  if (!f) throw std::runtime_error(file.string() + ": cannot write");
+  runtime::write_output(file, out.dump(2) + "\n");
 }
 
 } // namespace hemuro::cluster

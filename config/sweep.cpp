@@ -54,6 +54,9 @@ SweepAxis parse_sweep_axis(const std::string& text) {
   return axis;
 }
 
+// The seeds of one batch, whatever ranges they are written as.
+constexpr std::size_t max_seeds = 100000;
+
 std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   std::vector<std::uint64_t> seeds;
   for (const auto& part : split(text, ',')) {
@@ -64,9 +67,12 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
     }
     const auto first = parse_seed(part.substr(0, dash), text), last = parse_seed(part.substr(dash + 1), text);
     if (last < first) throw std::invalid_argument("--seeds " + text + ": '" + part + "' runs backwards");
-    if (last - first >= 100000) throw std::invalid_argument("--seeds " + text + ": '" + part + "' is too many seeds");
+    if (last - first >= max_seeds || seeds.size() + (last - first) >= max_seeds)
+      throw std::invalid_argument("--seeds " + text + ": more than " + std::to_string(max_seeds) + " seeds in all");
     for (auto s = first; s <= last; ++s) seeds.push_back(s);
   }
+  if (seeds.size() > max_seeds)
+    throw std::invalid_argument("--seeds " + text + ": more than " + std::to_string(max_seeds) + " seeds in all");
   std::set<std::uint64_t> seen;
   for (auto s : seeds)
     if (!seen.insert(s).second) throw std::invalid_argument("--seeds " + text + ": seed " + std::to_string(s) + " twice");

@@ -6,15 +6,16 @@ namespace hemuro::history {
 
 namespace {
 
-constexpr std::array<std::string_view, 31> kind_names{
+constexpr std::array<std::string_view, 32> kind_names{
   "run_started",     "run_ended",        "mission_submitted", "mission_offered",  "mission_awarded",
   "mission_started", "mission_reallocated", "mission_completed", "mission_failed", "mission_cancelled",
   "mission_open",    "mission_unallocated", "execution_began",  "execution_step",    "execution_ended",  "robot_status",
   "robot_sample",    "charge_requested", "spot_reserved",     "spot_occupied",    "spot_released",
   "charge_ended",    "actor_down",       "actor_restarted",   "fault_injected",   "step_opened",
-  "step_closed",     "robot_path",       "near_miss",         "place_waited",     "?"};
+  "step_closed",     "robot_path",       "near_miss",         "place_waited",     "run_resumed",
+  "?"};
 
-static_assert(static_cast<std::size_t>(Kind::place_waited) + 2 == kind_names.size());
+static_assert(static_cast<std::size_t>(Kind::run_resumed) + 2 == kind_names.size());
 
 } // namespace
 

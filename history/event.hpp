@@ -63,6 +63,9 @@ enum class Kind : std::uint8_t {
                        // position: the robot's; once per encounter, at its closest
   place_waited,        // robot, name = place (a goal, a door, a corridor segment, a spot's approach),
                        // value = how long it waited [s], detail = who held the place
+  // -- a run continued by another process (hemuro run --resume) --
+  run_resumed,         // name = how the earlier process ended (interrupted | died), value = wall seconds
+                       // the run stood still, reason = the run's scenario; at the time the run goes on
 };
 
 std::string_view to_string(Kind kind);

@@ -278,6 +278,7 @@ Actions MissionBook::restore(const std::vector<BookFact>& facts, double now, con
         BookFact again = base_fact(K::submitted, m, now);
         again.spec = *spec;
         out.emplace_back(Record{std::move(again), true});
+        note(out, f.mission + "'s submission was in a damaged record: booked again as the scenario declares it");
       } else {
         m.spec.offer.mission = f.mission;
         spec_lost.insert(f.mission);

@@ -91,4 +91,17 @@ WorkState replay(const std::vector<WorkRecord>& records) {
   return s;
 }
 
+std::vector<std::string> open_before(const std::vector<WorkRecord>& records, std::size_t position) {
+  const WorkState s = replay(records);
+  std::vector<std::string> out;
+  auto consider = [&](const WorkRecord& open) {
+    for (std::size_t i = position; i < records.size(); ++i)
+      if (records[i].mission == open.mission && records[i].auction == open.auction) return;
+    if (std::find(out.begin(), out.end(), open.mission) == out.end()) out.push_back(open.mission);
+  };
+  for (const auto& r : s.interrupted) consider(r);
+  for (const auto& r : s.unacknowledged) consider(r);
+  return out;
+}
+
 } // namespace hemuro::planning

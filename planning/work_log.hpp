@@ -42,4 +42,9 @@ struct WorkState {
 
 WorkState replay(const std::vector<WorkRecord>& records);
 
+// After a damaged stretch of the journal that lay before records[position]: the missions still open
+// (interrupted, or not acknowledged) whose last record comes before it, whose end or acknowledgement it
+// may have held.
+std::vector<std::string> open_before(const std::vector<WorkRecord>& records, std::size_t position);
+
 } // namespace hemuro::planning

@@ -111,6 +111,12 @@ struct JournalAnswer {
   std::string refused;              // non-empty: why nothing was written or read (fenced, not its owner, I/O)
   std::vector<std::string> records; // JournalRead: every intact record, in order
   std::uint64_t torn = 0;           // JournalRead: records dropped as torn
+  // JournalRead, what was damaged (storage::JournalDamage): five numbers per stretch (after, first, last,
+  // offset, bytes) and its reason; the damaged file kept aside on the world node; a header no restart reads.
+  std::vector<std::uint64_t> damage;
+  std::vector<std::string> damage_what;
+  std::string kept_aside;
+  bool unreadable = false;
 };
 
 using NodeHub = caf::typed_actor<caf::replies_to<JoinNode>::with<NodeWelcome>,
@@ -149,7 +155,8 @@ typename Inspector::result_type inspect(Inspector& f, JournalRead& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, JournalAnswer& x) {
-  return f(caf::meta::type_name("JournalAnswer"), x.refused, x.records, x.torn);
+  return f(caf::meta::type_name("JournalAnswer"), x.refused, x.records, x.torn, x.damage, x.damage_what, x.kept_aside,
+           x.unreadable);
 }
 
 } // namespace hemuro::proto

@@ -1,6 +1,7 @@
 #include "report/html.hpp"
 
 #include "report/svg.hpp"
+#include "runtime/outputs.hpp"
 
 #include <fstream>
 #include <stdexcept>
@@ -35,10 +36,6 @@ std::string row(const std::string& label, const std::string& value) {
   return "<tr><th>" + escape(label) + "</th><td>" + escape(value) + "</td></tr>\n";
 }
 
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
-  out << text;
-}
+void write_file(const std::filesystem::path& file, const std::string& text) { runtime::write_output(file, text); }
 
 } // namespace hemuro::report

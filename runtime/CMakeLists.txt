@@ -2,7 +2,8 @@
 # simulated or real time, writes the outputs.
 hemuro_layer(hemuro_runtime
   SOURCES asset_cache.cpp batch.cpp batch_table.cpp chaos.cpp clock_driver.cpp compare.cpp control_gateway.cpp fleet_setup.cpp
-          outputs.cpp parallel.cpp prepared_run.cpp run.cpp run_actors.cpp run_control.cpp run_summary.cpp schedule_bound.cpp
+          interrupt.cpp outputs.cpp parallel.cpp prepared_run.cpp resume.cpp run.cpp run_actors.cpp run_control.cpp run_summary.cpp
+          run_manifest.cpp schedule_bound.cpp
   DEPENDS hemuro_actors hemuro_optimize hemuro_config hemuro_history hemuro_physics hemuro_protocols hemuro_storage CAF::core
           nlohmann_json::nlohmann_json
           spdlog::spdlog)

@@ -3,6 +3,7 @@
 #include "config/scenario_file.hpp"
 #include "history/figures.hpp"
 #include "runtime/asset_cache.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/parallel.hpp"
 
 #include <chrono>
@@ -105,6 +106,7 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
   std::mutex progress_mutex;
   std::size_t done = 0;
   for_each_parallel(batch.runs.size(), batch.jobs, [&](std::size_t i) {
+    if (interrupt_requested()) return;  // not started: left out
     BatchRunResult& r = batch.runs[i];
     RunOptions run_options;
     run_options.seed = r.seed;
@@ -121,6 +123,10 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
     if (options.on_progress) options.on_progress({done, batch.runs.size(), seconds_since(start)});
   });
   batch.wall_s = seconds_since(start);
+  // Interrupted: the runs that ran to their end are the batch (the one cut short keeps its folder).
+  std::erase_if(batch.runs, [](const BatchRunResult& r) {
+    return r.result.summary.end_reason.empty() || r.result.summary.end_reason == "interrupted";
+  });
   return batch;
 }
 

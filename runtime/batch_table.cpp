@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace hemuro::runtime {
@@ -119,14 +120,14 @@ std::vector<BatchConfiguration> batch_configurations(const BatchResult& batch) {
 }
 
 void write_csv(const std::filesystem::path& file, const BatchTable& table) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
+  std::ostringstream out;
   auto line = [&](const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) out << (i ? "," : "") << csv_field(fields[i]);
     out << '\n';
   };
   line(table.columns);
   for (const auto& row : table.rows) line(row);
+  write_output(file, out.str());
 }
 
 } // namespace hemuro::runtime

@@ -1,6 +1,7 @@
 #include "runtime/chaos.hpp"
 
 #include "config/scenario_faults.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/parallel.hpp"
 
 #include <chrono>
@@ -54,11 +55,12 @@ double undisturbed_makespan(const PreparedRun& run) {
 
 ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
   ChaosReport report;
-  report.runs = options.runs;
   std::mutex mutex;
   std::size_t done = 0;
   const auto start = std::chrono::steady_clock::now();
+  report.max_failed_share = options.max_failed_share;
   for_each_parallel(options.runs, options.jobs, [&](std::size_t i) {
+    if (interrupt_requested()) return;
     RunOptions o;
     o.seed = chaos_run_seed(options.seed, i);
     o.faults = chaos_schedule(run, options.seed, i, options.schedules);
@@ -66,6 +68,7 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
     o.trace_samples = false;
     o.expires_after = options.expires_after;
     const RunResult result = run_scenario(run, o);
+    if (result.summary.end_reason == "interrupted") return;  // it did not run to its end: not counted
     ChaosFailure failure;
     const bool failed = !result.summary.verdict.ok();
     if (failed && !options.keep_dir.empty()) {
@@ -80,9 +83,8 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
     for (const auto& [kind, n] : result.summary.faults_injected) report.faults_by_kind[kind] += n;
     for (const auto& [kind, n] : result.summary.link_faults) report.faults_by_kind["link_" + kind] += n;
     for (const auto& v : result.summary.verdict.violations) ++report.violations_by_invariant[v.invariant];
-    report.missions += result.summary.missions_declared;
-    report.missions_completed += result.summary.missions_completed;
-    report.missions_failed += result.summary.missions_failed;
+    ++report.runs;
+    report.missions.add(result.summary);
     report.restarts += result.summary.restarts;
     if (failed) {
       ++report.violations;
@@ -99,7 +101,30 @@ ChaosReport run_chaos(const PreparedRun& run, const ChaosOptions& options) {
   std::sort(report.failures.begin(), report.failures.end(),
             [](const ChaosFailure& a, const ChaosFailure& b) { return a.run < b.run; });
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.interrupted = interrupt_requested();
+  check_failed_share(report);
   return report;
+}
+
+void CampaignMissions::add(const RunSummary& s) {
+  add(CampaignMissions{s.missions_declared, s.missions_completed, s.missions_failed, s.missions_failed_by_reason,
+                       s.missions_cancelled, s.missions_lost, s.missions_unfinished});
+}
+
+void CampaignMissions::add(const CampaignMissions& o) {
+  missions += o.missions;
+  completed += o.completed;
+  failed += o.failed;
+  for (const auto& [reason, n] : o.failed_by_reason) failed_by_reason[reason] += n;
+  cancelled += o.cancelled;
+  lost += o.lost;
+  unfinished += o.unfinished;
+}
+
+void check_failed_share(ChaosReport& report) {
+  if (report.missions.failed_share() <= report.max_failed_share) return;
+  ++report.violations;
+  ++report.violations_by_invariant["failed_share"];
 }
 
 } // namespace hemuro::runtime

@@ -24,6 +24,7 @@ struct ChaosOptions {
   double expires_after = 0.0;            // [s] absolute deadline for missions the scenario leaves without one:
                                          // a fault may leave a mission nobody can do, and it must still end
   std::function<void(std::size_t done, std::size_t total)> on_progress;  // from any thread
+  double max_failed_share = 0.1;         // more of the campaign's missions failed than this: a violation
 };
 
 struct ChaosFailure {
@@ -35,18 +36,35 @@ struct ChaosFailure {
   std::string replay;                    // the command line arguments that replay it
 };
 
-struct ChaosReport {
-  std::size_t runs = 0;
-  std::map<std::string, std::uint64_t> faults_by_kind;       // injected: crash, kill, mute, stall, drain; link_*
-  std::map<std::string, std::uint64_t> violations_by_invariant;
-  std::size_t violations = 0;
+// What a campaign's missions came to, over all its runs.
+struct CampaignMissions {
   std::size_t missions = 0;
-  std::size_t missions_completed = 0;
-  std::size_t missions_failed = 0;
+  std::size_t completed = 0;
+  std::size_t failed = 0;
+  std::map<std::string, std::uint64_t> failed_by_reason;
+  std::size_t cancelled = 0;
+  std::size_t lost = 0;
+  std::size_t unfinished = 0;
+  void add(const RunSummary& s);
+  void add(const CampaignMissions& other);
+  double failed_share() const { return missions ? static_cast<double>(failed) / static_cast<double>(missions) : 0.0; }
+};
+
+struct ChaosReport {
+  std::size_t runs = 0;                  // that ran to their end (an interrupt leaves the others out)
+  bool interrupted = false;
+  std::map<std::string, std::uint64_t> faults_by_kind;       // injected: crash, kill, mute, stall, drain; link_*
+  std::map<std::string, std::uint64_t> violations_by_invariant;  // and failed_share, once, over the threshold
+  std::size_t violations = 0;            // runs that broke an invariant, + 1 when failed_share is over the threshold
+  CampaignMissions missions;
+  double max_failed_share = 0.1;
   std::uint64_t restarts = 0;
   double wall_s = 0.0;
   std::vector<ChaosFailure> failures;    // by run index
 };
+
+// The failed share over `max_share` is one violation of the campaign (`failed_share`).
+void check_failed_share(ChaosReport& report);
 
 // The run's seed and schedule for run `index` of a campaign.
 std::uint64_t chaos_run_seed(std::uint64_t campaign_seed, std::size_t index);

@@ -1,5 +1,7 @@
 #include "runtime/clock_driver.hpp"
 
+#include "runtime/interrupt.hpp"
+
 #include <chrono>
 #include <thread>
 
@@ -35,6 +37,9 @@ DriveEnd drive_virtual(caf::scheduler::test_coordinator& sched, const actors::Ru
     end.sim_end = clock_seconds(sched.clock().now() - origin);
     if (all_done(progress, o.declared)) return end.reason = "all_missions_done", end;
     if (progress.gave_up.load()) return end.reason = "supervision_gave_up", end;
+    if (interrupt_requested()) return end.reason = "interrupted", end;
+    if (o.end_now)
+      if (auto reason = o.end_now(); !reason.empty()) return end.reason = reason, end;
     if (o.on_progress && wall_clock::now() - last_report > std::chrono::milliseconds(100)) {
       last_report = wall_clock::now();
       o.on_progress(progress_of(progress, o.max_time, end.sim_end));
@@ -67,13 +72,14 @@ DriveEnd drive_virtual(caf::scheduler::test_coordinator& sched, const actors::Ru
 
 DriveEnd drive_realtime(const actors::RunProgress& progress, double factor, const DriveOptions& o) {
   const auto start = wall_clock::now();
-  const auto wall_limit = std::chrono::duration<double>(o.max_time / factor);
+  const auto wall_limit = std::chrono::duration<double>((o.max_time - o.start_time) / factor);
   DriveEnd end;
   for (;;) {
     if (o.between_steps) o.between_steps();
-    end.sim_end = std::chrono::duration<double>(wall_clock::now() - start).count() * factor;
+    end.sim_end = o.start_time + std::chrono::duration<double>(wall_clock::now() - start).count() * factor;
     if (all_done(progress, o.declared)) return end.reason = "all_missions_done", end;
     if (progress.gave_up.load()) return end.reason = "supervision_gave_up", end;
+    if (interrupt_requested()) return end.reason = "interrupted", end;
     if (o.end_now)
       if (auto reason = o.end_now(); !reason.empty()) return end.reason = reason, end;
     if (wall_clock::now() - start >= wall_limit) return end.reason = "max_time", end;

@@ -1,6 +1,7 @@
 #pragma once
 // Drives a run's clock until it ends: all its missions ended, the supervision
-// tree gave up, nothing is left to happen (stalled), or max_time.
+// tree gave up, nothing is left to happen (stalled), max_time, or an interrupt
+// (runtime/interrupt.hpp: interrupted).
 //
 // Virtual time: CAF's testing scheduler on the calling thread; the clock jumps
 // from one timer to the next, as fast as the CPU allows, or at `pace`
@@ -33,13 +34,14 @@ struct DriveOptions {
   // every round of the driver's watch.
   std::function<void()> between_steps;
   std::function<bool()> paused;                      // while true, simulated time stands still
-  // Real time: asked on every round of the driver's watch; a reason ends the run with it (a world node
-  // whose robots nodes are all gone: nodes_lost). Empty: go on.
+  // Asked on every round of the driver's watch (virtual time: every step); a reason ends the run with it
+  // (a world node whose robots nodes are all gone: nodes_lost). Empty: go on.
   std::function<std::string()> end_now;
+  double start_time = 0.0;                           // [s] real time: where simulated time begins (a resumed run)
 };
 
 struct DriveEnd {
-  std::string reason;   // all_missions_done | supervision_gave_up | stalled | max_time | end_now's reason
+  std::string reason;   // all_missions_done | supervision_gave_up | stalled | max_time | interrupted | end_now's reason
   double sim_end = 0.0; // [s] how far the run got
 };
 

@@ -1,6 +1,7 @@
 #include "runtime/compare.hpp"
 
 #include "optimize/milp_schedule.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/schedule_bound.hpp"
 
 #include <algorithm>
@@ -46,6 +47,7 @@ CompareResult compare_allocators(const std::string& scenario_file, const Compare
   batch_options.after_run = options.after_run;
   CompareResult out;
   out.batch = run_batch(plan, batch_options);
+  if (out.batch.runs.empty() || interrupt_requested()) return out;  // interrupted: no baseline, no rows
   const auto problem = schedule_problem(*out.batch.runs.front().prepared);
   out.exact = optimize::make_milp_solver()->solve(problem, options.milp_time_limit_s);
   const double bound = out.exact.optimal ? out.exact.best.makespan : out.exact.lower_bound;

@@ -1,24 +1,45 @@
 #include "runtime/outputs.hpp"
 
+#include "history/jsonl.hpp"
+
 #include <nlohmann/json.hpp>
-#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <ctime>
-#include <fstream>
 #include <iomanip>
+#include <mutex>
 #include <sstream>
-#include <stdexcept>
 
 namespace hemuro::runtime {
 
 namespace {
 
-std::ofstream open_out(const std::filesystem::path& file) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
-  return out;
+// spdlog's lines into an output stream (events.log.partial until it is committed).
+class OutputSink final : public spdlog::sinks::base_sink<std::mutex> {
+public:
+  explicit OutputSink(std::shared_ptr<storage::OutputStream> out) : out_(std::move(out)) {}
+
+protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t line;
+    formatter_->format(msg, line);
+    out_->write(std::string_view{line.data(), line.size()});
+  }
+  void flush_() override { out_->flush(); }
+
+private:
+  std::shared_ptr<storage::OutputStream> out_;
+};
+
+std::string local_time_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm local{};
+  localtime_r(&now, &local);
+  std::ostringstream os;
+  os << std::put_time(&local, "%Y-%m-%d %H:%M:%S");
+  return os.str();
 }
 
 std::string csv_time(double t) {
@@ -37,24 +58,32 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::shared_ptr<spdlog::logger> open_event_log(const std::filesystem::path& file) {
-  {
-    auto out = open_out(file);
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm local{};
-    localtime_r(&now, &local);
-    out << "[SYSTEM] Log started at: " << std::put_time(&local, "%Y-%m-%d %H:%M:%S") << "\n";
-  }
-  auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), false);
-  auto logger = std::make_shared<spdlog::logger>("events", sink);
-  logger->set_pattern("%v");
-  logger->set_level(spdlog::level::info);
-  logger->flush_on(spdlog::level::err);
-  return logger;
+void write_output(const std::filesystem::path& file, std::string_view content) { storage::write_output(file, content); }
+
+void EventLog::commit() const {
+  if (logger) logger->flush();
+  if (file) file->commit();
+}
+
+EventLog open_event_log(const std::filesystem::path& file, bool continued) {
+  EventLog log;
+  // A resumed run continues the partial log its earlier process left, or the log it committed when it
+  // was interrupted.
+  std::error_code ec;
+  if (continued && !std::filesystem::exists(storage::partial_of(file)) && std::filesystem::exists(file))
+    std::filesystem::rename(file, storage::partial_of(file), ec);
+  log.file = std::make_shared<storage::OutputStream>(file, continued);
+  log.file->write(std::string{"[SYSTEM] Log "} + (continued ? "resumed" : "started") + " at: " + local_time_now() + "\n");
+  log.file->flush();
+  log.logger = std::make_shared<spdlog::logger>("events", std::make_shared<OutputSink>(log.file));
+  log.logger->set_pattern("%v");
+  log.logger->set_level(spdlog::level::info);
+  log.logger->flush_on(spdlog::level::err);
+  return log;
 }
 
 void write_missions_csv(const std::filesystem::path& file, const std::vector<history::MissionRow>& missions) {
-  auto out = open_out(file);
+  std::ostringstream out;
   out << "mission,task,owner,executor,offered_s,allocated_s,started_s,finished_s,deadline_s,estimated_s,actual_s,"
          "status,auctions,reallocations,reallocation_reasons\n";
   for (const auto& m : missions) {
@@ -66,6 +95,7 @@ void write_missions_csv(const std::filesystem::path& file, const std::vector<his
         << ',' << csv_time(m.actual) << ',' << m.status << ',' << m.auctions << ',' << m.reallocations << ','
         << csv_field(reasons) << '\n';
   }
+  write_output(file, out.str());
 }
 
 std::string summary_json(const RunSummary& s) {
@@ -77,13 +107,27 @@ std::string summary_json(const RunSummary& s) {
   j["time"] = s.realtime_requested > 0 ? "realtime" : "virtual";
   if (s.realtime_requested > 0) j["realtime_requested"] = s.realtime_requested;
   j["end_reason"] = s.end_reason;
+  if (!s.end_detail.empty()) j["end_detail"] = s.end_detail;
+  j["resumed"] = !s.gaps.empty();
+  if (!s.gaps.empty()) {
+    nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
+    for (const auto& g : s.gaps) gaps.push_back({{"at_s", g.at_s}, {"wall_s", g.wall_s}, {"earlier_process", g.how}});
+    j["gaps"] = gaps;
+  }
   j["missions_declared"] = s.missions_declared;
   j["missions_offered"] = s.missions_offered;
   j["missions_completed"] = s.missions_completed;
   j["missions_failed"] = s.missions_failed;
+  j["missions_failed_by_reason"] = s.missions_failed_by_reason;
   j["missions_cancelled"] = s.missions_cancelled;
   j["missions_lost"] = s.missions_lost;
   j["missions_unfinished"] = s.missions_unfinished;
+  if (!s.open_missions.empty()) {
+    nlohmann::ordered_json open = nlohmann::ordered_json::array();
+    for (const auto& m : s.open_missions)
+      open.push_back({{"mission", m.mission}, {"owner", m.owner}, {"executor", m.robot}, {"why", m.reason}});
+    j["open_missions"] = open;
+  }
   nlohmann::ordered_json realloc;
   realloc["total"] = s.reallocations;
   for (const auto& [reason, n] : s.reallocations_by_reason) realloc[reason] = n;
@@ -124,8 +168,13 @@ std::string summary_json(const RunSummary& s) {
 }
 
 void write_summary_json(const std::filesystem::path& file, const RunSummary& summary) {
-  auto out = open_out(file);
-  out << summary_json(summary);
+  write_output(file, summary_json(summary));
+}
+
+void write_history_jsonl(const std::filesystem::path& file, const history::History& history) {
+  std::string text;
+  for (const auto& e : history) text += history::to_json_line(e) + '\n';
+  write_output(file, text);
 }
 
 } // namespace hemuro::runtime

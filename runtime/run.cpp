@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -53,10 +54,15 @@ std::vector<history::MissionRow> missions_of(const PreparedRun& run, const histo
 
 } // namespace
 
-RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
+RunResult run_scenario(const PreparedRun& prepared, const RunOptions& options) {
+  const ResumePoint* resume = options.resume.get();
+  const std::optional<PreparedRun> moved = resume ? std::optional{resumed_run(prepared, *resume)} : std::nullopt;
+  const PreparedRun& run = moved ? *moved : prepared;
   const std::uint64_t seed = options.seed.value_or(run.scenario.seed);
   const bool virtual_time = options.realtime <= 0;
-  const config::FaultSchedule faults = faults_of(run, options);
+  config::FaultSchedule faults = faults_of(run, options);
+  if (resume)  // what fell before the resume has happened
+    std::erase_if(faults.faults, [&](const config::FaultSpec& f) { return f.at < resume->resume_at; });
   if (run.backend == "ros" && virtual_time)
     throw std::invalid_argument(run.scenario.file + ": the ros backend drives real robots: it runs in real time "
                                 "only (hemuro run --realtime)");
@@ -71,14 +77,30 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   spawn.standby_owners = options.node.standby_owners;
   spawn.standby_stations = options.node.standby_stations;
   auto context = std::make_shared<actors::RunContext>();
+  EventLog events;
+  std::shared_ptr<storage::AppendFile> history_stream;
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
-    spawn.sinks.events = open_event_log(options.out_dir / "events.log");
-    std::filesystem::remove_all(options.out_dir / "journal");  // a run never replays another run's journals
-    context->journals = storage::file_journals(options.out_dir / "journal", {options.journal_sync});
+    events = open_event_log(options.out_dir / "events.log", resume != nullptr);
+    spawn.sinks.events = events.logger;
+    const auto journal = options.out_dir / "journal";
+    if (!resume && std::filesystem::exists(journal)) {  // a run never replays another run's journals
+      spdlog::info("{}: removing an earlier run's journals", journal.string());
+      std::filesystem::remove_all(journal);
+    }
+    context->journals = storage::file_journals(journal, {options.journal_sync});
+    history_stream = std::make_shared<storage::AppendFile>(journal / "history.jsonl", resume == nullptr);
   } else {
     context->journals = storage::memory_journals();
   }
+  if (resume) {
+    spawn.history.earlier = resume->history;
+    for (auto& e : resume_events(run, *resume)) {
+      if (history_stream) history_stream->write(history::to_json_line(e) + "\n");
+      spawn.history.earlier.push_back(std::move(e));
+    }
+  }
+  spawn.history.stream = history_stream;
   std::shared_ptr<physics::World> world = options.make_world ? options.make_world(run) : make_physics_world(run);
   context->seed = seed;
   context->time_scale = virtual_time ? 1.0 : options.realtime;
@@ -103,8 +125,12 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     caf::scheduler::test_coordinator* sched =
       virtual_time ? &dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler()) : nullptr;
     if (options.node.before_spawn) options.node.before_spawn(sys);
-    context->origin = sys.clock().now();
-    const auto origin_unix = std::chrono::system_clock::now();
+    // A resumed run's clock starts where the earlier process's stopped.
+    const double start_at = resume ? resume->resume_at : 0.0;
+    const auto already = std::chrono::duration<double>(start_at / context->time_scale);
+    context->origin = sys.clock().now() - std::chrono::duration_cast<caf::timespan>(already);
+    const auto origin_unix = std::chrono::system_clock::now() -
+                             std::chrono::duration_cast<std::chrono::system_clock::duration>(already);
     const RunActors actors = spawn_run_actors(sys, run, context, world, spawn);
     if (options.node.after_spawn)
       options.node.after_spawn(sys, actors.env, actors.root,
@@ -113,6 +139,7 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
     DriveOptions drive = options.drive;
     drive.declared = run.scenario.missions.size();
     drive.max_time = run.scenario.max_time;
+    drive.start_time = start_at;
     if (options.on_progress) drive.on_progress = options.on_progress;
     const std::vector<std::string> owners = owner_names(run.scenario);
     if (options.control) {
@@ -160,15 +187,18 @@ RunResult run_scenario(const PreparedRun& run, const RunOptions& options) {
   summary.wall_s = std::chrono::duration<double>(wall_clock::now() - wall_start).count();
   summary.realtime_factor = summary.wall_s > 0 ? summary.sim_end_s / summary.wall_s : 0.0;
   summary.verdict = history::check(result.history, check_bounds(run.scenario, faults.link.delay, options.realtime));
-  if (spawn.sinks.events) spawn.sinks.events->flush();
   if (options.terminal) options.terminal->flush();
 
   result.missions = missions_of(run, result.history);
   result.faults = faults;
   if (!options.out_dir.empty()) {
+    if (history_stream && !history_stream->close())
+      spdlog::warn("{}: {}: a resume of this run would lack some of its history", history_stream->file().string(),
+                   history_stream->error());
+    events.commit();
     write_missions_csv(options.out_dir / "missions.csv", result.missions);
     write_summary_json(options.out_dir / "summary.json", result.summary);
-    history::write_jsonl(options.out_dir / "history.jsonl", result.history);
+    write_history_jsonl(options.out_dir / "history.jsonl", result.history);
   }
   return result;
 }

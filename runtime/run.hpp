@@ -12,8 +12,11 @@
 // dashboard use).
 //
 // Outputs (when out_dir is set): events.log, missions.csv, summary.json (with
-// the invariant checker's verdict), history.jsonl, and journal/ (the durable
-// actors' journals, fresh for every run).
+// the invariant checker's verdict), history.jsonl, each written whole or not at
+// all (runtime/outputs.hpp); and journal/ (the durable actors' journals and the
+// history as it is recorded, fresh for every run but a resumed one: see
+// runtime/resume.hpp). A run stops early, as `interrupted`, when
+// runtime/interrupt.hpp's flag is set, and writes its outputs as at any end.
 
 #include "actors/environment.hpp"
 #include "config/fault_schedule.hpp"
@@ -21,6 +24,7 @@
 #include "history/missions.hpp"
 #include "runtime/clock_driver.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/resume.hpp"
 #include "runtime/run_control.hpp"
 #include "runtime/run_summary.hpp"
 
@@ -93,6 +97,8 @@ struct RunOptions {
   // scenario's kinematic or Bullet world.
   std::function<std::shared_ptr<physics::World>(const PreparedRun&)> make_world;
   NodeHooks node;                               // distributed runs only
+  // Non-null: continue the run in out_dir whose process ended (runtime/resume.hpp), from where it stopped.
+  std::shared_ptr<const ResumePoint> resume;
 };
 
 struct RunResult {

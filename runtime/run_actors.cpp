@@ -36,7 +36,8 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   a.progress = std::make_shared<actors::RunProgress>();
   a.directory_front_counters = std::make_shared<actors::FrontCounters>();
   a.logger_front_counters = std::make_shared<actors::FrontCounters>();
-  a.env.services.recorder = actors::spawn_recorder(sys, a.env, a.progress, options.live_feed);
+  const bool resumed = !options.history.earlier.empty();
+  a.env.services.recorder = actors::spawn_recorder(sys, a.env, a.progress, options.live_feed, options.history);
   a.recorder = caf::actor_cast<caf::actor>(a.env.services.recorder);
   a.directory_front = actors::spawn_service_front(sys, a.directory_front_counters);
   a.logger_front = actors::spawn_service_front(sys, a.logger_front_counters);
@@ -49,7 +50,7 @@ RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::
   started.kind = history::Kind::run_started;
   started.name = run.scenario.name;
   started.value = static_cast<double>(context->seed);
-  caf::anon_send(a.env.services.recorder, proto::Trace{started});
+  if (!resumed) caf::anon_send(a.env.services.recorder, proto::Trace{started});
   actors::ScenarioTree tree = make_scenario_tree(run, options.expires_after);
   if (options.local_robots)
     std::erase_if(tree.robots, [&](const actors::RobotAgentConfig& r) { return !options.local_robots->count(r.robot.name); });

@@ -52,6 +52,7 @@ struct RunActorsOptions {
   // Owners that run on other nodes: held back while their flag is set (actors/supervisor.hpp's standby).
   std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_owners;
   std::map<std::string, std::shared_ptr<std::atomic<bool>>> standby_stations;
+  actors::RecorderStart history;  // a resumed run's history so far (then no run_started), and the stream
 };
 
 RunActors spawn_run_actors(caf::actor_system& sys, const PreparedRun& run, std::shared_ptr<actors::RunContext> context,

@@ -4,6 +4,7 @@
 #include "history/missions.hpp"
 #include "physics/world.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/resume.hpp"
 #include "runtime/run.hpp"
 
 namespace hemuro::runtime {
@@ -22,6 +23,9 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   s.missions_offered = c.offered;
   s.missions_completed = c.completed;
   s.missions_failed = c.failed;
+  for (const auto& row : history::mission_rows(h))
+    if (row.status == "Failed" && !row.reasons.empty())
+      ++s.missions_failed_by_reason[row.reasons.back().substr(row.reasons.back().find(':') + 1)];
   s.missions_cancelled = c.cancelled;
   s.missions_unfinished = c.open;
   s.missions_lost = c.lost + (s.missions_declared > c.booked ? s.missions_declared - c.booked : 0);
@@ -50,6 +54,10 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
     if (e.kind == history::Kind::fault_injected) ++s.faults_injected[e.reason];
     if (e.kind == history::Kind::mission_completed) ++s.robots[e.robot].missions_completed;
     if (e.kind == history::Kind::robot_sample && e.battery >= 0) s.robots[e.robot].battery_end = e.battery;
+    if (e.kind == history::Kind::run_resumed) s.gaps.push_back({e.time, e.value, e.name});
+    if (e.kind == history::Kind::actor_restarted && e.detail == resumed_detail) --s.restarts;  // the resume's
+    if (e.kind == history::Kind::actor_down && e.name == "scenario") s.end_detail = e.reason;
+    if (e.kind == history::Kind::mission_open) s.open_missions.push_back({e.mission, e.owner, e.robot, e.reason});
   }
   s.messages = counters.total();
   for (std::size_t k = 0; k < actors::actor_kind_count; ++k) {

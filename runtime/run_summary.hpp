@@ -28,21 +28,37 @@ struct RobotFigures {
   std::string status_end;         // last status the directory heard of ("down" when it is not up)
 };
 
+// Where a resumed run stood still (hemuro run --resume).
+struct RunGap {
+  double at_s = 0.0;              // simulated: where the run went on
+  double wall_s = 0.0;            // how long it stood still
+  std::string how;                // how the earlier process ended: interrupted | died
+};
+
+// A mission still open when the run stopped, as its owner reported it.
+struct OpenMission {
+  std::string mission, owner, robot, reason;
+};
+
 struct RunSummary {
   std::string scenario;
   std::uint64_t seed = 0;
   std::string allocator;
   std::string backend;
   double realtime_requested = 0.0;  // 0: virtual time
-  std::string end_reason;           // all_missions_done | max_time | stalled | supervision_gave_up
+  std::string end_reason;           // all_missions_done | max_time | stalled | supervision_gave_up | interrupted
+  std::string end_detail;           // supervision_gave_up: why (a permanent fault's message)
+  std::vector<RunGap> gaps;         // non-empty: a resumed run, and where it stood still
 
   std::size_t missions_declared = 0;
   std::size_t missions_offered = 0;
   std::size_t missions_completed = 0;
   std::size_t missions_failed = 0;
+  std::map<std::string, std::uint64_t> missions_failed_by_reason;  // absolute_deadline, retry_limit, ...
   std::size_t missions_cancelled = 0;
   std::size_t missions_lost = 0;        // never ended and no owner held them when the run stopped
   std::size_t missions_unfinished = 0;  // still held, open, by a live owner when the run stopped
+  std::vector<OpenMission> open_missions;
   std::uint64_t reallocations = 0;
   std::map<std::string, std::uint64_t> reallocations_by_reason;
 

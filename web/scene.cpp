@@ -2,6 +2,7 @@
 
 #include "planning/decomposition.hpp"
 #include "report/charts.hpp"
+#include "runtime/outputs.hpp"
 #include "runtime/run_actors.hpp"
 
 #include <nlohmann/json.hpp>
@@ -95,9 +96,7 @@ Scene read_scene(const std::filesystem::path& file) {
 }
 
 void write_scene(const std::filesystem::path& file, const Scene& scene) {
-  std::ofstream out(file);
-  out << to_json(scene) << '\n';
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
+  runtime::write_output(file, to_json(scene) + '\n');
 }
 
 } // namespace hemuro::web

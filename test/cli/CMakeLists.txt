@@ -20,7 +20,7 @@ endfunction()
 hemuro_cli_test(help ARGS --help EXPECT "run.*check.*check-model.*check-world")
 hemuro_cli_test(run_help ARGS run --help EXPECT "--realtime")
 hemuro_cli_test(check_empty ARGS check scenarios/empty.yaml EXPECT "empty.yaml: ok")
-hemuro_cli_test(run_empty ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_empty
+hemuro_cli_test(run_empty ARGS run scenarios/empty.yaml --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_empty
                 EXPECT "4 offered, 4 completed, 0 failed, 0 lost")
 hemuro_cli_test(missing_scenario FAILS ARGS check no/such/scenario.yaml EXPECT "no/such/scenario.yaml: no such file")
 hemuro_cli_test(malformed_yaml FAILS ARGS check ${FIXTURES}/malformed.yaml EXPECT "malformed.yaml:[0-9]+: not valid YAML")
@@ -45,17 +45,17 @@ hemuro_cli_test(set_malformed FAILS ARGS run scenarios/hospital.yaml --set robot
 hemuro_cli_test(set_twice FAILS ARGS check scenarios/hospital.yaml --set robots=2 --set robots=4
                 EXPECT "parameter 'robots' is set twice")
 # --quiet prints the summary and nothing per robot or per event.
-add_test(NAME cli.run_quiet COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_quiet
+add_test(NAME cli.run_quiet COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_quiet
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_quiet PROPERTIES PASS_REGULAR_EXPRESSION "missions +4 offered"
                      FAIL_REGULAR_EXPRESSION "Robo0|Robo1|distance_m|\\[CStation1\\]" TIMEOUT 120)
 # --log-level: every bid is an event line at debug only.
-hemuro_cli_test(run_log_debug ARGS run scenarios/empty.yaml --log-level debug --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_debug
+hemuro_cli_test(run_log_debug ARGS run scenarios/empty.yaml --log-level debug --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_debug
                 EXPECT "Bidding [0-9.]+ for M0")
-add_test(NAME cli.run_log_info COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_info
+add_test(NAME cli.run_log_info COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_info
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_log_info PROPERTIES PASS_REGULAR_EXPRESSION "Mission M01" FAIL_REGULAR_EXPRESSION "Bidding" TIMEOUT 120)
-add_test(NAME cli.run_log_off COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --log-level off --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_off
+add_test(NAME cli.run_log_off COMMAND ${HEMURO_CLI} run scenarios/empty.yaml --log-level off --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_log_off
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_log_off PROPERTIES PASS_REGULAR_EXPRESSION "4 offered, 4 completed" FAIL_REGULAR_EXPRESSION "Mission M01" TIMEOUT 120)
 hemuro_cli_test(run_log_bad FAILS ARGS run scenarios/empty.yaml --log-level chatty EXPECT "--log-level: chatty not in")
@@ -64,7 +64,7 @@ hemuro_cli_test(batch_seeds ARGS batch scenarios/empty.yaml --seeds 1-3 --jobs 2
 # A run of a batch gives what `hemuro run` gives with the same parameters and seed.
 set(SAME ${CMAKE_CURRENT_BINARY_DIR}/same)
 add_test(NAME cli.same_as_run.single COMMAND ${HEMURO_CLI} run scenarios/hospital.yaml --set robots=4 --set allocator=contract_net
-         --seed 2 --quiet --out ${SAME}/single WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+         --seed 2 --quiet --force --out ${SAME}/single WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.same_as_run.batch COMMAND ${HEMURO_CLI} batch scenarios/hospital.yaml --sweep robots=4
          --sweep allocator=contract_net,joint --seeds 2 --jobs 2 --quiet --out ${SAME}/batch WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.same_as_run COMMAND ${CMAKE_COMMAND} -DA=${SAME}/single
@@ -117,7 +117,7 @@ else()
 endif()
 
 # Faults from the command line, and chaos campaigns: every random schedule must keep every invariant.
-hemuro_cli_test(run_with_faults ARGS run scenarios/empty.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out_faults
+hemuro_cli_test(run_with_faults ARGS run scenarios/empty.yaml --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_faults
                 --fault "crash Robo0 at 8" --fault "kill-owner CStation1 at 12" --drop 0.02 --delay 0.2
                 EXPECT "4 offered, 4 completed, 0 failed, 0 lost.*invariants      all hold")
 hemuro_cli_test(unknown_fault_target FAILS ARGS run scenarios/empty.yaml --fault "crash Zeus at 3"
@@ -142,3 +142,10 @@ hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS u
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_hostile_test hemuro_cli)
+
+# Runs that outlive their process: resume, interrupts, checked writes, campaign counts (issues 21, 23).
+hemuro_test(cli_durable_test SOURCES durable_cli_test.cpp cli_process.cpp LIBS hemuro util nlohmann_json::nlohmann_json
+            LABELS realtime)
+target_include_directories(cli_durable_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_durable_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(cli_durable_test hemuro_cli)

@@ -44,6 +44,15 @@ TEST(Sweep, SeedsText) {
   EXPECT_THAT(parse_seeds("1,4,9"), ElementsAre(1u, 4u, 9u));
   EXPECT_THAT(parse_seeds("1-2,10"), ElementsAre(1u, 2u, 10u));
   for (const char* bad : {"", "5-1", "a", "1-", "-3", "1,1", "2.5"}) EXPECT_THROW(parse_seeds(bad), std::invalid_argument) << bad;
+  // The limit is the batch's, not each range's.
+  EXPECT_EQ(parse_seeds("1-99999,200000").size(), 100000u);
+  try {
+    parse_seeds("1-99999,100001-199999");
+    FAIL() << "two ranges of 99,999 are 199,998 seeds";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("more than 100000 seeds in all"));
+  }
+  EXPECT_THROW(parse_seeds("0-18446744073709551615"), std::invalid_argument);
   try {
     parse_seeds("1-3,x");
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,5 @@
 # libFuzzer targets (configure with -DHEMURO_FUZZ=ON and clang, in a build folder of their own:
-# scripts/fuzz). Each fuzz_<loader> runs as a CTest for a bounded time and fails on a crash, a hang
+# scripts/fuzz): the loaders and the owners' journals. Each fuzz_<target> runs as a CTest for a bounded time and fails on a crash, a hang
 # (-timeout), a leak or too much memory (-rss_limit_mb). What it finds goes to a corpus in the build
 # folder; its seeds are test/fuzz/corpus/<loader> and the project's own files of that kind (SEEDS),
 # read in place. HEMURO_FUZZ_SECONDS sets the time per target.
@@ -26,3 +26,4 @@ hemuro_fuzz_target(scenario LIBS hemuro_config hemuro_planning hemuro_input
 hemuro_fuzz_target(model LIBS hemuro_config hemuro_planning hemuro_input SEEDS ${src}/models)
 hemuro_fuzz_target(urdf LIBS hemuro_physics hemuro_input SEEDS ${src}/models/urdf ${src}/test/physics/fixtures/urdf)
 hemuro_fuzz_target(mesh LIBS hemuro_physics hemuro_input)
+hemuro_fuzz_target(journal LIBS hemuro_storage hemuro_planning)

@@ -33,7 +33,7 @@ TEST(HistoryJsonl, EveryFieldSurvivesARoundTrip) {
 }
 
 TEST(HistoryJsonl, EveryKindHasAName) {
-  for (int k = 0; k <= static_cast<int>(Kind::place_waited); ++k) {
+  for (int k = 0; k <= static_cast<int>(Kind::run_resumed); ++k) {
     const auto kind = static_cast<Kind>(k);
     ASSERT_NE(to_string(kind), "?");
     EXPECT_EQ(parse_kind(to_string(kind)), kind);

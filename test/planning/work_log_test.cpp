@@ -46,3 +46,10 @@ TEST(WorkLog, EveryRecordSurvivesItsTextForm) {
   EXPECT_EQ(b.execution_time, r.execution_time);
   EXPECT_TRUE(std::holds_alternative<std::string>(decode_work("garbage")));
 }
+
+TEST(WorkLog, TheMissionsADamagedStretchMayHaveEndedAreThoseOpenWithNothingAfterIt) {
+  // running M1, running M2, [damaged], ended M2: M1 may have ended in the damaged stretch; M2 did after it.
+  const std::vector<WorkRecord> records{record(K::running, "M1"), record(K::running, "M2"), record(K::ended, "M2")};
+  EXPECT_EQ(open_before(records, 2), std::vector<std::string>{"M1"});
+  EXPECT_EQ(open_before(records, 0), std::vector<std::string>{}) << "every open mission has records after it";
+}

@@ -1,6 +1,7 @@
 hemuro_test(runtime_test SOURCES batch_test.cpp run_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
 hemuro_test(parallel_test SOURCES asset_cache_test.cpp parallel_test.cpp LIBS hemuro)
 hemuro_test(faults_test SOURCES faults_test.cpp LIBS hemuro)
+hemuro_test(journal_damage_test SOURCES journal_damage_test.cpp LIBS hemuro GTest::gmock)
 hemuro_test(run_control_test SOURCES run_control_test.cpp LIBS hemuro)
 hemuro_test(compare_test SOURCES compare_test.cpp LIBS hemuro)
 hemuro_test(realtime_test SOURCES realtime_test.cpp LIBS hemuro LABELS realtime)

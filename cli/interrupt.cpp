@@ -1,0 +1,31 @@
+#include "cli/interrupt.hpp"
+
+#include "runtime/interrupt.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+namespace hemuro::cli {
+
+namespace {
+
+extern "C" void on_signal(int) {
+  if (runtime::interrupt_requested()) _exit(interrupted_exit);
+  runtime::request_interrupt();
+  static constexpr char text[] = "\nhemuro: interrupted: ending and writing the outputs (again to quit at once)\n";
+  const ssize_t written = write(STDERR_FILENO, text, sizeof text - 1);
+  (void)written;
+}
+
+} // namespace
+
+void stop_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+} // namespace hemuro::cli
