@@ -356,6 +356,7 @@ private:
                         : ": missions " + missions + " may have ended there; I report them as my journal last had them"));
     }
     if (!read.kept_aside.empty()) say("The damaged journal is kept as " + read.kept_aside.filename().string());
+    if (read.torn_bytes) say("My journal's last record was torn (an unfinished write); it was cut off");
     if (records.empty()) return;
     const auto state = planning::replay(records);
     for (const auto& r : state.acknowledged) acknowledged_[{r.mission, r.auction}] = r;

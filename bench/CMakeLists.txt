@@ -21,6 +21,7 @@ hemuro_bench(bench_chaos SOURCES bench_chaos.cpp LIBS hemuro)
 hemuro_bench(bench_batch SOURCES bench_batch.cpp LIBS hemuro)
 hemuro_bench(bench_scale SOURCES bench_scale.cpp LIBS hemuro)
 hemuro_bench(bench_web SOURCES bench_web.cpp LIBS hemuro)
+hemuro_bench(bench_journal SOURCES bench_journal.cpp LIBS hemuro)
 
 # -- hostile input: `hemuro check` on issue 9's files, each in its own process --
 hemuro_bench(bench_hostile_input SOURCES bench_hostile_input.cpp ${PROJECT_SOURCE_DIR}/test/cli/cli_process.cpp

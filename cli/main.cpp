@@ -18,8 +18,8 @@ constexpr const char* exit_codes_help =
   "  0  success (run: every mission reached an end, completed or given up)\n"
   "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
   "  2  run, batch: some missions were still open or lost when a run stopped\n"
-  "  3  run: an invariant of the run was broken (ranked above 2); chaos: some schedule broke one, or too many\n"
-  "     missions failed (--max-failed-share)\n"
+  "  3  run: an invariant of the run was broken (ranked above 2; `terminated` alone is 2's); chaos: some\n"
+  "     schedule broke one, or too many missions failed (--max-failed-share)\n"
   "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)\n"
   "  130  interrupted (Ctrl-C, SIGTERM): what ran was ended and its outputs written; a second Ctrl-C quits at once";
 

@@ -132,13 +132,7 @@ runtime::RunOptions run_options(const RunArgs& args, const runtime::PreparedRun&
   return options;
 }
 
-// Interrupted first (the run did not end), then a broken invariant, then missions left open.
-int exit_code_of(const runtime::RunResult& result) {
-  const auto& s = result.summary;
-  if (s.end_reason == "interrupted") return interrupted_exit;
-  if (!s.verdict.ok()) return 3;
-  return s.missions_lost + s.missions_unfinished > 0 ? 2 : 0;
-}
+int exit_code_of(const runtime::RunResult& result) { return runtime::exit_code(result.summary); }
 
 runtime::RunManifest manifest_of(const RunArgs& a) {
   runtime::RunManifest m;
@@ -306,6 +300,7 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
   }
   plan.robots.resize(robots_nodes);
   for (std::size_t i = 0; i < robots; ++i) plan.robots[i % plan.robots.size()].push_back(run.scenario.robots[i].name);
+  check_out_is_free(out, args.force);
   std::filesystem::create_directories(out);
   plan.port_file = out / ".world-node-port";
   const cluster::LocalRunEnd end = cluster::run_local_nodes(plan);
@@ -325,7 +320,6 @@ int run_command(const RunArgs& given) {
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
   std::shared_ptr<const runtime::ResumePoint> resume;
   if (!given.resume.empty()) resume = std::make_shared<runtime::ResumePoint>(runtime::read_resume_point(out));
-  else check_out_is_free(out, args.force);
   if (args.nodes > 1) {
     // Bad faults stop the run before any node starts; the robots all run on robots nodes, which faults do not reach.
     for (const auto& f : fault_schedule(args.faults, run.scenario).faults)
@@ -340,6 +334,7 @@ int run_command(const RunArgs& given) {
   if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (N >= 3)");
   if (args.stations_node) throw UsageError("--stations-node: needs --nodes N (N >= 3)");
   if (!args.tls.empty()) throw UsageError("--tls: needs --nodes N (N >= 2): a single process has no peers");
+  if (!resume) check_out_is_free(out, args.force);
   const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);
   terminal->progress({0.0, run.scenario.max_time, 0, run.scenario.missions.size()});
@@ -348,10 +343,8 @@ int run_command(const RunArgs& given) {
   if (resume)
     std::printf("Resuming the run in %s at %.3f s (its process %s %.0f s ago)\n", out.string().c_str(),
                 resume->resume_at, resume->how == "interrupted" ? "was interrupted" : "died", resume->gap_wall_s);
-  else {
-    std::filesystem::create_directories(out);
-    runtime::write_run_manifest(out, manifest_of(args));
-  }
+  else
+    options.manifest = manifest_of(args);
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   std::optional<DashboardSession> dashboard;
   if (!args.web.listen.empty()) dashboard.emplace(args.web, scene, options);
@@ -433,8 +426,7 @@ int node_command(const NodeArgs& args) {
   const bool bar = !ra.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !ra.quiet);
   runtime::RunOptions options = run_options(ra, run, terminal, out);
-  std::filesystem::create_directories(out);
-  runtime::write_run_manifest(out, manifest_of(ra));  // `hemuro run --resume OUT` continues it in one process
+  options.manifest = manifest_of(ra);  // `hemuro run --resume OUT` continues it in one process
   web::Scene scene = web::scene_of(run.scenario, *run.world);
   const cluster::WorldNodeResult result = cluster::run_world_node(run, options, node);
   terminal->finish();

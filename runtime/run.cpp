@@ -89,6 +89,7 @@ RunResult run_scenario(const PreparedRun& prepared, const RunOptions& options) {
       std::filesystem::remove_all(journal);
     }
     context->journals = storage::file_journals(journal, {options.journal_sync});
+    if (options.manifest && !resume) write_run_manifest(options.out_dir, *options.manifest);
     history_stream = std::make_shared<storage::AppendFile>(journal / "history.jsonl", resume == nullptr);
   } else {
     context->journals = storage::memory_journals();
@@ -199,6 +200,9 @@ RunResult run_scenario(const PreparedRun& prepared, const RunOptions& options) {
     write_missions_csv(options.out_dir / "missions.csv", result.missions);
     write_summary_json(options.out_dir / "summary.json", result.summary);
     write_history_jsonl(options.out_dir / "history.jsonl", result.history);
+    // A run that ended for good has nothing to resume: its history.jsonl holds all the stream did.
+    std::error_code ec;
+    if (history_stream && summary.end_reason != "interrupted") std::filesystem::remove(history_stream->file(), ec);
   }
   return result;
 }

@@ -26,6 +26,7 @@
 #include "runtime/prepared_run.hpp"
 #include "runtime/resume.hpp"
 #include "runtime/run_control.hpp"
+#include "runtime/run_manifest.hpp"
 #include "runtime/run_summary.hpp"
 
 #include <atomic>
@@ -99,6 +100,7 @@ struct RunOptions {
   NodeHooks node;                               // distributed runs only
   // Non-null: continue the run in out_dir whose process ended (runtime/resume.hpp), from where it stopped.
   std::shared_ptr<const ResumePoint> resume;
+  std::optional<RunManifest> manifest;          // written to out_dir/run.json as the run starts (not on a resume)
 };
 
 struct RunResult {

@@ -7,6 +7,8 @@
 #include "runtime/resume.hpp"
 #include "runtime/run.hpp"
 
+#include <algorithm>
+
 namespace hemuro::runtime {
 
 RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime, const history::History& h,
@@ -74,6 +76,15 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   s.collisions_robot_world = contacts.robot_world;
   s.collisions_robot_robot = contacts.robot_robot;
   return s;
+}
+
+int exit_code(const RunSummary& s) {
+  if (s.end_reason == "interrupted") return 130;
+  const bool broken = std::any_of(s.verdict.violations.begin(), s.verdict.violations.end(),
+                                  [](const history::Violation& v) { return v.invariant != "terminated"; });
+  if (broken) return 3;
+  if (s.missions_lost + s.missions_unfinished > 0) return 2;
+  return s.verdict.ok() ? 0 : 3;
 }
 
 history::Bounds check_bounds(const config::Scenario& s, double link_delay, double realtime) {

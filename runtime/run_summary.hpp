@@ -87,6 +87,11 @@ struct RunSummary {
   history::Verdict verdict;                               // the invariant checker's
 };
 
+// The exit code a run's summary calls for: 130 interrupted; 3 an invariant broken, ranked above 2 (but
+// `terminated` alone, which says only that missions were left open, is 2's); 2 missions lost or left
+// unfinished; else 0.
+int exit_code(const RunSummary& summary);
+
 // The figures of a run, from its history and what its actors counted (the verdict is left to the caller).
 RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime, const history::History& history,
                      const actors::MessageCounters& counters, const physics::World& world,

@@ -97,7 +97,10 @@ public:
       [this](const proto::Failure& f) {
         note(tag("failure", f.mission, f.auction) + " " + std::string{proto::to_string(f.reason)});
       },
-      [this](const proto::MissionState& m) { note(tag("state", m.mission, m.auction)); },
+      [this](const proto::MissionState& m) {
+        static constexpr const char* states[] = {"unknown", "reserved", "running", "succeeded", "failed"};
+        note(tag("state", m.mission, m.auction) + " " + states[static_cast<int>(m.state)]);
+      },
     };
   }
 

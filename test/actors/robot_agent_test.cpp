@@ -135,6 +135,23 @@ TEST_F(AgentTest, ExecutesAStartedMissionAndReportsDone) {
   EXPECT_NEAR(run.world().robot(0).pose.position.x(), 10.0, 0.1);
 }
 
+// A restored owner whose journal lost the completion asks again: the robot still knows the outcome it
+// reported and its owner acknowledged (and does not say "unknown", which would have the mission run again).
+TEST_F(AgentTest, AnAcknowledgedOutcomeIsStillAnsweredWhenTheOwnerAsks) {
+  auto r = agent();
+  award_and_start(r, offer("M1", "inspectPlace", {{"B", {10, 0, 0}}}, 50.0));
+  run.run_until(40);
+  ASSERT_GE(count(journal, "done M1 #1"), 1) << "reported (again every report period until acknowledged)";
+  caf::send_as(owner, r, proto::OutcomeAck{"M1", 1});
+  run.run_until(41);
+  caf::anon_send(r, proto::QueryMission{"M1", 1, "Owner", owner});
+  run.run_until(42);
+  EXPECT_EQ(count(journal, "state M1 #1 succeeded"), 1);
+  caf::anon_send(r, proto::QueryMission{"M7", 1, "Owner", owner});
+  run.run_until(43);
+  EXPECT_EQ(count(journal, "state M7 #1 unknown"), 1);
+}
+
 TEST_F(AgentTest, StartWithoutReservationIsAnsweredWithFailure) {
   auto r = agent();
   start(r, "M9", 3);

@@ -33,6 +33,19 @@ private:
   Starts starts_;
 };
 
+// A child whose every start fails as one that no restart can mend (an unreadable journal header).
+class Doomed : public actors::ActorBase<proto::FaultTarget> {
+public:
+  Doomed(caf::actor_config& cfg, actors::Environment env, std::string name, Starts starts)
+    : ActorBase(cfg, std::move(env), actors::ActorKind::owner, name), starts_(std::move(starts)) {
+    ++(*starts_)[name];
+  }
+  behavior_type make_behavior() override { throw actors::PermanentFault("journal/X.journal: not a hemuro journal"); }
+
+private:
+  Starts starts_;
+};
+
 actors::ChildSpec worker(const actors::Environment& env, std::string name, Starts starts) {
   return {name, actors::Restart::permanent, false, [env, name, starts](caf::actor_system& sys, std::uint32_t) {
             return caf::actor_cast<caf::actor>(actors::spawn_counted<Worker>(sys, env, name, starts));
@@ -168,4 +181,30 @@ TEST_F(SupervisorTest, AStandbyStartsOnlyWhenReleasedAndStaysStartedAcrossRestar
   }
   EXPECT_THAT(run.log(), HasSubstr("[scenario] owners went down"));
   EXPECT_EQ((*starts)["B"], 3) << "the fresh subtree starts the released standby at once";
+}
+
+// A permanent fault is not restarted, not by its supervisor nor by any above it: each gives up at once
+// with the fault's message, which reaches the root (and so the run's end), said once.
+TEST_F(SupervisorTest, APermanentFaultEscalatesToTheRootAtOnceInsteadOfCrashLooping) {
+  auto inner = spec("owners", actors::Strategy::one_for_one, 100);
+  inner.children = {{"X/owner", actors::Restart::permanent, false, [env = run.env, starts = starts](caf::actor_system& sys, std::uint32_t) {
+                       return caf::actor_cast<caf::actor>(actors::spawn_counted<Doomed>(sys, env, "X/owner", starts));
+                     }},
+                    worker(run.env, "A", starts)};
+  auto outer = spec("scenario", actors::Strategy::one_for_one, 100);
+  outer.children = {{"owners", actors::Restart::permanent, true, [env = run.env, inner](caf::actor_system& sys, std::uint32_t) {
+                       return caf::actor_cast<caf::actor>(actors::spawn_supervisor(sys, env, inner));
+                     }}};
+  run.keep(actors::spawn_supervisor(run.sys(), run.env, outer));
+  run.run_until(30.0);
+  EXPECT_EQ((*starts)["X/owner"], 1) << "never restarted, though the intensity allows 100 restarts";
+  EXPECT_EQ((*starts)["A"], 1) << "its sibling ends with the tree, not restarted either";
+  EXPECT_THAT(run.log(), HasSubstr("[owners] X/owner: journal/X.journal: not a hemuro journal; a restart cannot mend it"));
+  std::size_t said = 0;
+  for (std::size_t at = 0; (at = run.log().find("cannot mend", at)) != std::string::npos; ++at) ++said;
+  EXPECT_EQ(said, 1u) << "one message";
+  bool root_down = false;
+  for (const auto& e : run.history())
+    root_down |= e.kind == history::Kind::actor_down && e.name == "scenario" && e.reason.find("not a hemuro journal") != std::string::npos;
+  EXPECT_TRUE(root_down) << "the root gives up with the fault's message";
 }

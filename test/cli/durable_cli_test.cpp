@@ -322,10 +322,10 @@ TEST(Campaign, ChaosCountsEveryMissionAndTheFailedShareIsAViolationOverItsThresh
   EXPECT_EQ(test::run_hemuro(tolerant).exit_code, 0);
 }
 
-TEST(Campaign, AnInvariantBrokenRanksAboveMissionsLeftOpen) {
+TEST(Campaign, MissionsLeftOpenByTheTimeLimitExitTwo) {
   const fs::path dir = scratch("ranked");
   const auto r = test::run_hemuro({"run", "test/cli/fixtures/open_at_max_time.yaml", "--quiet", "--out", dir.string()});
   EXPECT_THAT(r.out, HasSubstr("unfinished (max_time)"));
-  EXPECT_THAT(r.out, HasSubstr("VIOLATED"));
-  EXPECT_EQ(r.exit_code, 3) << "violations and open missions: 3, not 2";
+  EXPECT_THAT(r.out, HasSubstr("terminated at"));
+  EXPECT_EQ(r.exit_code, 2) << "only `terminated`, which says what 2 says";
 }

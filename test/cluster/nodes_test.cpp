@@ -4,6 +4,7 @@
 
 #include "cli_process.hpp"
 #include "cluster/middleman.hpp"
+#include "cluster/node_chaos.hpp"
 #include "cluster/scenario_digest.hpp"
 #include "protocols/cluster.hpp"
 #include "protocols/registry.hpp"
@@ -657,6 +658,81 @@ TEST(Nodes, TheLauncherEndsWithCodeFourWhenItsWorldNodeIsKilled) {
     EXPECT_NE(kill(pids[i], 0), 0) << "robots node " << pids[i] << " outlived the launcher";
 }
 
+// A launcher killed outright (SIGKILL): its nodes are told (SIGTERM, their parent-death signal) and end
+// as at the run's end, the world node writing every output of the run so far (end_reason interrupted);
+// `hemuro run --resume` then continues that run in one process to its end, each mission ending once.
+TEST(Nodes, AKilledLaunchersWorldNodeFinishesItsOutputsAndItsRunIsResumed) {
+  const fs::path dir = out_dir("launcher_killed");
+  const fs::path out = dir / "out";
+  Node launcher({"run", "scenarios/empty.yaml", "--nodes", "3", factor, "--quiet", "--out", out.string()},
+                dir / "launcher.log");
+  std::vector<pid_t> pids;
+  for (int i = 0; i < 1000 && pids.size() < 3; ++i) {
+    std::ifstream in("/proc/" + std::to_string(launcher.pid()) + "/task/" + std::to_string(launcher.pid()) + "/children");
+    pids.clear();
+    for (pid_t p; in >> p;) pids.push_back(p);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(pids.size(), 3u) << launcher.output();
+  const auto started = [&] {
+    std::ifstream in(out / "journal" / "history.jsonl");
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return all.find("mission_completed") != std::string::npos;
+  };
+  for (int i = 0; i < 1500 && !started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(started()) << launcher.output();
+  kill(launcher.pid(), SIGKILL);
+  launcher.wait(10);
+  for (int i = 0; i < 1000 && !fs::exists(out / "summary.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["end_reason"], "interrupted") << summary.dump(2);
+  for (const pid_t p : pids) {
+    bool gone = false;
+    for (int i = 0; i < 500 && !gone; ++i) {
+      gone = kill(p, 0) != 0;
+      if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(gone) << "node " << p << " outlived its killed launcher";
+  }
+  const auto resumed = test::run_hemuro({"run", "--resume", out.string(), "--quiet"}, deadline(90));
+  ASSERT_EQ(resumed.exit_code, 0) << why(resumed);
+  const auto after = read_json(out / "summary.json");
+  EXPECT_EQ(after["missions_completed"], 4);
+  EXPECT_TRUE(after["verdict"]["ok"].get<bool>()) << after["verdict"].dump(2);
+  EXPECT_EQ(after["gaps"][0]["earlier_process"], "died") << "its world node ended its run when told to stop";
+  std::map<std::string, int> ends;
+  for (const auto& e : history::read_jsonl(out / "history.jsonl"))
+    if (e.kind == history::Kind::mission_completed || e.kind == history::Kind::mission_failed) ++ends[e.mission];
+  EXPECT_EQ(ends.size(), 4u);
+  for (const auto& [m, n] : ends) EXPECT_EQ(n, 1) << m;
+}
+
+// Every schedule is bounded: the world node is given the campaign's absolute deadline, and a run still
+// going past its wall limit is stopped (its world node writes its outputs) and fails, saying so.
+TEST(NodeChaos, EveryScheduleIsBoundedByTheDeadlineAndTheWallLimit) {
+  cluster::NodeChaosOptions o;
+  o.program = HEMURO_CLI;
+  o.scenario = "scenarios/empty.yaml";
+  o.deal = {{"Robo0"}, {"Robo1"}};
+  o.runs = 1;
+  o.realtime = 1.0;            // its missions take a minute of wall time ...
+  o.horizon = 500.0;           // (faults, if any, after the limit)
+  o.expires_after = 1234.5;
+  o.wall_limit = 4.0;          // ... past the limit
+  o.out = std::filesystem::temp_directory_path() / ("hemuro-node-chaos-bound-" + std::to_string(getpid()));
+  const auto report = cluster::run_node_chaos(o, [](const cluster::NodeChaosRun&) {});
+  ASSERT_EQ(report.failures.size(), 1u);
+  const auto& run = report.failures[0];
+  ASSERT_FALSE(run.violations.empty());
+  EXPECT_NE(run.violations[0].find("did not end within its wall limit of 4 s"), std::string::npos) << run.violations[0];
+  std::ifstream manifest(run.kept / "run.json");
+  const auto j = nlohmann::json::parse(manifest);
+  EXPECT_DOUBLE_EQ(j["expires_after"].get<double>(), 1234.5) << "the world node was given the deadline";
+  std::ifstream summary(run.kept / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(summary)["end_reason"], "interrupted") << "stopped, its outputs written";
+  std::filesystem::remove_all(o.out);
+}
+
 // A type the world node never announced (a peer's own).
 struct Stranger {
   std::int32_t x = 0;
@@ -885,7 +961,7 @@ TEST(Nodes, TheRunEndsWhenNoRobotIsLeftAndNoneRejoins) {
   Node a({"node", "scenarios/empty.yaml", "--join", "127.0.0.1:" + std::to_string(port), "--robots", "Robo0,Robo1",
           "--name", "a"},
          dir / "a.log");
-  EXPECT_EQ(world.wait(30), 2) << world.output();
+  EXPECT_EQ(world.wait(30), 2) << "missions left open (its checker's terminated says the same)\n" << world.output();
   EXPECT_NE(world.output().find("(nodes_lost)"), std::string::npos) << world.output();
   const auto summary = read_json(dir / "out" / "summary.json");
   EXPECT_EQ(summary["end_reason"], "nodes_lost");

@@ -153,60 +153,47 @@ void damaged_record_named_and_the_others_kept(const Damaged& d) {
     << "every intact record is in the recovered journal, in order";
 }
 
-// -- an owner's journal --
+// The actors whose journals are damaged, crashed mid-run.
+struct Actor {
+  std::string tag, crash, down, journal;
+};
+const Actor owner{"owner", "crash CStation1/owner at 150", "CStation1/owner", "CStation1%2fowner.journal"};
+const Actor robot{"robot", "crash Robo0 at 150", "Robo0", "Robo0.robot.journal"};
 
-const std::string owner_crash = "crash CStation1/owner at 150";
-const std::string owner_down = "CStation1/owner";
-const std::string owner_journal = "CStation1%2fowner.journal";
-
-} // namespace
-
-TEST(OwnerJournalDamage, AByteInTheFirstRecord) {
-  const auto d = run_damaging("owner_first", owner_crash, owner_down, owner_journal, Damage::first_record);
-  damaged_record_named_and_the_others_kept(d);
-  EXPECT_THAT(d.log, HasSubstr("record 1 at byte 17 (its checksum does not match) is damaged"));
-  EXPECT_THAT(d.log, HasSubstr("M01's submission was in a damaged record: booked again as the scenario declares it"));
-  no_mission_ran_twice(d.result);
+Damaged damage(const Actor& a, Damage how, const std::string& name) {
+  return run_damaging(a.tag + "_" + name, a.crash, a.down, a.journal, how);
 }
 
-TEST(OwnerJournalDamage, AByteInAMiddleRecord) {
-  const auto d = run_damaging("owner_middle", owner_crash, owner_down, owner_journal, Damage::middle_record);
+// A damaged record: named, the others kept and replayed, no mission run twice, the invariants hold.
+Damaged recovers(const Actor& a, Damage how, const std::string& name) {
+  Damaged d = damage(a, how, name);
   damaged_record_named_and_the_others_kept(d);
   no_mission_ran_twice(d.result);
+  return d;
 }
 
-TEST(OwnerJournalDamage, AByteInTheLastRecord) {
-  const auto d = run_damaging("owner_last", owner_crash, owner_down, owner_journal, Damage::last_record);
-  damaged_record_named_and_the_others_kept(d);
-  no_mission_ran_twice(d.result);
-}
-
-TEST(OwnerJournalDamage, ALengthField) {
-  const auto d = run_damaging("owner_length", owner_crash, owner_down, owner_journal, Damage::length_field);
-  damaged_record_named_and_the_others_kept(d);
-  EXPECT_THAT(d.log, HasSubstr("its frame is unreadable"));
-  no_mission_ran_twice(d.result);
-}
-
-TEST(OwnerJournalDamage, ACutTailIsCutOffAndNothingElse) {
-  const auto d = run_damaging("owner_tail", owner_crash, owner_down, owner_journal, Damage::cut_tail);
+// A cut tail: cut off, nothing kept aside (it held no intact record), everything else replayed.
+Damaged cut_off(const Actor& a) {
+  Damaged d = damage(a, Damage::cut_tail, "tail");
   EXPECT_THAT(d.log, HasSubstr("last record was torn"));
   EXPECT_FALSE(fs::exists(d.journal.string() + ".damaged-1")) << "a torn tail holds no intact record to keep";
   const auto now = storage::parse_journal(bytes_of(d.journal), "recovered").records;
   const auto kept = without(d.before, d.record);
-  EXPECT_EQ(std::vector<std::string>(now.begin(), now.begin() + static_cast<std::ptrdiff_t>(kept.size())), kept);
+  EXPECT_EQ(std::vector<std::string>(now.begin(), now.begin() + static_cast<std::ptrdiff_t>(std::min(kept.size(), now.size()))),
+            kept);
   no_mission_ran_twice(d.result);
+  return d;
 }
 
-TEST(OwnerJournalDamage, AnUnreadableHeaderEscalatesOnceInsteadOfCrashLooping) {
-  const auto d = run_damaging("owner_header", owner_crash, owner_down, owner_journal, Damage::header);
+// An unreadable header: one clear escalation, the run ends at once saying why, no restart loop.
+void escalates_once(const Actor& a) {
+  const Damaged d = damage(a, Damage::header, "header");
   const auto& s = d.result.summary;
   EXPECT_EQ(s.end_reason, "supervision_gave_up");
   EXPECT_THAT(s.end_detail, HasSubstr("permanent fault"));
   EXPECT_THAT(s.end_detail, HasSubstr("not a hemuro journal"));
   std::size_t restarts = 0, said = 0;
-  for (const auto& e : d.result.history)
-    restarts += e.kind == history::Kind::actor_restarted && e.name == owner_down;
+  for (const auto& e : d.result.history) restarts += e.kind == history::Kind::actor_restarted && e.name == a.down;
   for (std::size_t at = 0; (at = d.log.find("a restart cannot mend it", at)) != std::string::npos; ++at) ++said;
   EXPECT_EQ(restarts, 1u) << "started once on the damaged journal, never again";
   EXPECT_EQ(said, 1u) << "one clear message";
@@ -214,50 +201,27 @@ TEST(OwnerJournalDamage, AnUnreadableHeaderEscalatesOnceInsteadOfCrashLooping) {
   EXPECT_EQ(bytes_of(d.journal).substr(0, 3), "hem") << "a file that cannot be read is left as it is";
 }
 
-// -- a robot's journal --
-
-namespace {
-const std::string robot_crash = "crash Robo0 at 150";
-const std::string robot_down = "Robo0";
-const std::string robot_journal = "Robo0.robot.journal";
 } // namespace
 
-TEST(RobotJournalDamage, AByteInTheFirstRecord) {
-  const auto d = run_damaging("robot_first", robot_crash, robot_down, robot_journal, Damage::first_record);
-  damaged_record_named_and_the_others_kept(d);
-  no_mission_ran_twice(d.result);
+TEST(OwnerJournalDamage, AByteInTheFirstRecord) {
+  const auto d = recovers(owner, Damage::first_record, "first");
+  EXPECT_THAT(d.log, HasSubstr("record 1 at byte 17 (its checksum does not match) is damaged"));
+  EXPECT_THAT(d.log, HasSubstr("M01's submission was in a damaged record: booked again as the scenario declares it"));
 }
 
-TEST(RobotJournalDamage, AByteInAMiddleRecord) {
-  const auto d = run_damaging("robot_middle", robot_crash, robot_down, robot_journal, Damage::middle_record);
-  damaged_record_named_and_the_others_kept(d);
-  no_mission_ran_twice(d.result);
+TEST(OwnerJournalDamage, AByteInAMiddleRecord) { recovers(owner, Damage::middle_record, "middle"); }
+TEST(OwnerJournalDamage, AByteInTheLastRecord) { recovers(owner, Damage::last_record, "last"); }
+
+TEST(OwnerJournalDamage, ALengthField) {
+  EXPECT_THAT(recovers(owner, Damage::length_field, "length").log, HasSubstr("its frame is unreadable"));
 }
 
-TEST(RobotJournalDamage, AByteInTheLastRecord) {
-  const auto d = run_damaging("robot_last", robot_crash, robot_down, robot_journal, Damage::last_record);
-  damaged_record_named_and_the_others_kept(d);
-  no_mission_ran_twice(d.result);
-}
+TEST(OwnerJournalDamage, ACutTailIsCutOffAndNothingElse) { cut_off(owner); }
+TEST(OwnerJournalDamage, AnUnreadableHeaderEscalatesOnceInsteadOfCrashLooping) { escalates_once(owner); }
 
-TEST(RobotJournalDamage, ALengthField) {
-  const auto d = run_damaging("robot_length", robot_crash, robot_down, robot_journal, Damage::length_field);
-  damaged_record_named_and_the_others_kept(d);
-  no_mission_ran_twice(d.result);
-}
-
-TEST(RobotJournalDamage, ACutTailIsCutOffAndNothingElse) {
-  const auto d = run_damaging("robot_tail", robot_crash, robot_down, robot_journal, Damage::cut_tail);
-  EXPECT_FALSE(fs::exists(d.journal.string() + ".damaged-1"));
-  no_mission_ran_twice(d.result);
-}
-
-TEST(RobotJournalDamage, AnUnreadableHeaderEscalatesOnce) {
-  const auto d = run_damaging("robot_header", robot_crash, robot_down, robot_journal, Damage::header);
-  EXPECT_EQ(d.result.summary.end_reason, "supervision_gave_up");
-  EXPECT_THAT(d.result.summary.end_detail, HasSubstr("not a hemuro journal"));
-  std::size_t said = 0;
-  for (std::size_t at = 0; (at = d.log.find("a restart cannot mend it", at)) != std::string::npos; ++at) ++said;
-  EXPECT_EQ(said, 1u);
-  EXPECT_LT(d.result.summary.sim_end_s, 160.0);
-}
+TEST(RobotJournalDamage, AByteInTheFirstRecord) { recovers(robot, Damage::first_record, "first"); }
+TEST(RobotJournalDamage, AByteInAMiddleRecord) { recovers(robot, Damage::middle_record, "middle"); }
+TEST(RobotJournalDamage, AByteInTheLastRecord) { recovers(robot, Damage::last_record, "last"); }
+TEST(RobotJournalDamage, ALengthField) { recovers(robot, Damage::length_field, "length"); }
+TEST(RobotJournalDamage, ACutTailIsCutOffAndNothingElse) { cut_off(robot); }
+TEST(RobotJournalDamage, AnUnreadableHeaderEscalatesOnceInsteadOfCrashLooping) { escalates_once(robot); }
