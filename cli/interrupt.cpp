@@ -9,8 +9,13 @@ namespace hemuro::cli {
 
 namespace {
 
-extern "C" void on_signal(int) {
-  if (runtime::interrupt_requested()) _exit(interrupted_exit);
+// A second Ctrl-C quits at once; a second SIGTERM changes nothing (a dying launcher's parent-death
+// signal may come more than once).
+extern "C" void on_signal(int signal) {
+  if (runtime::interrupt_requested()) {
+    if (signal == SIGINT) _exit(interrupted_exit);
+    return;
+  }
   runtime::request_interrupt();
   static constexpr char text[] = "\nhemuro: interrupted: ending and writing the outputs (again to quit at once)\n";
   const ssize_t written = write(STDERR_FILENO, text, sizeof text - 1);

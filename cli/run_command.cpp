@@ -334,6 +334,7 @@ int run_command(const RunArgs& given) {
   if (args.owners_node) throw UsageError("--owners-node: needs --nodes N (N >= 3)");
   if (args.stations_node) throw UsageError("--stations-node: needs --nodes N (N >= 3)");
   if (!args.tls.empty()) throw UsageError("--tls: needs --nodes N (N >= 2): a single process has no peers");
+  (void)fault_schedule(args.faults, run.scenario);  // bad faults are usage errors, before anything else
   if (!resume) check_out_is_free(out, args.force);
   const bool bar = !args.quiet && isatty(STDOUT_FILENO) != 0;
   auto terminal = std::make_shared<Terminal>(stdout, bar, !args.quiet);

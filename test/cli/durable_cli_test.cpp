@@ -241,14 +241,14 @@ TEST(Interrupt, ABatchACompareAndACampaignKeepWhatRanToItsEnd) {
   const fs::path dir = scratch("interrupted_batches");
   fs::create_directories(dir);
   for (const Case& c : std::vector<Case>{
-         {"batch", {"batch", "scenarios/empty.yaml", "--seeds", "1-2000", "--jobs", "1", "--quiet", "--out", (dir / "batch").string()}},
-         {"compare", {"compare", "scenarios/hospital.yaml", "--seeds", "1-200", "--jobs", "1", "--out", (dir / "compare").string()}},
+         {"batch", {"batch", "scenarios/empty.yaml", "--seeds", "1-400", "--jobs", "1", "--quiet", "--out", (dir / "batch").string()}},
+         {"compare", {"compare", "scenarios/hospital.yaml", "--seeds", "1-100", "--jobs", "1", "--out", (dir / "compare").string()}},
          {"chaos", {"chaos", "scenarios/empty.yaml", "--runs", "100000", "--jobs", "1", "--out", (dir / "chaos").string()}}}) {
     Hemuro h(c.args, dir / (c.name + ".log"));
     if (c.name == "chaos") {  // it says nothing until its end: give it time for some runs
       std::this_thread::sleep_for(std::chrono::seconds(2));
     } else {
-      ASSERT_TRUE(eventually(30, [&] {
+      ASSERT_TRUE(eventually(90, [&] {
         std::error_code ec;
         return std::distance(fs::directory_iterator(dir / c.name / "runs", ec), fs::directory_iterator{}) >= 3;
       })) << c.name;
@@ -261,7 +261,7 @@ TEST(Interrupt, ABatchACompareAndACampaignKeepWhatRanToItsEnd) {
     } else {
       const std::string table = text_of(dir / c.name / "table.csv");
       EXPECT_GE(lines_of(table), 3u) << c.name << ": the runs that ended are in the table";
-      EXPECT_LT(lines_of(table), 400u);
+      EXPECT_LT(lines_of(table), 200u) << "interrupted before its end";
       EXPECT_THAT(table, ::testing::Not(HasSubstr(",interrupted,")));
     }
   }

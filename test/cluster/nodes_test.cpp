@@ -699,7 +699,7 @@ TEST(Nodes, AKilledLaunchersWorldNodeFinishesItsOutputsAndItsRunIsResumed) {
   const auto after = read_json(out / "summary.json");
   EXPECT_EQ(after["missions_completed"], 4);
   EXPECT_TRUE(after["verdict"]["ok"].get<bool>()) << after["verdict"].dump(2);
-  EXPECT_EQ(after["gaps"][0]["earlier_process"], "died") << "its world node ended its run when told to stop";
+  EXPECT_EQ(after["gaps"][0]["earlier_process"], "interrupted") << "its world node ended its run when told to stop";
   std::map<std::string, int> ends;
   for (const auto& e : history::read_jsonl(out / "history.jsonl"))
     if (e.kind == history::Kind::mission_completed || e.kind == history::Kind::mission_failed) ++ends[e.mission];
