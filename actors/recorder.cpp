@@ -1,5 +1,6 @@
 #include "actors/recorder.hpp"
 
+#include "history/jsonl.hpp"
 #include "history/thinning.hpp"
 
 #include <algorithm>
@@ -17,21 +18,17 @@ bool is_end(history::Kind k) {
 class RecorderActor : public ActorBase<proto::Recorder> {
 public:
   RecorderActor(caf::actor_config& cfg, Environment env, std::shared_ptr<RunProgress> progress,
-                std::shared_ptr<history::LiveFeed> feed)
+                std::shared_ptr<history::LiveFeed> feed, RecorderStart start)
     : ActorBase(cfg, std::move(env), ActorKind::recorder, "Recorder"), progress_(std::move(progress)),
-      feed_(std::move(feed)) {}
+      feed_(std::move(feed)), stream_(std::move(start.stream)) {
+    for (auto& e : start.earlier) keep(std::move(e));
+  }
 
   behavior_type make_behavior() override {
     return {
       [this](proto::Trace& t) {
-        const auto& e = t.event;
-        if (t.again && holds(e)) return;
-        if (e.kind == history::Kind::mission_submitted && booked_.insert(e.mission).second)
-          progress_->booked.store(booked_.size(), std::memory_order_release);
-        if (is_end(e.kind) && ended_.insert(e.mission).second)
-          progress_->ended.store(ended_.size(), std::memory_order_release);
-        progress_->sim_time.store(e.time, std::memory_order_relaxed);
-        if (e.kind == history::Kind::actor_down && e.name == "scenario") progress_->gave_up.store(true);
+        if (t.again && holds(t.event)) return;
+        if (stream_) stream_->write(history::to_json_line(t.event) + "\n");  // every event, before thinning
         keep(std::move(t.event));
       },
       [this](const proto::GetHistory&) {
@@ -45,10 +42,16 @@ public:
   }
 
 private:
-  // Every event goes to the live feed (with its sequence number) and into the history, which the
-  // thinning rule (history/thinning.hpp) keeps bounded per mission: what it leaves out is emptied at
-  // once and compacted away now and then.
+  // Every event (a resumed run's earlier ones too) counts towards the run's progress, goes to the live
+  // feed (with its sequence number) and into the history, which the thinning rule (history/thinning.hpp)
+  // keeps bounded per mission: what it leaves out is emptied at once and compacted away now and then.
   void keep(history::Event e) {
+    if (e.kind == history::Kind::mission_submitted && booked_.insert(e.mission).second)
+      progress_->booked.store(booked_.size(), std::memory_order_release);
+    if (is_end(e.kind) && ended_.insert(e.mission).second)
+      progress_->ended.store(ended_.size(), std::memory_order_release);
+    progress_->sim_time.store(e.time, std::memory_order_relaxed);
+    if (e.kind == history::Kind::actor_down && e.name == "scenario") progress_->gave_up.store(true);
     const std::uint64_t seq = next_seq_++;
     if (feed_) feed_->publish(seq, e);
     history_.push_back(std::move(e));
@@ -94,6 +97,7 @@ private:
 
   std::shared_ptr<RunProgress> progress_;
   std::shared_ptr<history::LiveFeed> feed_;
+  std::shared_ptr<storage::AppendFile> stream_;
   history::History history_;
   std::vector<std::uint64_t> seqs_;  // each held event's sequence number, ascending
   std::vector<bool> gone_;           // left out by the thinning rule, not compacted away yet
@@ -108,8 +112,8 @@ private:
 } // namespace
 
 proto::Recorder spawn_recorder(caf::actor_system& sys, Environment env, std::shared_ptr<RunProgress> progress,
-                               std::shared_ptr<history::LiveFeed> feed) {
-  return spawn_counted<RecorderActor>(sys, std::move(env), std::move(progress), std::move(feed));
+                               std::shared_ptr<history::LiveFeed> feed, RecorderStart start) {
+  return spawn_counted<RecorderActor>(sys, std::move(env), std::move(progress), std::move(feed), std::move(start));
 }
 
 } // namespace hemuro::actors

@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 
 #include "cli/sweep_commands.hpp"
 #include "cli/terminal.hpp"
@@ -8,6 +9,7 @@
 #include "runtime/batch.hpp"
 #include "runtime/batch_manifest.hpp"
 #include "runtime/batch_table.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <unistd.h>
 
@@ -94,6 +96,7 @@ int batch_command(const BatchArgs& args) {
   const auto plan = runtime::plan_batch(sweep_of(args));
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / "batch" : std::filesystem::path(args.out);
   if (args.slurm.submit) return run_on_slurm(args, plan, out);
+  stop_on_signals();  // a Slurm task's shard too: scancel's SIGTERM stops it as an interrupt
   std::filesystem::create_directories(out);
   auto terminal = std::make_shared<Terminal>(stdout, !args.quiet && isatty(STDOUT_FILENO) != 0, false);
   runtime::BatchOptions options;
@@ -113,6 +116,11 @@ int batch_command(const BatchArgs& args) {
     std::printf("Shard %s: %zu of the sweep's %zu runs (%zu made, %zu complete already) in %.2f s; its table: %s\n",
                 runtime::shard_text(*options.shard).c_str(), batch.runs.size(), batch.planned, batch.made, batch.resumed,
                 batch.prepare_wall_s + batch.wall_s, (dir / "table.csv").string().c_str());
+    if (runtime::interrupt_requested()) {
+      std::printf("Interrupted: the shard's table holds the %zu runs that ran to their end; --resume makes the rest\n",
+                  batch.runs.size());
+      return interrupted_exit;
+    }
     std::printf("When every shard has ended: hemuro batch --merge %s [the other shards' folders]\n", out.string().c_str());
     return std::all_of(batch.runs.begin(), batch.runs.end(), [](const runtime::RunRecord& r) {
              return r.lost + r.unfinished == 0;
@@ -121,7 +129,12 @@ int batch_command(const BatchArgs& args) {
   runtime::write_table_csv(out / "table.csv", records);
   const auto facts = report::facts_of(batch);
   const auto configurations = report::write_batch_report(out, facts, records);
-  return print_batch_summary(facts, configurations, out);
+  const int code = print_batch_summary(facts, configurations, out);
+  if (runtime::interrupt_requested()) {
+    std::printf("Interrupted: the table holds the %zu runs that ran to their end\n", batch.runs.size());
+    return interrupted_exit;
+  }
+  return code;
 }
 
 } // namespace hemuro::cli

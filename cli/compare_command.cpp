@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 
 #include "cli/settings.hpp"
 #include "cli/sweep_commands.hpp"
@@ -7,6 +8,7 @@
 #include "report/run_report.hpp"
 #include "runtime/batch_table.hpp"
 #include "runtime/compare.hpp"
+#include "runtime/interrupt.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +34,7 @@ void print_comparison(const report::Comparison& comparison, const std::filesyste
 }
 
 int compare_command(const CompareArgs& args) {
+  stop_on_signals();
   runtime::CompareOptions options;
   std::stringstream names(args.allocators);
   for (std::string name; std::getline(names, name, ',');)
@@ -57,12 +60,21 @@ int compare_command(const CompareArgs& args) {
     std::printf("Shard %s of the comparison: %zu runs (%zu made, %zu complete already)%s\n",
                 runtime::shard_text(*options.shard).c_str(), result.batch.runs.size(), result.batch.made,
                 result.batch.resumed, result.baseline ? ", and the exact baseline" : "");
+    if (runtime::interrupt_requested()) {
+      std::printf("Interrupted: the shard holds the runs that ran to their end; --resume makes the rest\n");
+      return interrupted_exit;
+    }
     std::printf("When every shard has ended: hemuro batch --merge %s [the other shards' folders]\n",
                 options.out_dir.string().c_str());
     return 0;
   }
   const auto records = runtime::records_of(result.batch.runs);
   runtime::write_table_csv(options.out_dir / "table.csv", records);
+  if (runtime::interrupt_requested()) {  // no baseline, no comparison: the table of the runs that ended
+    std::printf("Interrupted: table.csv in %s holds the %zu runs that ran to their end\n",
+                options.out_dir.string().c_str(), result.batch.runs.size());
+    return interrupted_exit;
+  }
   const report::Comparison comparison{result.rows, *result.baseline};
   report::write_compare_report(options.out_dir, comparison, report::facts_of(result.batch), records);
   print_comparison(comparison, options.out_dir);

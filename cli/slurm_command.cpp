@@ -8,6 +8,7 @@
 #include "config/scenario_file.hpp"
 #include "runtime/batch_identity.hpp"
 #include "runtime/batch_manifest.hpp"
+#include "runtime/outputs.hpp"
 #include "runtime/slurm.hpp"
 
 #include <sys/wait.h>
@@ -196,11 +197,7 @@ int run_on_slurm(const BatchArgs& args, const std::vector<runtime::BatchRun>& pl
   fs::create_directories(out / "slurm");
   remove_other_shards(out, shards, digest);
   const fs::path script = out / "sweep.sbatch";
-  {
-    std::ofstream file(script, std::ios::trunc);
-    file << runtime::sbatch_script(job);
-    if (!file) throw std::runtime_error(script.string() + ": cannot be written");
-  }
+  runtime::write_output(script, runtime::sbatch_script(job));
   fs::permissions(script, fs::perms::owner_exec, fs::perm_options::add);
   std::printf("Wrote %s: %zu runs in a job array of %zu tasks, %u CPU(s) and %zu MB each\n", script.c_str(), plan.size(),
               shards, job.cpus, job.memory_mb);

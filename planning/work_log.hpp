@@ -37,8 +37,14 @@ std::variant<WorkRecord, std::string> decode_work(std::string_view line);
 struct WorkState {
   std::vector<WorkRecord> unacknowledged;  // ended records whose owner has not acknowledged them
   std::vector<WorkRecord> interrupted;     // running records that never ended: lost with the old agent
+  std::vector<WorkRecord> acknowledged;    // outcomes their owners booked (a restored owner may ask again)
 };
 
 WorkState replay(const std::vector<WorkRecord>& records);
+
+// After a damaged stretch of the journal that lay before records[position]: the missions still open
+// (interrupted, or not acknowledged) whose last record comes before it, whose end or acknowledgement it
+// may have held.
+std::vector<std::string> open_before(const std::vector<WorkRecord>& records, std::size_t position);
 
 } // namespace hemuro::planning

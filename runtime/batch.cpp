@@ -5,6 +5,7 @@
 #include "runtime/batch_identity.hpp"
 #include "runtime/batch_manifest.hpp"
 #include "runtime/batch_table.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/parallel.hpp"
 
 #include <chrono>
@@ -133,6 +134,7 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
   std::mutex progress_mutex;
   std::size_t done = 0;
   for_each_parallel(to_make.size(), batch.jobs, [&](std::size_t k) {
+    if (interrupt_requested()) return;  // not started: left out
     const std::size_t i = to_make[k];
     BatchRunResult r;
     r.index = i;
@@ -149,23 +151,25 @@ BatchResult run_batch(const std::vector<BatchRun>& plan, const BatchOptions& opt
     }
     r.result = run_scenario(*r.prepared, run_options);
     if (options.after_run) options.after_run(r);
+    // A run stopped by a signal is no result: it keeps its folder but gets no run.json (so --resume makes it
+    // again), and the batch is the runs that ran to their end.
+    if (r.result.summary.end_reason == "interrupted") return;
     auto record = make_record(i, identities[i], r.folder, *r.prepared, plan[i].settings, r.seed, r.result);
-    // A run stopped by a signal is no result: without run.json, --resume makes it again.
-    if (!options.out_dir.empty() && record.end_reason != "interrupted") write_record(run_options.out_dir, record);
+    if (!options.out_dir.empty()) write_record(run_options.out_dir, record);
     std::lock_guard lock{progress_mutex};
     records[i] = std::move(record);
     ++done;
     if (options.on_progress) options.on_progress({done, to_make.size(), seconds_since(start)});
   });
   batch.wall_s = seconds_since(start);
-  batch.made = to_make.size();
+  batch.made = done;
   for (auto& r : records)
     if (r) batch.runs.push_back(std::move(*r));
 
   if (manifest) {
     const auto dir = shard_dir(options.out_dir, *options.shard);
     write_table_csv(dir / "table.csv", records_of(batch.runs));
-    manifest->complete = true;
+    manifest->complete = batch.made == to_make.size();  // not when interrupted: its --resume makes the rest
     manifest->made = batch.made;
     manifest->resumed = batch.resumed;
     manifest->wall_s = batch.wall_s;

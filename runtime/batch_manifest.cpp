@@ -1,6 +1,6 @@
 #include "runtime/batch_manifest.hpp"
 
-#include "physics/cache_folder.hpp"
+#include "runtime/outputs.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -40,8 +40,8 @@ void write_manifest(const std::filesystem::path& folder, const ShardManifest& m)
   j["allocators"] = m.allocators;
   j["plan"] = json::array();
   for (const auto& p : m.plan) j["plan"].push_back({p.identity, p.folder, p.shard + 1});
-  const auto file = folder / "shard.json";
-  if (!physics::write_file_atomically(file, j.dump(1) + "\n")) throw std::runtime_error(file.string() + ": cannot be written");
+  std::filesystem::create_directories(folder);
+  write_output(folder / "shard.json", j.dump(1) + "\n");
 }
 
 ShardManifest read_manifest(const std::filesystem::path& folder) {

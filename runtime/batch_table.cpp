@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <stdexcept>
 
 namespace hemuro::runtime {
 
@@ -93,16 +91,15 @@ BatchTable batch_table(const RecordSource& records) {
 
 void write_table_csv(const std::filesystem::path& file, const RecordSource& records) {
   const auto columns = table_columns(records);
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
+  storage::OutputStream out(file, false);  // table.csv.partial until every row is in (runtime/outputs.hpp)
   auto line = [&](const std::vector<std::string>& fields) {
-    for (std::size_t i = 0; i < fields.size(); ++i) out << (i ? "," : "") << csv_field(fields[i]);
-    out << '\n';
+    std::string text;
+    for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_field(fields[i]);
+    out.write(text + '\n');
   };
   line(columns.names());
   records([&](const RunRecord& r) { line(table_row(r, columns)); });
-  out.close();
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written (is the disk full?)");
+  out.commit();
 }
 
 std::vector<BatchConfiguration> batch_configurations(const RecordSource& records) {

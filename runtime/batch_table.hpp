@@ -51,8 +51,9 @@ struct BatchTable {
 };
 BatchTable batch_table(const RecordSource& records);
 
-// Streams the table into `file`: one pass for the columns, one for the rows. Throws
-// std::runtime_error naming the file when it cannot be written.
+// Streams the table into `file`: one pass for the columns, one for the rows, into `<file>.partial`,
+// renamed into place once whole (storage/output_file.hpp). Throws storage::OutputError naming the file
+// and the cause when it cannot be written.
 void write_table_csv(const std::filesystem::path& file, const RecordSource& records);
 
 // The runs of one configuration (a scenario with the same swept values), over its seeds.

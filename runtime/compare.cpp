@@ -1,8 +1,9 @@
 #include "runtime/compare.hpp"
 
 #include "optimize/milp_schedule.hpp"
-#include "physics/cache_folder.hpp"
 #include "runtime/batch_manifest.hpp"
+#include "runtime/interrupt.hpp"
+#include "runtime/outputs.hpp"
 #include "runtime/schedule_bound.hpp"
 
 #include <nlohmann/json.hpp>
@@ -87,6 +88,7 @@ CompareResult compare_allocators(const std::string& scenario_file, const Compare
   batch_options.on_progress = options.on_progress;
   CompareResult out;
   out.batch = run_batch(plan, batch_options);
+  if (interrupt_requested()) return out;  // interrupted: no baseline, no rows
   if (options.shard && options.shard->index != 0) return out;
 
   auto settings = plan.front().settings;
@@ -108,8 +110,8 @@ CompareResult compare_allocators(const std::string& scenario_file, const Compare
 void write_baseline(const std::filesystem::path& folder, const Baseline& b) {
   const nlohmann::json j = {{"optimal", b.exact.optimal}, {"best_makespan_s", b.exact.best.makespan},
                             {"lower_bound_s", b.exact.lower_bound}, {"robots", b.robots}, {"missions", b.missions}};
-  const auto file = folder / "baseline.json";
-  if (!physics::write_file_atomically(file, j.dump(1) + "\n")) throw std::runtime_error(file.string() + ": cannot be written");
+  std::filesystem::create_directories(folder);
+  write_output(folder / "baseline.json", j.dump(1) + "\n");
 }
 
 Baseline read_baseline(const std::filesystem::path& folder) {

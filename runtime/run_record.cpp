@@ -2,7 +2,7 @@
 
 #include "config/reference_results.hpp"
 #include "history/figures.hpp"
-#include "physics/cache_folder.hpp"
+#include "runtime/outputs.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -144,8 +144,7 @@ std::optional<RunRecord> parse_record(const std::string& text) {
 std::filesystem::path record_file(const std::filesystem::path& run_folder) { return run_folder / "run.json"; }
 
 void write_record(const std::filesystem::path& run_folder, const RunRecord& record) {
-  if (!physics::write_file_atomically(record_file(run_folder), record_json(record)))
-    throw std::runtime_error(record_file(run_folder).string() + ": cannot be written");
+  write_output(record_file(run_folder), record_json(record));
 }
 
 std::optional<RunRecord> read_record(const std::filesystem::path& run_folder) {

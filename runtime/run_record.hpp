@@ -57,7 +57,8 @@ std::optional<RunRecord> parse_record(const std::string& text);
 
 // <run folder>/run.json.
 std::filesystem::path record_file(const std::filesystem::path& run_folder);
-// Written through a temporary file and a rename; throws std::runtime_error naming the file when it cannot.
+// Written through a temporary file and a rename (runtime::write_output); throws storage::OutputError naming
+// the file and the cause when it cannot.
 void write_record(const std::filesystem::path& run_folder, const RunRecord& record);
 // None when the folder holds no whole run.json.
 std::optional<RunRecord> read_record(const std::filesystem::path& run_folder);
