@@ -286,18 +286,20 @@ TEST(CheckedWrites, AFullDiskEndsTheRunNamingTheFileAndLeavesNothingTruncated) {
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
     const std::string text = text_of(e.path());
-    if (name == "summary.json" || name == "scene.json" || name == "run.json")
-      EXPECT_NO_THROW((void)nlohmann::json::parse(text)) << name << " is truncated";
-    else if (name == "history.jsonl")
+    const auto parses = [&text] { return !nlohmann::json::parse(text).is_discarded(); };
+    if (name == "summary.json" || name == "scene.json" || name == "run.json") {
+      EXPECT_NO_THROW(EXPECT_TRUE(parses())) << name << " is truncated";
+    } else if (name == "history.jsonl") {
       EXPECT_NO_THROW((void)history::read_jsonl(e.path())) << name << " is truncated";
-    else if (name == "missions.csv")
+    } else if (name == "missions.csv") {
       EXPECT_EQ(lines_of(text), 9u) << name << " is truncated";
-    else if (name == "report.html")
+    } else if (name == "report.html") {
       EXPECT_THAT(text, HasSubstr("</html>")) << name << " is truncated";
-    else if (e.path().extension() == ".svg")
+    } else if (e.path().extension() == ".svg") {
       EXPECT_THAT(text, HasSubstr("</svg>")) << name << " is truncated";
-    else if (name == "events.log")
+    } else if (name == "events.log") {
       EXPECT_THAT(text, HasSubstr("[SYSTEM] Log started at:")) << name;
+    }
   }
 }
 
