@@ -3,12 +3,18 @@
 #include "cluster/nodes_module.hpp"
 
 #include "modules/module.hpp"
+#include "runtime/interrupt.hpp"
 
 namespace hemuro::cluster {
 
 namespace {
 
-const NodesModule& nodes(const char* what) { return modules::table<NodesModule>("nodes", what); }
+// The module, told of the command's interrupt flag: a signal to the command stops the node's run.
+const NodesModule& nodes(const char* what) {
+  const auto& module = modules::table<NodesModule>("nodes", what);
+  module.use_interrupt_flag(runtime::interrupt_flag());
+  return module;
+}
 
 } // namespace
 

@@ -9,6 +9,7 @@
 #include "cluster/tls.hpp"
 #include "cluster/world_node.hpp"
 
+#include <atomic>
 #include <filesystem>
 
 namespace hemuro::cluster {
@@ -18,6 +19,7 @@ struct NodesModule {
                                     const WorldNodeOptions& node);
   RobotsNodeEnd (*run_robots_node)(const runtime::PreparedRun& run, const RobotsNodeOptions& options);
   TlsFiles (*tls_files)(const std::filesystem::path& dir);
+  void (*use_interrupt_flag)(std::atomic<bool>* flag) noexcept;  // the command's (runtime/interrupt.hpp)
 };
 
 } // namespace hemuro::cluster

@@ -38,5 +38,5 @@ string(REPLACE "." "\\." missing "${sources_module}")
 expect(missing_module EXIT 1
        MATCH "hospital\\.sdf: reading an SDF world \\(libsdformat\\) needs hemuro's world_sources module, which is missing: no ${missing}"
        ARGS check scenarios/hospital.yaml)
-expect(without_it EXIT 0 MATCH "4 offered, 4 completed" ARGS run scenarios/empty.yaml --quiet --out ${PREFIX}/empty)
+expect(without_it EXIT 0 MATCH "4 offered, 4 completed" ARGS run scenarios/empty.yaml --quiet --out ${PREFIX}/empty_without_it)
 file(REMOVE_RECURSE ${PREFIX})
