@@ -17,9 +17,11 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HemuroDependencies)
 include(HemuroWarnings)
 include(HemuroSanitizers)
+include(HemuroModules)
 
 # Each folder is one layer, built as an object library with only the
 # dependencies that layer may use; `hemuro` is the one library they make up.
+#   modules   : opening the parts built as shared modules (sdformat and assimp, GLPK, CAF's networking, ROS)
 #   planning  : pure C++ (tasks, decomposition, estimates, allocation, battery rules)
 #   input     : files that may be hostile, read within limits (YAML checked before it is built)
 #   physics   : Bullet, urdfdom, assimp, sdformat; never CAF
@@ -28,12 +30,12 @@ include(HemuroSanitizers)
 #   actors    : CAF actors
 #   runtime   : assembles a run (actor system, clock, outputs)
 #   report    : report.html and SVG charts of runs and batches
-#   web       : the live dashboard and replays (cpp-httplib)
+#   web       : the live dashboard and replays (a poll-based HTTP server of its own, web/http/)
 #   cluster   : distributed runs over CAF's networking (nodes, their hub, the local launcher)
 #   ros       : the ros backend (robots behind a middleware; ROS 1 in ros/ros1, optional) and hemuro's ROS face
 
-# The fuzz build (scripts/fuzz): only the loaders and their libFuzzer targets, with clang.
-option(HEMURO_FUZZ "Build only the loaders and the libFuzzer targets of test/fuzz (clang)" OFF)
+# The fuzz build (scripts/fuzz): only the loaders, the journals and their libFuzzer targets, with clang.
+option(HEMURO_FUZZ "Build only the loaders, the journals and the libFuzzer targets of test/fuzz (clang)" OFF)
 if(HEMURO_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HEMURO_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libclang-rt-14-dev)")
@@ -43,6 +45,7 @@ if(HEMURO_FUZZ)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(planning)
   add_subdirectory(input)
+  add_subdirectory(storage)
   add_subdirectory(physics)
   add_subdirectory(config)
   enable_testing()
@@ -64,6 +67,9 @@ if(HEMURO_PHYSICS_ONLY)
   return()
 endif()
 
+# The `hemuro` command opens the parts that bring heavy libraries as modules (cmake/HemuroModules.cmake).
+set(HEMURO_MODULES ON)
+add_subdirectory(modules)
 add_subdirectory(planning)
 add_subdirectory(optimize)
 add_subdirectory(input)
@@ -81,7 +87,7 @@ add_subdirectory(cluster)
 
 add_library(hemuro STATIC)
 target_link_libraries(hemuro PUBLIC
-  hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
+  hemuro_modules hemuro_planning hemuro_optimize hemuro_input hemuro_history hemuro_storage hemuro_physics hemuro_config
   hemuro_protocols hemuro_actors hemuro_runtime hemuro_report hemuro_web hemuro_ros hemuro_cluster)
 add_library(hemuro::hemuro ALIAS hemuro)
 

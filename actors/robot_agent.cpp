@@ -1,6 +1,8 @@
 #include "actors/robot_agent.hpp"
 
+#include "actors/supervisor.hpp"
 #include "planning/robot_book.hpp"
+#include "planning/work_log.hpp"
 #include "protocols/directory.hpp"
 #include "protocols/task_module.hpp"
 #include "storage/journal.hpp"
@@ -463,15 +465,35 @@ private:
   }
 
   // A restarted agent: what it was running is lost (reported as failed), what it reported and
-  // was not acknowledged is reported again.
+  // was not acknowledged is reported again. A damaged stretch of the journal is named with the missions
+  // whose end it may have held (reported as the journal last had them); an unreadable header is a
+  // permanent fault.
   void recover() {
     if (!journal_) return;
+    storage::JournalRecovery read;
+    try {
+      read = journal_->recover();
+    } catch (const storage::JournalHeaderError& e) {
+      throw PermanentFault(e.what());
+    }
     std::vector<planning::WorkRecord> records;
-    for (const auto& line : journal_->read()) {
+    std::vector<std::size_t> decoded_before;  // records decoded before each record read
+    for (const auto& line : read.records) {
+      decoded_before.push_back(records.size());
       auto r = planning::decode_work(line);
       if (auto* why = std::get_if<std::string>(&r)) say("Skipping a journal record I cannot read: " + *why);
       else records.push_back(std::get<planning::WorkRecord>(r));
     }
+    for (const auto& d : read.damage) {
+      const auto open = planning::open_before(records, d.after < decoded_before.size() ? decoded_before[d.after] : records.size());
+      std::string missions;
+      for (const auto& m : open) missions += (missions.empty() ? "" : ", ") + m;
+      say("My journal's " + storage::describe(d) + " is damaged" +
+          (open.empty() ? std::string{"; no mission I held is in doubt"}
+                        : ": missions " + missions + " may have ended there; I report them as my journal last had them"));
+    }
+    if (!read.kept_aside.empty()) say("The damaged journal is kept as " + read.kept_aside.filename().string());
+    if (read.torn_bytes) say("My journal's last record was torn (an unfinished write); it was cut off");
     carry_out(book_.recover(records, now()));
   }
 

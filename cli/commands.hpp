@@ -1,7 +1,8 @@
 #pragma once
 // The `hemuro` subcommands. Each returns the process exit code:
 // 0 success; 1 bad input or an error (a message on stderr names the file and
-// what is wrong); 2 (run only) the run ended with missions lost or unfinished.
+// what is wrong); 2 the run ended with missions lost or unfinished; 3 an
+// invariant was broken (ranked above 2); 130 interrupted (cli/interrupt.hpp).
 
 #include <cstdint>
 #include <map>
@@ -26,6 +27,8 @@ struct WebArgs {
   std::string token;          // "" = a fresh one where the host is not loopback, none otherwise
   double linger = -1.0;       // [s] serving after the run has ended; < 0 = until interrupted (Ctrl-C)
   bool paused = false;        // the run's clock held at 0 until the page resumes it (virtual time)
+  double intake_rate = 2.0;   // [missions/s] a client may add on average (5 s worth at once): 429 beyond
+  std::size_t intake_open = 100;  // missions added from outside that may be open at once: 429 beyond
 };
 
 // --set name=value, repeated.
@@ -48,6 +51,24 @@ struct RunArgs {
   std::string tls;            // with nodes: a folder of ca.pem, cert.pem, key.pem (cluster/tls.hpp); "" = plain TCP
   bool owners_node = false;   // with nodes: the mission owners on a node of their own ("owners"), not the world node
   bool stations_node = false; // with nodes: the charging stations on a node of their own ("stations")
+  std::string resume;         // "" or OUT: continue the run there whose process ended (OUT/run.json says how)
+  bool force = false;         // replace a run that --out already holds
+  std::vector<std::string> given;  // the options given, by name (--resume takes only a few)
+};
+
+// A batch split over machines (docs/design.md, "Batches on many machines"; README, "Running a sweep on a cluster").
+struct ShardArgs {
+  std::string shard;           // "I/N": only the runs of shard I of N ("" = every run)
+  bool resume = false;         // keep the runs whose folder holds a complete result of the same run
+};
+
+// `hemuro batch --slurm`: the sweep as a Slurm job array of `shards` tasks.
+struct SlurmArgs {
+  bool submit = false;
+  std::string partition;       // "" = the cluster's default
+  std::size_t shards = 4;      // array tasks
+  std::string time;            // a task's time limit, as sbatch --time takes it ("" = the partition's)
+  bool wait = false;           // wait for the array, submit failed tasks once more, then merge
 };
 
 struct BatchArgs {
@@ -58,6 +79,9 @@ struct BatchArgs {
   unsigned jobs = 0;           // 0 = the number of cores
   std::string out;             // "" = out/batch
   bool quiet = false;
+  ShardArgs shards;
+  SlurmArgs slurm;
+  std::vector<std::string> merge;   // --merge OUT [DIR...]: the shards in the DIRs (default OUT) as one batch in OUT
 };
 
 int run_command(const RunArgs& args);
@@ -92,6 +116,7 @@ struct CompareArgs {
   unsigned jobs = 0;
   std::string out;             // "" = out/compare
   double milp_time_limit = 20.0;  // [s]
+  ShardArgs shards;
 };
 // A table per allocator beside the exact baseline (runtime/compare.hpp).
 int compare_command(const CompareArgs& args);
@@ -108,15 +133,19 @@ struct ChaosArgs {
   unsigned nodes = 0;         // > 1: distributed runs on that many local node processes, under node faults
   double realtime = 10.0;     // with nodes: the runs' factor
   bool owners_node = false;   // with nodes: the mission owners on a node of their own, faulted too
+  double max_failed_share = 0.1;  // more of the campaign's missions failed than this share: a violation
 };
 
-// 0 when no run broke an invariant; 3 when one did (the command to replay it is printed).
+// 0 when no run broke an invariant; 3 when one did (the command to replay it is printed) or more missions
+// failed than --max-failed-share; 2 when none did but missions were left open or lost; 130 interrupted.
 int chaos_command(const ChaosArgs& args);
 
 // Replays a finished run (its history.jsonl and scene.json) in the dashboard, until interrupted.
 int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
-int check_scenario_command(const std::string& scenario, const Settings& settings);
+// Loads the scenario as a run would and checks its work (runtime/work_check.hpp): 1 with every problem on
+// stderr. `plan`: also writes the drawing of where the robots can go there (report/plan_page.hpp).
+int check_scenario_command(const std::string& scenario, const Settings& settings, const std::string& plan = "");
 int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints, bool compile = false);

@@ -1,6 +1,7 @@
 // hemuro: the command-line entry point.
 
 #include "cli/arguments.hpp"
+#include "cli/batch_options.hpp"
 #include "cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -18,8 +19,10 @@ constexpr const char* exit_codes_help =
   "  0  success (run: every mission reached an end, completed or given up)\n"
   "  1  an error: a usage error, or bad input (the message names the file, the entry and what is wrong)\n"
   "  2  run, batch: some missions were still open or lost when a run stopped\n"
-  "  3  run: an invariant of the run was broken; chaos: some schedule broke one\n"
-  "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)";
+  "  3  run: an invariant of the run was broken (ranked above 2; `terminated` alone is 2's); chaos: some\n"
+  "     schedule broke one, or too many missions failed (--max-failed-share)\n"
+  "  4  run --nodes, node: the world node was lost (a robots node lost it, or it was killed)\n"
+  "  130  interrupted (Ctrl-C, SIGTERM): what ran was ended and its outputs written; a second Ctrl-C quits at once";
 
 // A message as the terminal may show it: control characters other than line breaks and tabs as \xNN.
 std::string printable(const std::string& text) {
@@ -53,7 +56,11 @@ int main(int argc, char** argv) {
   std::string seed, realtime;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario and write events.log, missions.csv and summary.json");
   run_cmd->footer(exit_codes_help);
-  run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)")->required();
+  run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)");
+  run_cmd->add_option("--resume", run.resume,
+                      "Continue the run in OUT whose process ended (killed, powered off, interrupted) from its "
+                      "journals, as it was started (OUT/run.json); takes no SCENARIO and no option that changes the run");
+  run_cmd->add_flag("--force", run.force, "Replace the run that --out already holds (its journals and outputs)");
   auto* seed_opt = run_cmd->add_option("--seed", seed, "Random seed, 0 to 2^64-1 (default: the scenario's)");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
   auto* realtime_opt =
@@ -94,6 +101,12 @@ int main(int argc, char** argv) {
   };
   add_web(run_cmd, run.web);
   run_cmd->add_flag("--paused", run.web.paused, "With --web: hold the clock at 0 until the page resumes it");
+  run_cmd->add_option("--web-intake-rate", run.web.intake_rate,
+                      "With --web: missions per second one client may add (5 s worth at once; 429 beyond)")
+    ->check(CLI::Range(0.01, 1000.0));
+  run_cmd->add_option("--web-intake-open", run.web.intake_open,
+                      "With --web: missions added from outside that may be open at once (429 beyond)")
+    ->check(CLI::Range(1, 100000));
   run_cmd->add_option("--nodes", run.nodes,
                       "Run on N local node processes: the world node and N-1 robots nodes, over CAF's networking on "
                       "loopback (needs --realtime)")
@@ -201,6 +214,10 @@ int main(int argc, char** argv) {
                       "half of the schedules besides");
   chaos_cmd->add_option("--realtime", chaos.realtime, "With --nodes: the runs' factor (default 10)")
     ->check(CLI::Range(0.01, 100.0));
+  chaos_cmd->add_option("--max-failed-share", chaos.max_failed_share,
+                        "The share of the campaign's missions that may fail (given up: deadline, retry limit, ...) "
+                        "before that counts as a violation (default 0.1)")
+    ->check(CLI::Range(0.0, 1.0));
 
   BatchArgs batch;
   auto* batch_cmd = app.add_subcommand("batch", "Run scenarios over a sweep of parameters and seeds, in parallel; "
@@ -212,6 +229,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs", batch.jobs, "Runs at once (default: the number of cores)");
   batch_cmd->add_option("--out", batch.out, "Output folder (default: out/batch)");
   batch_cmd->add_flag("--quiet", batch.quiet, "Print only the summary, no progress bar");
+  add_shard_options(*batch_cmd, batch.shards);
+  add_cluster_options(*batch_cmd, batch);
 
   CompareArgs compare;
   auto* compare_cmd = app.add_subcommand("compare", "Run a scenario under several allocators and seeds and compare "
@@ -224,12 +243,16 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.out, "Output folder for the runs (default: out/compare)");
   compare_cmd->add_option("--milp-time", compare.milp_time_limit, "Time limit of the exact baseline [s] (default 20)")
     ->check(CLI::Range(0.01, 3600.0));
+  add_shard_options(*compare_cmd, compare.shards);
 
   std::string check_file;
   Settings check_settings;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
   check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
+  std::string check_plan;
+  check_cmd->add_option("--plan", check_plan,
+                        "Also draw where each robot model can go, with every named position, into FILE (HTML)");
 
   std::string urdf;
   std::vector<std::string> package_paths;
@@ -256,6 +279,10 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       if (seed_opt->count() > 0) run.seed = parse_seed(seed);
       if (realtime_opt->count() > 0) run.realtime = parse_realtime(realtime);
+      for (const auto* option : run_cmd->get_options())
+        if (option->count() > 0 && option->get_name() != "--help")
+          run.given.push_back(option->get_name().empty() ? "SCENARIO" : option->get_name());
+      if (!run.scenario.empty()) run.given.push_back("SCENARIO");
       return run_command(run);
     }
     if (*node_cmd) {
@@ -278,7 +305,7 @@ int main(int argc, char** argv) {
     }
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
-    if (*check_cmd) return check_scenario_command(check_file, check_settings);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings, check_plan);
     if (*model_cmd) return check_model_command(urdf, package_paths);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {

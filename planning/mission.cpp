@@ -34,7 +34,8 @@ std::optional<FailureReason> parse_failure_reason(std::string_view text) {
 namespace hemuro::planning {
 
 bool is_mission_failure_reason(std::string_view reason) {
-  return reason == absolute_deadline || reason == retry_limit || reason == no_capable_robot || reason == unallocated;
+  return reason == absolute_deadline || reason == retry_limit || reason == no_capable_robot || reason == unallocated ||
+         reason == journal_damaged;
 }
 
 } // namespace hemuro::planning

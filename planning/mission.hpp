@@ -65,6 +65,7 @@ inline constexpr std::string_view absolute_deadline = "absolute_deadline";  // i
 inline constexpr std::string_view retry_limit = "retry_limit";              // reallocated past the limit
 inline constexpr std::string_view no_capable_robot = "no_capable_robot";    // no robot of the fleet can ever do it
 inline constexpr std::string_view unallocated = "unallocated";              // nobody took it within the wait bound
+inline constexpr std::string_view journal_damaged = "journal_damaged";  // its submission was in a damaged record
 bool is_mission_failure_reason(std::string_view reason);
 
 } // namespace hemuro::planning

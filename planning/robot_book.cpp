@@ -405,6 +405,7 @@ robot::Actions RobotBook::on_ack(const std::string& mission, std::uint32_t aucti
   WorkRecord r = it->second.record;
   r.kind = WorkRecord::Kind::acknowledged;
   journal(out, r);
+  acknowledged_[it->first] = r;
   unacked_.erase(it);
   return out;
 }
@@ -419,8 +420,8 @@ robot::Actions RobotBook::on_query(const std::string& mission, std::uint32_t auc
     answer.state = ExecutorState::running;
   else if (reserved_ && reserved_->offer.mission == mission && reserved_->auction == auction)
     answer.state = ExecutorState::reserved;
-  else if (done != unacked_.end()) {
-    const auto& r = done->second.record;
+  else if (done != unacked_.end() || acknowledged_.count({mission, auction})) {
+    const auto& r = done != unacked_.end() ? done->second.record : acknowledged_.at({mission, auction});
     answer.state = r.ok ? ExecutorState::succeeded : ExecutorState::failed;
     answer.reason = r.reason;
     answer.execution_time = r.execution_time;
@@ -811,6 +812,7 @@ robot::Actions RobotBook::recover(const std::vector<WorkRecord>& records, double
   Out out;
   if (records.empty()) return out;
   const auto state = replay(records);
+  for (const auto& r : state.acknowledged) acknowledged_[{r.mission, r.auction}] = r;
   for (const auto& r : state.unacknowledged) keep_outcome(r);
   for (const auto& r : state.interrupted) {
     note(out, "I was running " + r.mission + " when I stopped; reporting it failed");

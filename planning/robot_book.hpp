@@ -321,6 +321,7 @@ private:
   bool shortage_pending_ = false;
   bool saving_for_scarce_ = false;       // short for a scarce mission: no other work until it charges
   std::map<Key, Outcome> unacked_;
+  std::map<Key, WorkRecord> acknowledged_;  // booked outcomes: a restored owner may ask again
   std::map<std::uint64_t, PriceFor> pricing_;  // asked of the bidder, by token
   std::uint64_t tokens_ = 0;
   bool landing_retry_armed_ = false;

@@ -5,8 +5,10 @@
 #include "history/refusals.hpp"
 #include "physics/world.hpp"
 #include "runtime/prepared_run.hpp"
+#include "runtime/resume.hpp"
 #include "runtime/run.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace hemuro::runtime {
@@ -25,6 +27,9 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   s.missions_offered = c.offered;
   s.missions_completed = c.completed;
   s.missions_failed = c.failed;
+  for (const auto& row : history::mission_rows(h))
+    if (row.status == "Failed" && !row.reasons.empty())
+      ++s.missions_failed_by_reason[row.reasons.back().substr(row.reasons.back().find(':') + 1)];
   s.missions_cancelled = c.cancelled;
   s.missions_unfinished = c.open;
   s.missions_lost = c.lost + (s.missions_declared > c.booked ? s.missions_declared - c.booked : 0);
@@ -53,7 +58,10 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
     if (e.kind == history::Kind::fault_injected) ++s.faults_injected[e.reason];
     if (e.kind == history::Kind::mission_completed) ++s.robots[e.robot].missions_completed;
     if (e.kind == history::Kind::robot_sample && e.battery >= 0) s.robots[e.robot].battery_end = e.battery;
-    if (e.kind == history::Kind::mission_failed) ++s.failed_by_reason[e.reason];
+    if (e.kind == history::Kind::run_resumed) s.gaps.push_back({e.time, e.value, e.name});
+    if (e.kind == history::Kind::actor_restarted && e.detail == resumed_detail) --s.restarts;  // the resume's
+    if (e.kind == history::Kind::actor_down && e.name == "scenario") s.end_detail = e.reason;
+    if (e.kind == history::Kind::mission_open) s.open_missions.push_back({e.mission, e.owner, e.robot, e.reason});
   }
   // Why the missions that ended without a robot, or were still open, waited: their last explanation.
   std::map<std::string, std::vector<planning::RobotRefusal>> explained;
@@ -84,6 +92,15 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
   s.collisions_robot_world = contacts.robot_world;
   s.collisions_robot_robot = contacts.robot_robot;
   return s;
+}
+
+int exit_code(const RunSummary& s) {
+  if (s.end_reason == "interrupted") return 130;
+  const bool broken = std::any_of(s.verdict.violations.begin(), s.verdict.violations.end(),
+                                  [](const history::Violation& v) { return v.invariant != "terminated"; });
+  if (broken) return 3;
+  if (s.missions_lost + s.missions_unfinished > 0) return 2;
+  return s.verdict.ok() ? 0 : 3;
 }
 
 history::Bounds check_bounds(const config::Scenario& s, double link_delay, double realtime) {

@@ -44,6 +44,15 @@ TEST(Sweep, SeedsText) {
   EXPECT_THAT(parse_seeds("1,4,9"), ElementsAre(1u, 4u, 9u));
   EXPECT_THAT(parse_seeds("1-2,10"), ElementsAre(1u, 2u, 10u));
   for (const char* bad : {"", "5-1", "a", "1-", "-3", "1,1", "2.5"}) EXPECT_THROW(parse_seeds(bad), std::invalid_argument) << bad;
+  // The limit is the batch's, not each range's.
+  EXPECT_EQ(parse_seeds("1-99999,200000").size(), 100000u);
+  try {
+    parse_seeds("1-99999,100001-199999");
+    FAIL() << "two ranges of 99,999 are 199,998 seeds";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("more than 100000 seeds in all"));
+  }
+  EXPECT_THROW(parse_seeds("0-18446744073709551615"), std::invalid_argument);
   try {
     parse_seeds("1-3,x");
   } catch (const std::invalid_argument& e) {
@@ -73,4 +82,20 @@ TEST(Sweep, FileErrorsNameTheEntry) {
   e = error_loading(sweeps + "bad_seeds.yaml");
   EXPECT_EQ(e.entry(), "seeds");
   EXPECT_THAT(e.message(), HasSubstr("'5-1' runs backwards"));
+}
+
+TEST(Sweep, CostsOfGroupsAndOfTheSweep) {
+  const Sweep s = load_sweep_file(sweeps + "costs.yaml");
+  ASSERT_EQ(s.groups.size(), 2u);
+  ASSERT_TRUE(s.groups[0].cost.has_value());
+  EXPECT_EQ(s.groups[0].cost->factor, 0.5);
+  EXPECT_THAT(s.groups[0].cost->by, ElementsAre("fleet", "rounds"));
+  EXPECT_FALSE(s.groups[1].cost.has_value()) << "the sweep's applies";
+  ASSERT_TRUE(s.cost.has_value());
+  EXPECT_EQ(s.cost->factor, 2.0);
+  EXPECT_TRUE(s.cost->by.empty());
+  const auto e = error_loading(sweeps + "bad_cost.yaml");
+  EXPECT_EQ(e.entry(), "runs[0].cost");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_THAT(e.message(), HasSubstr("cost by 'rounds': not a swept parameter here"));
 }

@@ -1,9 +1,12 @@
-hemuro_test(runtime_test SOURCES batch_test.cpp run_test.cpp LIBS hemuro nlohmann_json::nlohmann_json)
+hemuro_test(runtime_test SOURCES batch_test.cpp exit_code_test.cpp run_test.cpp shards_test.cpp slurm_script_test.cpp
+            LIBS hemuro nlohmann_json::nlohmann_json)
 hemuro_test(parallel_test SOURCES asset_cache_test.cpp parallel_test.cpp LIBS hemuro)
 hemuro_test(faults_test SOURCES faults_test.cpp LIBS hemuro)
 hemuro_test(drones_test SOURCES drones_test.cpp LIBS hemuro)
 hemuro_test(liveness_test SOURCES liveness_test.cpp LIBS hemuro)
+hemuro_test(journal_damage_test SOURCES journal_damage_test.cpp resume_test.cpp LIBS hemuro)
 hemuro_test(run_control_test SOURCES run_control_test.cpp LIBS hemuro)
 hemuro_test(compare_test SOURCES compare_test.cpp LIBS hemuro)
 hemuro_test(realtime_test SOURCES realtime_test.cpp LIBS hemuro LABELS realtime)
 hemuro_test(compiled_world_run_test SOURCES compiled_world_run_test.cpp LIBS hemuro)
+hemuro_test(work_check_test SOURCES work_check_test.cpp LIBS hemuro)

@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Drones, OneFault,
 TEST(Drones, ADroneStrandedWhereNoStationIsInReachSaysSoAndItsMissionsFailWithTheReason) {
   const auto r = run(full_warehouse(), {"drain Hermes at 50 by 70"});
   ended_well(r);
-  EXPECT_EQ(r.summary.failed_by_reason.at("unallocated"), 2u);
+  EXPECT_EQ(r.summary.missions_failed_by_reason.at("unallocated"), 2u);
   ASSERT_TRUE(r.summary.waiting_reasons.count("M01"));
   EXPECT_EQ(r.summary.waiting_reasons.at("M01").front().kind, planning::RefusalKind::battery);
   bool out_of_reach = false;

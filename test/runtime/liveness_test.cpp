@@ -103,7 +103,7 @@ TEST(Unallocated, AMissionNoRobotCanDoEndsAtOnceWithEveryRobotsReason) {
   const auto r = run(with_mission(empty(), "checkPosition"), {}, {}, 1, out);
   EXPECT_TRUE(r.summary.verdict.ok()) << verdict(r);
   EXPECT_EQ(r.summary.end_reason, "all_missions_done");
-  EXPECT_EQ(r.summary.failed_by_reason.at("no_capable_robot"), 1u);
+  EXPECT_EQ(r.summary.missions_failed_by_reason.at("no_capable_robot"), 1u);
   double failed_at = -1;
   for (const auto& e : r.history)
     if (e.kind == history::Kind::mission_failed && e.mission == "M99") failed_at = e.time;
@@ -126,7 +126,7 @@ TEST(Unallocated, AMissionNoRobotCanDoEndsAtOnceWithEveryRobotsReason) {
 TEST(Unallocated, AMissionFilteredToNoRobotOfTheFleetWaitsItsBoundThenFailsSayingWhy) {
   const auto r = run(with_mission(empty(), "inspectPlace", {"clover"}, 60.0));
   EXPECT_TRUE(r.summary.verdict.ok()) << verdict(r);
-  EXPECT_EQ(r.summary.failed_by_reason.at("unallocated"), 1u);
+  EXPECT_EQ(r.summary.missions_failed_by_reason.at("unallocated"), 1u);
   ASSERT_TRUE(r.summary.waiting_reasons.count("M99"));
   EXPECT_EQ(r.summary.waiting_reasons.at("M99").front().reason, "no robot passes its filters");
   double failed_at = -1;
