@@ -353,9 +353,13 @@ private:
       for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& start = *events[i];
         if (start.kind != Kind::mission_started) continue;
-        const Event* next = nullptr;  // the owner's next word on the mission
+        // The owner's next word on the mission: a reallocation, an end, or an offer under a later auction (an
+        // owner restored from a journal that lost the start offers the mission again).
+        const Event* next = nullptr;
         for (std::size_t j = i + 1; j < events.size() && !next; ++j)
-          if (events[j]->kind == Kind::mission_reallocated || is_end(events[j]->kind)) next = events[j];
+          if (events[j]->kind == Kind::mission_reallocated || is_end(events[j]->kind) ||
+              (events[j]->kind == Kind::mission_offered && events[j]->auction > start.auction))
+            next = events[j];
         const Event* gave_up = nullptr;
         if (auto it = unfinished.find({id, start.auction, start.robot}); it != unfinished.end())
           for (const Event* e : it->second)

@@ -33,6 +33,7 @@ void read_history(const history::History& history, RunStory& story) {
   std::map<std::string, Charging> docked;
   for (const auto& e : history) {
     story.stopped_at = std::max(story.stopped_at, e.time);
+    if (e.kind == Kind::robot_final) continue;  // where the robots stand at the stop: nothing they did
     // The charts end with the last thing a robot or a mission did, not with offers nobody took.
     if ((!e.robot.empty() && e.kind != Kind::mission_offered) || is_mission_end(e.kind))
       story.end_time = std::max(story.end_time, e.time);

@@ -3,8 +3,6 @@
 #include "history/jsonl.hpp"
 #include "history/thinning.hpp"
 #include "physics/world.hpp"
-
-#include <map>
 #include "protocols/registry.hpp"
 #include "runtime/control_gateway.hpp"
 #include "runtime/fleet_setup.hpp"
@@ -19,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -40,12 +39,19 @@ config::FaultSchedule faults_of(const PreparedRun& run, const RunOptions& option
 }
 
 // Every declared mission has a row, even one that was never booked.
-// Where each robot stands when the run stops (robot_final), with its last known battery.
+// Where each robot stands when the run stops (robot_final), with its last known battery; before the run's
+// end (run_ended stays the last event).
 void append_final_states(history::History& h, const physics::World& world, double at) {
   std::map<std::string, double> battery;
   for (const auto& e : h)
     if (!e.robot.empty() && e.battery != -1.0) battery[e.robot] = e.battery;
   at = std::max(at, h.empty() ? 0.0 : h.back().time);
+  std::optional<history::Event> ended;
+  if (!h.empty() && h.back().kind == history::Kind::run_ended) {
+    ended = std::move(h.back());
+    h.pop_back();
+    at = ended->time;
+  }
   for (physics::RobotIndex i = 0; i < world.robot_count(); ++i) {
     const auto& state = world.robot(i);
     history::Event e;
@@ -57,6 +63,7 @@ void append_final_states(history::History& h, const physics::World& world, doubl
     if (auto it = battery.find(e.robot); it != battery.end()) e.battery = it->second;
     h.push_back(std::move(e));
   }
+  if (ended) h.push_back(std::move(*ended));
 }
 
 std::vector<history::MissionRow> missions_of(const PreparedRun& run, const history::History& h) {

@@ -316,6 +316,23 @@ TEST(Invariants, AMissionItsExecutorGaveUpIsNotShownRunningPastOneProtocolTimeou
   EXPECT_THAT(joined(h), ::testing::Not(HasSubstr("outcomes_heard")));
 }
 
+TEST(Invariants, AnOwnerThatOffersTheMissionAgainNoLongerHoldsItRunning) {
+  // The owner's journal lost M1's start: restored, it offers M1 under auction 2 and ignores A's stale give-up.
+  History h = good();
+  Event aborted = exec(10, Kind::execution_ended, "A", "M1", 1, false);
+  aborted.reason = "low_battery";
+  h[5] = aborted;
+  Event again = mission(12, Kind::mission_offered, "M1");
+  again.auction = 2;
+  h[6] = again;
+  h.insert(h.begin() + 7, mission(60, Kind::mission_failed, "M1"));
+  h[7].reason = "retry_limit";
+  h.back().time = 60;
+  EXPECT_THAT(joined(h), ::testing::Not(HasSubstr("outcomes_heard")));
+  h[6].auction = 1;  // the same auction: no new word on it
+  EXPECT_THAT(joined(h), HasSubstr("outcomes_heard: M1: A gave auction 1 up at 10.000 (low_battery)"));
+}
+
 TEST(Invariants, AReservationThatLapsedWithoutTellingTheOwnerIsCaught) {
   History h = good();
   Event lapsed = exec(9, Kind::reservation_lapsed, "A", "M1");

@@ -49,7 +49,7 @@ function readHistory(dir) {
 // The charts' end as the report defines it: the last thing a robot or a mission did.
 function lastEvent(history) {
   const ends = new Set(['mission_completed', 'mission_failed', 'mission_cancelled']);
-  return Math.max(...history.filter((e) => (e.robot && e.kind !== 'mission_offered') || ends.has(e.kind)).map((e) => e.t || 0));
+  return Math.max(...history.filter((e) => (e.robot && e.kind !== 'mission_offered' && e.kind !== 'robot_final') || ends.has(e.kind)).map((e) => e.t || 0));
 }
 
 // Every run report: the charts hold the run's data. Returns the open page.
