@@ -47,6 +47,16 @@ void print_summary(const runtime::RunResult& result, const config::Scenario& sce
   for (const auto& g : s.gaps)
     std::printf("  resumed         at %.3f s, after its process %s (%.1f s standing still)\n", g.at_s,
                 g.how == "interrupted" ? "was interrupted" : "died", g.wall_s);
+  if (!s.missions_failed_by_reason.empty()) {
+    std::printf("  failed          ");
+    for (const auto& [reason, n] : s.missions_failed_by_reason) std::printf("%s %llu  ", reason.c_str(), static_cast<unsigned long long>(n));
+    std::printf("\n");
+  }
+  for (const auto& [mission, reasons] : s.waiting_reasons) {
+    std::printf("  %-15s no robot took it:", mission.c_str());
+    for (const auto& r : reasons) std::printf(" %s (%s: %s);", r.robot.c_str(), std::string{planning::to_string(r.kind)}.c_str(), r.reason.c_str());
+    std::printf("\n");
+  }
   std::printf("  reallocations   %llu", static_cast<unsigned long long>(s.reallocations));
   for (const auto& [reason, n] : s.reallocations_by_reason)
     std::printf("  %s %llu", reason.c_str(), static_cast<unsigned long long>(n));

@@ -66,6 +66,13 @@ enum class Kind : std::uint8_t {
   // -- a run continued by another process (hemuro run --resume) --
   run_resumed,         // name = how the earlier process ended (interrupted | died), value = wall seconds
                        // the run stood still, reason = the run's scenario; at the time the run goes on
+  // -- a robot's battery and where it stands --
+  out_of_reach,        // robot, battery, value = energy to the nearest charging spot or landing place [%],
+                       // detail: no spot (or no landing place) was in reach; what it did instead
+  robot_final,         // robot, position, battery (its last known), ok = airborne: where each robot is when
+                       // the run stops
+  reservation_lapsed,  // robot, mission, auction, owner: no start came for the award it confirmed; it told
+                       // the owner (Failure no_start)
 };
 
 std::string_view to_string(Kind kind);

@@ -32,6 +32,8 @@
 #include "protocols/faults.hpp"
 #include "protocols/world.hpp"
 
+#include "planning/refusal.hpp"
+
 namespace hemuro::proto {
 
 struct RobotSnapshot {
@@ -64,6 +66,7 @@ struct BidEstimate {
   double duration = 0.0;       // [s]
   Position end;                // [m] where the plan leaves the robot
   double short_of_battery = 0.0;  // [battery %] refused for the battery: what the offer needs; else 0
+  planning::RefusalKind kind = planning::RefusalKind::other;  // why not, as a kind
 };
 
 struct ExecuteMission {
@@ -90,6 +93,7 @@ struct ExecutionEnded {
   FailureReason reason = FailureReason::failure;
   std::string detail;
   double execution_time = 0.0; // [s]
+  bool airborne = false;       // where the run left the robot (a UAV: in the air, or landed)
 };
 
 struct AbortExecution {
@@ -166,7 +170,7 @@ typename Inspector::result_type inspect(Inspector& f, EstimateOffer& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, BidEstimate& x) {
   return f(caf::meta::type_name("BidEstimate"), x.mission, x.propose, x.refusal, x.price, x.energy, x.duration, x.end,
-           x.short_of_battery);
+           x.short_of_battery, x.kind);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecuteMission& x) {
@@ -179,7 +183,8 @@ typename Inspector::result_type inspect(Inspector& f, ExecutionProgress& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, ExecutionEnded& x) {
-  return f(caf::meta::type_name("ExecutionEnded"), x.mission, x.auction, x.ok, x.reason, x.detail, x.execution_time);
+  return f(caf::meta::type_name("ExecutionEnded"), x.mission, x.auction, x.ok, x.reason, x.detail, x.execution_time,
+           x.airborne);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, AbortExecution& x) {

@@ -128,6 +128,13 @@ std::string summary_json(const RunSummary& s) {
       open.push_back({{"mission", m.mission}, {"owner", m.owner}, {"executor", m.robot}, {"why", m.reason}});
     j["open_missions"] = open;
   }
+  nlohmann::ordered_json waiting = nlohmann::ordered_json::object();
+  for (const auto& [mission, reasons] : s.waiting_reasons) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& r : reasons) list.push_back({{"robot", r.robot}, {"kind", planning::to_string(r.kind)}, {"reason", r.reason}});
+    waiting[mission] = list;
+  }
+  j["waiting_reasons"] = waiting;
   nlohmann::ordered_json realloc;
   realloc["total"] = s.reallocations;
   for (const auto& [reason, n] : s.reallocations_by_reason) realloc[reason] = n;

@@ -2,12 +2,14 @@
 
 #include "actors/service_front.hpp"
 #include "history/missions.hpp"
+#include "history/refusals.hpp"
 #include "physics/world.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/resume.hpp"
 #include "runtime/run.hpp"
 
 #include <algorithm>
+#include <set>
 
 namespace hemuro::runtime {
 
@@ -61,6 +63,20 @@ RunSummary summarise(const PreparedRun& run, std::uint64_t seed, double realtime
     if (e.kind == history::Kind::actor_down && e.name == "scenario") s.end_detail = e.reason;
     if (e.kind == history::Kind::mission_open) s.open_missions.push_back({e.mission, e.owner, e.robot, e.reason});
   }
+  // Why the missions that ended without a robot, or were still open, waited: their last explanation.
+  std::map<std::string, std::vector<planning::RobotRefusal>> explained;
+  std::set<std::string> ended_with_a_robot;
+  for (const auto& e : h) {
+    if (e.kind == history::Kind::mission_unallocated) {
+      if (auto r = history::refusals_of_detail(e.detail)) explained[e.mission] = *r;
+    } else if (e.kind == history::Kind::mission_completed || e.kind == history::Kind::mission_cancelled ||
+               (e.kind == history::Kind::mission_failed && e.reason != planning::unallocated &&
+                e.reason != planning::no_capable_robot)) {
+      ended_with_a_robot.insert(e.mission);
+    }
+  }
+  for (auto& [mission, reasons] : explained)
+    if (!ended_with_a_robot.count(mission)) s.waiting_reasons[mission] = std::move(reasons);
   s.messages = counters.total();
   for (std::size_t k = 0; k < actors::actor_kind_count; ++k) {
     const auto n = counters.received[k].load();

@@ -4,6 +4,8 @@
 #include "history/invariants.hpp"
 
 #include <cstdint>
+#include "planning/refusal.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -61,6 +63,9 @@ struct RunSummary {
   std::vector<OpenMission> open_missions;
   std::uint64_t reallocations = 0;
   std::map<std::string, std::uint64_t> reallocations_by_reason;
+  // Missions that failed for want of a robot, or were still waiting for one at the stop: every robot's
+  // latest reason (history's mission_unallocated), by mission.
+  std::map<std::string, std::vector<planning::RobotRefusal>> waiting_reasons;
 
   std::uint64_t charging_requests = 0;
   std::uint64_t charging_granted = 0;
