@@ -1,15 +1,20 @@
 #include "cli/commands.hpp"
 
+#include "cli/arguments.hpp"
 #include "cli/settings.hpp"
 
 #include "physics/inspect.hpp"
+#include "physics/mesh_loader.hpp"
 #include "physics/urdf_loader.hpp"
+#include "physics/uri_resolver.hpp"
+#include "physics/xacro.hpp"
 #include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 #include "runtime/prepared_run.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 namespace hemuro::cli {
@@ -62,9 +67,23 @@ int check_scenario_command(const std::string& scenario, const Settings& settings
   return 0;
 }
 
-int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths) {
-  std::vector<std::filesystem::path> paths(package_paths.begin(), package_paths.end());
-  const auto robot = physics::load_urdf(urdf, paths);
+int check_model_command(const ModelCheckArgs& args) {
+  const auto paths = physics::robot_package_paths(args.urdf, {args.package_paths.begin(), args.package_paths.end()});
+  std::map<std::string, std::string> xacro_args;
+  for (const auto& text : args.xacro_args) {
+    const auto eq = text.find(":=") != std::string::npos ? text.find(":=") : text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--arg '" + text + "': expected NAME:=VALUE (or NAME=VALUE)");
+    const std::size_t value_at = eq + (text.compare(eq, 2, ":=") == 0 ? 2 : 1);
+    if (!xacro_args.emplace(text.substr(0, eq), text.substr(value_at)).second)
+      throw UsageError("--arg '" + text + "': the argument '" + text.substr(0, eq) + "' is given twice");
+  }
+  if (args.expand) {
+    std::fputs(physics::expand_xacro(args.urdf, {xacro_args, paths}).xml.c_str(), stdout);
+    return 0;
+  }
+  physics::MeshLoader meshes;
+  const auto robot = physics::load_urdf(args.urdf, paths, meshes, xacro_args);
   std::fputs(physics::describe(*robot).c_str(), stdout);
   return 0;
 }

@@ -117,7 +117,14 @@ int chaos_command(const ChaosArgs& args);
 int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
 int check_scenario_command(const std::string& scenario, const Settings& settings);
-int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
+// `hemuro check-model`: a URDF or a xacro, loaded as a simulation loads it.
+struct ModelCheckArgs {
+  std::string urdf;
+  std::vector<std::string> package_paths;  // --package-path, searched before the URDF's folders and ROS_PACKAGE_PATH
+  std::vector<std::string> xacro_args;     // --arg NAME:=VALUE
+  bool expand = false;                     // --expand: print the expanded URDF instead
+};
+int check_model_command(const ModelCheckArgs& args);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints, bool compile = false);
 

@@ -231,11 +231,14 @@ int main(int argc, char** argv) {
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
   check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
 
-  std::string urdf;
-  std::vector<std::string> package_paths;
-  auto* model_cmd = app.add_subcommand("check-model", "Load a URDF as a simulation would and describe what was built");
-  model_cmd->add_option("FILE", urdf, "URDF file")->required();
-  model_cmd->add_option("--package-path", package_paths, "Directory searched for package:// URIs (repeatable)");
+  ModelCheckArgs model_check;
+  auto* model_cmd = app.add_subcommand("check-model", "Load a URDF or a xacro as a simulation would and describe what was built");
+  model_cmd->add_option("FILE", model_check.urdf, "URDF or xacro file")->required();
+  model_cmd->add_option("--package-path", model_check.package_paths,
+                        "Directory searched for package:// URIs and $(find) (repeatable; then the file's folder, its "
+                        "parent and ROS_PACKAGE_PATH, searched for package.xml as rospack does)");
+  model_cmd->add_option("--arg", model_check.xacro_args, "A xacro argument: NAME:=VALUE (repeatable), as urdf_args in a model file");
+  model_cmd->add_flag("--expand", model_check.expand, "Print the expanded URDF (what xacro would write) instead");
 
   std::string world, waypoints;
   std::vector<std::string> model_paths;
@@ -279,7 +282,7 @@ int main(int argc, char** argv) {
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
     if (*check_cmd) return check_scenario_command(check_file, check_settings);
-    if (*model_cmd) return check_model_command(urdf, package_paths);
+    if (*model_cmd) return check_model_command(model_check);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n", e.what());

@@ -114,7 +114,8 @@ planning::DecompositionSpec read_task(const std::string& name, const Entry& e) {
 
 planning::RobotModel load_robot_model(const std::string& file) {
   const Entry root = Entry::load_file(file);
-  root.only_keys({"model", "category", "description", "urdf", "package_paths", "motion", "battery", "atomic_tasks", "tasks"});
+  root.only_keys({"model", "category", "description", "urdf", "urdf_args", "package_paths", "motion", "battery",
+                  "atomic_tasks", "tasks"});
   planning::RobotModel model;
   model.source_file = file;
   model.name = root.at("model").name();
@@ -126,6 +127,14 @@ planning::RobotModel load_robot_model(const std::string& file) {
     std::filesystem::path p = urdf->as_string();
     if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
     model.urdf = p.lexically_normal().string();
+  }
+  if (auto args = root.find("urdf_args")) {
+    if (!root.has("urdf")) args->fail("xacro arguments need a urdf to pass them to");
+    if (!args->is_map()) args->fail("expected a map of the xacro's arguments: {name: value, ...}");
+    for (const auto& [name, value] : args->members()) {
+      if (!value.is_scalar()) value.fail("an argument's value is text, a number or a bool");
+      model.urdf_args[name] = value.as_string();
+    }
   }
   if (auto paths = root.find("package_paths"))
     for (const Entry& e : paths->items()) {

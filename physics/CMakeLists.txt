@@ -19,8 +19,16 @@ set(HEMURO_PHYSICS_ASSET_SOURCES
   assets/mesh_loader.cpp
   assets/shape_bounds.cpp
   assets/static_world.cpp
+  assets/package_index.cpp
   assets/uri_resolver.cpp
   assets/urdf_loader.cpp
+  assets/xacro_builtins.cpp
+  assets/xacro_expander.cpp
+  assets/xacro_expression.cpp
+  assets/xacro_numbers.cpp
+  assets/xacro_output.cpp
+  assets/xacro_substitution.cpp
+  assets/xacro_text.cpp
   assets/waypoints_file.cpp
   assets/world_loader.cpp
 )

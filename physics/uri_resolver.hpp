@@ -3,13 +3,16 @@
 // package://pkg/rest, model://name/rest, file://path and plain paths.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace hemuro::physics {
 
 struct UriSearchPaths {
-  // A directory D serves package://pkg/... when D/pkg exists or D itself is named pkg.
+  // A directory D serves package://pkg/... (and xacro's $(find pkg)) when D/pkg exists or D itself is
+  // named pkg; failing that, the folders under each D are searched for the package.xml whose <name>
+  // is pkg, as rospack searches ROS_PACKAGE_PATH (package_index.hpp).
   std::vector<std::filesystem::path> package_paths;
   // A directory P serves model://name/... when P/name exists (GAZEBO_MODEL_PATH convention).
   std::vector<std::filesystem::path> model_paths;
@@ -20,11 +23,18 @@ struct UriSearchPaths {
 // each a colon-separated list, as Gazebo and ROS read them.
 UriSearchPaths with_environment(UriSearchPaths given);
 
+// Where a robot description's packages are looked up, for every command alike: `given`, the folder of
+// `urdf` and the folder above it (a package's urdf/ beside its meshes/), then ROS_PACKAGE_PATH.
+std::vector<std::filesystem::path> robot_package_paths(const std::filesystem::path& urdf,
+                                                       std::vector<std::filesystem::path> given);
+
 struct UriResolution {
   std::filesystem::path path; // the existing file or directory; empty when unresolved
   std::string error;          // why it could not be resolved, naming the directories searched
   bool ok() const { return error.empty(); }
 };
+
+class PackageIndex;
 
 class UriResolver {
 public:
@@ -40,8 +50,12 @@ public:
 
   const UriSearchPaths& search_paths() const { return paths_; }
 
+  // The folder of the ROS package `name`, as package:// and $(find name) take it.
+  UriResolution find_package(const std::string& name) const;
+
 private:
   UriSearchPaths paths_;
+  std::shared_ptr<PackageIndex> packages_;  // the package_paths' package.xml files, crawled on first need
 };
 
 } // namespace hemuro::physics

@@ -52,6 +52,7 @@ struct RobotModel {
   std::string urdf;                                  // URDF path, resolved against the model file; "" = none
   std::vector<std::string> package_paths;            // folders serving the URDF's package:// URIs, resolved likewise
   std::map<std::string, AtomicTaskSpec> atomic_tasks;    // by name
+  std::map<std::string, std::string> urdf_args;      // a xacro URDF's arguments ($(arg name)), by name
   std::map<std::string, DecompositionSpec> tasks;        // decomposable tasks by name
 
   bool can_do(const std::string& task) const { return tasks.count(task) != 0; }

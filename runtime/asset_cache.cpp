@@ -51,16 +51,15 @@ AssetCache::World AssetCache::world(const config::WorldSpec& spec) {
 }
 
 std::shared_ptr<const physics::RobotGeometry> AssetCache::urdf(const std::string& file,
-                                                               const std::vector<std::string>& package_paths) {
+                                                               const std::vector<std::string>& package_paths,
+                                                               const std::map<std::string, std::string>& xacro_args) {
   std::string key = file;
   for (const auto& p : package_paths) key += "|" + p;
+  for (const auto& [name, value] : xacro_args) key += "|" + name + ":=" + value;
   return once(urdfs_, key, [&] {
     const fs::path urdf = file;
-    physics::UriSearchPaths paths;
-    paths.package_paths.assign(package_paths.begin(), package_paths.end());
-    for (const fs::path& beside : {urdf.parent_path(), urdf.parent_path().parent_path()}) paths.package_paths.push_back(beside);
-    return std::shared_ptr<const physics::RobotGeometry>{
-      physics::load_urdf(urdf, physics::with_environment(paths).package_paths, *meshes_)};
+    const auto paths = physics::robot_package_paths(urdf, {package_paths.begin(), package_paths.end()});
+    return std::shared_ptr<const physics::RobotGeometry>{physics::load_urdf(urdf, paths, *meshes_, xacro_args)};
   });
 }
 

@@ -36,9 +36,11 @@ public:
   // through the compiled-world cache on disk unless HEMURO_CACHE_DIR=off. Throws physics::LoadError.
   World world(const config::WorldSpec& spec);
   // A URDF's collision geometry, loaded on first use; `package://` is looked up in `package_paths`,
-  // beside the file and on ROS_PACKAGE_PATH. Throws physics::LoadError.
+  // beside the file and on ROS_PACKAGE_PATH (physics::robot_package_paths); a xacro is expanded with
+  // `xacro_args`. Throws physics::LoadError.
   std::shared_ptr<const physics::RobotGeometry> urdf(const std::string& file,
-                                                     const std::vector<std::string>& package_paths = {});
+                                                     const std::vector<std::string>& package_paths = {},
+                                                     const std::map<std::string, std::string>& xacro_args = {});
 
   std::size_t world_loads() const;  // worlds read from their files
   std::size_t urdf_loads() const;   // URDFs read from their files

@@ -36,7 +36,7 @@ physics::BodySpec body_of(const planning::RobotModel& model, AssetCache& assets)
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
   if (!model.urdf.empty()) {
     try {
-      body.geometry = assets.urdf(model.urdf, model.package_paths);
+      body.geometry = assets.urdf(model.urdf, model.package_paths, model.urdf_args);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }

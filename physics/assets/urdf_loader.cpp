@@ -7,6 +7,7 @@
 #include "physics/mesh_loader.hpp"
 #include "physics/assets/shape_bounds.hpp"
 #include "physics/uri_resolver.hpp"
+#include "physics/xacro.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +15,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace hemuro::physics {
@@ -26,7 +28,11 @@ struct JointOutline {
   int line = 0;
 };
 
+// Where a line of the text read is: "XML line N", or for an expanded xacro the line of its source.
+using LineOrigin = std::function<std::string(int)>;
+
 struct UrdfOutline {
+  LineOrigin where;
   std::string robot_name;
   std::vector<std::string> links;              // file order
   std::vector<JointOutline> joints;            // file order
@@ -43,17 +49,26 @@ std::string child_link(const TiXmlElement& joint, const char* tag) {
   return e ? attribute(*e, "link") : "";
 }
 
-UrdfOutline outline(const fs::path& file, const std::string& text, const AssetLimits& limits) {
+// A name that still holds xacro: the file was not expanded (or an escaped $${ left one).
+void check_expanded(const fs::path& file, const std::string& what, const std::string& name) {
+  if (name.find("${") != std::string::npos || name.find("$(") != std::string::npos)
+    throw LoadError(file.string(), what + " '" + name + "'",
+                    "the name holds xacro syntax that was not expanded (a .xacro file, or a URDF written by xacro "
+                    "with $${ escapes?)");
+}
+
+UrdfOutline outline(const fs::path& file, const std::string& text, const AssetLimits& limits, LineOrigin where) {
   TiXmlDocument doc;
   doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error())
-    throw LoadError(file.string(), fmt::format("XML line {}, column {}", doc.ErrorRow(), doc.ErrorCol()),
+    throw LoadError(file.string(), fmt::format("{}, column {}", where(doc.ErrorRow()), doc.ErrorCol()),
                     std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr) throw LoadError(file.string(), "", "no XML root element");
   if (robot->ValueStr() != "robot")
     throw LoadError(file.string(), "<" + robot->ValueStr() + ">", "root element is not <robot>: not a URDF");
   UrdfOutline out;
+  out.where = std::move(where);
   out.robot_name = attribute(*robot, "name");
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e != nullptr; e = e->NextSiblingElement("link")) {
     out.links.push_back(attribute(*e, "name"));
@@ -63,6 +78,9 @@ UrdfOutline outline(const fs::path& file, const std::string& text, const AssetLi
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e != nullptr; e = e->NextSiblingElement("joint"))
     out.joints.push_back({attribute(*e, "name"), child_link(*e, "parent"), child_link(*e, "child"), e->Row()});
   if (out.links.empty()) throw LoadError(file.string(), "robot '" + out.robot_name + "'", "no <link> elements");
+  check_expanded(file, "robot", out.robot_name);
+  for (const auto& l : out.links) check_expanded(file, "link", l);
+  for (const auto& j : out.joints) check_expanded(file, "joint", j.name);
   if (out.links.size() > limits.max_urdf_links || out.joints.size() > limits.max_urdf_links)
     throw LoadError(file.string(), "robot '" + out.robot_name + "'",
                     fmt::format("{} links and {} joints, more than the limit of {}", out.links.size(),
@@ -78,7 +96,7 @@ void check_tree(const fs::path& file, const UrdfOutline& outline) {
   std::map<std::string, bool> known;
   for (const auto& l : outline.links) known[l] = true;
   for (const auto& j : outline.joints) {
-    const std::string element = fmt::format("joint '{}' (XML line {})", j.name, j.line);
+    const std::string element = fmt::format("joint '{}' ({})", j.name, outline.where(j.line));
     for (const std::string* link : {&j.parent, &j.child})
       if (!known.count(*link)) throw LoadError(file.string(), element, "refers to the unknown link '" + *link + "'");
     if (j.parent == j.child) throw LoadError(file.string(), element, "joins link '" + j.child + "' to itself");
@@ -93,7 +111,7 @@ void check_tree(const fs::path& file, const UrdfOutline& outline) {
     if (!parent_joint.count(l)) roots.push_back(l);
   if (roots.empty()) {
     const JointOutline& j = *parent_joint.at(outline.links.front());
-    throw LoadError(file.string(), fmt::format("joint '{}' (XML line {})", j.name, j.line),
+    throw LoadError(file.string(), fmt::format("joint '{}' ({})", j.name, outline.where(j.line)),
                     "the joints form a cycle through every link: there is no root link");
   }
   if (roots.size() > 1)
@@ -111,7 +129,7 @@ void check_tree(const fs::path& file, const UrdfOutline& outline) {
   for (const auto& l : outline.links)
     if (!reached.count(l)) {
       const JointOutline& j = *parent_joint.at(l);
-      throw LoadError(file.string(), fmt::format("joint '{}' (XML line {})", j.name, j.line),
+      throw LoadError(file.string(), fmt::format("joint '{}' ({})", j.name, outline.where(j.line)),
                       "link '" + l + "' is on a cycle of joints not connected to the root link '" + roots[0] + "'");
     }
 }
@@ -182,14 +200,23 @@ Eigen::Matrix3d inertia_matrix(const urdf::Inertial& i) {
 
 class UrdfReader {
 public:
-  UrdfReader(fs::path file, const std::vector<fs::path>& package_paths, MeshLoader& meshes)
-    : file_(std::move(file)), resolver_(UriSearchPaths{package_paths, {}}), meshes_(meshes) {}
+  UrdfReader(fs::path file, const std::vector<fs::path>& package_paths, MeshLoader& meshes,
+             const std::map<std::string, std::string>& xacro_args)
+    : file_(std::move(file)), package_paths_(package_paths), resolver_(UriSearchPaths{package_paths, {}}),
+      meshes_(meshes), xacro_args_(xacro_args) {}
 
   std::shared_ptr<const RobotGeometry> read() {
-    const std::string text = read_xml_file(file_, meshes_.limits(), "URDF");
-    const UrdfOutline names = outline(file_, text, meshes_.limits());
-    check_tree(file_, names);
+    std::string text = read_xml_file(file_, meshes_.limits(), "URDF");
     auto robot = std::make_shared<RobotGeometry>();
+    LineOrigin where = [](int line) { return fmt::format("XML line {}", line); };
+    if (uses_xacro(file_, text)) {
+      auto expansion = std::make_shared<XacroExpansion>(expand_xacro(file_, {xacro_args_, package_paths_}, meshes_.limits()));
+      text = expansion->xml;
+      for (const auto& w : expansion->warnings) robot->warnings.push_back("xacro: " + w);
+      where = [expansion](int line) { return expansion->origin_of(line); };
+    }
+    const UrdfOutline names = outline(file_, text, meshes_.limits(), std::move(where));
+    check_tree(file_, names);
     const auto model = parse(file_, text, names, robot->warnings);
 
     robot->name = model->getName();
@@ -322,15 +349,22 @@ private:
   }
 
   fs::path file_;
+  std::vector<fs::path> package_paths_;
   UriResolver resolver_;
   MeshLoader& meshes_;
+  const std::map<std::string, std::string>& xacro_args_;
 };
 
 } // namespace
 
 std::shared_ptr<const RobotGeometry> load_urdf(const fs::path& file, const std::vector<fs::path>& package_paths,
+                                               MeshLoader& meshes, const std::map<std::string, std::string>& xacro_args) {
+  return UrdfReader(file, package_paths, meshes, xacro_args).read();
+}
+
+std::shared_ptr<const RobotGeometry> load_urdf(const fs::path& file, const std::vector<fs::path>& package_paths,
                                                MeshLoader& meshes) {
-  return UrdfReader(file, package_paths, meshes).read();
+  return load_urdf(file, package_paths, meshes, {});
 }
 
 std::shared_ptr<const RobotGeometry> load_urdf(const fs::path& file, const std::vector<fs::path>& package_paths) {

@@ -1,5 +1,6 @@
 #include "physics/uri_resolver.hpp"
 
+#include "physics/assets/package_index.hpp"
 #include "physics/load_error.hpp"
 
 #include <algorithm>
@@ -46,23 +47,27 @@ std::pair<std::string, std::string> split_first(std::string_view rest) {
 UriResolution found(fs::path p) { return {std::move(p), ""}; }
 UriResolution failed(std::string why) { return {{}, std::move(why)}; }
 
-// Searches `roots` for `name/rest` (or `root/rest` when `root` itself is named `name`
-// and `allow_self` is set): the first root that has the file wins.
-UriResolution search(const std::string& uri, const std::string& kind, const std::string& name,
-                     const std::string& rest, const std::vector<fs::path>& roots, bool allow_self) {
-  if (name.empty()) return failed("URI '" + uri + "' names no " + kind);
+// The folders that serve `name` directly: root/name, or a root named `name` when `allow_self` is set.
+std::vector<fs::path> serving_folders(const std::string& name, const std::vector<fs::path>& roots, bool allow_self) {
   std::vector<fs::path> serving;
   for (const auto& root : roots) {
-    fs::path base;
-    if (is_dir(root / name)) base = root / name;
-    else if (allow_self && directory_name(root) == name && is_dir(root)) base = root;
-    else continue;
-    serving.push_back(base);
+    if (is_dir(root / name)) serving.push_back(root / name);
+    else if (allow_self && directory_name(root) == name && is_dir(root)) serving.push_back(root);
+  }
+  return serving;
+}
+
+// The first of `serving` that has `rest` (the folder itself when `rest` is empty).
+UriResolution search(const std::string& uri, const std::string& kind, const std::string& name,
+                     const std::string& rest, const std::vector<fs::path>& roots, const std::vector<fs::path>& serving,
+                     const std::string& searched_note = "") {
+  if (name.empty()) return failed("URI '" + uri + "' names no " + kind);
+  for (const auto& base : serving) {
     fs::path candidate = rest.empty() ? base : base / rest;
     if (path_exists(candidate)) return found(candidate.lexically_normal());
   }
   if (serving.empty())
-    return failed("unknown " + kind + " '" + name + "' in URI '" + uri + "' (searched: " + list(roots) + ")");
+    return failed("unknown " + kind + " '" + name + "' in URI '" + uri + "' (searched: " + list(roots) + searched_note + ")");
   return failed("no file '" + rest + "' in " + kind + " '" + name + "' for URI '" + uri +
                 "' (looked in: " + list(serving) + ")");
 }
@@ -96,18 +101,52 @@ UriSearchPaths with_environment(UriSearchPaths given) {
   return given;
 }
 
-UriResolver::UriResolver(UriSearchPaths paths) : paths_(std::move(paths)) {}
+std::vector<fs::path> robot_package_paths(const fs::path& urdf, std::vector<fs::path> given) {
+  UriSearchPaths paths;
+  paths.package_paths = std::move(given);
+  for (const fs::path& beside : {urdf.parent_path(), urdf.parent_path().parent_path()}) paths.package_paths.push_back(beside);
+  return with_environment(std::move(paths)).package_paths;
+}
+
+UriResolver::UriResolver(UriSearchPaths paths)
+  : paths_(std::move(paths)), packages_(std::make_shared<PackageIndex>(paths_.package_paths)) {}
+
+namespace {
+
+std::vector<fs::path> package_folders(const std::string& name, const UriSearchPaths& paths, PackageIndex& index) {
+  std::vector<fs::path> serving = serving_folders(name, paths.package_paths, true);
+  if (serving.empty())
+    if (auto crawled = index.find(name)) serving.push_back(*crawled);
+  return serving;
+}
+
+std::string crawl_note(PackageIndex& index) {
+  return ", and their sub-folders for a package.xml: " + std::to_string(index.folders_visited()) + " folders" +
+         (index.stopped_early() ? ", stopped at the limit of " + std::to_string(PackageIndex::max_folders) : "");
+}
+
+} // namespace
+
+UriResolution UriResolver::find_package(const std::string& name) const {
+  const std::string uri = "$(find " + name + ")";
+  const auto serving = package_folders(name, paths_, *packages_);
+  if (serving.empty()) return search(uri, "package", name, "", paths_.package_paths, serving, crawl_note(*packages_));
+  return found(serving.front().lexically_normal());
+}
 
 UriResolution UriResolver::try_resolve(const std::string& uri, const fs::path& referencing_file) const {
   const std::string_view text{uri};
   constexpr std::string_view package = "package://", model = "model://", file = "file://";
   if (text.starts_with(package)) {
     auto [name, rest] = split_first(text.substr(package.size()));
-    return search(uri, "package", name, rest, paths_.package_paths, true);
+    if (name.empty()) return failed("URI '" + uri + "' names no package");
+    const auto serving = package_folders(name, paths_, *packages_);
+    return search(uri, "package", name, rest, paths_.package_paths, serving,
+                  serving.empty() ? crawl_note(*packages_) : "");
   }
   if (text.starts_with(model)) {
     auto [name, rest] = split_first(text.substr(model.size()));
-    return search(uri, "model", name, rest, paths_.model_paths, false);
+    return search(uri, "model", name, rest, paths_.model_paths, serving_folders(name, paths_.model_paths, false));
   }
   if (text.starts_with(file)) return local(uri, text.substr(file.size()), referencing_file);
   if (const auto scheme = text.find("://"); scheme != std::string_view::npos)

@@ -26,3 +26,4 @@ hemuro_fuzz_target(scenario LIBS hemuro_config hemuro_planning hemuro_input
 hemuro_fuzz_target(model LIBS hemuro_config hemuro_planning hemuro_input SEEDS ${src}/models)
 hemuro_fuzz_target(urdf LIBS hemuro_physics hemuro_input SEEDS ${src}/models/urdf ${src}/test/physics/fixtures/urdf)
 hemuro_fuzz_target(mesh LIBS hemuro_physics hemuro_input)
+hemuro_fuzz_target(xacro LIBS hemuro_physics hemuro_input SEEDS ${src}/test/physics/fixtures/xacro)

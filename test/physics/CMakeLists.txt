@@ -10,6 +10,8 @@ hemuro_test(asset_loader_test
           published_worlds_test.cpp importer_guard_test.cpp
           waypoints_file_test.cpp inspect_test.cpp
   LIBS hemuro_physics)
+hemuro_test(xacro_test SOURCES xacro_published_test.cpp xacro_constructs_test.cpp xacro_expression_test.cpp
+            LIBS hemuro_physics)
 hemuro_test(asset_worlds_test SOURCES authored_worlds_test.cpp aws_warehouse_test.cpp LIBS hemuro_physics)
 hemuro_test(hospital_world_test SOURCES hospital_world_test.cpp LIBS hemuro_physics)
 hemuro_test(warehouse_world_test SOURCES warehouse_world_test.cpp LIBS hemuro_physics)

@@ -96,5 +96,33 @@ TEST_F(UriResolverTest, UnknownModelAndMissingRelativeFileAndUnsupportedScheme) 
   EXPECT_THAT(r.try_resolve("model://shelf", dir.path() / "w.sdf").error, ::testing::IsEmpty());
 }
 
+TEST_F(UriResolverTest, PackagesBelowTheSearchFoldersAreFoundByTheirPackageXmlAsRospackFindsThem) {
+  const auto manifest = [](const std::string& name) { return "<package format=\"2\"><name>" + name + "</name></package>"; };
+  dir.write("crawl/a_hidden/.git/pkg_a/package.xml", manifest("pkg_a"));          // hidden folders are skipped
+  dir.write("crawl/b_ignored/CATKIN_IGNORE", "");
+  dir.write("crawl/b_ignored/pkg_a/package.xml", manifest("pkg_a"));              // so are CATKIN_IGNOREd ones
+  dir.write("crawl/c_nosubdirs/rospack_nosubdirs", "");
+  dir.write("crawl/c_nosubdirs/deeper/pkg_b/package.xml", manifest("pkg_b"));
+  dir.write("crawl/d_src/group/folder_of_pkg_a/package.xml", manifest("pkg_a"));
+  dir.write("crawl/d_src/group/folder_of_pkg_a/meshes/a.stl", "x");
+  dir.write("crawl/d_src/group/folder_of_pkg_a/inner/package.xml", manifest("pkg_inner"));  // not below a package
+  dir.write("crawl/e_later/pkg_a/package.xml", manifest("pkg_a"));                 // the first one found wins
+  dir.write("crawl/f_old/old_pkg/manifest.xml", "<package/>");                     // rosbuild: named by its folder
+  UriResolver r({{dir.path() / "crawl"}, {}});
+  EXPECT_EQ(r.resolve("package://pkg_a/meshes/a.stl", dir.path() / "a.urdf", ""),
+            (dir.path() / "crawl/d_src/group/folder_of_pkg_a/meshes/a.stl").lexically_normal());
+  EXPECT_EQ(r.find_package("old_pkg").path, (dir.path() / "crawl/f_old/old_pkg").lexically_normal());
+  EXPECT_THAT(r.find_package("pkg_b").error, HasSubstr("unknown package 'pkg_b'"));
+  EXPECT_THAT(r.find_package("pkg_inner").error, HasSubstr("and their sub-folders for a package.xml"));
+}
+
+TEST_F(UriResolverTest, RobotPackagePathsAreTheGivenOnesTheFilesFoldersAndRosPackagePath) {
+  setenv("ROS_PACKAGE_PATH", "/from/env/a:/from/env/b", 1);
+  const auto paths = robot_package_paths("pkg/urdf/robot.urdf", {"given"});
+  unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_THAT(paths, ::testing::ElementsAre(fs::path("given"), fs::path("pkg/urdf"), fs::path("pkg"),
+                                            fs::path("/from/env/a"), fs::path("/from/env/b")));
+}
+
 } // namespace
 } // namespace hemuro::physics
