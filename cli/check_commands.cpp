@@ -28,9 +28,10 @@ std::string count(std::size_t n, const char* noun) {
 
 } // namespace
 
-int check_scenario_command(const std::string& scenario, const Settings& settings) {
+int check_scenario_command(const std::string& scenario, const Settings& settings, bool strict) {
   const runtime::PreparedRun run = runtime::prepare_run(scenario, parse_settings(settings));
   const auto& s = run.scenario;
+  refuse_warnings_if_strict(s, strict);
   std::printf("%s: ok\n", scenario.c_str());
   std::printf("  scenario   %s (seed %llu)\n", s.name.c_str(), static_cast<unsigned long long>(s.seed));
   for (const auto& p : s.parameters) {
@@ -39,8 +40,9 @@ int check_scenario_command(const std::string& scenario, const Settings& settings
       kind.clear();
       for (const auto& o : p.decl.options) kind += (kind.empty() ? "" : "|") + o;
     }
-    std::printf("  parameter  %s = %s (%s, default %s)%s%s\n", p.decl.name.c_str(), p.value.c_str(), kind.c_str(),
-                p.decl.default_value.c_str(), p.decl.help.empty() ? "" : ": ", p.decl.help.c_str());
+    std::printf("  parameter  %s = %s (%s, default %s%s)%s%s\n", p.decl.name.c_str(), p.value.c_str(), kind.c_str(),
+                p.decl.default_value.c_str(), p.in_effect ? "" : "; no effect", p.decl.help.empty() ? "" : ": ",
+                p.decl.help.c_str());
   }
   std::printf("  world      %s (%s backend, %s, %s, %s)\n", s.world.kind == "sdf" ? s.world.file.c_str() : "empty plane",
               run.backend.c_str(), count(run.world->shapes.size(), "shape").c_str(),
@@ -60,6 +62,7 @@ int check_scenario_command(const std::string& scenario, const Settings& settings
     std::printf("  station    %s at (%.2f, %.2f), %s\n", st.name.c_str(), st.position.value.x, st.position.value.y,
                 count(st.spots.size(), "spot").c_str());
   std::printf("  missions   %zu (allocator %s)\n", s.missions.size(), s.auction.allocator.c_str());
+  for (const auto& w : s.warnings) std::printf("  warning    %s\n", w.what());
   for (const auto& w : run.world->warnings) std::printf("  warning    %s\n", w.c_str());
   for (const auto& [name, body] : run.bodies)
     if (body.geometry)

@@ -39,6 +39,7 @@ struct RunArgs {
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
   std::string log_level = "info"; // of the event lines: debug (also every bid), info, off
+  bool strict = false;        // the scenario's warnings are errors
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
@@ -116,7 +117,8 @@ int chaos_command(const ChaosArgs& args);
 // Replays a finished run (its history.jsonl and scene.json) in the dashboard, until interrupted.
 int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
-int check_scenario_command(const std::string& scenario, const Settings& settings);
+// --strict: a scenario's warnings (a parameter that nothing uses, robots its base cuts) are errors.
+int check_scenario_command(const std::string& scenario, const Settings& settings, bool strict = false);
 // `hemuro check-model`: a URDF or a xacro, loaded as a simulation loads it.
 struct ModelCheckArgs {
   std::string urdf;

@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
       ->expected(0, 1);
   run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
+  run_cmd->add_flag("--strict", run.strict,
+                    "Refuse the scenario's warnings: a parameter that no entry uses, robots or missions its base file cuts");
   run_cmd->add_option("--log-level", run.log_level,
                       "Event lines in events.log and on the terminal: debug (also every bid), info (default), off")
     ->check(CLI::IsMember({"debug", "info", "off"}));
@@ -230,6 +232,9 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario (models, URDFs, world, positions) without running it");
   check_cmd->add_option("SCENARIO", check_file, "Scenario file (YAML)")->required();
   check_cmd->add_option("--set", check_settings, "Set a scenario parameter: name=value (repeatable)");
+  bool check_strict = false;
+  check_cmd->add_flag("--strict", check_strict,
+                      "The scenario's warnings are errors: a parameter that no entry uses, robots or missions its base file cuts");
 
   ModelCheckArgs model_check;
   auto* model_cmd = app.add_subcommand("check-model", "Load a URDF or a xacro as a simulation would and describe what was built");
@@ -281,7 +286,7 @@ int main(int argc, char** argv) {
     }
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
-    if (*check_cmd) return check_scenario_command(check_file, check_settings);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings, check_strict);
     if (*model_cmd) return check_model_command(model_check);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {

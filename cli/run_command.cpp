@@ -261,6 +261,7 @@ int run_distributed(const RunArgs& args, const runtime::PreparedRun& run, const 
 
 int run_command(const RunArgs& args) {
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+  report_scenario_warnings(run.scenario, args.strict);
   check_realtime(args, run);
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
   if (args.nodes > 1) {

@@ -1,5 +1,7 @@
 #include "cli/settings.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <stdexcept>
 
 namespace hemuro::cli {
@@ -21,8 +23,22 @@ config::ParameterSettings parse_settings(const Settings& settings) {
 
 std::string parameter_line(const std::vector<config::Parameter>& parameters) {
   std::string line;
-  for (const auto& p : parameters) line += (line.empty() ? "" : " ") + p.decl.name + "=" + p.value;
+  for (const auto& p : parameters)
+    if (p.in_effect) line += (line.empty() ? "" : " ") + p.decl.name + "=" + p.value;
   return line;
+}
+
+void refuse_warnings_if_strict(const config::Scenario& scenario, bool strict) {
+  if (!strict || scenario.warnings.empty()) return;
+  const auto& w = scenario.warnings.front();
+  throw config::ConfigError(w.file(), w.line(), w.entry(),
+                            w.message() + " (--strict: " + std::to_string(scenario.warnings.size()) + " warning" +
+                              (scenario.warnings.size() == 1 ? "" : "s") + " in all)");
+}
+
+void report_scenario_warnings(const config::Scenario& scenario, bool strict) {
+  refuse_warnings_if_strict(scenario, strict);
+  for (const auto& w : scenario.warnings) spdlog::warn("{}", w.what());
 }
 
 } // namespace hemuro::cli

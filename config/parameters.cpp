@@ -218,27 +218,15 @@ std::vector<Parameter> resolve_parameters(const std::vector<ParameterDecl>& decl
   return out;
 }
 
-void substitute_parameters(const Entry& entry, const std::vector<Parameter>& parameters) {
-  YAML::Node node = entry.node();
-  if (node.IsMap()) {
-    for (const auto& [key, child] : entry.members()) substitute_parameters(child, parameters);
-    return;
-  }
-  if (node.IsSequence()) {
-    for (const auto& item : entry.items()) substitute_parameters(item, parameters);
-    return;
-  }
-  if (!node.IsScalar()) return;
-  const std::string& text = node.Scalar();
-  if (text.find('$') == std::string::npos) return;
-  std::string out;
+namespace {
+
+// Calls `on_name(name, position)` for each `$name` of `text` ($$ is a literal $); fails at `entry`
+// where a $ starts no name.
+template <class OnName>
+void each_reference(const std::string& text, const Entry& entry, OnName on_name) {
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '$') {
-      out += text[i];
-      continue;
-    }
+    if (text[i] != '$') continue;
     if (i + 1 < text.size() && text[i + 1] == '$') {
-      out += '$';
       ++i;
       continue;
     }
@@ -246,18 +234,67 @@ void substitute_parameters(const Entry& entry, const std::vector<Parameter>& par
     while (end < text.size() && is_name_char(text[end])) ++end;
     const std::string name = text.substr(i + 1, end - i - 1);
     if (name.empty() || !is_name_start(name[0])) entry.fail("'$' starts a parameter name here (write '$$' for a '$')");
-    const Parameter* p = nullptr;
-    for (const auto& candidate : parameters)
-      if (candidate.decl.name == name) p = &candidate;
-    if (!p) {
-      std::vector<std::string> names;
-      for (const auto& c : parameters) names.push_back(c.decl.name);
-      entry.fail("unknown parameter '$" + name + "' (declared: " + (names.empty() ? "none" : joined(names)) + ")");
-    }
-    out += p->value;
+    on_name(name, i, end);
     i = end - 1;
   }
-  node = out;
+}
+
+template <class OnScalar>
+void each_scalar(const Entry& entry, OnScalar on_scalar) {
+  const YAML::Node& node = entry.node();
+  if (node.IsMap()) {
+    for (const auto& [key, child] : entry.members()) each_scalar(child, on_scalar);
+  } else if (node.IsSequence()) {
+    for (const auto& item : entry.items()) each_scalar(item, on_scalar);
+  } else if (node.IsScalar() && node.Scalar().find('$') != std::string::npos) {
+    on_scalar(entry);
+  }
+}
+
+} // namespace
+
+void substitute_parameters(const Entry& entry, const std::vector<Parameter>& parameters, std::set<std::string>& used) {
+  each_scalar(entry, [&](const Entry& scalar) {
+    YAML::Node node = scalar.node();
+    const std::string text = node.Scalar();
+    const auto unescaped = [](const std::string& literal) {  // $$ is a literal $
+      std::string out;
+      for (std::size_t i = 0; i < literal.size(); ++i) {
+        out += literal[i];
+        if (literal[i] == '$' && i + 1 < literal.size() && literal[i + 1] == '$') ++i;
+      }
+      return out;
+    };
+    std::string out;
+    std::size_t copied = 0;
+    each_reference(text, scalar, [&](const std::string& name, std::size_t at, std::size_t end) {
+      const Parameter* p = nullptr;
+      for (const auto& candidate : parameters)
+        if (candidate.decl.name == name) p = &candidate;
+      if (!p) {
+        std::vector<std::string> names;
+        for (const auto& c : parameters) names.push_back(c.decl.name);
+        scalar.fail("unknown parameter '$" + name + "' (declared: " + (names.empty() ? "none" : joined(names)) + ")");
+      }
+      out += unescaped(text.substr(copied, at - copied)) + p->value;
+      copied = end;
+      used.insert(name);
+    });
+    node = out + unescaped(text.substr(copied));
+  });
+}
+
+void substitute_parameters(const Entry& entry, const std::vector<Parameter>& parameters) {
+  std::set<std::string> used;
+  substitute_parameters(entry, parameters, used);
+}
+
+std::set<std::string> referenced_parameters(const Entry& entry) {
+  std::set<std::string> names;
+  each_scalar(entry, [&](const Entry& scalar) {
+    each_reference(scalar.node().Scalar(), scalar, [&](const std::string& name, std::size_t, std::size_t) { names.insert(name); });
+  });
+  return names;
 }
 
 CheckedValue check_parameter_value(const ParameterDecl& decl, const std::string& text) { return check_value(decl, text); }

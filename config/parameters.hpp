@@ -10,6 +10,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +40,7 @@ struct Parameter {
   ParameterDecl decl;
   std::string value;        // canonical text
   bool from_command_line = false;
+  bool in_effect = true;    // some entry of the resolved scenario uses it, or a choice of it sets one that does
 };
 
 // --set name=value pairs.
@@ -57,6 +59,11 @@ std::vector<Parameter> resolve_parameters(const std::vector<ParameterDecl>& decl
 // their lines); `$$` is a literal `$`. Throws ConfigError at the value for an
 // undeclared name.
 void substitute_parameters(const Entry& entry, const std::vector<Parameter>& parameters);
+// The same, adding the names it replaced to `used`.
+void substitute_parameters(const Entry& entry, const std::vector<Parameter>& parameters, std::set<std::string>& used);
+
+// The parameter names that `$name` refers to in the scalar values under `entry`, which stays as it is.
+std::set<std::string> referenced_parameters(const Entry& entry);
 
 // The canonical text of `text` as a value of `decl` (error empty), or why it is not one.
 struct CheckedValue {

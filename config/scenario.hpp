@@ -3,6 +3,7 @@
 // the world, named positions, robot models and instances, charging stations,
 // missions and the protocol parameters. All times are simulated seconds.
 
+#include "config/config_error.hpp"
 #include "config/fault_schedule.hpp"
 #include "config/parameters.hpp"
 #include "config/reference_results.hpp"
@@ -151,6 +152,9 @@ struct Scenario {
   double control_rate = 20.0;             // [Hz] physics stepping
   double max_time = 36000.0;              // [s] simulated; the run stops there
   std::vector<ReferenceResult> references; // published results for some of its configurations
+  // What was accepted but may not be what the file means (config/parameter_effects.hpp): a parameter
+  // that nothing uses, an extending file's robots cut by its base's robot_count. `--strict` refuses them.
+  std::vector<ConfigError> warnings;
 };
 
 } // namespace hemuro::config

@@ -2,6 +2,7 @@
 
 #include "config/limits.hpp"
 #include "config/model_file.hpp"
+#include "config/parameter_effects.hpp"
 #include "config/reference_results.hpp"
 #include "config/scenario_faults.hpp"
 #include "config/scenario_name.hpp"
@@ -37,7 +38,7 @@ std::string relative_to(const std::string& file, const std::string& path) {
   return p.lexically_normal().string();
 }
 
-void read_layers(const std::string& file, Sections& sections, std::set<std::string>& visiting) {
+void read_layers(const std::string& file, Sections& sections, std::vector<Layer>& layers, std::set<std::string>& visiting) {
   std::error_code ec;
   const std::string key = fs::weakly_canonical(fs::path(file), ec).string();
   if (ec) throw ConfigError(file, 0, "", "cannot be read: " + ec.message());
@@ -49,15 +50,22 @@ void read_layers(const std::string& file, Sections& sections, std::set<std::stri
       base->fail("more than " + std::to_string(limits::max_extends_depth) + " files extend each other; that is the limit");
     const std::string base_file = relative_to(file, base->as_string());
     try {
-      read_layers(base_file, sections, visiting);
+      read_layers(base_file, sections, layers, visiting);
     } catch (const ConfigError& e) {
       // A problem of the base file as a whole (missing, a directory, a symlink loop) names this entry.
       if (e.file() != base_file || e.line() != 0 || !e.entry().empty()) throw;
       base->fail(e.message() == "no such file" ? "no such file '" + base_file + "'" : "'" + base_file + "' " + e.message());
     }
   }
+  Layer layer{file, {}};
   for (auto& [name, entry] : root.members())
-    if (name != "extends") sections.insert_or_assign(name, entry);
+    if (name != "extends") {
+      // Not insert_or_assign: assigning a YAML::Node rebinds the node it shares with the base layer's entry.
+      sections.erase(name);
+      sections.emplace(name, entry);
+      layer.sections.emplace(name, entry);
+    }
+  layers.push_back(std::move(layer));
 }
 
 PositionRef read_position(const Entry& e) {
@@ -378,15 +386,22 @@ void keep_first_robots(const Entry& count, Scenario& s, std::set<std::string>& a
 
 Scenario load_scenario(const std::string& file, const ParameterSettings& settings) {
   Sections sections;
+  std::vector<Layer> layers;
   std::set<std::string> visiting;
-  read_layers(file, sections, visiting);
+  read_layers(file, sections, layers, visiting);
   std::vector<Parameter> parameters;
+  std::map<std::string, std::set<std::string>> references;  // of each section, before substitution
   {
     auto declared = sections.find("parameters");
     parameters = resolve_parameters(declared == sections.end() ? std::vector<ParameterDecl>{} : read_parameters(declared->second),
                                     settings, file);
+    std::set<std::string> used;
     for (const auto& [name, entry] : sections)
-      if (name != "parameters") substitute_parameters(entry, parameters);
+      if (name != "parameters") {
+        references[name] = referenced_parameters(entry);
+        substitute_parameters(entry, parameters, used);
+      }
+    mark_parameters_in_effect(parameters, used);
   }
   auto section = [&](const char* key) -> std::optional<Entry> {
     auto it = sections.find(key);
@@ -399,6 +414,7 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
 
   Scenario s;
   s.file = file;
+  s.warnings = unused_parameter_warnings(parameters, layers, sections);
   s.parameters = std::move(parameters);
   if (auto name = section("name")) {
     s.name = name->as_string();
@@ -421,6 +437,7 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
   read_models(required("models"), s);
   std::set<std::string> agents;
   read_robots(required("robots"), s, agents);
+  const std::size_t robots_listed = s.robots.size();
   if (auto count = section("robot_count")) keep_first_robots(*count, s, agents);
   if (auto st = section("stations")) read_stations(*st, s, agents);
   long long rounds = 1;
@@ -430,6 +447,10 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
       r->fail("must be between 1 and " + std::to_string(limits::max_missions));
   }
   read_missions(required("missions"), rounds, s, agents);
+  for (auto& w : override_warnings(sections, references, s.parameters, robots_listed,
+                                   static_cast<long long>(s.robots.size()), s.missions.size() / static_cast<std::size_t>(rounds),
+                                   rounds))
+    s.warnings.push_back(std::move(w));
   if (auto a = section("auction")) read_auction(*a, s.auction);
   if (auto b = section("battery")) read_battery(*b, s.battery);
   if (auto n = section("noise")) {

@@ -142,3 +142,18 @@ hemuro_test(cli_hostile_test SOURCES hostile_cli_test.cpp cli_process.cpp LIBS u
 target_include_directories(cli_hostile_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_hostile_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_hostile_test hemuro_cli)
+
+# Parameters that take effect or say so (issue 21 item 9).
+hemuro_cli_test(check_strict_unused_parameter FAILS
+                ARGS check ${FIXTURES}/extends_parameters/replaces_auction.yaml --set allocator=contract_net --strict
+                EXPECT "parameters.allocator: --set allocator=contract_net: parameter 'allocator' has no effect.*auction: section used it.*--strict: 1 warning")
+hemuro_cli_test(check_lists_unused_parameters
+                ARGS check ${FIXTURES}/extends_parameters/replaces_auction.yaml
+                EXPECT "allocator = joint \\(joint\\|contract_net, default joint; no effect\\).*warning .*parameter 'allocator' has no effect")
+hemuro_cli_test(run_prints_only_parameters_in_effect
+                ARGS run ${FIXTURES}/extends_parameters/replaces_auction.yaml --set allocator=contract_net --quiet
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/out_replaces_auction
+                EXPECT "parameter 'allocator' has no effect.*parameters +fleet=2 start_battery=80 rounds=1 emergency=false pace=relaxed deadline=90[\r\n]")
+hemuro_cli_test(check_reports_robots_cut_by_the_base
+                ARGS check ${FIXTURES}/extends_parameters/own_robots.yaml
+                EXPECT "own_robots.yaml:6: robots: lists 3 robots, but robot_count: 2 in .*parameters.yaml:22 keeps the first 2")
