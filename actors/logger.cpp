@@ -24,7 +24,7 @@ private:
   void write(const std::string& agent, const std::string& text) {
     const double t = now();
     if (sinks_.events) sinks_.events->info("[{:.4f} s][{}] {}", t, agent, text);
-    if (sinks_.terminal) sinks_.terminal->info("[{}] {}", agent, text);
+    if (sinks_.terminal) sinks_.terminal->info("[{:.4f} s][{}] {}", t, agent, text);
   }
 
   LoggerSinks sinks_;

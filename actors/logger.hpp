@@ -18,7 +18,7 @@ namespace hemuro::actors {
 
 struct LoggerSinks {
   std::shared_ptr<spdlog::logger> events;    // `[12.3456 s][Agent] text`; null: none
-  std::shared_ptr<spdlog::logger> terminal;  // `[Agent] text`; null: quiet
+  std::shared_ptr<spdlog::logger> terminal;  // the same lines, `[12.3456 s][Agent] text`; null: quiet
 };
 
 proto::Logger spawn_logger(caf::actor_system& sys, Environment env, LoggerSinks sinks);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hemuro::cli {
 
@@ -23,5 +24,12 @@ double parse_realtime(const std::string& text);
 // 1 / (rate_hz * factor) wall seconds, each advancing the world by 1 / rate_hz, so below about half
 // a millisecond per step the world falls behind the wall clock and every motion times out.
 double max_realtime(double rate_hz);
+
+// The candidate nearest `word` by edits (insert, delete, replace, swap two neighbours; ties: the first),
+// when at most 2 edits away or the start of `word` or of a candidate; "" when none is.
+std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates);
+
+// "unknown subcommand 'rn' (did you mean 'run'?)", or with the list of subcommands when none is near.
+std::string unknown_subcommand(const std::string& word, const std::vector<std::string>& subcommands);
 
 } // namespace hemuro::cli

@@ -254,6 +254,20 @@ int main(int argc, char** argv) {
   bool compile = false;
   world_cmd->add_flag("--compile", compile, "Also compile the world into the cache folder (docs/worlds.md, \"Compiled worlds\")");
 
+  // The first word that is not an option names the subcommand (CLI11 would only say one is required).
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n",
+                   printable(unknown_subcommand(word, names)).c_str());
+      return 1;
+    }
+    break;
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,5 @@
 #pragma once
-// The CLI's terminal: event lines `[Agent] text` and, when stdout is a
+// The CLI's terminal: event lines `[12.3456 s][Agent] text` (as events.log has them) and, when stdout is a
 // terminal, a progress bar on the last line that the lines scroll above.
 
 #include "runtime/batch.hpp"
@@ -40,7 +40,7 @@ private:
   std::string bar_;
 };
 
-// A logger writing `[Agent] text` lines through `terminal`.
+// A logger writing the event lines through `terminal`.
 std::shared_ptr<spdlog::logger> make_terminal_logger(std::shared_ptr<Terminal> terminal);
 
 } // namespace hemuro::cli

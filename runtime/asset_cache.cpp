@@ -6,6 +6,8 @@
 #include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 
 namespace hemuro::runtime {
@@ -44,6 +46,9 @@ AssetCache::World AssetCache::world(const config::WorldSpec& spec) {
     options.meshes = meshes_;
     if (const auto folder = physics::world_cache_folder()) {
       auto loaded = physics::load_compiled_world(spec.file, options, *folder);
+      // Loaded from its file, the loader logged the world's warnings; from the cache, they are said again.
+      if (loaded.from_cache)
+        for (const auto& w : loaded.world->world().warnings) spdlog::warn("{}: {}", spec.file, w);
       return World{std::move(loaded.world), loaded.from_cache, loaded.cache_file};
     }
     return World{physics::compile_world(physics::load_world(spec.file, options)), false, {}};

@@ -157,3 +157,6 @@ hemuro_cli_test(run_prints_only_parameters_in_effect
 hemuro_cli_test(check_reports_robots_cut_by_the_base
                 ARGS check ${FIXTURES}/extends_parameters/own_robots.yaml
                 EXPECT "own_robots.yaml:6: robots: lists 3 robots, but robot_count: 2 in .*parameters.yaml:22 keeps the first 2")
+
+# A subcommand misspelt is named as unknown, with the nearest one.
+hemuro_cli_test(unknown_subcommand FAILS ARGS rn EXPECT "unknown subcommand 'rn' \\(did you mean 'run'\\?\\)")

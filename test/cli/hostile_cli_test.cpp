@@ -112,6 +112,8 @@ TEST(Terminal, TheProgressBarShowsAtOnceAndQuietDrawsNone) {
   expect_exit(shown, 0);
   EXPECT_THAT(shown.out, HasSubstr("0/4 missions  t = 0.0 s simulated")) << "the bar before the first event";
   EXPECT_THAT(shown.out, HasSubstr("Executing M0"));
+  EXPECT_THAT(shown.out, ::testing::ContainsRegex("\\[[0-9]+\\.[0-9]{4} s\\]\\[[A-Za-z0-9_]+\\] Executing M0"))
+    << "event lines carry the simulated time, as events.log does";
   const CliRun quiet =
     run_hemuro({"run", "scenarios/empty.yaml", "--quiet", "--out", (dir.path() / "b").string()}, on_terminal);
   expect_exit(quiet, 0);

@@ -5,8 +5,14 @@
 #include "runtime/parallel.hpp"
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,4 +62,36 @@ TEST(AssetCache, AFailedLoadFailsEveryAskerWithItsError) {
     }
   });
   EXPECT_EQ(failures.load(), 4);
+}
+
+TEST(AssetCache, AWorldFromTheCompiledCacheSaysItsWarningsAgain) {
+  const auto cache_dir = std::filesystem::temp_directory_path() / ("hemuro_cache_" + std::to_string(std::random_device{}()));
+  const char* before = std::getenv("HEMURO_CACHE_DIR");
+  const std::string kept = before ? before : "";
+  setenv("HEMURO_CACHE_DIR", cache_dir.c_str(), 1);
+  std::ostringstream logged;
+  auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(logged)));
+  bool first_from_cache = true, second_from_cache = false;
+  std::string first_log;
+  {
+    runtime::AssetCache cache;
+    first_from_cache = cache.world(world_spec("static_inertia.sdf")).from_cache;
+    first_log = logged.str();
+    logged.str("");
+  }
+  {
+    runtime::AssetCache cache;
+    second_from_cache = cache.world(world_spec("static_inertia.sdf")).from_cache;
+  }
+  spdlog::set_default_logger(previous);
+  if (before) setenv("HEMURO_CACHE_DIR", kept.c_str(), 1);
+  else unsetenv("HEMURO_CACHE_DIR");
+  std::error_code ec;
+  std::filesystem::remove_all(cache_dir, ec);
+  EXPECT_FALSE(first_from_cache);
+  EXPECT_NE(first_log.find("model 'pushcart' is not static"), std::string::npos) << first_log;
+  EXPECT_TRUE(second_from_cache);
+  EXPECT_NE(logged.str().find("static_inertia.sdf: model 'pushcart' is not static"), std::string::npos)
+    << "the compiled world keeps its warnings and the cached load says them: " << logged.str();
 }
