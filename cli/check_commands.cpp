@@ -61,7 +61,9 @@ int check_scenario_command(const std::string& scenario, const Settings& settings
   for (const auto& st : s.stations)
     std::printf("  station    %s at (%.2f, %.2f), %s\n", st.name.c_str(), st.position.value.x, st.position.value.y,
                 count(st.spots.size(), "spot").c_str());
-  std::printf("  missions   %zu (allocator %s)\n", s.missions.size(), s.auction.allocator.c_str());
+  const std::string calls = s.auction.offer_to == 0 ? "calls every robot"
+                                                     : "calls the " + std::to_string(s.auction.offer_to) + " best candidates";
+  std::printf("  missions   %zu (allocator %s, %s)\n", s.missions.size(), s.auction.allocator.c_str(), calls.c_str());
   for (const auto& w : s.warnings) std::printf("  warning    %s\n", w.what());
   for (const auto& w : run.world->warnings) std::printf("  warning    %s\n", w.c_str());
   for (const auto& [name, body] : run.bodies)

@@ -88,7 +88,12 @@ struct AuctionParams {
   double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
   double bid_latency_max = 0.05;
   double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
-  std::uint32_t offer_to = 0;             // call the k best candidates (directory's ranking); 0: every robot
+  // Call the k best candidates (directory's ranking); 0: every robot. A scenario file that leaves it
+  // out, or says `auto`, gets the rule: every robot in fleets of up to auto_broadcast_fleet robots, the
+  // auto_offer_to best in larger ones (scenarios built in code keep 0 unless they set it).
+  std::uint32_t offer_to = 0;
+  static constexpr std::uint32_t auto_offer_to = 8;
+  static constexpr std::size_t auto_broadcast_fleet = 16;
   int queue = 1;                          // missions a robot may hold (running, reserved, queued); 1: the thesis
   bool close_when_answered = false;       // a round closes once every robot called has answered
   // estimates: calibrated: robots estimate travel at their speed limit and energy from their battery's

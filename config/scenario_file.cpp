@@ -317,7 +317,8 @@ void read_auction(const Entry& e, AuctionParams& a) {
       v->fail("unknown allocator '" + a.allocator + "' (known: " + known + ")");
     }
   }
-  if (auto v = e.find("offer_to")) a.offer_to = static_cast<std::uint32_t>(v->in_range(0, 1000000));
+  if (auto v = e.find("offer_to"); v && !(v->is_scalar() && v->as_string() == "auto"))
+    a.offer_to = static_cast<std::uint32_t>(v->in_range(0, 1000000));
   if (auto v = e.find("queue")) a.queue = static_cast<int>(v->in_range(1, 100));
   if (auto v = e.find("close_when_answered")) a.close_when_answered = v->as_bool();
   if (auto v = e.find("estimates")) {
@@ -370,6 +371,11 @@ void check_timer_load(const Scenario& s, const Sections& sections) {
     if (auto value = section->second.find(entry.substr(dot + 1))) value->fail(text);
   }
   throw ConfigError(s.file, 0, "run.max_time", text);
+}
+
+// auction.offer_to when a file does not set it: every robot of a small fleet, the k best of a large one.
+std::uint32_t offer_rule(std::size_t robots) {
+  return robots <= AuctionParams::auto_broadcast_fleet ? 0 : AuctionParams::auto_offer_to;
 }
 
 // Keeps the first `robot_count` robots of the list.
@@ -451,6 +457,7 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
                                    static_cast<long long>(s.robots.size()), s.missions.size() / static_cast<std::size_t>(rounds),
                                    rounds))
     s.warnings.push_back(std::move(w));
+  s.auction.offer_to = offer_rule(s.robots.size());
   if (auto a = section("auction")) read_auction(*a, s.auction);
   if (auto b = section("battery")) read_battery(*b, s.battery);
   if (auto n = section("noise")) {

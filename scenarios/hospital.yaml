@@ -19,7 +19,7 @@ parameters:
   battery: {type: number, default: 60, min: 0, max: 100, help: "every robot's battery at the start [%]"}
   allocator: {type: choice, default: joint, options: [joint, contract_net, ssi], help: "contract_net: the thesis's rule; ssi: sequential single-item, scarce missions first"}
   queue: {type: int, default: 1, min: 1, max: 10, help: "missions a robot may hold (running and queued); 1: the thesis's rule"}
-  offer_to: {type: int, default: 0, min: 0, max: 100, help: "calls go to the k best candidates; 0: to every robot (the thesis)"}
+  offer_to: {type: string, default: auto, help: "calls go to the k best candidates; 0: to every robot (the thesis); auto: every robot in fleets of up to 16, else the 8 best"}
   alpha: {type: number, default: 0.5, min: 0, max: 1, help: "energy weight in a bid's price"}
   auction_pace:
     type: choice

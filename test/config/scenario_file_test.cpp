@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <functional>
 #include <string>
 
 using namespace hemuro::config;
@@ -160,4 +162,30 @@ TEST(ModelFile, ShippedModelsLoadWithTheirDecompositions) {
   const auto generic = load_robot_model(dir + "generic_ugv.yaml");
   EXPECT_DOUBLE_EQ(generic.atomic_tasks.at("pickUp").duration, 2.0) << "thesis Table 2";
   EXPECT_THAT(generic.urdf, HasSubstr("urdf/generic_ugv.urdf"));
+}
+
+namespace {
+
+// base.yaml with `robots` generic UGVs and an auction section `auction` (none when empty).
+std::string fleet_of(std::size_t robots, const std::string& auction) {
+  const std::string dir = std::string{HEMURO_SOURCE_DIR} + "/test/config/fixtures";
+  const std::string file = ::testing::TempDir() + "fleet_" + std::to_string(robots) + "_" +
+                           std::to_string(std::hash<std::string>{}(auction)) + ".yaml";
+  std::string text = "extends: " + dir + "/base.yaml\nrobots:\n";
+  for (std::size_t i = 0; i < robots; ++i) text += "  - {name: R" + std::to_string(i) + ", model: generic_ugv, start: A}\n";
+  if (!auction.empty()) text += "auction: " + auction + "\n";
+  std::ofstream(file) << text;
+  return file;
+}
+
+} // namespace
+
+TEST(ScenarioFile, OfferToDefaultsToEveryRobotInSmallFleetsAndTheEightBestInLargeOnes) {
+  EXPECT_EQ(load_scenario(fleet_of(2, "")).auction.offer_to, 0u) << "the thesis's fleets: every robot";
+  EXPECT_EQ(load_scenario(fleet_of(16, "")).auction.offer_to, 0u);
+  EXPECT_EQ(load_scenario(fleet_of(17, "")).auction.offer_to, 8u);
+  EXPECT_EQ(load_scenario(fleet_of(17, "{offer_to: auto}")).auction.offer_to, 8u);
+  EXPECT_EQ(load_scenario(fleet_of(17, "{offer_to: 0}")).auction.offer_to, 0u) << "a file that says 0 calls everybody";
+  EXPECT_EQ(load_scenario(fleet_of(3, "{offer_to: 2}")).auction.offer_to, 2u);
+  EXPECT_EQ(load_scenario(fleet_of(3, "{bid_window: 4}")).auction.offer_to, 0u) << "an auction section without it";
 }
