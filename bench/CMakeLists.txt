@@ -19,7 +19,9 @@ endif()
 hemuro_bench(bench_auction SOURCES bench_auction.cpp LIBS hemuro)
 hemuro_bench(bench_chaos SOURCES bench_chaos.cpp LIBS hemuro)
 hemuro_bench(bench_batch SOURCES bench_batch.cpp LIBS hemuro)
-hemuro_bench(bench_scale SOURCES bench_scale.cpp LIBS hemuro)
+hemuro_bench(bench_scale SOURCES bench_scale.cpp user_scenario.cpp LIBS hemuro)
+target_compile_definitions(bench_scale PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
+add_dependencies(bench_scale hemuro_cli)
 hemuro_bench(bench_web SOURCES bench_web.cpp LIBS hemuro)
 
 # -- hostile input: `hemuro check` on issue 9's files, each in its own process --

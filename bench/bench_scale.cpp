@@ -13,9 +13,27 @@
 //   <backend>_<robots>x<missions>_missions_completed     of the missions declared
 //   <backend>_<robots>x<missions>_makespan_s             simulated
 //
+// Cases written the way a user writes them (bench/user_scenario.hpp: the empty world, generic UGVs on a
+// square, stations, 10 owners, arrivals over 600 s, every setting at the project's default) are
+// scenario files run through `hemuro check` and `hemuro run` as child processes, with their full
+// outputs (events.log, history, report), and print:
+//   user_<robots>x<missions>_check_s                     wall time of `hemuro check` on the file
+//   user_<robots>x<missions>_wall_s                      wall time of `hemuro run`, the whole process
+//   user_<robots>x<missions>_cpu_s                       its CPU time (user + system)
+//   user_<robots>x<missions>_peak_rss_mb                 its peak resident memory
+//   user_<robots>x<missions>_messages_per_mission        actor messages / allocated mission
+//   user_<robots>x<missions>_missions_completed          of the missions declared
+//   user_<robots>x<missions>_makespan_s                  simulated
+//
 // Usage: bench_scale [--quick] [--backend kinematic|bullet] [--cases 100x1000,300x3000,...]
 //                    [--offer-to K] [--allocator NAME] [--out DIR]
-//   default cases 100x1000, 300x3000, 1000x10000; --quick: 100x1000 only.
+//                    [--user] [--user-cases 100x1000,...] [--no-sync] [--write FILE --case RxM]
+//   default: the cases 100x1000, 300x3000, 1000x10000 and the user cases 100x1000, 1000x10000;
+//   --quick: 100x1000 of each; --user: the user cases only (--user-cases to choose them, e.g.
+//   10000x100000); --no-sync: run them with `hemuro run --no-sync` (journals not waited for on the disk);
+//   --write FILE --case RxM: write that user scenario file and exit.
+
+#include "user_scenario.hpp"
 
 #include "config/model_file.hpp"
 #include "physics/compiled_world.hpp"
@@ -24,13 +42,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -180,6 +203,7 @@ config::Scenario scenario(const Case& c, const std::string& allocator, std::uint
 }
 
 std::string out_dir;  // --out: the runs' outputs, for a look at what happened
+bool no_sync = false; // --no-sync: user cases run with `hemuro run --no-sync`
 
 void run_case(const Case& c, const std::string& backend, const std::string& allocator, std::uint32_t offer_to) {
   auto prepared = runtime::prepare_run(scenario(c, allocator, offer_to));
@@ -207,6 +231,105 @@ void run_case(const Case& c, const std::string& backend, const std::string& allo
   std::fflush(stdout);
 }
 
+// -- user-written cases: scenario files through the hemuro command --
+
+struct Child {
+  int exit_code = -1;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  // user + system: what the wall time would be alone, on a shared machine
+  double peak_rss_mb = 0.0;
+};
+
+// Runs the hemuro command with `args`, its output into `log`.
+Child run_hemuro(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  std::string program = HEMURO_CLI;
+  argv.push_back(program.data());
+  std::vector<std::string> copies = args;
+  for (auto& a : copies) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+    }
+    execv(program.c_str(), argv.data());
+    std::_Exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  Child c;
+  c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  c.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  c.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return c;
+}
+
+// Missions of missions.csv that some robot was awarded.
+std::size_t allocated_missions(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::size_t column = 0, at = 0;
+  for (std::stringstream header(line); std::getline(header, line, ','); ++at)
+    if (line == "allocated_s") column = at;
+  std::size_t allocated = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= column && std::getline(row, cell, ','); ++i) {}
+    allocated += !cell.empty();
+  }
+  return allocated;
+}
+
+bool run_user_case(const Case& c, const std::string& dir) {
+  bench::UserScenario u;
+  u.robots = c.robots;
+  u.missions = c.missions;
+  const std::string name = bench::user_scenario_name(u);
+  const std::string folder = dir + "/" + name;
+  std::filesystem::create_directories(folder);
+  const std::string file = folder + "/" + name + ".yaml";
+  bench::write_user_scenario(u, file, std::string{HEMURO_SOURCE_DIR} + "/models");
+  const std::string key = "user_" + std::to_string(c.robots) + "x" + std::to_string(c.missions);
+  const Child check = run_hemuro({"check", file}, folder + "/check.log");
+  std::printf("%s_check_s %.2f s\n", key.c_str(), check.wall_s);
+  if (check.exit_code != 0) {
+    std::fprintf(stderr, "bench_scale: hemuro check %s failed (exit %d): see %s/check.log\n", file.c_str(),
+                 check.exit_code, folder.c_str());
+    return false;
+  }
+  std::vector<std::string> run_args = {"run", file, "--quiet", "--out", folder + "/out"};
+  if (no_sync) run_args.push_back("--no-sync");
+  const Child run = run_hemuro(run_args, folder + "/run.log");
+  if (run.exit_code != 0 && run.exit_code != 2) {
+    std::fprintf(stderr, "bench_scale: hemuro run %s failed (exit %d): see %s/run.log\n", file.c_str(), run.exit_code,
+                 folder.c_str());
+    return false;
+  }
+  const auto summary = nlohmann::json::parse(std::ifstream(folder + "/out/summary.json"));
+  const std::size_t allocated = allocated_missions(folder + "/out/missions.csv");
+  const double messages = summary.at("messages").get<double>();
+  std::printf("%s_wall_s %.2f s\n", key.c_str(), run.wall_s);
+  std::printf("%s_cpu_s %.2f s\n", key.c_str(), run.cpu_s);
+  std::printf("%s_peak_rss_mb %.0f MB\n", key.c_str(), run.peak_rss_mb);
+  std::printf("%s_messages_per_mission %.1f messages\n", key.c_str(), allocated ? messages / static_cast<double>(allocated) : 0.0);
+  std::printf("%s_missions_completed %zu missions (of %zu, end: %s)\n", key.c_str(),
+              summary.at("missions_completed").get<std::size_t>(), summary.at("missions_declared").get<std::size_t>(),
+              summary.at("end_reason").get<std::string>().c_str());
+  std::printf("%s_makespan_s %.1f s\n", key.c_str(), summary.at("makespan_s").get<double>());
+  std::fflush(stdout);
+  return true;
+}
+
 std::vector<Case> parse_cases(const std::string& text) {
   std::vector<Case> out;
   std::stringstream in(text);
@@ -227,22 +350,38 @@ std::vector<Case> parse_cases(const std::string& text) {
 int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::warn);
   std::vector<Case> cases = {{100, 1000}, {300, 3000}, {1000, 10000}};
-  std::string backend = "kinematic", allocator = "contract_net";
+  std::vector<Case> user_cases = {{100, 1000}, {1000, 10000}};
+  std::string backend = "kinematic", allocator = "contract_net", write_file, write_case = "1000x10000";
   std::uint32_t offer_to = 8;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
-    if (a == "--quick") cases = {{100, 1000}};
+    if (a == "--quick") cases = user_cases = {{100, 1000}};
     else if (a == "--backend" && more) backend = argv[++i];
     else if (a == "--cases" && more) cases = parse_cases(argv[++i]);
     else if (a == "--offer-to" && more) offer_to = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
     else if (a == "--allocator" && more) allocator = argv[++i];
     else if (a == "--out" && more) out_dir = argv[++i];
+    else if (a == "--user") cases.clear();
+    else if (a == "--no-sync") no_sync = true;
+    else if (a == "--user-cases" && more) user_cases = parse_cases(argv[++i]);
+    else if (a == "--write" && more) write_file = argv[++i];
+    else if (a == "--case" && more) write_case = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_scale [--quick] [--backend kinematic|bullet] [--cases RxM,...] "
-                           "[--offer-to K] [--allocator NAME] [--out DIR]\n");
+                           "[--offer-to K] [--allocator NAME] [--out DIR] [--user] [--user-cases RxM,...] "
+                           "[--no-sync] [--write FILE --case RxM]\n");
       return 1;
     }
+  }
+  if (!write_file.empty()) {
+    const auto one = parse_cases(write_case);
+    bench::UserScenario u;
+    u.robots = one.front().robots;
+    u.missions = one.front().missions;
+    bench::write_user_scenario(u, write_file, std::string{HEMURO_SOURCE_DIR} + "/models");
+    std::printf("wrote %s: %s\n", write_file.c_str(), bench::user_scenario_name(u).c_str());
+    return 0;
   }
   for (const auto& c : cases) {
     std::fflush(stdout);
@@ -260,5 +399,12 @@ int main(int argc, char** argv) {
     waitpid(child, &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return 1;
   }
-  return 0;
+  if (backend != "kinematic") return 0;  // the user cases are the empty world's
+  const std::string user_dir = out_dir.empty() ? std::filesystem::temp_directory_path().string() + "/bench_scale_" +
+                                                   std::to_string(getpid())
+                                               : out_dir + "/user";
+  bool ok = true;
+  for (const auto& c : user_cases) ok = run_user_case(c, user_dir) && ok;
+  if (out_dir.empty()) std::filesystem::remove_all(user_dir);
+  return ok ? 0 : 1;
 }

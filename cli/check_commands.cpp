@@ -3,6 +3,9 @@
 #include "cli/arguments.hpp"
 #include "cli/settings.hpp"
 
+#include "config/limits.hpp"
+#include "config/workload.hpp"
+#include "input/machine_memory.hpp"
 #include "physics/inspect.hpp"
 #include "physics/mesh_loader.hpp"
 #include "physics/urdf_loader.hpp"
@@ -12,6 +15,7 @@
 #include "physics/world_loader.hpp"
 #include "runtime/prepared_run.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -55,15 +59,33 @@ int check_scenario_command(const std::string& scenario, const Settings& settings
                 body.radius,
                 body.geometry ? (", URDF " + model->urdf).c_str() : "");
   }
-  for (const auto& r : s.robots)
+  constexpr std::size_t listed = 20;  // of a large fleet, the first ones and how many more
+  for (std::size_t i = 0; i < std::min(listed, s.robots.size()); ++i) {
+    const auto& r = s.robots[i];
     std::printf("  robot      %s (%s) at (%.2f, %.2f), battery %.0f %%\n", r.name.c_str(), r.model.c_str(),
                 r.start.value.x, r.start.value.y, r.battery);
-  for (const auto& st : s.stations)
+  }
+  if (s.robots.size() > listed) std::printf("  robot      ... and %zu more\n", s.robots.size() - listed);
+  for (std::size_t i = 0; i < std::min(listed, s.stations.size()); ++i) {
+    const auto& st = s.stations[i];
     std::printf("  station    %s at (%.2f, %.2f), %s\n", st.name.c_str(), st.position.value.x, st.position.value.y,
                 count(st.spots.size(), "spot").c_str());
+  }
+  if (s.stations.size() > listed) std::printf("  station    ... and %zu more\n", s.stations.size() - listed);
   const std::string calls = s.auction.offer_to == 0 ? "calls every robot"
                                                      : "calls the " + std::to_string(s.auction.offer_to) + " best candidates";
   std::printf("  missions   %zu (allocator %s, %s)\n", s.missions.size(), s.auction.allocator.c_str(), calls.c_str());
+  const input::MachineMemory machine = input::machine_memory();
+  std::printf("  memory     about %s to run (%s); this process may use %s (%s), %s free now\n",
+              input::show_bytes(s.memory_estimate).c_str(), s.memory_detail.c_str(),
+              machine.limit ? input::show_bytes(static_cast<double>(machine.limit)).c_str() : "what it gets",
+              machine.limited_by.empty() ? "no bound known" : machine.limited_by.c_str(),
+              input::show_bytes(static_cast<double>(machine.available)).c_str());
+  std::printf("  timers     about %.3g events per simulated second at most (the limit is %.3g)\n",
+              config::total_rate(config::timer_load(s)), config::limits::max_event_rate);
+  if (machine.available && s.memory_estimate > static_cast<double>(machine.available))
+    std::printf("  warning    the run may need more memory (%s) than is free now (%s)\n",
+                input::show_bytes(s.memory_estimate).c_str(), input::show_bytes(static_cast<double>(machine.available)).c_str());
   for (const auto& w : s.warnings) std::printf("  warning    %s\n", w.what());
   for (const auto& w : run.world->warnings) std::printf("  warning    %s\n", w.c_str());
   for (const auto& [name, body] : run.bodies)

@@ -40,6 +40,7 @@ struct RunArgs {
   bool quiet = false;
   std::string log_level = "info"; // of the event lines: debug (also every bid), info, off
   bool strict = false;        // the scenario's warnings are errors
+  bool no_sync = false;       // journals reach the OS at each record, but nobody waits for the disk
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
       ->expected(0, 1);
   run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
+  run_cmd->add_flag("--no-sync", run.no_sync,
+                    "Do not wait for the disk at the journals' sync points (fdatasync, 3 per mission): a killed run "
+                    "still finds its journals, a power loss may lose their last records");
   run_cmd->add_flag("--strict", run.strict,
                     "Refuse the scenario's warnings: a parameter that no entry uses, robots or missions its base file cuts");
   run_cmd->add_option("--log-level", run.log_level,

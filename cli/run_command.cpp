@@ -122,6 +122,7 @@ runtime::RunOptions run_options(const RunArgs& args, const runtime::PreparedRun&
                       : args.log_level == "off" ? actors::LogLevel::off
                                                 : actors::LogLevel::info;
   options.drive.pace = args.pace;
+  options.journal_sync = !args.no_sync;
   return options;
 }
 

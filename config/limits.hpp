@@ -1,18 +1,19 @@
 #pragma once
 // The limits of scenario and model files, on top of those of every YAML file (input/limits.hpp:
-// size, nesting, nodes). Stated in docs/scenario-format.md, "Limits".
+// size, nesting, nodes, each bounded by the memory this process may use). A fleet's size is bounded
+// by what a run of it would use: its memory, estimated from its counts (config/memory_estimate.hpp),
+// and the timer events it fires per simulated second (config/workload.hpp). Stated in
+// docs/scenario-format.md, "Limits".
 
 #include <cstddef>
 
 namespace hemuro::config::limits {
 
-// -- counts --
+// -- structure --
 inline constexpr int max_extends_depth = 8;            // scenario files extending each other
 inline constexpr std::size_t max_model_files = 64;
-inline constexpr std::size_t max_robots = 1000;
-inline constexpr std::size_t max_stations = 1000;
 inline constexpr std::size_t max_spots = 100;          // per station
-inline constexpr std::size_t max_missions = 10'000;    // after mission_rounds
+inline constexpr long long max_mission_rounds = 1'000'000'000;  // the missions they make: within memory
 inline constexpr long long max_repeat = 1000;          // a model file's `repeat`
 inline constexpr std::size_t max_steps = 10'000;       // of one task, after its repeats
 
@@ -26,8 +27,9 @@ inline constexpr double max_seconds = 1e6;             // [s] every time and dur
 inline constexpr double max_coordinate = 1e6;          // [m] every coordinate of a position
 
 // -- work --
-// Timer events a run may schedule until max_time: world steps, status reports, battery checks,
-// charge ticks and re-offers of missions, counted as if each ran all the time (config/workload.hpp).
-inline constexpr double max_timer_events = 1e7;
+// Timer events per simulated second: world steps, status reports, battery checks, charge ticks and
+// re-offers of missions, counted as if each ran all the time (config/workload.hpp). 10,000 robots at
+// the default periods fire about 32,000.
+inline constexpr double max_event_rate = 1e6;
 
 } // namespace hemuro::config::limits

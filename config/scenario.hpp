@@ -160,6 +160,8 @@ struct Scenario {
   // What was accepted but may not be what the file means (config/parameter_effects.hpp): a parameter
   // that nothing uses, an extending file's robots cut by its base's robot_count. `--strict` refuses them.
   std::vector<ConfigError> warnings;
+  double memory_estimate = 0.0;           // [bytes] what a run will need (config/memory_estimate.hpp)
+  std::string memory_detail;              // how the estimate is made up
 };
 
 } // namespace hemuro::config

@@ -1,6 +1,7 @@
 #include "config/scenario_file.hpp"
 
 #include "config/limits.hpp"
+#include "config/memory_estimate.hpp"
 #include "config/model_file.hpp"
 #include "config/parameter_effects.hpp"
 #include "config/reference_results.hpp"
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <numbers>
 #include <set>
+#include <unordered_map>
 
 namespace hemuro::config {
 
@@ -147,9 +149,7 @@ void read_models(const Entry& e, Scenario& s) {
 }
 
 void read_robots(const Entry& e, Scenario& s, std::set<std::string>& names) {
-  const auto items = e.items();
-  if (items.size() > limits::max_robots) e.fail("more than " + std::to_string(limits::max_robots) + " robots; that is the limit");
-  for (const Entry& item : items) {
+  for (const Entry& item : e.items()) {
     item.only_keys({"name", "model", "start", "yaw", "battery", "base"});
     RobotSpec r;
     r.name = item.at("name").name();
@@ -178,10 +178,7 @@ std::vector<SpotDecl> default_spots() {
 }
 
 void read_stations(const Entry& e, Scenario& s, std::set<std::string>& names) {
-  const auto items = e.items();
-  if (items.size() > limits::max_stations)
-    e.fail("more than " + std::to_string(limits::max_stations) + " stations; that is the limit");
-  for (const Entry& item : items) {
+  for (const Entry& item : e.items()) {
     item.only_keys({"name", "position", "fixed_cost", "spots"});
     StationSpec st;
     st.name = item.at("name").name();
@@ -225,10 +222,22 @@ std::string mission_id(std::size_t index, std::size_t total) {
   return "M" + std::string(width - std::min(width, n.size()), '0') + n;
 }
 
-void check_task_is_doable(const Entry& item, const MissionSpec& m, const Scenario& s) {
-  std::vector<std::string> able;
-  for (const auto& r : s.robots) {
-    const auto& model = s.models.at(r.model);
+// The fleet as missions are checked against it: the models that robots have, and robots by name.
+struct Fleet {
+  std::set<std::string> models;                                    // of at least one robot
+  std::unordered_map<std::string, const RobotSpec*> robots;
+  explicit Fleet(const Scenario& s) {
+    for (const auto& r : s.robots) {
+      models.insert(r.model);
+      robots.emplace(r.name, &r);
+    }
+  }
+};
+
+void check_task_is_doable(const Entry& item, const MissionSpec& m, const Scenario& s, const Fleet& fleet) {
+  bool able = false;
+  for (const auto& name : fleet.models) {
+    const auto& model = s.models.at(name);
     if (!model.can_do(m.task)) continue;
     if (!m.categories.empty() &&
         std::find(m.categories.begin(), m.categories.end(), model.category) == m.categories.end())
@@ -238,31 +247,46 @@ void check_task_is_doable(const Entry& item, const MissionSpec& m, const Scenari
     if (needed != m.goals.size())
       item.at("goals").fail("task '" + m.task + "' needs " + std::to_string(needed) + " goal(s) for model '" +
                             model.name + "', got " + std::to_string(m.goals.size()));
-    able.push_back(r.name);
+    able = true;
   }
-  if (able.empty()) {
+  if (!able) {
     std::string models;
     for (const auto& [name, model] : s.models) models += (models.empty() ? "" : ", ") + name;
     item.at("task").fail("no robot in this scenario can do task '" + m.task + "' within the mission's filters (models: " +
                          models + ")");
   }
   if (!m.assign.empty()) {
-    auto robot = std::find_if(s.robots.begin(), s.robots.end(), [&](const RobotSpec& r) { return r.name == m.assign; });
-    if (robot == s.robots.end()) item.at("assign").fail("no robot named '" + m.assign + "'");
-    if (!s.models.at(robot->model).can_do(m.task))
-      item.at("assign").fail("robot '" + m.assign + "' (model " + robot->model + ") cannot do task '" + m.task + "'");
+    auto robot = fleet.robots.find(m.assign);
+    if (robot == fleet.robots.end()) item.at("assign").fail("no robot named '" + m.assign + "'");
+    if (!s.models.at(robot->second->model).can_do(m.task))
+      item.at("assign").fail("robot '" + m.assign + "' (model " + robot->second->model + ") cannot do task '" + m.task + "'");
   }
+}
+
+std::string counted(std::size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
+// The memory a run of this many robots, stations and missions will need, before any mission is built.
+void check_memory(const Entry& missions, Scenario& s, std::size_t total, long long rounds, std::size_t listed) {
+  RunCounts counts{s.robots.size(), s.stations.size(), 0, total};
+  for (const auto& st : s.stations) counts.spots += st.spots.size();
+  const MemoryEstimate estimate = estimate_memory(counts);
+  s.memory_estimate = estimate.bytes;
+  s.memory_detail = estimate.detail;
+  if (const std::string problem = memory_problem(estimate, input::machine_memory()); !problem.empty())
+    missions.fail(std::to_string(listed) + " missions" +
+                  (rounds > 1 ? " in " + std::to_string(rounds) + " rounds make " + std::to_string(total) : std::string{}) +
+                  " with " + counted(counts.robots, "robot") + " and " + counted(counts.stations, "station") + ": " +
+                  problem);
 }
 
 void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set<std::string>& agents) {
   const auto items = e.items();
   if (items.empty()) e.fail("a scenario needs at least one mission");
   const std::size_t total = items.size() * static_cast<std::size_t>(rounds);
-  if (total > limits::max_missions)
-    e.fail(std::to_string(items.size()) + " missions" +
-           (rounds > 1 ? " in " + std::to_string(rounds) + " rounds make " + std::to_string(total) : std::string{}) +
-           ", more than the limit of " + std::to_string(limits::max_missions) + " missions");
+  check_memory(e, s, total, rounds, items.size());
   std::set<std::string> ids;
+  const Fleet fleet(s);
+  s.missions.reserve(total);
   for (long long round = 0; round < rounds; ++round) {
     for (const Entry& item : items) {
       item.only_keys({"id", "task", "goals", "deadline", "at", "owner", "categories", "models", "assign", "emergency",
@@ -293,7 +317,7 @@ void read_missions(const Entry& e, long long rounds, Scenario& s, const std::set
       if (auto id = item.find("id")) m.id = rounds > 1 ? id->name() + "-" + std::to_string(round + 1) : id->name();
       else m.id = mission_id(s.missions.size(), total);
       if (!ids.insert(m.id).second) item.fail("mission id '" + m.id + "' is used twice");
-      check_task_is_doable(item, m, s);
+      check_task_is_doable(item, m, s, fleet);
       s.missions.push_back(std::move(m));
     }
   }
@@ -352,25 +376,30 @@ void read_battery(const Entry& e, BatteryParams& b) {
   if (auto v = e.find("charge_tick")) b.charge_tick = v->duration();
 }
 
-// A run must not schedule more than limits::max_timer_events timer events until max_time.
-void check_timer_load(const Scenario& s, const Sections& sections) {
+// A run's timers must not fire more than limits::max_event_rate times per simulated second.
+void check_event_rate(const Scenario& s, const Sections& sections) {
   const auto load = timer_load(s);
-  const double total = total_events(load);
-  if (total <= limits::max_timer_events) return;
+  const double total = total_rate(load);
+  if (total <= limits::max_event_rate) return;
+  const TimerLoad& top = load.front();
   char text[512];
-  std::snprintf(text, sizeof text,
-                "a run of %.15g s would schedule up to %.3g timer events (mostly %s: %.3g), more than the limit of %.3g; "
-                "shorten run.max_time (to at most %.0f s here) or lengthen %s",
-                s.max_time, total, load.front().what.c_str(), load.front().events, limits::max_timer_events,
-                std::floor(s.max_time * limits::max_timer_events / total), load.front().entry.c_str());
-  // The error names the parameter that dominates if the file sets it, else max_time.
-  for (const std::string& entry : {load.front().entry, std::string{"run.max_time"}}) {
-    const auto dot = entry.find('.');
-    auto section = sections.find(entry.substr(0, dot));
-    if (section == sections.end()) continue;
-    if (auto value = section->second.find(entry.substr(dot + 1))) value->fail(text);
-  }
-  throw ConfigError(s.file, 0, "run.max_time", text);
+  const double others = total - top.rate;
+  if (top.period > 0 && others < limits::max_event_rate)
+    std::snprintf(text, sizeof text,
+                  "the run's timers would fire %.3g times per simulated second (mostly %s: %.3g), more than the limit "
+                  "of %.3g; lengthen %s (to at least %.3g s here)",
+                  total, top.what.c_str(), top.rate, limits::max_event_rate, top.entry.c_str(),
+                  top.period * top.rate / (limits::max_event_rate - others));
+  else
+    std::snprintf(text, sizeof text,
+                  "the run's timers would fire %.3g times per simulated second (mostly %s: %.3g), more than the limit "
+                  "of %.3g; lengthen %s",
+                  total, top.what.c_str(), top.rate, limits::max_event_rate, top.entry.c_str());
+  // The error names the parameter that dominates if the file sets it.
+  const auto dot = top.entry.find('.');
+  if (auto section = sections.find(top.entry.substr(0, dot)); section != sections.end())
+    if (auto value = section->second.find(top.entry.substr(dot + 1))) value->fail(text);
+  throw ConfigError(s.file, 0, top.entry, text);
 }
 
 // auction.offer_to when a file does not set it: every robot of a small fleet, the k best of a large one.
@@ -449,8 +478,8 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
   long long rounds = 1;
   if (auto r = section("mission_rounds")) {
     rounds = r->as_int();
-    if (rounds < 1 || rounds > static_cast<long long>(limits::max_missions))
-      r->fail("must be between 1 and " + std::to_string(limits::max_missions));
+    if (rounds < 1 || rounds > limits::max_mission_rounds)
+      r->fail("must be between 1 and " + std::to_string(limits::max_mission_rounds));
   }
   read_missions(required("missions"), rounds, s, agents);
   for (auto& w : override_warnings(sections, references, s.parameters, robots_listed,
@@ -481,7 +510,7 @@ Scenario load_scenario(const std::string& file, const ParameterSettings& setting
     if (auto v = run->find("max_time")) s.max_time = v->duration();
   }
   if (auto r = section("references")) s.references = read_references(*r, s.parameters);
-  check_timer_load(s, sections);
+  check_event_rate(s, sections);
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// How much a run may have to do until max_time, counted before it starts: the bound that keeps a
-// scenario with tiny periods or a huge max_time from spinning for hours (limits::max_timer_events).
+// How much a run's timers make it do per simulated second, counted before it starts: the bound that
+// keeps tiny periods from making every simulated second cost minutes (limits::max_event_rate). A long
+// run is no problem in itself: a run ends when its missions do, and memory is bounded elsewhere.
 
 #include "config/scenario.hpp"
 
@@ -9,16 +10,17 @@
 
 namespace hemuro::config {
 
-// One source of timer events, counted as if it ran from 0 to max_time.
+// One source of timer events, as if it ran all the time.
 struct TimerLoad {
   std::string entry;   // the parameter that sets its period, e.g. "status.period"
   std::string what;    // e.g. "status reports of 3 robots every 0.5 s"
-  double events = 0.0;
+  double rate = 0.0;   // [events per simulated second]
+  double period = 0.0; // [s] of one source (one robot, one mission); 0 for the world's steps
 };
 
 // World steps, status reports, battery checks, charge ticks and re-offers, largest first.
 std::vector<TimerLoad> timer_load(const Scenario& scenario);
 
-double total_events(const std::vector<TimerLoad>& load);
+double total_rate(const std::vector<TimerLoad>& load);
 
 } // namespace hemuro::config

@@ -1,6 +1,7 @@
 #include "input/yaml_file.hpp"
 
 #include "input/input_error.hpp"
+#include "input/machine_memory.hpp"
 #include "input/text_file.hpp"
 #include "input/yaml_guard.hpp"
 
@@ -37,14 +38,35 @@ void check_text(const std::string& text, const std::string& file) {
   throw InputError(file, line, std::string{"holds a control character ("} + code + ") at column " + std::to_string(column));
 }
 
-} // namespace
+// The limits with the memory this process may use filled in, and what bounds it, for messages.
+struct Sized {
+  YamlLimits limits;
+  std::string why;  // "" when max_bytes was given
+};
 
-YAML::Node load_yaml_text(const std::string& text, const std::string& file, const YamlLimits& limits) {
-  if (text.size() > limits.max_bytes)
+Sized sized(const YamlLimits& given) {
+  Sized out{given, ""};
+  if (out.limits.memory == 0) {
+    const MachineMemory m = machine_memory();
+    out.limits.memory = m.limit ? m.limit : ~std::uint64_t{0};
+    out.why = m.limited_by;
+  }
+  if (out.limits.max_bytes == 0) {
+    out.limits.max_bytes = out.limits.memory / 4;
+    out.why = "a quarter of the " + show_bytes(static_cast<double>(out.limits.memory)) + " this process may use" +
+              (out.why.empty() ? "" : ": " + out.why);
+  } else {
+    out.why.clear();
+  }
+  return out;
+}
+
+YAML::Node load_checked(const std::string& text, const std::string& file, const Sized& s) {
+  if (text.size() > s.limits.max_bytes)
     throw InputError(file, 0, "is " + std::to_string(text.size()) + " bytes; the limit is " +
-                                std::to_string(limits.max_bytes) + " bytes");
+                                std::to_string(s.limits.max_bytes) + " bytes" + (s.why.empty() ? "" : " (" + s.why + ")"));
   check_text(text, file);
-  check_yaml_events(text, file, limits);
+  check_yaml_events(text, file, s.limits);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -52,8 +74,22 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file, cons
   }
 }
 
+} // namespace
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& file, const YamlLimits& limits) {
+  return load_checked(text, file, sized(limits));
+}
+
 YAML::Node load_yaml_file(const std::filesystem::path& file, const YamlLimits& limits) {
-  return load_yaml_text(read_text_file(file, limits.max_bytes), file.string(), limits);
+  const Sized s = sized(limits);
+  std::string text;
+  try {
+    text = read_text_file(file, s.limits.max_bytes);
+  } catch (const InputError& e) {
+    if (s.why.empty() || e.message().find("; the limit is") == std::string::npos) throw;
+    throw InputError(e.file(), e.line(), e.message() + " (" + s.why + ")");
+  }
+  return load_checked(text, file.string(), s);
 }
 
 } // namespace hemuro::input

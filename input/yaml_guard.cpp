@@ -1,6 +1,7 @@
 #include "input/yaml_guard.hpp"
 
 #include "input/input_error.hpp"
+#include "input/machine_memory.hpp"
 #include "input/text_file.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -59,7 +60,10 @@ private:
 
 class Guard : public YAML::EventHandler {
 public:
-  Guard(std::string file, const YamlLimits& limits) : file_(std::move(file)), limits_(limits) {}
+  // `size`: the text's bytes (limits.nodes_per_byte nodes each, when that is above max_nodes).
+  Guard(std::string file, const YamlLimits& limits, std::size_t size)
+    : file_(std::move(file)), limits_(limits),
+      max_nodes_(std::max<std::uint64_t>(limits.max_nodes, limits.nodes_per_byte * size)) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     seen(mark);
@@ -177,9 +181,14 @@ private:
       if (parent.is_map) parent.expect_key = !parent.expect_key;
       else ++parent.items;
     }
-    nodes_ = count > limits_.max_nodes - std::min(nodes_, limits_.max_nodes) ? limits_.max_nodes + 1 : nodes_ + count;
-    if (nodes_ > limits_.max_nodes)
-      fail(mark, "more than " + std::to_string(limits_.max_nodes) + " YAML nodes" + detail + "; that is the limit");
+    nodes_ = count > max_nodes_ - std::min(nodes_, max_nodes_) ? max_nodes_ + 1 : nodes_ + count;
+    if (nodes_ > max_nodes_)
+      fail(mark, "more than " + std::to_string(max_nodes_) + " YAML nodes" + detail + "; that is the limit" +
+                   (max_nodes_ > limits_.max_nodes ? " for a file of " + std::to_string(max_nodes_) + " bytes" : ""));
+    if (limits_.memory && limits_.bytes_per_node && nodes_ > limits_.memory / limits_.bytes_per_node)
+      fail(mark, "more than " + std::to_string(limits_.memory / limits_.bytes_per_node) + " YAML nodes" + detail +
+                   ": read, they would take more than the " + show_bytes(static_cast<double>(limits_.memory)) +
+                   " this process may use (" + std::to_string(limits_.bytes_per_node) + " bytes a node)");
   }
 
   void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool is_map) {
@@ -213,6 +222,7 @@ private:
 
   std::string file_;
   YamlLimits limits_;
+  std::uint64_t max_nodes_;
   int documents_ = 0;
   std::uint64_t nodes_ = 0;
   std::vector<Frame> frames_;
@@ -227,7 +237,7 @@ private:
 } // namespace
 
 void check_yaml_events(const std::string& text, const std::string& file, const YamlLimits& limits) {
-  Guard guard(file, limits);
+  Guard guard(file, limits, text.size());
   Window window(text, guard.last_event(), limits.max_look_ahead, [&guard] { guard.look_ahead_overrun(); });
   std::istream in(&window);
   try {

@@ -55,8 +55,16 @@ void CandidateIndex::unplace(std::size_t slot) {
   if (v.empty()) cells_.erase(it);
 }
 
+void CandidateIndex::count(const IndexedRobot& robot, int delta) {
+  if (!robot.alive) return;
+  auto it = alive_kinds_.try_emplace({robot.category, robot.model}, 0).first;
+  it->second = static_cast<std::size_t>(static_cast<long long>(it->second) + delta);
+  if (it->second == 0) alive_kinds_.erase(it);
+}
+
 void CandidateIndex::upsert(const IndexedRobot& robot) {
   auto found = robots_.find(robot.name);
+  count(robot, +1);
   if (found == robots_.end()) {
     std::size_t slot;
     if (!free_slots_.empty()) {
@@ -73,6 +81,7 @@ void CandidateIndex::upsert(const IndexedRobot& robot) {
     return;
   }
   const std::size_t slot = found->second;
+  count(slots_[slot], -1);
   const bool moved = cell_of(robot.position) != slot_cell_[slot];
   if (moved) unplace(slot);
   slots_[slot] = robot;
@@ -83,6 +92,7 @@ void CandidateIndex::erase(const std::string& name) {
   auto found = robots_.find(name);
   if (found == robots_.end()) return;
   unplace(found->second);
+  count(slots_[found->second], -1);
   free_slots_.push_back(found->second);
   slots_[found->second] = IndexedRobot{};
   robots_.erase(found);
@@ -99,7 +109,12 @@ double CandidateIndex::rank(const IndexedRobot& r, const CandidateQuery& q) cons
 
 std::size_t CandidateIndex::capable(const CandidateQuery& query) const {
   std::size_t n = 0;
-  for (const auto& [name, slot] : robots_) n += passes_filters(slots_[slot], query);
+  IndexedRobot kind;
+  for (const auto& [category_model, live] : alive_kinds_) {
+    kind.category = category_model.first;
+    kind.model = category_model.second;
+    if (passes_filters(kind, query)) n += live;
+  }
   return n;
 }
 

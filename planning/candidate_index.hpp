@@ -9,8 +9,10 @@
 #include "planning/position.hpp"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace hemuro::planning {
@@ -46,7 +48,8 @@ public:
   // The names to call, best first: distance to `near` plus the wait until the robot is free
   // (at wait_speed), ties by name; only accepting robots when k > 0.
   std::vector<std::string> candidates(const CandidateQuery& query) const;
-  // Live robots that pass the query's filters, accepting or not.
+  // Live robots that pass the query's filters, accepting or not: counted by kind (category, model),
+  // not robot by robot, so that a fleet of thousands answers as fast as one of four.
   std::size_t capable(const CandidateQuery& query) const;
 
   double rank(const IndexedRobot& robot, const CandidateQuery& query) const;
@@ -57,6 +60,7 @@ private:
   static CellKey key(std::int32_t cx, std::int32_t cy);
   void place(std::size_t slot);
   void unplace(std::size_t slot);
+  void count(const IndexedRobot& robot, int delta);
 
   double cell_, wait_speed_;
   std::vector<IndexedRobot> slots_;                   // robots by slot (a freed slot is reused)
@@ -65,6 +69,7 @@ private:
   std::unordered_map<CellKey, std::vector<std::size_t>> cells_;
   std::vector<CellKey> slot_cell_;
   std::int32_t min_x_ = 0, max_x_ = -1, min_y_ = 0, max_y_ = -1;  // cells ever occupied
+  std::map<std::pair<Category, std::string>, std::size_t> alive_kinds_;  // live robots by (category, model)
 };
 
 bool passes_filters(const IndexedRobot& robot, const CandidateQuery& query);

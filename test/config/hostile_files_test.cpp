@@ -3,6 +3,7 @@
 
 #include "config/config_error.hpp"
 #include "config/limits.hpp"
+#include "config/memory_estimate.hpp"
 #include "config/model_file.hpp"
 #include "config/scenario_file.hpp"
 #include "config/workload.hpp"
@@ -45,35 +46,39 @@ Scenario load(const ScratchDir& dir, const std::string& text) {
   return load_scenario(test::hostile::write_file(dir.path() / "scenario.yaml", text).string());
 }
 
-TEST(ScenarioLimits, TenThousandMissionsLoadWhenTheRunIsShortEnough) {
+TEST(ScenarioLimits, FortyThousandMissionsOfAShortScenarioLoadUntilTheDefaultMaxTime) {
   ScratchDir dir;
-  const Scenario s = load(dir, scenario({{"mission_rounds", "10000"}, {"run", "{max_time: 9000}"}}));
-  EXPECT_EQ(s.missions.size(), limits::max_missions);
-  EXPECT_EQ(s.missions.back().id, "M10000");
+  const Scenario s = load(dir, scenario({{"mission_rounds", "40000"}}));
+  EXPECT_EQ(s.missions.size(), 40000u);
+  EXPECT_EQ(s.missions.back().id, "M40000");
+  EXPECT_EQ(s.max_time, 36000.0) << "no bound on the time a run may take: it ends with its missions";
+  EXPECT_GT(s.memory_estimate, 40000 * 1024.0) << "and the memory it will need is stated";
 }
 
-TEST(ScenarioLimits, TheTimerBudgetNamesMaxTimeWhenNoPeriodIsSet) {
+TEST(ScenarioLimits, TheTimerLoadCountsEverySourcePerSimulatedSecond) {
   ScratchDir dir;
-  try {
-    load(dir, scenario({{"mission_rounds", "10000"}}));
-    FAIL() << "10000 missions until the default max_time passed the timer budget";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.entry(), "run.max_time") << e.what();
-    EXPECT_EQ(e.line(), 0);
-    EXPECT_THAT(e.message(), HasSubstr("offers of 10000 missions every 10 s"));
-    EXPECT_THAT(e.message(), HasSubstr("lengthen auction.reoffer_interval"));
-  }
-}
-
-TEST(ScenarioLimits, TheTimerLoadCountsEverySource) {
-  ScratchDir dir;
-  const Scenario s = load(dir, scenario({{"run", "{max_time: 1000}"}}));
+  const Scenario s = load(dir, scenario({{"run", "{max_time: 1000000}"}, {"status", "{period: 0.01}"}}));
   const auto load = timer_load(s);
   ASSERT_EQ(load.size(), 5u);
-  EXPECT_EQ(load.front().entry, "physics.rate_hz");
-  EXPECT_DOUBLE_EQ(load.front().events, 1000 * 20.0);
-  // 20 Hz steps, 1 robot: status every 1 s, checks every 5 s, ticks every 1 s; 1 mission every 5 + 5 s.
-  EXPECT_DOUBLE_EQ(total_events(load), 1000 * (20.0 + 1.0 + 0.2 + 1.0 + 0.1));
+  EXPECT_EQ(load.front().entry, "status.period");
+  EXPECT_DOUBLE_EQ(load.front().rate, 100.0);
+  // 1 robot: status every 0.01 s, 20 Hz steps, checks every 5 s, ticks every 1 s; 1 mission every 5 + 5 s.
+  EXPECT_DOUBLE_EQ(total_rate(load), 100.0 + 20.0 + 0.2 + 1.0 + 0.1);
+}
+
+TEST(ScenarioLimits, TheMemoryEstimateGrowsWithTheCountsAndIsRefusedPastTheMachine) {
+  const MemoryEstimate small = estimate_memory({10, 1, 3, 100});
+  const MemoryEstimate large = estimate_memory({10000, 1000, 3000, 100000});
+  EXPECT_GT(large.bytes, small.bytes);
+  EXPECT_THAT(large.detail, HasSubstr("10000 robots x "));
+  input::MachineMemory machine;
+  machine.limit = 1ull << 30;
+  machine.limited_by = "the address-space limit (ulimit -v), less what this process has mapped";
+  EXPECT_EQ(memory_problem(small, machine), "");
+  EXPECT_THAT(memory_problem(large, machine),
+              HasSubstr("more than the 1.0 GB this process may use (the address-space limit (ulimit -v)"));
+  machine.limit = 0;  // unknown: no bound
+  EXPECT_EQ(memory_problem(large, machine), "");
 }
 
 TEST(ScenarioLimits, NamesMustBeSafeOrAreMadeSafe) {
@@ -150,6 +155,27 @@ TEST(ModelLimits, NumbersOutsidePhysicalRangesAreRejected) {
               HasSubstr("motion.max_speed: must be between 0.001 and 100"));
   EXPECT_THAT(error("atomic_tasks:\n  takePicture: {action: timed}\nmodel: again\n"),
               HasSubstr("model: duplicate key 'model', at lines 1 and 7"));
+}
+
+} // namespace
+} // namespace hemuro::config
+
+namespace hemuro::config {
+namespace {
+
+TEST(ScenarioLimits, ATenHourRunOfAThousandRobotsIsAccepted) {
+  ScratchDir dir;
+  std::string robots;
+  for (int i = 0; i < 1000; ++i) robots += "\n  - {name: R" + std::to_string(i) + ", model: generic_ugv, start: A}";
+  std::string stations;
+  for (int i = 0; i < 100; ++i) stations += "\n  - {name: S" + std::to_string(i) + ", position: CS}";
+  const Scenario s = load(dir, scenario({{"robots", robots}, {"stations", stations},
+                                         {"missions", "\n  - {task: inspectPlace, goals: [B], deadline: 50, owner: S0}"},
+                                         {"mission_rounds", "10000"}, {"run", "{max_time: 36000}"}}));
+  EXPECT_EQ(s.robots.size(), 1000u);
+  EXPECT_EQ(s.missions.size(), 10000u);
+  EXPECT_EQ(s.auction.offer_to, 8u) << "a large fleet calls the 8 best by default";
+  EXPECT_LT(total_rate(timer_load(s)), limits::max_event_rate);
 }
 
 } // namespace

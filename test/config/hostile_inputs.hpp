@@ -107,11 +107,12 @@ inline std::vector<Case> cases() {
                                {"robots", "\n  - {name: R1, model: bomb_ugv, start: A}"}}));
                    return Written{file, model_file, line_of(model, "inspectPlace:")};
                  }});
-  all.push_back({"missions_40000", "missions", "4 missions in 10000 rounds make 40000, more than the limit of 10000",
-                 scenario_case({{"missions", four}, {"mission_rounds", "10000"}}, "  - {task:")});
-  all.push_back({"mission_rounds_40000", "mission_rounds", "must be between 1 and 10000",
-                 scenario_case({{"missions", four}, {"mission_rounds", "40000"}}, "mission_rounds:")});
-  all.push_back({"missions_1e7", "missions", "1000 missions in 10000 rounds make 10000000",
+  all.push_back({"missions_1e9", "missions",
+                 "4 missions in 250000000 rounds make 1000000000 with 1 robot and 1 station: a run would need about",
+                 scenario_case({{"missions", four}, {"mission_rounds", "250000000"}}, "  - {task:")});
+  all.push_back({"mission_rounds_2e9", "mission_rounds", "must be between 1 and 1000000000",
+                 scenario_case({{"missions", four}, {"mission_rounds", "2000000000"}}, "mission_rounds:")});
+  all.push_back({"missions_1e7", "missions", "1000 missions in 10000 rounds make 10000000 with 1 robot",
                  scenario_case({{"missions", repeated("\n  - {task: inspectPlace, goals: [B], deadline: 50, owner: CS1}", 1000)},
                                 {"mission_rounds", "10000"}},
                                "  - {task:")});
@@ -123,11 +124,19 @@ inline std::vector<Case> cases() {
                  scenario_case({{"missions", "\n  - {task: inspectPlace, goals: [B], deadline: 0.5, owner: CS1}"},
                                 {"run", "{max_time: 1e12}"}},
                                "run:")});
-  all.push_back({"timer_events", "status.period",
-                 "a run of 1000000 s would schedule up to 1.21e+08 timer events (mostly status reports of 1 robot every "
-                 "0.01 s: 1e+08), more than the limit of 1e+07; shorten run.max_time (to at most 82440 s here) or "
-                 "lengthen status.period",
-                 scenario_case({{"status", "{period: 0.01}"}, {"run", "{max_time: 1000000}"}}, "status:")});
+  all.push_back({"event_rate", "status.period",
+                 "the run's timers would fire 1.2e+06 times per simulated second (mostly status reports of 400 robots "
+                 "every 0.001 s: 4e+05), more than the limit of 1e+06; lengthen status.period (to at least 0.002 s here)",
+                 [](const fs::path& dir) {
+                   std::string robots;
+                   for (int i = 0; i < 400; ++i)
+                     robots += "\n  - {name: R" + std::to_string(i) + ", model: generic_ugv, start: A}";
+                   const std::string text = scenario({{"robots", robots},
+                                                      {"status", "{period: 0.001}"},
+                                                      {"battery", "{check_period: 0.001, charge_tick: 0.001}"}});
+                   const fs::path file = write_file(dir / "scenario.yaml", text);
+                   return Written{file, file, line_of(text, "status:")};
+                 }});
   all.push_back({"alias_bomb", "laughs.l5[1]", "more than 250000 YAML nodes (the alias *l4 repeats 111111)",
                  [](const fs::path& dir) {
                    std::string laughs = "\n  l0: &l0 [" + repeated("lol", 10, ", ") + "]";
@@ -145,10 +154,10 @@ inline std::vector<Case> cases() {
   all.push_back({"duplicate_key", "seed", "duplicate key 'seed', at lines 2 and 15",
                  scenario_case({{"missions", "\n  - {task: inspectPlace, goals: [B], deadline: 50, owner: CS1}\nseed: 4"}},
                                "seed: 4")});
-  all.push_back({"scenario_50MB", "", "is 52428800 bytes; the limit is 2097152 bytes", [](const fs::path& dir) {
-                   std::string text = scenario() + "# ";
-                   text += std::string((50u << 20) - text.size() - 1, 'x') + "\n";
-                   const fs::path file = write_file(dir / "big.yaml", text);
+  all.push_back({"scenario_1TiB", "", "is 1099511627776 bytes; the limit is", [](const fs::path& dir) {
+                   // Sparse: it takes no disk, and is refused by its size before a byte is read.
+                   const fs::path file = write_file(dir / "big.yaml", scenario() + "# ");
+                   fs::resize_file(file, 1ull << 40);
                    return Written{file, file, 0};
                  }});
   all.push_back({"a_directory", "", "is a directory, not a file", [](const fs::path& dir) {

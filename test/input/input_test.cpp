@@ -2,6 +2,7 @@
 // event before any node is built. Every file reader (scenario, model, waypoints) inherits this.
 
 #include "input/input_error.hpp"
+#include "input/machine_memory.hpp"
 #include "input/text_file.hpp"
 #include "input/yaml_file.hpp"
 #include "physics/load_error.hpp"
@@ -20,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using physics::test::ScratchDir;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 InputError read_error(const fs::path& file, std::uintmax_t max_bytes = 100) {
@@ -106,6 +108,7 @@ TEST(YamlGuard, DepthIsLimitedAtTheLimitExactly) {
 TEST(YamlGuard, NodesAreCountedWithWhatAliasesRepeat) {
   YamlLimits limits;
   limits.max_nodes = 20;
+  limits.nodes_per_byte = 0;  // else this file of 37 bytes could hold 37
   // root map 1, a 1 + list 1 + 3 items, b 1 + list 1 + alias 5 (list and 3 items... and itself) = 8 + 7.
   const std::string fits = "a: &x [1, 2, 3]\nb: [*x]\n";
   EXPECT_NO_THROW(load_yaml_text(fits, "f.yaml", limits));
@@ -184,8 +187,43 @@ TEST(EveryReaderInheritsTheLimits, WaypointsFiles) {
   const auto dup = waypoints_error(dir.write("dup.yaml", "waypoints:\n  Dock: [0, 0, 0]\n  Dock: [1, 1, 1]\n"));
   EXPECT_EQ(dup.element(), "waypoints/Dock");
   EXPECT_THAT(dup.message(), HasSubstr("duplicate key 'Dock', at lines 2 and 3"));
-  const auto big = waypoints_error(dir.write("big.yaml", "waypoints: {}\n#" + std::string(3u << 20, 'x') + "\n"));
-  EXPECT_THAT(big.message(), HasSubstr("bytes; the limit is 2097152 bytes"));
+  const fs::path huge = dir.write("big.yaml", "waypoints: {}\n#");
+  fs::resize_file(huge, 1ull << 40);  // sparse: refused by its size before a byte is read
+  EXPECT_THAT(waypoints_error(huge).message(),
+              AllOf(HasSubstr("is 1099511627776 bytes; the limit is"), HasSubstr("this process may use")));
+}
+
+TEST(YamlGuard, NodesAreBoundedByTheFilesSizeAndTheMemoryTheyWouldTake) {
+  std::string list = "a: [";
+  for (int i = 0; i < 300000; ++i) list += "1,";
+  list += "1]\n";
+  EXPECT_NO_THROW(load_yaml_text(list, "f.yaml")) << "300,001 nodes in 600 KB: within the file's size";
+  YamlLimits small_machine;
+  small_machine.memory = 64u << 20;
+  EXPECT_THAT(yaml_error(list, small_machine).message(),
+              AllOf(HasSubstr("more than 131072 YAML nodes: read, they would take more than the 64 MB this process may use"),
+                    HasSubstr("512 bytes a node")));
+}
+
+TEST(MachineMemory, TheSmallestOfTheMachineTheCgroupAndTheAddressSpaceLimit) {
+  const std::string meminfo = "MemTotal:       16000000 kB\nMemFree:  100 kB\nMemAvailable:   12000000 kB\n";
+  const std::string limits = "Limit                     Soft Limit           Hard Limit           Units\n"
+                             "Max address space         1073741824           unlimited            bytes\n";
+  const std::string status = "VmPeak:   300000 kB\nVmSize:   262144 kB\n";
+  const auto plain = parse_machine_memory(meminfo, "", "", "", "");
+  EXPECT_EQ(plain.total, 16000000ull * 1024);
+  EXPECT_EQ(plain.available, 12000000ull * 1024);
+  EXPECT_EQ(plain.limit, plain.total);
+  EXPECT_EQ(plain.limited_by, "this machine's memory (MemTotal)");
+  const auto cgroup = parse_machine_memory(meminfo, "4294967296\n", "1073741824\n", "", "");
+  EXPECT_EQ(cgroup.limit, 3ull << 30);
+  EXPECT_EQ(parse_machine_memory(meminfo, "max\n", "5", "", "").limit, plain.total) << "no cgroup bound";
+  const auto ulimit = parse_machine_memory(meminfo, "", "", limits, status);
+  EXPECT_EQ(ulimit.limit, (1ull << 30) - (256ull << 20)) << "the address space less what is mapped";
+  EXPECT_THAT(ulimit.limited_by, HasSubstr("ulimit -v"));
+  EXPECT_EQ(parse_machine_memory("", "", "", "", "").limit, 0u) << "unknown: no bound";
+  EXPECT_EQ(show_bytes(1536.0 * 1024 * 1024), "1.5 GB");
+  EXPECT_EQ(show_bytes(12.0 * 1024), "12 KB");
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 
 using namespace hemuro::planning;
@@ -116,5 +117,30 @@ TEST(CandidateIndex, AgreesWithALinearScanOnRandomFleets) {
       if (trial % 2) q.categories = {Category::ugv};
       EXPECT_EQ(index.candidates(q), by_scan(fleet, index, q)) << "trial " << trial << ", k " << k;
     }
+  }
+}
+
+TEST(CandidateIndex, CapableCountsFollowEveryUpsertAndEraseAsAScanWould) {
+  CandidateIndex index;
+  std::map<std::string, IndexedRobot> fleet;
+  std::mt19937 rng(7);
+  const std::vector<std::string> models = {"a", "b", "c"};
+  for (int step = 0; step < 2000; ++step) {
+    const std::string name = "R" + std::to_string(rng() % 40);
+    if (rng() % 5 == 0) {
+      index.erase(name);
+      fleet.erase(name);
+    } else {
+      auto r = robot(name, rng() % 100, rng() % 100, rng() % 3 == 0 ? Category::uav : Category::ugv, models[rng() % 3]);
+      r.alive = rng() % 4 != 0;
+      index.upsert(r);
+      fleet[name] = r;
+    }
+    CandidateQuery q = near(0, 0, 3);
+    if (step % 2) q.categories = {Category::ugv};
+    if (step % 3 == 0) q.models = {"a", "c"};
+    std::size_t scanned = 0;
+    for (const auto& [n, r] : fleet) scanned += passes_filters(r, q);
+    ASSERT_EQ(index.capable(q), scanned) << "step " << step;
   }
 }
