@@ -160,3 +160,22 @@ hemuro_cli_test(check_reports_robots_cut_by_the_base
 
 # A subcommand misspelt is named as unknown, with the nearest one.
 hemuro_cli_test(unknown_subcommand FAILS ARGS rn EXPECT "unknown subcommand 'rn' \\(did you mean 'run'\\?\\)")
+
+# xacro: a model file's urdf_args reach the robot's body; check-model honours ROS_PACKAGE_PATH.
+hemuro_cli_test(check_xacro_model_with_arguments ARGS check ${FIXTURES}/xacro_robot/scenario.yaml
+                EXPECT "model      argued_ugv \\(ugv, 1 task, radius 0\\.566 m, URDF .*robot\\.urdf\\.xacro\\)")
+set(XACRO_WS ${PROJECT_SOURCE_DIR}/test/physics/fixtures/xacro/ws)
+add_test(NAME cli.check_model_follows_ros_package_path
+         COMMAND ${HEMURO_CLI} check-model ${XACRO_WS}/src/hemuro_bases/sensor_robot_description/urdf/sensor_robot.urdf.xacro
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.check_model_follows_ros_package_path PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "ROS_PACKAGE_PATH=/no/such/folder:${XACRO_WS}"
+                     PASS_REGULAR_EXPRESSION "robot 'sensor_robot'.*front_laser_link")
+add_test(NAME cli.check_model_without_ros_package_path
+         COMMAND ${HEMURO_CLI} check-model ${XACRO_WS}/src/hemuro_bases/sensor_robot_description/urdf/sensor_robot.urdf.xacro
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.check_model_without_ros_package_path PROPERTIES TIMEOUT 60 ENVIRONMENT "ROS_PACKAGE_PATH="
+                     PASS_REGULAR_EXPRESSION "line 5, \\$\\(find hemuro_sensors\\): resource not found: unknown package 'hemuro_sensors'")
+hemuro_cli_test(check_model_expands_xacro
+                ARGS check-model ${XACRO_WS}/src/hemuro_bases/diff_drive_description/urdf/diff_drive.urdf.xacro --expand
+                EXPECT "<inertia ixx=\"0\\.06960416666666668\"")
