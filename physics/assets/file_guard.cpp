@@ -1,9 +1,11 @@
 #include "physics/assets/file_guard.hpp"
 
+#include "input/text_file.hpp"
 #include "physics/load_error.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -82,9 +84,18 @@ void check_xml_depth(const std::string& text, const fs::path& file, std::size_t 
   }
 }
 
+void check_utf8_xml(const std::string& text, const fs::path& file) {
+  const std::size_t at = input::invalid_utf8_at(text);
+  if (at == std::string::npos) return;
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  throw LoadError(file.string(), fmt::format("XML line {}", line),
+                  fmt::format("byte {} is not UTF-8 text (XML assets are read as UTF-8)", at));
+}
+
 std::string read_xml_file(const fs::path& file, const AssetLimits& limits, const std::string& what) {
   std::string text = read_text_file(file, limits.max_xml_bytes, what);
   check_xml_depth(text, file, limits.max_xml_depth);
+  check_utf8_xml(text, file);
   return text;
 }
 

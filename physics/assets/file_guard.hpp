@@ -22,7 +22,11 @@ std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max
 // Comments, CDATA, processing instructions, declarations and quoted attributes are skipped.
 void check_xml_depth(const std::string& text, const std::filesystem::path& file, std::size_t max_depth);
 
-// check_file, read it, check_xml_depth: the text of an XML asset.
+// Throws LoadError(file, "XML line N", ...) when `text` is not UTF-8: TinyXML 2.6.2, told the text is
+// UTF-8, skips a multi-byte sequence by its first byte and reads past the end of a text cut inside one.
+void check_utf8_xml(const std::string& text, const std::filesystem::path& file);
+
+// check_file, read it, check_xml_depth, check_utf8_xml: the text of an XML asset.
 std::string read_xml_file(const std::filesystem::path& file, const AssetLimits& limits, const std::string& what);
 
 class LoadError;

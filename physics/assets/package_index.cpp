@@ -1,5 +1,7 @@
 #include "physics/assets/package_index.hpp"
 
+#include "input/text_file.hpp"
+
 #include <tinyxml.h>
 
 #include <algorithm>
@@ -38,6 +40,7 @@ std::string package_name(const fs::path& manifest) {
   std::ifstream in(manifest, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
+  if (input::invalid_utf8_at(text.str()) != std::string::npos) return "";  // TinyXML would read past its end
   TiXmlDocument doc;
   doc.Parse(text.str().c_str(), nullptr, TIXML_ENCODING_UTF8);
   const TiXmlElement* root = doc.Error() ? nullptr : doc.RootElement();

@@ -158,6 +158,15 @@ TEST(WorldLoader, MissingWorldFile) {
   EXPECT_THAT(e.message(), HasSubstr("does not exist"));
 }
 
+TEST(WorldLoader, AWorldThatIsNotUtf8NamesItsLine) {
+  test::ScratchDir dir;
+  const fs::path file = dir.write("w.sdf", "<sdf version=\"1.6\">\n<world name=\"\xC3\"/></sdf>");
+  const auto e = load_error(file);
+  EXPECT_EQ(e.file(), file.string());
+  EXPECT_EQ(e.element(), "XML line 2");
+  EXPECT_THAT(e.message(), HasSubstr("is not UTF-8 text"));
+}
+
 TEST(WorldLoader, BadWaypointsFileNamesTheEntry) {
   const auto e = load_error(fixture("frames.sdf"), {{}, fixture("bad_waypoints.yaml"), nullptr});
   EXPECT_EQ(e.file(), fixture("bad_waypoints.yaml").string());

@@ -14,6 +14,8 @@
 #include <tinyxml.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 namespace hemuro::physics {
 namespace {
@@ -330,6 +332,49 @@ TEST_F(Xacro, AnUnexpandedNameIsNeverALink) {
   } catch (const LoadError& e) {
     EXPECT_THAT(e.what(), HasSubstr("link '${name}': the name holds xacro syntax that was not expanded"));
   }
+}
+
+// TinyXML, told its text is UTF-8, reads past the end of one cut inside a multi-byte sequence: every
+// XML asset is checked first, and the error names the file, the line and the byte.
+TEST_F(Xacro, TextThatIsNotUtf8IsAnErrorNamingItsLine) {
+  const fs::path file = dir.write("robot.urdf.xacro", std::string(open_robot) + "<link name=\"a\"/>\n<link name=\"\xE0\xE0");
+  try {
+    expand_xacro(file, {});
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.element(), "XML line 3");
+    EXPECT_THAT(e.message(), HasSubstr("is not UTF-8 text"));
+  }
+  dir.write("part.xacro", "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><link name=\"caf\xE9\"/></robot>");
+  EXPECT_THAT(error("<xacro:include filename=\"part.xacro\"/>"), HasSubstr("part.xacro"));
+  EXPECT_THAT(error("<xacro:include filename=\"part.xacro\"/>"), HasSubstr("is not UTF-8 text"));
+  const fs::path plain = dir.write("plain.urdf", "<robot name=\"r\"><link name=\"\xF0\x9F\"/></robot>");
+  EXPECT_THAT([&] { load_urdf(plain, {}); }, ::testing::ThrowsMessage<LoadError>(HasSubstr("byte 28 is not UTF-8 text")));
+  // the fuzzer's finding: TinyXML skips the cut sequence at its end and reads past it (a SIGSEGV when the
+  // text ends at a page boundary)
+  const fs::path finding = test::source_dir() / "test/fuzz/corpus/xacro/xacro_invalid_utf8_reads_past_the_end.xacro";
+  EXPECT_THAT([&] { expand_xacro(finding, {}); }, ::testing::ThrowsMessage<LoadError>(HasSubstr("byte 303 is not UTF-8 text")));
+  // a package.xml that is not UTF-8 names no package: its folder does, as for any unreadable manifest
+  dir.write("ws/pkg_folder/package.xml", "<package format=\"2\"><name>my_pkg\xE0</name></package>");
+  EXPECT_THAT(expand("<a name=\"$(find pkg_folder)\"/>", {{}, {dir.path() / "ws"}}), HasSubstr("pkg_folder"));
+}
+
+// The fuzzer's findings (test/fuzz/corpus/xacro/xacro_*.xacro), expanded as fuzz_xacro expands its
+// inputs, end in a LoadError.
+TEST_F(Xacro, EveryFuzzerFindingIsALoadError) {
+  XacroOptions options;
+  options.args = {{"prefix", "r1_"}, {"arm", "true"}};
+  options.package_paths = {test::fixtures_dir() / "xacro" / "ws"};
+  std::size_t findings = 0;
+  for (const auto& entry : fs::directory_iterator(test::source_dir() / "test/fuzz/corpus/xacro")) {
+    if (entry.path().filename().string().rfind("xacro_", 0) != 0) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const fs::path file = dir.write("fuzz_input.urdf.xacro", std::string{std::istreambuf_iterator<char>(in), {}});
+    EXPECT_THROW(expand_xacro(file, options), LoadError) << entry.path().filename();
+    ++findings;
+  }
+  EXPECT_EQ(findings, 1u);
 }
 
 } // namespace
