@@ -42,6 +42,8 @@ struct RunArgs {
   double realtime = 0.0;      // 0 = virtual time
   bool quiet = false;
   std::string log_level = "info"; // of the event lines: debug (also every bid), info, off
+  bool strict = false;        // the scenario's warnings are errors
+  bool no_sync = false;       // journals reach the OS at each record, but nobody waits for the disk
   FaultArgs faults;
   double expires_after = 0.0; // [s] absolute deadline of missions the scenario leaves without one; 0 = none
   double pace = 0.0;          // virtual time: simulated seconds per wall second; 0 = as fast as possible
@@ -144,9 +146,18 @@ int chaos_command(const ChaosArgs& args);
 int serve_command(const std::string& out_dir, const WebArgs& web);
 int batch_command(const BatchArgs& args);
 // Loads the scenario as a run would and checks its work (runtime/work_check.hpp): 1 with every problem on
-// stderr. `plan`: also writes the drawing of where the robots can go there (report/plan_page.hpp).
-int check_scenario_command(const std::string& scenario, const Settings& settings, const std::string& plan = "");
-int check_model_command(const std::string& urdf, const std::vector<std::string>& package_paths);
+// stderr. --strict: a scenario's warnings (a parameter that nothing uses, robots its base cuts) are errors.
+// `plan`: also writes the drawing of where the robots can go there (report/plan_page.hpp).
+int check_scenario_command(const std::string& scenario, const Settings& settings, bool strict = false,
+                           const std::string& plan = "");
+// `hemuro check-model`: a URDF or a xacro, loaded as a simulation loads it.
+struct ModelCheckArgs {
+  std::string urdf;
+  std::vector<std::string> package_paths;  // --package-path, searched before the URDF's folders and ROS_PACKAGE_PATH
+  std::vector<std::string> xacro_args;     // --arg NAME:=VALUE
+  bool expand = false;                     // --expand: print the expanded URDF instead
+};
+int check_model_command(const ModelCheckArgs& args);
 int check_world_command(const std::string& world, const std::vector<std::string>& model_paths,
                         const std::string& waypoints, bool compile = false);
 

@@ -71,6 +71,11 @@ int main(int argc, char** argv) {
       ->expected(0, 1);
   run_cmd->add_option("--set", run.settings, "Set a scenario parameter: name=value (repeatable)");
   run_cmd->add_flag("--quiet", run.quiet, "Print only the summary: no event lines, no progress bar");
+  run_cmd->add_flag("--no-sync", run.no_sync,
+                    "Do not wait for the disk at the journals' sync points (fdatasync, 3 per mission): a killed run "
+                    "still finds its journals, a power loss may lose their last records");
+  run_cmd->add_flag("--strict", run.strict,
+                    "Refuse the scenario's warnings: a parameter that no entry uses, robots or missions its base file cuts");
   run_cmd->add_option("--log-level", run.log_level,
                       "Event lines in events.log and on the terminal: debug (also every bid), info (default), off")
     ->check(CLI::IsMember({"debug", "info", "off"}));
@@ -253,12 +258,18 @@ int main(int argc, char** argv) {
   std::string check_plan;
   check_cmd->add_option("--plan", check_plan,
                         "Also draw where each robot model can go, with every named position, into FILE (HTML)");
+  bool check_strict = false;
+  check_cmd->add_flag("--strict", check_strict,
+                      "The scenario's warnings are errors: a parameter that no entry uses, robots or missions its base file cuts");
 
-  std::string urdf;
-  std::vector<std::string> package_paths;
-  auto* model_cmd = app.add_subcommand("check-model", "Load a URDF as a simulation would and describe what was built");
-  model_cmd->add_option("FILE", urdf, "URDF file")->required();
-  model_cmd->add_option("--package-path", package_paths, "Directory searched for package:// URIs (repeatable)");
+  ModelCheckArgs model_check;
+  auto* model_cmd = app.add_subcommand("check-model", "Load a URDF or a xacro as a simulation would and describe what was built");
+  model_cmd->add_option("FILE", model_check.urdf, "URDF or xacro file")->required();
+  model_cmd->add_option("--package-path", model_check.package_paths,
+                        "Directory searched for package:// URIs and $(find) (repeatable; then the file's folder, its "
+                        "parent and ROS_PACKAGE_PATH, searched for package.xml as rospack does)");
+  model_cmd->add_option("--arg", model_check.xacro_args, "A xacro argument: NAME:=VALUE (repeatable), as urdf_args in a model file");
+  model_cmd->add_flag("--expand", model_check.expand, "Print the expanded URDF (what xacro would write) instead");
 
   std::string world, waypoints;
   std::vector<std::string> model_paths;
@@ -268,6 +279,20 @@ int main(int argc, char** argv) {
   world_cmd->add_option("--waypoints", waypoints, "Named positions file (default: <world>.waypoints.yaml beside it)");
   bool compile = false;
   world_cmd->add_flag("--compile", compile, "Also compile the world into the cache folder (docs/worlds.md, \"Compiled worlds\")");
+
+  // The first word that is not an option names the subcommand (CLI11 would only say one is required).
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n",
+                   printable(unknown_subcommand(word, names)).c_str());
+      return 1;
+    }
+    break;
+  }
 
   try {
     app.parse(argc, argv);
@@ -305,8 +330,8 @@ int main(int argc, char** argv) {
     }
     if (*batch_cmd) return batch_command(batch);
     if (*compare_cmd) return compare_command(compare);
-    if (*check_cmd) return check_scenario_command(check_file, check_settings, check_plan);
-    if (*model_cmd) return check_model_command(urdf, package_paths);
+    if (*check_cmd) return check_scenario_command(check_file, check_settings, check_strict, check_plan);
+    if (*model_cmd) return check_model_command(model_check);
     if (*world_cmd) return check_world_command(world, model_paths, waypoints, compile);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hemuro: %s\nRun with --help for more information.\n", e.what());

@@ -139,6 +139,7 @@ runtime::RunOptions run_options(const RunArgs& args, const runtime::PreparedRun&
                       : args.log_level == "off" ? actors::LogLevel::off
                                                 : actors::LogLevel::info;
   options.drive.pace = args.pace;
+  options.journal_sync = !args.no_sync;
   return options;
 }
 
@@ -327,6 +328,7 @@ int run_command(const RunArgs& given) {
   if (given.resume.empty() && given.scenario.empty()) throw UsageError("run: give a SCENARIO (or --resume OUT)");
   const RunArgs args = given.resume.empty() ? given : resumed_args(given);
   const runtime::PreparedRun run = runtime::prepare_run(args.scenario, parse_settings(args.settings));
+  report_scenario_warnings(run.scenario, args.strict);
   check_realtime(args, run);
   const std::filesystem::path out = args.out.empty() ? default_out(run.scenario) : std::filesystem::path(args.out);
   std::shared_ptr<const runtime::ResumePoint> resume;

@@ -3,6 +3,7 @@
 // the world, named positions, robot models and instances, charging stations,
 // missions and the protocol parameters. All times are simulated seconds.
 
+#include "config/config_error.hpp"
 #include "config/fault_schedule.hpp"
 #include "config/parameters.hpp"
 #include "config/reference_results.hpp"
@@ -87,7 +88,12 @@ struct AuctionParams {
   double bid_latency_min = 0.001;         // [s] each proposal is delayed uniformly in [min, max] (seeded)
   double bid_latency_max = 0.05;
   double battery_reserve = 0.0;           // [%] robots bid only if energy + reserve <= battery
-  std::uint32_t offer_to = 0;             // call the k best candidates (directory's ranking); 0: every robot
+  // Call the k best candidates (directory's ranking); 0: every robot. A scenario file that leaves it
+  // out, or says `auto`, gets the rule: every robot in fleets of up to auto_broadcast_fleet robots, the
+  // auto_offer_to best in larger ones (scenarios built in code keep 0 unless they set it).
+  std::uint32_t offer_to = 0;
+  static constexpr std::uint32_t auto_offer_to = 8;
+  static constexpr std::size_t auto_broadcast_fleet = 16;
   int queue = 1;                          // missions a robot may hold (running, reserved, queued); 1: the thesis
   bool close_when_answered = false;       // a round closes once every robot called has answered
   // [s] a mission without a bid while no robot called is busy fails (unallocated) after this; 0: never
@@ -153,6 +159,11 @@ struct Scenario {
   double control_rate = 20.0;             // [Hz] physics stepping
   double max_time = 36000.0;              // [s] simulated; the run stops there
   std::vector<ReferenceResult> references; // published results for some of its configurations
+  // What was accepted but may not be what the file means (config/parameter_effects.hpp): a parameter
+  // that nothing uses, an extending file's robots cut by its base's robot_count. `--strict` refuses them.
+  std::vector<ConfigError> warnings;
+  double memory_estimate = 0.0;           // [bytes] what a run will need (config/memory_estimate.hpp)
+  std::string memory_detail;              // how the estimate is made up
 };
 
 } // namespace hemuro::config

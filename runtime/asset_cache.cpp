@@ -6,6 +6,8 @@
 #include "physics/world_cache.hpp"
 #include "physics/world_loader.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 
 namespace hemuro::runtime {
@@ -44,6 +46,9 @@ AssetCache::World AssetCache::world(const config::WorldSpec& spec) {
     options.meshes = meshes_;
     if (const auto folder = physics::world_cache_folder()) {
       auto loaded = physics::load_compiled_world(spec.file, options, *folder);
+      // Loaded from its file, the loader logged the world's warnings; from the cache, they are said again.
+      if (loaded.from_cache)
+        for (const auto& w : loaded.world->world().warnings) spdlog::warn("{}: {}", spec.file, w);
       return World{std::move(loaded.world), loaded.from_cache, loaded.cache_file};
     }
     return World{physics::compile_world(physics::load_world(spec.file, options)), false, {}};
@@ -51,16 +56,15 @@ AssetCache::World AssetCache::world(const config::WorldSpec& spec) {
 }
 
 std::shared_ptr<const physics::RobotGeometry> AssetCache::urdf(const std::string& file,
-                                                               const std::vector<std::string>& package_paths) {
+                                                               const std::vector<std::string>& package_paths,
+                                                               const std::map<std::string, std::string>& xacro_args) {
   std::string key = file;
   for (const auto& p : package_paths) key += "|" + p;
+  for (const auto& [name, value] : xacro_args) key += "|" + name + ":=" + value;
   return once(urdfs_, key, [&] {
     const fs::path urdf = file;
-    physics::UriSearchPaths paths;
-    paths.package_paths.assign(package_paths.begin(), package_paths.end());
-    for (const fs::path& beside : {urdf.parent_path(), urdf.parent_path().parent_path()}) paths.package_paths.push_back(beside);
-    return std::shared_ptr<const physics::RobotGeometry>{
-      physics::load_urdf(urdf, physics::with_environment(paths).package_paths, *meshes_)};
+    const auto paths = physics::robot_package_paths(urdf, {package_paths.begin(), package_paths.end()});
+    return std::shared_ptr<const physics::RobotGeometry>{physics::load_urdf(urdf, paths, *meshes_, xacro_args)};
   });
 }
 

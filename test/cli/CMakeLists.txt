@@ -224,3 +224,39 @@ hemuro_test(cli_durable_test SOURCES durable_cli_test.cpp cli_process.cpp LIBS h
 target_include_directories(cli_durable_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_durable_test PRIVATE HEMURO_CLI="$<TARGET_FILE:hemuro_cli>")
 add_dependencies(cli_durable_test hemuro_cli)
+# Parameters that take effect or say so (issue 21 item 9).
+hemuro_cli_test(check_strict_unused_parameter FAILS
+                ARGS check ${FIXTURES}/extends_parameters/replaces_auction.yaml --set allocator=contract_net --strict
+                EXPECT "parameters.allocator: --set allocator=contract_net: parameter 'allocator' has no effect.*auction: section used it.*--strict: 1 warning")
+hemuro_cli_test(check_lists_unused_parameters
+                ARGS check ${FIXTURES}/extends_parameters/replaces_auction.yaml
+                EXPECT "allocator = joint \\(joint\\|contract_net, default joint; no effect\\).*warning .*parameter 'allocator' has no effect")
+hemuro_cli_test(run_prints_only_parameters_in_effect
+                ARGS run ${FIXTURES}/extends_parameters/replaces_auction.yaml --set allocator=contract_net --quiet
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/out_replaces_auction
+                EXPECT "parameter 'allocator' has no effect.*parameters +fleet=2 start_battery=80 rounds=1 emergency=false pace=relaxed deadline=90[\r\n]")
+hemuro_cli_test(check_reports_robots_cut_by_the_base
+                ARGS check ${FIXTURES}/extends_parameters/own_robots.yaml
+                EXPECT "own_robots.yaml:6: robots: lists 3 robots, but robot_count: 2 in .*parameters.yaml:22 keeps the first 2")
+
+# A subcommand misspelt is named as unknown, with the nearest one.
+hemuro_cli_test(unknown_subcommand FAILS ARGS rn EXPECT "unknown subcommand 'rn' \\(did you mean 'run'\\?\\)")
+
+# xacro: a model file's urdf_args reach the robot's body; check-model honours ROS_PACKAGE_PATH.
+hemuro_cli_test(check_xacro_model_with_arguments ARGS check ${FIXTURES}/xacro_robot/scenario.yaml
+                EXPECT "model      argued_ugv \\(ugv, 1 task, radius 0\\.566 m, URDF .*robot\\.urdf\\.xacro\\)")
+set(XACRO_WS ${PROJECT_SOURCE_DIR}/test/physics/fixtures/xacro/ws)
+add_test(NAME cli.check_model_follows_ros_package_path
+         COMMAND ${HEMURO_CLI} check-model ${XACRO_WS}/src/hemuro_bases/sensor_robot_description/urdf/sensor_robot.urdf.xacro
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.check_model_follows_ros_package_path PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "ROS_PACKAGE_PATH=/no/such/folder:${XACRO_WS}"
+                     PASS_REGULAR_EXPRESSION "robot 'sensor_robot'.*front_laser_link")
+add_test(NAME cli.check_model_without_ros_package_path
+         COMMAND ${HEMURO_CLI} check-model ${XACRO_WS}/src/hemuro_bases/sensor_robot_description/urdf/sensor_robot.urdf.xacro
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.check_model_without_ros_package_path PROPERTIES TIMEOUT 60 ENVIRONMENT "ROS_PACKAGE_PATH="
+                     PASS_REGULAR_EXPRESSION "line 5, \\$\\(find hemuro_sensors\\): resource not found: unknown package 'hemuro_sensors'")
+hemuro_cli_test(check_model_expands_xacro
+                ARGS check-model ${XACRO_WS}/src/hemuro_bases/diff_drive_description/urdf/diff_drive.urdf.xacro --expand
+                EXPECT "<inertia ixx=\"0\\.06960416666666668\"")
