@@ -1,5 +1,7 @@
 #include "physics/navigation/occupancy_grid.hpp"
 
+#include "physics/planar_hull.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -70,32 +72,6 @@ void slab_points(const Polytope& polytope, double z_min, double z_max, std::vect
       }
     }
   }
-}
-
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Andrew's monotone chain; collinear points dropped. Keeps degenerate hulls (a point, a segment).
-std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return points;
-  std::vector<Vec2> hull(2 * points.size());
-  std::size_t k = 0;
-  for (const Vec2& p : points) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-    const Vec2& p = points[i];
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
-    hull[k++] = p;
-  }
-  hull.resize(k - 1);
-  return hull;
 }
 
 // Sutherland-Hodgman against z >= z_min and z <= z_max.
@@ -235,7 +211,7 @@ OccupancyGrid rasterise_slab(const StaticWorld& world, const SlabRaster& slab) {
     case ShapeKind::cylinder:
       slab_points(shape.kind == ShapeKind::box ? box_polytope(shape) : cylinder_polytope(shape), slab.z_min, slab.z_max,
                   points);
-      if (!points.empty()) grid.fill_convex(convex_hull(points));
+      if (!points.empty()) grid.fill_convex(planar_hull(points));
       break;
     case ShapeKind::sphere: {
       const Vec3 centre = shape.pose.translation();
