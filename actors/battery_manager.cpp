@@ -2,10 +2,13 @@
 
 #include "planning/charging_session.hpp"
 #include "planning/estimate.hpp"
+#include "planning/station_reach.hpp"
 
 #include <caf/atom.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <cstdio>
 #include <limits>
 
@@ -204,39 +207,53 @@ private:
         [this](const caf::error&) { checking_ = false; });
   }
 
+  // The energy to the nearest station: priced with the world's paths, for the few stations that can be nearest
+  // (planning/station_reach.hpp).
+  struct StationPlans {
+    std::vector<planning::Plan> plans;
+    std::vector<double> bounds;  // reach over straight lines
+    std::vector<bool> priced;
+    planning::StartState start;
+  };
+
   void evaluate(const std::vector<proto::StationEntry>& stations) {
     const planning::RobotModel& model = *config_.robot.model;
-    std::vector<planning::Plan> plans;
-    std::vector<std::size_t> first_leg;
-    proto::PlanLegs query{agent(), {}};
-    const planning::StartState start{position_, false, false, level_};
+    auto candidates = std::make_shared<StationPlans>();
+    candidates->start = planning::StartState{position_, false, false, level_};
     for (const auto& st : stations) {
       auto d = planning::decompose(model, {"lowBattery", {{st.name, st.position}}}, config_.robot.base, false);
       if (!std::holds_alternative<planning::Plan>(d)) continue;
-      plans.push_back(std::get<planning::Plan>(std::move(d)));
-      first_leg.push_back(query.legs.size());
-      for (const auto& leg : planning::motion_legs(plans.back(), start)) query.legs.push_back({leg.from, leg.to, leg.airborne});
+      candidates->plans.push_back(std::get<planning::Plan>(std::move(d)));
+      candidates->bounds.push_back(planning::reach_bound(model, candidates->plans.back(), candidates->start));
     }
-    if (plans.empty()) return decide(0.0);
+    if (candidates->plans.empty()) return decide(0.0);
+    candidates->priced.assign(candidates->plans.size(), false);
+    price(candidates, planning::stations_to_price_first(candidates->bounds), std::numeric_limits<double>::infinity());
+  }
+
+  void price(const std::shared_ptr<StationPlans>& candidates, const std::vector<std::size_t>& which, double reach) {
+    if (which.empty()) return decide(std::isfinite(reach) ? reach : 0.0);
+    proto::PlanLegs query{agent(), {}};
+    for (std::size_t p : which) {
+      candidates->priced[p] = true;
+      for (const auto& leg : planning::motion_legs(candidates->plans[p], candidates->start))
+        query.legs.push_back({leg.from, leg.to, leg.airborne});
+    }
     request(services().world, after(2.0), std::move(query))
       .then(
-        [this, plans, first_leg, start](const proto::LegPlans& lp) {
-          double reach = std::numeric_limits<double>::infinity();
-          for (std::size_t p = 0; p < plans.size(); ++p) {
-            const auto legs = planning::motion_legs(plans[p], start);
+        [this, candidates, which, reach](const proto::LegPlans& lp) mutable {
+          std::size_t next_leg = 0;
+          for (std::size_t p : which) {
             std::vector<planning::LegLength> lengths;
-            for (std::size_t k = 0; k < legs.size(); ++k) {
-              const auto& l = lp.legs.at(first_leg[p] + k);
+            const auto legs = planning::motion_legs(candidates->plans[p], candidates->start).size();
+            for (std::size_t k = 0; k < legs; ++k, ++next_leg) {
+              const auto& l = lp.legs.at(next_leg);
               lengths.push_back({l.reachable, l.length, l.reason});
             }
-            const auto est = planning::estimate(*config_.robot.model, plans[p], start, lengths);
-            if (!est.feasible) continue;
-            std::size_t charge = 0;
-            while (charge < plans[p].steps.size() && plans[p].steps[charge].spec.action != planning::ActionKind::charge)
-              ++charge;
-            reach = std::min(reach, est.energy_between(0, charge));
+            reach = std::min(reach, planning::reach_energy(*config_.robot.model, candidates->plans[p], candidates->start,
+                                                           lengths));
           }
-          decide(std::isfinite(reach) ? reach : 0.0);
+          price(candidates, planning::stations_to_price_next(candidates->bounds, candidates->priced, reach), reach);
         },
         [this](const caf::error&) { decide(0.0); });
   }

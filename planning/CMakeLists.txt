@@ -20,5 +20,6 @@ hemuro_layer(hemuro_planning
     path_oracle.cpp
     refusal.cpp
     schedule_problem.cpp
+    station_reach.cpp
     work_log.cpp
     work_queue.cpp)
