@@ -76,16 +76,94 @@ bool gives_way(std::size_t me, std::size_t other, double my_arc, double other_ar
   return my_arc > other_arc;
 }
 
+std::size_t cycle_victim(const std::vector<std::size_t>& cycle) {
+  return cycle.empty() ? kNoRobot : *std::max_element(cycle.begin(), cycle.end());
+}
+
+namespace {
+
+bool blocks_move(const std::vector<TrafficAgent>& agents, std::size_t self, std::size_t j, const Vec2& next,
+                 double guard) {
+  const TrafficAgent& me = agents[self];
+  if (j == self || !agents[j].on_ground) return false;
+  const double limit = me.radius + agents[j].radius + guard;
+  const double after = (agents[j].position - next).norm();
+  return after < limit && after < (agents[j].position - me.position).norm();
+}
+
+} // namespace
+
 std::size_t move_blocker(const std::vector<TrafficAgent>& agents, std::size_t self, const Vec2& next, double guard) {
+  if (!agents[self].on_ground) return kNoRobot;
+  for (std::size_t j = 0; j < agents.size(); ++j)
+    if (blocks_move(agents, self, j, next, guard)) return j;
+  return kNoRobot;
+}
+
+std::size_t move_blocker(const std::vector<TrafficAgent>& agents, const TrafficIndex& index, std::size_t self,
+                         const Vec2& next, double guard, std::vector<std::size_t>& scratch) {
   const TrafficAgent& me = agents[self];
   if (!me.on_ground) return kNoRobot;
-  for (std::size_t j = 0; j < agents.size(); ++j) {
-    if (j == self || !agents[j].on_ground) continue;
-    const double limit = me.radius + agents[j].radius + guard;
-    const double after = (agents[j].position - next).norm();
-    if (after < limit && after < (agents[j].position - me.position).norm()) return j;
-  }
+  // Whoever is within reach of `next` has its position, so its trail box, that near.
+  const double reach = me.radius + guard;
+  index.near(Eigen::AlignedBox2d(next - Vec2::Constant(reach), next + Vec2::Constant(reach)), scratch);
+  for (std::size_t j : scratch)
+    if (blocks_move(agents, self, j, next, guard)) return j;
   return kNoRobot;
+}
+
+Eigen::AlignedBox2d trail_box(const TrafficAgent& agent) {
+  Eigen::AlignedBox2d box(agent.position);
+  for (std::size_t i = 0; i < agent.trail_size; ++i) box.extend(agent.trail[i]);
+  box.min() -= Vec2::Constant(agent.radius);
+  box.max() += Vec2::Constant(agent.radius);
+  return box;
+}
+
+void TrafficIndex::update(std::size_t index, const TrafficAgent& agent) {
+  if (index >= entries_.size()) {
+    entries_.resize(index + 1);
+    seen_.resize(index + 1, 0);
+  }
+  Entry& entry = entries_[index];
+  entry.box = trail_box(agent);
+  const long x0 = static_cast<long>(std::floor(entry.box.min().x() / cell_));
+  const long y0 = static_cast<long>(std::floor(entry.box.min().y() / cell_));
+  const long x1 = static_cast<long>(std::floor(entry.box.max().x() / cell_));
+  const long y1 = static_cast<long>(std::floor(entry.box.max().y() / cell_));
+  if (x0 == entry.x0 && y0 == entry.y0 && x1 == entry.x1 && y1 == entry.y1) return;
+  const auto me = static_cast<std::uint32_t>(index);
+  for (long y = entry.y0; y <= entry.y1; ++y)
+    for (long x = entry.x0; x <= entry.x1; ++x) {
+      auto& members = cells_[key(x, y)];
+      members.erase(std::find(members.begin(), members.end(), me));
+    }
+  for (long y = y0; y <= y1; ++y)
+    for (long x = x0; x <= x1; ++x) cells_[key(x, y)].push_back(me);
+  entry.x0 = x0, entry.y0 = y0, entry.x1 = x1, entry.y1 = y1;
+}
+
+void TrafficIndex::near(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const {
+  out.clear();
+  if (++query_ == 0) {
+    std::fill(seen_.begin(), seen_.end(), 0);
+    query_ = 1;
+  }
+  const long x0 = static_cast<long>(std::floor(box.min().x() / cell_));
+  const long y0 = static_cast<long>(std::floor(box.min().y() / cell_));
+  const long x1 = static_cast<long>(std::floor(box.max().x() / cell_));
+  const long y1 = static_cast<long>(std::floor(box.max().y() / cell_));
+  for (long y = y0; y <= y1; ++y)
+    for (long x = x0; x <= x1; ++x) {
+      const auto found = cells_.find(key(x, y));
+      if (found == cells_.end()) continue;
+      for (std::uint32_t j : found->second) {
+        if (seen_[j] == query_) continue;
+        seen_[j] = query_;
+        if (entries_[j].box.intersects(box)) out.push_back(j);
+      }
+    }
+  std::sort(out.begin(), out.end());
 }
 
 } // namespace hemuro::physics

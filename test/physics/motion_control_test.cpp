@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -120,6 +122,68 @@ TEST(Traffic, GuardStopsFootprintsFromOverlapping) {
   EXPECT_EQ(move_blocker(agents, 0, Vec2(-0.05, 0), 0.02), kNoRobot); // moving away is free
   agents[1].on_ground = false; // flying over
   EXPECT_EQ(move_blocker(agents, 0, Vec2(0.05, 0), 0.02), kNoRobot);
+}
+
+TEST(Traffic, TheIndexFindsTheNeighboursAScanWouldAndOnlyThose) {
+  // Robots on a 1 m lattice, some with trails: near() lists, ascending, every agent whose trail box meets
+  // the box asked for, whatever cells they span, and keeps up as agents move.
+  std::vector<TrafficAgent> agents;
+  TrafficIndex index(2.0);
+  for (int y = -5; y <= 5; ++y)
+    for (int x = -5; x <= 5; ++x) {
+      TrafficAgent a;
+      a.position = Vec2(x * 1.3, y * 0.9);
+      a.radius = 0.25;
+      a.trail[0] = a.position;
+      if ((x + y) % 3 == 0) {
+        a.trail[1] = a.position + Vec2(1.2, -0.4);
+        a.trail_size = 2;
+      }
+      agents.push_back(a);
+      index.update(agents.size() - 1, a);
+    }
+  std::vector<std::size_t> near;
+  const auto scan = [&](const Eigen::AlignedBox2d& box) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < agents.size(); ++i)
+      if (trail_box(agents[i]).intersects(box)) out.push_back(i);
+    return out;
+  };
+  for (const Eigen::AlignedBox2d& box : {Eigen::AlignedBox2d(Vec2(-0.3, -0.3), Vec2(0.3, 0.3)),
+                                         Eigen::AlignedBox2d(Vec2(-4, 1), Vec2(2.5, 3.1)),
+                                         Eigen::AlignedBox2d(Vec2(20, 20), Vec2(21, 21))}) {
+    index.near(box, near);
+    EXPECT_EQ(near, scan(box));
+  }
+  agents[60].position = agents[60].trail[0] = Vec2(15, 15);
+  agents[60].trail_size = 1;
+  index.update(60, agents[60]);
+  const Eigen::AlignedBox2d there(Vec2(14.5, 14.5), Vec2(15.5, 15.5));
+  index.near(there, near);
+  EXPECT_EQ(near, std::vector<std::size_t>{60});
+  index.near(Eigen::AlignedBox2d(Vec2(-6.5, -4.5), Vec2(6.5, 4.5)), near);
+  EXPECT_EQ(std::count(near.begin(), near.end(), 60u), 0);
+  for (std::size_t i = 0; i < agents.size(); i += 7) // the guard through the index blocks what a scan blocks
+    EXPECT_EQ(move_blocker(agents, index, i, agents[i].position + Vec2(0.9, 0), 0.02, near),
+              move_blocker(agents, i, agents[i].position + Vec2(0.9, 0), 0.02));
+}
+
+TEST(Traffic, CyclesOfWaitsAreFoundWhateverTheirLength) {
+  // 0 -> 1 -> 0: two robots waiting for each other; 2 -> 3 -> 4 -> 2: three; 5 -> 2: a wait into that cycle.
+  const std::vector<std::size_t> blocker = {1, 0, 3, 4, 2, 2, kNoRobot};
+  const auto waits = [&](std::size_t i) { return blocker[i]; };
+  const std::size_t n = blocker.size();
+  EXPECT_EQ(wait_cycle(waits, n, 0), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(wait_cycle(waits, n, 3), (std::vector<std::size_t>{3, 4, 2}));
+  EXPECT_TRUE(wait_cycle(waits, n, 5).empty()); // waits for a cycle it is not in
+  EXPECT_TRUE(wait_cycle(waits, n, 6).empty());
+  EXPECT_EQ(cycle_victim(wait_cycle(waits, n, 2)), 4u); // of three or more, the highest index steps aside
+  EXPECT_TRUE(waits_for(waits, n, 5, 4));  // through 2 and 3
+  EXPECT_FALSE(waits_for(waits, n, 2, 5)); // the cycle never leads back to 5
+  EXPECT_FALSE(waits_for(waits, n, 6, 0));
+  // Robot 6 about to give way to 5 would not close a cycle; 4 giving way to 5 would (5 waits for 4): refused.
+  EXPECT_FALSE(waits_for(waits, n, 5, 6));
+  EXPECT_TRUE(waits_for(waits, n, 5, 4));
 }
 
 // A wall 2 m high across x = 5 (y anywhere), nothing else: free unless a segment crosses it below 2 m + 0.3 m.
