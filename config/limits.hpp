@@ -15,6 +15,7 @@ inline constexpr std::size_t max_spots = 100;          // per station
 inline constexpr std::size_t max_missions = 10'000;    // after mission_rounds
 inline constexpr long long max_repeat = 1000;          // a model file's `repeat`
 inline constexpr std::size_t max_steps = 10'000;       // of one task, after its repeats
+inline constexpr std::size_t max_footprint_corners = 64; // of a model file's motion.footprint
 
 // -- names: robots, stations, spots, models, missions (printable UTF-8) and the scenario (a folder name) --
 inline constexpr std::size_t max_name_bytes = 64;

@@ -4,6 +4,7 @@
 #include "config/yaml_entry.hpp"
 #include "planning/decomposition.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 namespace hemuro::config {
@@ -14,9 +15,31 @@ using planning::ActionKind;
 
 const char* const drives[] = {"unicycle", "differential", "skid_steer", "quadrotor"};
 
+// At least three corners [x, y] of a polygon with some area, each within 100 m of the robot's origin.
+std::vector<std::array<double, 2>> read_footprint(const Entry& e) {
+  if (!e.is_sequence()) e.fail("a footprint is a list of corners [x, y] in metres, x forward and y to the left");
+  std::vector<std::array<double, 2>> corners;
+  for (const Entry& corner : e.items()) {
+    if (!corner.is_sequence() || corner.items().size() != 2) corner.fail("a footprint corner is [x, y] in metres");
+    const auto xy = corner.items();
+    corners.push_back({xy[0].in_range(-100, 100), xy[1].in_range(-100, 100)});
+    if (corners.size() > limits::max_footprint_corners)
+      corner.fail("a footprint has at most " + std::to_string(limits::max_footprint_corners) + " corners");
+  }
+  double area = 0.0; // twice the signed area of the corners in order, enough to tell a polygon from a line
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto& a = corners[i];
+    const auto& b = corners[(i + 1) % corners.size()];
+    area += a[0] * b[1] - b[0] * a[1];
+  }
+  if (corners.size() < 3 || std::abs(area) < 1e-6)
+    e.fail("a footprint needs at least three corners that enclose an area");
+  return corners;
+}
+
 planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
-  e.only_keys({"drive", "max_speed", "max_accel", "max_yaw_rate", "arrival_tolerance", "radius", "height",
-               "climb_rate", "cruise_altitude"});
+  e.only_keys({"drive", "max_speed", "max_accel", "max_yaw_rate", "arrival_tolerance", "radius", "footprint",
+               "height", "climb_rate", "cruise_altitude"});
   planning::MotionSpec m;
   if (auto d = e.find("drive")) {
     m.drive = d->as_string();
@@ -34,6 +57,10 @@ planning::MotionSpec read_motion(const Entry& e, planning::Category category) {
   if (auto v = e.find("arrival_tolerance")) m.arrival_tolerance = v->in_range(0.001, 100);
   m.radius = 0.0;  // 0: from the URDF's footprint, else the default
   if (auto v = e.find("radius")) m.radius = v->in_range(0.001, 100);
+  if (auto f = e.find("footprint")) {
+    if (m.radius > 0) f->fail("give either radius (a circle) or footprint (a polygon), not both");
+    m.footprint = read_footprint(*f);
+  }
   m.height = 0.0;  // 0: from the URDF's extent, else the default
   if (auto v = e.find("height")) m.height = v->in_range(0.001, 100);
   if (auto v = e.find("climb_rate")) m.climb_rate = v->in_range(0.001, 100);

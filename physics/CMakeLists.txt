@@ -30,10 +30,12 @@ set(HEMURO_PHYSICS_NAVIGATION_SOURCES
   navigation/drive_controller.cpp
   navigation/flight_follower.cpp
   navigation/flight_planner.cpp
+  navigation/footprint.cpp
   navigation/grid_planner.cpp
   navigation/ground_planner.cpp
   navigation/occupancy_grid.cpp
   navigation/path_follower.cpp
+  navigation/road_map.cpp
   navigation/straight_navigation.cpp
   navigation/traffic.cpp
 )

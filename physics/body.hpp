@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace hemuro::physics {
 
@@ -29,7 +30,8 @@ struct BodySpec {
   std::string model;                              // robot model name, e.g. "rosbot2"
   DriveKind drive = DriveKind::unicycle;
   DriveLimits limits;
-  double radius = 0.25;                           // [m] footprint radius used for planning and inflation
+  double radius = 0.25;                           // [m] footprint radius: of the circle planned with when `footprint` is empty; else the polygon's farthest point
+  std::vector<Eigen::Vector2d> footprint;         // [m] convex polygon in the pose frame (+X forward) the planner keeps off the geometry, at the heading the robot drives; empty: a circle of `radius`
   double height = 0.3;                            // [m] body height (the slice of the world a UGV must avoid)
   std::shared_ptr<const RobotGeometry> geometry;  // collision shapes; null: a cylinder of radius x height
 };

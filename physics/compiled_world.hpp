@@ -23,6 +23,8 @@ class OccupancyGrid;
 struct GroundMap;
 class StaticScene;
 class GoalField;
+class RoadMap;
+class RoadField;
 
 // A horizontal slice of the world that a ground robot's body sweeps [m].
 struct SlabSpec {
@@ -48,13 +50,21 @@ public:
   // The grids of `slab`: stored ones, or rasterised now and kept. Throws LoadError
   // naming the world when the grid would exceed max_grid_cells.
   std::shared_ptr<const SlabGrids> slab_grids(const SlabSpec& slab) const;
-  // The map of a robot whose free cells keep `clearance` [m] off the geometry in `slab`.
-  std::shared_ptr<const GroundMap> ground_map(const SlabSpec& slab, double clearance, double snap_distance) const;
+  // The map of a robot whose free cells keep `clearance` [m] off the geometry in `slab`; with a `polygon`
+  // (a footprint, convex, counter-clockwise, pose frame), of a robot that keeps the polygon `clearance` off it.
+  std::shared_ptr<const GroundMap> ground_map(const SlabSpec& slab, double clearance, double snap_distance,
+                                              const std::vector<Eigen::Vector2d>& polygon = {}) const;
   // The distance field of `goal` (a cell of `map`, one of this world's maps), built by `build` on first
   // use and kept for every run and thread, the least recently used dropped past max_field_bytes. Two
   // threads asking for the same field at once build it once.
   std::shared_ptr<const GoalField> goal_field(const std::shared_ptr<const GroundMap>& map, int x, int y,
                                               const std::function<std::shared_ptr<const GoalField>()>& build) const;
+  // The road map of a large `map` (navigation/road_map.hpp), built by `build` on first use and kept.
+  std::shared_ptr<const RoadMap> road_map(const std::shared_ptr<const GroundMap>& map,
+                                          const std::function<std::shared_ptr<const RoadMap>()>& build) const;
+  // The road field of the goal cell (x, y) over `roads`, kept like goal fields (in the same budget).
+  std::shared_ptr<const RoadField> road_field(const std::shared_ptr<const RoadMap>& roads, int x, int y,
+                                              const std::function<std::shared_ptr<const RoadField>()>& build) const;
   // The backend's scene, built by `build` on first use and kept.
   std::shared_ptr<const StaticScene> scene(const std::function<std::shared_ptr<const StaticScene>()>& build) const;
 
@@ -64,6 +74,7 @@ public:
   struct MapSpec {
     SlabSpec slab;
     double clearance = 0.0, snap_distance = 0.0;
+    std::vector<Eigen::Vector2d> polygon; // empty: a round footprint
   };
   std::vector<MapSpec> all_map_specs() const;
 
@@ -72,7 +83,7 @@ public:
 
 private:
   using SlabKey = std::tuple<long, long, long, long>;              // z_min, z_max, resolution, padding [um]
-  using MapKey = std::tuple<SlabKey, long, long>;                  // + clearance, snap [um]
+  using MapKey = std::tuple<SlabKey, long, long, std::vector<long>>; // + clearance, snap, polygon [um]
   static SlabKey key_of(const SlabSpec& slab);
 
   std::shared_ptr<const StaticWorld> world_;
@@ -80,12 +91,19 @@ private:
   mutable std::map<SlabKey, std::shared_ptr<const SlabGrids>> grids_;
   mutable std::map<MapKey, std::pair<MapSpec, std::shared_ptr<const GroundMap>>> maps_;
   mutable std::shared_ptr<const StaticScene> scene_;
+  mutable std::map<const GroundMap*, std::shared_ptr<const RoadMap>> roads_;
+  // Goal and road fields, by what they lie on (a map or a road map) and their goal cell.
+  using AnyField = std::shared_ptr<const void>;
+  AnyField field(const void* over, int x, int y, const std::function<std::pair<AnyField, std::size_t>()>& build) const;
+  template <typename Field>
+  std::shared_ptr<const Field> typed_field(const void* over, int x, int y,
+                                           const std::function<std::shared_ptr<const Field>()>& build) const;
   struct FieldSlot {
-    std::shared_future<std::shared_ptr<const GoalField>> field;
+    std::shared_future<AnyField> field;
     std::uint64_t last_use = 0;
     std::size_t bytes = 0;
   };
-  using FieldKey = std::tuple<const GroundMap*, int, int>;
+  using FieldKey = std::tuple<const void*, int, int>;
   mutable std::mutex field_mutex_;
   mutable std::map<FieldKey, FieldSlot> fields_;
   mutable std::size_t field_bytes_ = 0;

@@ -32,6 +32,7 @@ struct RobotGeometry {
   double total_mass = 0.0;          // [kg]
   Eigen::AlignedBox3d extent;       // of all collision shapes, root-link frame [m]
   double footprint_radius = 0.0;    // max planar distance of any collision point from the root origin [m]
+  std::vector<Eigen::Vector2d> footprint; // the collision shapes projected to the floor: their convex hull, counter-clockwise, root-link frame [m]
   std::vector<std::string> warnings;
 };
 

@@ -21,7 +21,7 @@
 
 namespace hemuro::physics {
 
-constexpr std::uint32_t kCompiledWorldFormat = 1;
+constexpr std::uint32_t kCompiledWorldFormat = 2; // 2: maps of polygon footprints
 
 // <cache folder>/worlds, or nullopt when HEMURO_CACHE_DIR is "off".
 std::optional<std::filesystem::path> world_cache_folder();

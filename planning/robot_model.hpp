@@ -6,6 +6,7 @@
 #include "planning/atomic_task.hpp"
 #include "planning/category.hpp"
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct MotionSpec {
   double max_yaw_rate = 1.5;       // [rad/s]
   double arrival_tolerance = 0.1;  // [m]
   double radius = 0.25;            // [m] footprint radius for planning; 0 in a model file without one: from its URDF
+  std::vector<std::array<double, 2>> footprint; // [m] footprint polygon (x forward, y left); empty: from `radius` or the URDF
   double height = 0.3;             // [m] body height; 0 in a model file without one: from its URDF
   double climb_rate = 0.5;         // [m/s] quadrotor only
   double cruise_altitude = 1.5;    // [m] quadrotor only

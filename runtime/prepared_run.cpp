@@ -34,15 +34,24 @@ physics::BodySpec body_of(const planning::RobotModel& model, AssetCache& assets)
   body.limits.cruise_altitude = model.motion.cruise_altitude;
   body.height = model.motion.height > 0 ? model.motion.height : 0.3;
   body.radius = model.motion.radius > 0 ? model.motion.radius : 0.25;
+  // The footprint the planner keeps off the geometry: the model file's polygon, else its radius, else the
+  // URDF's collision shapes projected to the floor (the model file's word wins over the URDF's).
+  for (const auto& [x, y] : model.motion.footprint) body.footprint.emplace_back(x, y);
   if (!model.urdf.empty()) {
     try {
       body.geometry = assets.urdf(model.urdf, model.package_paths);
     } catch (const physics::LoadError& e) {
       throw config::ConfigError(model.source_file, 0, "urdf", e.what());
     }
-    if (model.motion.radius <= 0 && body.geometry->footprint_radius > 0) body.radius = body.geometry->footprint_radius;
+    const bool from_urdf = model.motion.radius <= 0 && model.motion.footprint.empty();
+    if (from_urdf && body.geometry->footprint_radius > 0) body.radius = body.geometry->footprint_radius;
+    if (from_urdf) body.footprint = body.geometry->footprint;
     if (model.motion.height <= 0 && !body.geometry->extent.isEmpty())
       body.height = std::max(0.05, body.geometry->extent.max().z());
+  }
+  if (!model.motion.footprint.empty()) {
+    body.radius = 0.0; // the polygon's farthest corner
+    for (const auto& corner : body.footprint) body.radius = std::max(body.radius, corner.norm());
   }
   return body;
 }

@@ -96,6 +96,12 @@ std::string describe(const RobotGeometry& robot) {
   out += fmt::format("collision shapes: {}, triangles: {}\n", shapes, tris);
   out += "extent (root-link frame): " + box_text(robot.extent) + "\n";
   out += fmt::format("footprint radius: {:.3f} m\n", robot.footprint_radius);
+  if (!robot.footprint.empty()) {
+    // The collision shapes' outline on the floor, which the ground planner keeps off the geometry.
+    std::string corners;
+    for (const auto& c : robot.footprint) corners += fmt::format("{}[{:.3f}, {:.3f}]", corners.empty() ? "" : ", ", c.x(), c.y());
+    out += fmt::format("footprint: {} corners: {}\n", robot.footprint.size(), corners);
+  }
   append_warnings(out, robot.warnings);
   return out;
 }

@@ -82,6 +82,20 @@ double planar_reach(const Shape& shape, const Eigen::Isometry3d& frame) {
   return reach;
 }
 
+void planar_points(const Shape& shape, std::vector<Eigen::Vector2d>& out, const Eigen::Isometry3d& frame) {
+  const Eigen::Isometry3d placed = frame * shape.pose;
+  if (shape.kind == ShapeKind::plane) return;
+  if (shape.kind == ShapeKind::sphere) {
+    const double r = shape.size.x() / std::cos(std::numbers::pi / rim_points);
+    for (int i = 0; i < rim_points; ++i) {
+      const double a = 2 * std::numbers::pi * i / rim_points;
+      out.emplace_back(placed.translation().head<2>() + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    return;
+  }
+  for (const auto& p : hull_points(shape)) out.push_back((placed * p).head<2>());
+}
+
 double reach_from(const Shape& shape, const Vec3& centre, const Eigen::Isometry3d& frame) {
   const Eigen::Isometry3d placed = frame * shape.pose;
   if (shape.kind == ShapeKind::plane) return 0;

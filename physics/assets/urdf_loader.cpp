@@ -6,6 +6,7 @@
 #include "physics/load_error.hpp"
 #include "physics/mesh_loader.hpp"
 #include "physics/assets/shape_bounds.hpp"
+#include "physics/planar_hull.hpp"
 #include "physics/uri_resolver.hpp"
 
 #include <fmt/format.h>
@@ -312,13 +313,17 @@ private:
 
   static void summarise(RobotGeometry& robot) {
     robot.extent = Eigen::AlignedBox3d();
+    std::vector<Eigen::Vector2d> outline;
     for (const auto& link : robot.links) {
       robot.total_mass += link.mass;
       for (const auto& shape : link.collisions) {
         robot.extent.extend(shape_bounds(shape));
         robot.footprint_radius = std::max(robot.footprint_radius, planar_reach(shape));
+        planar_points(shape, outline);
       }
     }
+    robot.footprint = planar_hull(std::move(outline));
+    if (robot.footprint.size() < 3) robot.footprint.clear(); // no area: a circle of footprint_radius
   }
 
   fs::path file_;

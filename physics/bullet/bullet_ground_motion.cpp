@@ -95,7 +95,7 @@ std::optional<Cell> nearest_spot(const GridPlanner& planner, const Vec2& from, d
 
 void BulletWorld::ensure_map(BulletRobot& robot) {
   if (robot.has_map) return;
-  robot.map = ground_.map_for(robot.footprint, robot.slab_height, robot.ground_z);
+  robot.map = ground_.map_for(robot.outline, robot.slab_height, robot.ground_z);
   robot.has_map = true;
 }
 

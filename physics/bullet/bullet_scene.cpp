@@ -125,8 +125,8 @@ RobotShape make_robot_shape(const BodySpec& body, double floor_clearance) {
         any = true;
       }
     }
-    if (any) out.top = geometry->extent.max().z() + lift;
   }
+  out.top = robot_top(body, floor_clearance);
   if (!any) {
     const double length = std::max(body.height - floor_clearance, 0.01);
     auto cylinder = std::make_unique<btCylinderShapeZ>(
@@ -135,10 +135,21 @@ RobotShape make_robot_shape(const BodySpec& body, double floor_clearance) {
     centre.setOrigin(btVector3(0, 0, btScalar(floor_clearance + length / 2.0)));
     compound->addChildShape(centre, cylinder.get());
     out.parts.push_back(std::move(cylinder));
-    out.top = floor_clearance + length;
   }
   out.shape = std::move(compound);
   return out;
+}
+
+double robot_top(const BodySpec& body, double floor_clearance) {
+  const RobotGeometry* geometry = body.geometry.get();
+  bool any = false;
+  if (geometry && !geometry->extent.isEmpty())
+    for (const LinkGeometry& link : geometry->links)
+      for (const Shape& shape : link.collisions)
+        any = any || (shape.kind == ShapeKind::mesh ? shape.mesh && !shape.mesh->vertices.empty()
+                                                    : shape.kind != ShapeKind::plane);
+  if (any) return geometry->extent.max().z() + floor_clearance - geometry->extent.min().z();
+  return floor_clearance + std::max(body.height - floor_clearance, 0.01);
 }
 
 } // namespace hemuro::physics

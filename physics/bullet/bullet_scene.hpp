@@ -51,5 +51,7 @@ struct RobotShape {
   double top = 0.0; // [m] highest point above the pose
 };
 RobotShape make_robot_shape(const BodySpec& body, double floor_clearance);
+// RobotShape::top without building the shape.
+double robot_top(const BodySpec& body, double floor_clearance);
 
 } // namespace hemuro::physics

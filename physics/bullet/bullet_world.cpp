@@ -51,7 +51,9 @@ RobotIndex BulletWorld::add_robot(const std::string& name, const BodySpec& body,
   robot->body = body;
   robot->state.pose = start;
   robot->shape = make_robot_shape(body, options_.floor_clearance);
-  robot->footprint = std::max(body.radius, body.geometry ? body.geometry->footprint_radius : 0.0);
+  // The model's footprint (its polygon, or its radius where the model gives one), never widened by the URDF's.
+  robot->outline = body.footprint.empty() ? Footprint::circle(body.radius) : Footprint::hull(body.footprint);
+  robot->footprint = robot->outline.radius;
   robot->slab_height = std::max(body.height, robot->shape.top);
   const double body_height = std::max(robot->shape.top - options_.floor_clearance, 0.01);
   robot->sweep_radius = std::max(robot->footprint, body_height / 2.0) + options_.flight_clearance;

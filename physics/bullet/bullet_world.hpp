@@ -52,7 +52,8 @@ struct BulletRobot {
   RobotShape shape;
   std::unique_ptr<btCollisionObject> object;
   double ground_z = 0.0;    // [m] floor of a ground robot; surface under a landed quadrotor
-  double footprint = 0.0;   // [m] planning radius
+  Footprint outline;        // what the ground planner keeps off the geometry (BodySpec::footprint, else a circle)
+  double footprint = 0.0;   // [m] outline.radius: traffic keeps circles of it apart
   double slab_height = 0.0; // [m] height of the body above its floor
   GroundPlanner::MapId map = 0;
   bool has_map = false;
@@ -127,9 +128,6 @@ public:
   ContactCounts contacts() const override { return contacts_.counts(); }
   double time() const override { return time_; }
   RayHit ray_test(const Vec3& from, const Vec3& to) const override;
-
-  // start_check.cpp: why the robot cannot start where it is, or "".
-  std::string start_problem(RobotIndex robot);
 
 private:
   BulletRobot& at(RobotIndex robot);

@@ -3,6 +3,7 @@
 #include "physics/load_error.hpp"
 #include "physics/navigation/grid_planner.hpp"
 #include "physics/navigation/occupancy_grid.hpp"
+#include "physics/navigation/road_map.hpp"
 
 #include <fmt/format.h>
 
@@ -50,51 +51,77 @@ std::shared_ptr<const SlabGrids> CompiledWorld::slab_grids(const SlabSpec& slab)
 }
 
 std::shared_ptr<const GroundMap> CompiledWorld::ground_map(const SlabSpec& slab, double clearance,
-                                                           double snap_distance) const {
+                                                           double snap_distance,
+                                                           const std::vector<Eigen::Vector2d>& polygon) const {
   const auto grids = slab_grids(slab);
+  std::vector<long> corners;
+  for (const auto& p : polygon) corners.insert(corners.end(), {micrometres(p.x()), micrometres(p.y())});
   std::lock_guard lock(mutex_);
-  auto& entry = maps_[{key_of(slab), micrometres(clearance), micrometres(snap_distance)}];
+  auto& entry = maps_[{key_of(slab), micrometres(clearance), micrometres(snap_distance), std::move(corners)}];
   if (!entry.second) {
-    entry.first = MapSpec{slab, clearance, snap_distance};
-    entry.second = GroundMap::build(grids->obstacles, grids->distance, clearance, snap_distance);
+    entry.first = MapSpec{slab, clearance, snap_distance, polygon};
+    entry.second = polygon.empty()
+                     ? GroundMap::build(grids->obstacles, grids->distance, clearance, snap_distance)
+                     : GroundMap::build(grids->obstacles, grids->distance, Footprint::hull(polygon), clearance, snap_distance);
   }
   return entry.second;
+}
+
+template <typename Field>
+std::shared_ptr<const Field> CompiledWorld::typed_field(const void* over, int x, int y,
+                                                        const std::function<std::shared_ptr<const Field>()>& build) const {
+  return std::static_pointer_cast<const Field>(field(over, x, y, [&] {
+    auto built = build();
+    const std::size_t bytes = built->bytes();
+    return std::make_pair(AnyField(std::move(built)), bytes);
+  }));
 }
 
 std::shared_ptr<const GoalField> CompiledWorld::goal_field(
   const std::shared_ptr<const GroundMap>& map, int x, int y,
   const std::function<std::shared_ptr<const GoalField>()>& build) const {
-  const FieldKey key{map.get(), x, y};
-  std::promise<std::shared_ptr<const GoalField>> promise;
-  std::shared_future<std::shared_ptr<const GoalField>> mine;
+  return typed_field<GoalField>(map.get(), x, y, build);
+}
+
+std::shared_ptr<const RoadField> CompiledWorld::road_field(
+  const std::shared_ptr<const RoadMap>& roads, int x, int y,
+  const std::function<std::shared_ptr<const RoadField>()>& build) const {
+  return typed_field<RoadField>(roads.get(), x, y, build);
+}
+
+CompiledWorld::AnyField CompiledWorld::field(const void* over, int x, int y,
+                                             const std::function<std::pair<AnyField, std::size_t>()>& build) const {
+  const FieldKey key{over, x, y};
+  std::promise<AnyField> promise;
   {
     std::lock_guard lock(field_mutex_);
     auto [it, fresh] = fields_.try_emplace(key);
     it->second.last_use = ++field_uses_;
     if (!fresh) {
-      auto field = it->second.field;
-      return field.get();  // waits while another thread builds it
+      auto found = it->second.field;
+      return found.get();  // waits while another thread builds it
     }
-    mine = promise.get_future().share();
-    it->second.field = mine;
+    it->second.field = promise.get_future().share();
   }
-  std::shared_ptr<const GoalField> field;
+  std::pair<AnyField, std::size_t> built;
   try {
-    field = build();
+    built = build();
   } catch (...) {
     std::lock_guard lock(field_mutex_);
     fields_.erase(key);
     promise.set_exception(std::current_exception());
     throw;
   }
-  promise.set_value(field);
+  promise.set_value(built.first);
   std::lock_guard lock(field_mutex_);
   if (auto it = fields_.find(key); it != fields_.end()) {
-    it->second.bytes = field->bytes();
-    field_bytes_ += it->second.bytes;
+    it->second.bytes = built.second;
+    field_bytes_ += built.second;
   }
-  // Runs that still use a dropped field keep it alive; the next asker builds it again.
-  while (field_bytes_ > max_field_bytes && fields_.size() > 1) {
+  // Runs that still use a dropped field keep it alive; the next asker builds it again. Past the budget, the
+  // least recently used go until an eighth of it is free, so that the scan for them is rare.
+  if (field_bytes_ <= max_field_bytes) return built.first;
+  while (field_bytes_ > max_field_bytes - max_field_bytes / 8 && fields_.size() > 1) {
     auto oldest = fields_.end();
     for (auto it = fields_.begin(); it != fields_.end(); ++it)
       if (it->second.bytes > 0 && (oldest == fields_.end() || it->second.last_use < oldest->second.last_use)) oldest = it;
@@ -102,7 +129,15 @@ std::shared_ptr<const GoalField> CompiledWorld::goal_field(
     field_bytes_ -= oldest->second.bytes;
     fields_.erase(oldest);
   }
-  return field;
+  return built.first;
+}
+
+std::shared_ptr<const RoadMap> CompiledWorld::road_map(const std::shared_ptr<const GroundMap>& map,
+                                                       const std::function<std::shared_ptr<const RoadMap>()>& build) const {
+  std::lock_guard lock(mutex_);
+  auto& roads = roads_[map.get()];
+  if (!roads) roads = build();
+  return roads;
 }
 
 std::shared_ptr<const StaticScene> CompiledWorld::scene(

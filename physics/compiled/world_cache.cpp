@@ -167,7 +167,12 @@ std::shared_ptr<CompiledWorld> decode(const std::string& bytes) {
   for (auto n = r.count(1); n > 0; --n) {
     const SlabSpec slab = get_slab(r);
     const double clearance = r.value<double>(), snap = r.value<double>();
-    compiled->ground_map(slab, clearance, snap); // a threshold of the stored distance field
+    std::vector<Eigen::Vector2d> polygon;
+    for (auto corners = r.count(16); corners > 0; --corners) {
+      const double x = r.value<double>(), y = r.value<double>();
+      polygon.emplace_back(x, y);
+    }
+    compiled->ground_map(slab, clearance, snap, polygon); // a threshold of the stored distance field
   }
   if (!r.done()) throw codec::CodecError("trailing bytes");
   return compiled;
@@ -255,6 +260,11 @@ std::string encode_compiled_world(const CompiledWorld& compiled) {
     put_slab(w, m.slab);
     w.value(m.clearance);
     w.value(m.snap_distance);
+    w.value<std::uint64_t>(m.polygon.size());
+    for (const auto& p : m.polygon) {
+      w.value(p.x());
+      w.value(p.y());
+    }
   }
   return std::move(w.bytes());
 }

@@ -1,5 +1,7 @@
 #include "physics/navigation/grid_planner.hpp"
 
+#include "physics/navigation/grid_moves.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,44 +11,80 @@
 #include <numbers>
 
 namespace hemuro::physics {
+
+using detail::MoveRule;
+using detail::Moves;
+
 namespace {
 
 constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
-
-// The eight moves, straight ones first (the order fixes every tie), as padded-index offsets.
-struct Moves {
-  std::array<std::ptrdiff_t, 8> offset;
-  std::array<std::ptrdiff_t, 8> side_a, side_b; // diagonal moves: the two cells cut past (0: none)
-  std::array<std::uint32_t, 8> cost;          // [1/29 cell]
-
-  explicit Moves(int stride) {
-    const int dx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-    const int dy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-    for (int k = 0; k < 8; ++k) {
-      offset[k] = dx[k] + static_cast<std::ptrdiff_t>(dy[k]) * stride;
-      const bool diagonal = dx[k] != 0 && dy[k] != 0;
-      side_a[k] = diagonal ? dx[k] : 0;
-      side_b[k] = diagonal ? static_cast<std::ptrdiff_t>(dy[k]) * stride : 0;
-      cost[k] = diagonal ? kDiagonalCost : kStraightCost;
-    }
-  }
-  // A move onto a free cell; a diagonal one also needs both cells it cuts past free.
-  bool allowed(const std::uint8_t* blocked, std::size_t from, int k) const {
-    const std::size_t to = from + offset[k];
-    if (blocked[to]) return false;
-    return k < 4 || (!blocked[from + side_a[k]] && !blocked[from + side_b[k]]);
-  }
-};
+constexpr double kTurnStep = 0.17; // [rad] headings tried when a polygon footprint turns on the spot
 
 std::string point_text(const Vec2& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
+
+double heading_of(const Vec2& from, const Vec2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
+// Visits the cells that the segment a-b passes through, in order, until `visit` returns false (then false).
+// Through a cell corner, both cells beside it are visited too.
+template <typename Visit>
+bool walk_segment(const OccupancyGrid& grid, const Vec2& a, const Vec2& b, Visit&& visit) {
+  const Vec2 pa = (a - grid.origin()) / grid.resolution();
+  const Vec2 pb = (b - grid.origin()) / grid.resolution();
+  Cell cell(static_cast<int>(std::floor(pa.x())), static_cast<int>(std::floor(pa.y())));
+  const Cell end(static_cast<int>(std::floor(pb.x())), static_cast<int>(std::floor(pb.y())));
+  const Vec2 delta = pb - pa;
+  const int step_x = delta.x() > 0 ? 1 : (delta.x() < 0 ? -1 : 0);
+  const int step_y = delta.y() > 0 ? 1 : (delta.y() < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double t_delta_x = step_x != 0 ? 1.0 / std::abs(delta.x()) : inf;
+  const double t_delta_y = step_y != 0 ? 1.0 / std::abs(delta.y()) : inf;
+  double t_max_x = step_x > 0 ? (cell.x() + 1 - pa.x()) * t_delta_x : (step_x < 0 ? (pa.x() - cell.x()) * t_delta_x : inf);
+  double t_max_y = step_y > 0 ? (cell.y() + 1 - pa.y()) * t_delta_y : (step_y < 0 ? (pa.y() - cell.y()) * t_delta_y : inf);
+  int budget = std::abs(end.x() - cell.x()) + std::abs(end.y() - cell.y()) + 2;
+  while (true) {
+    if (!visit(cell)) return false;
+    if (cell == end || budget-- <= 0) return true;
+    if (std::abs(t_max_x - t_max_y) < 1e-9) {
+      if (!visit(Cell(cell.x() + step_x, cell.y())) || !visit(Cell(cell.x(), cell.y() + step_y))) return false;
+      cell += Cell(step_x, step_y);
+      t_max_x += t_delta_x;
+      t_max_y += t_delta_y;
+      --budget;
+    } else if (t_max_x < t_max_y) {
+      cell.x() += step_x;
+      t_max_x += t_delta_x;
+    } else {
+      cell.y() += step_y;
+      t_max_y += t_delta_y;
+    }
+  }
+}
+
+// Bit k of a cell's headings: the polygon fits at the cell centre heading along move k.
+std::uint8_t fitting_headings(const GroundMap& map, const Vec2& centre) {
+  std::uint8_t bits = 0;
+  for (int k = 0; k < 8; ++k)
+    if (footprint_clear(map.footprint, *map.obstacles, *map.counts, centre,
+                        std::atan2(double(detail::kMoveDy[k]), double(detail::kMoveDx[k])), map.margin))
+      bits |= static_cast<std::uint8_t>(1u << k);
+  return bits;
+}
+
+void pad(GroundMap& map) {
+  const OccupancyGrid& blocked = map.blocked;
+  map.stride = blocked.width() + 2;
+  map.padded.assign(static_cast<std::size_t>(map.stride) * (blocked.height() + 2), 1);
+  for (int y = 0; y < blocked.height(); ++y)
+    for (int x = 0; x < blocked.width(); ++x) map.padded[map.padded_index(Cell(x, y))] = blocked.occupied(Cell(x, y)) ? 1 : 0;
+}
+
+} // namespace
 
 double polyline_length(const std::vector<Vec2>& points) {
   double length = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
   return length;
 }
-
-} // namespace
 
 std::shared_ptr<const GroundMap> GroundMap::build(std::shared_ptr<const OccupancyGrid> obstacles,
                                                   std::shared_ptr<const std::vector<float>> distance,
@@ -57,12 +95,78 @@ std::shared_ptr<const GroundMap> GroundMap::build(std::shared_ptr<const Occupanc
   map->distance = std::move(distance);
   map->clearance = clearance;
   map->snap_distance = snap_distance;
-  const OccupancyGrid& blocked = map->blocked;
-  map->stride = blocked.width() + 2;
-  map->padded.assign(static_cast<std::size_t>(map->stride) * (blocked.height() + 2), 1);
-  for (int y = 0; y < blocked.height(); ++y)
-    for (int x = 0; x < blocked.width(); ++x) map->padded[map->padded_index(Cell(x, y))] = blocked.occupied(Cell(x, y)) ? 1 : 0;
+  map->footprint = Footprint::circle(clearance);
+  pad(*map);
   return map;
+}
+
+std::shared_ptr<const GroundMap> GroundMap::build(std::shared_ptr<const OccupancyGrid> obstacles,
+                                                  std::shared_ptr<const std::vector<float>> distance,
+                                                  const Footprint& footprint, double margin, double snap_distance) {
+  if (footprint.round()) return build(std::move(obstacles), std::move(distance), footprint.radius + margin, snap_distance);
+  auto map = std::make_shared<GroundMap>();
+  map->clearance = footprint.inscribed + margin;
+  map->blocked = inflate(*obstacles, *distance, map->clearance);
+  map->obstacles = std::move(obstacles);
+  map->distance = std::move(distance);
+  map->snap_distance = snap_distance;
+  map->footprint = footprint;
+  map->margin = margin;
+  map->counts = std::make_shared<const RowCounts>(*map->obstacles);
+  pad(*map);
+  map->headings.assign(map->padded.size(), 0);
+  const double everywhere = footprint.radius + margin;
+  const OccupancyGrid& grid = map->blocked;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      const Cell cell(x, y);
+      const std::size_t i = grid.index(cell);
+      if (grid.occupied(i)) continue;
+      map->headings[map->padded_index(cell)] =
+        (*map->distance)[i] >= everywhere ? kAllHeadings : fitting_headings(*map, grid.centre(cell));
+    }
+  return map;
+}
+
+bool GroundMap::free_within(const Cell& cell, double within) const {
+  const int reach = static_cast<int>(std::ceil(within / blocked.resolution()));
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx)
+      if (std::hypot(dx, dy) * blocked.resolution() <= within && !blocked.occupied(Cell(cell.x() + dx, cell.y() + dy)))
+        return true;
+  return false;
+}
+
+bool GroundMap::fits(const Vec2& centre, double heading) const {
+  const Cell cell = blocked.cell_of(centre);
+  if (blocked.occupied(cell)) return false;
+  if (round() || headings[padded_index(cell)] == kAllHeadings) return true;
+  return footprint_clear(footprint, *obstacles, *counts, centre, heading, margin);
+}
+
+bool GroundMap::turns(const Vec2& centre, double from, double to) const {
+  if (round()) return !blocked.occupied(blocked.cell_of(centre));
+  const Cell cell = blocked.cell_of(centre);
+  if (blocked.occupied(cell)) return false;
+  if (headings[padded_index(cell)] == kAllHeadings) return true;
+  const double turn = std::remainder(to - from, 2.0 * std::numbers::pi);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / kTurnStep)));
+  for (int s = 0; s <= steps; ++s)
+    if (!footprint_clear(footprint, *obstacles, *counts, centre, from + turn * s / steps, margin)) return false;
+  return true;
+}
+
+bool GroundMap::segment_free(const Vec2& a, const Vec2& b, const std::vector<std::uint8_t>& blocked_cells) const {
+  const OccupancyGrid& grid = blocked;
+  const bool polygon = !round();
+  const double heading = polygon ? heading_of(a, b) : 0.0;
+  return walk_segment(grid, a, b, [&](const Cell& cell) {
+    if (cell.x() < -1 || cell.y() < -1 || cell.x() > grid.width() || cell.y() > grid.height()) return false;
+    const std::size_t i = padded_index(cell);
+    if (blocked_cells[i]) return false;
+    return !polygon || headings[i] == kAllHeadings ||
+           footprint_clear(footprint, *obstacles, *counts, grid.centre(cell), heading, margin);
+  });
 }
 
 void BucketQueue::clear() {
@@ -73,13 +177,13 @@ void BucketQueue::clear() {
 
 void BucketQueue::push(std::uint32_t key, std::uint32_t value) {
   if (size_ == 0) current_ = key;
-  ring_[key % ring_.size()].push_back(value);
+  ring_[key & mask_].push_back(value);
   ++size_;
 }
 
 std::pair<std::uint32_t, std::uint32_t> BucketQueue::pop() {
-  while (ring_[current_ % ring_.size()].empty()) ++current_;
-  auto& bucket = ring_[current_ % ring_.size()];
+  while (ring_[current_ & mask_].empty()) ++current_;
+  auto& bucket = ring_[current_ & mask_];
   const std::uint32_t value = bucket.back();
   bucket.pop_back();
   --size_;
@@ -99,59 +203,46 @@ bool GridPlanner::blocked(const Cell& cell) const {
 void GridPlanner::stamp_disc(const Vec2& centre, double radius) {
   const OccupancyGrid& grid = map_->blocked;
   if (grid.size() == 0 || radius <= 0.0) return;
-  const Cell low = grid.cell_of(centre - Vec2::Constant(radius));
-  const Cell high = grid.cell_of(centre + Vec2::Constant(radius));
-  for (int y = std::max(low.y(), 0); y <= std::min(high.y(), grid.height() - 1); ++y) {
-    for (int x = std::max(low.x(), 0); x <= std::min(high.x(), grid.width() - 1); ++x) {
-      const Cell cell(x, y);
-      if ((grid.centre(cell) - centre).norm() > radius) continue;
-      const std::size_t i = map_->padded_index(cell);
-      if (blocked_[i] == 0) {
-        blocked_[i] = 1;
-        stamped_.push_back(i);
-      }
-    }
+  // Row by row, the cells whose centres lie within the disc.
+  const double resolution = grid.resolution();
+  const Vec2 local = (centre - grid.origin()) / resolution - Vec2::Constant(0.5); // in cell centres
+  const double reach = radius / resolution;
+  const int first_row = std::max(0, static_cast<int>(std::ceil(local.y() - reach)));
+  const int last_row = std::min(grid.height() - 1, static_cast<int>(std::floor(local.y() + reach)));
+  for (int y = first_row; y <= last_row; ++y) {
+    const double dy = y - local.y();
+    const double dx = std::sqrt(std::max(0.0, reach * reach - dy * dy));
+    const int first = std::max(0, static_cast<int>(std::ceil(local.x() - dx)));
+    const int last = std::min(grid.width() - 1, static_cast<int>(std::floor(local.x() + dx)));
+    if (first > last) continue;
+    const std::size_t start = map_->padded_index(Cell(first, y));
+    std::fill(blocked_.begin() + static_cast<std::ptrdiff_t>(start),
+              blocked_.begin() + static_cast<std::ptrdiff_t>(start + (last - first + 1)), std::uint8_t{1});
+    stamped_.push_back({start, static_cast<std::size_t>(last - first + 1)});
   }
 }
 
 void GridPlanner::clear_stamps() {
-  for (std::size_t i : stamped_) blocked_[i] = 0;
+  for (const auto& [start, length] : stamped_)
+    std::copy_n(map_->padded.begin() + static_cast<std::ptrdiff_t>(start), length,
+                blocked_.begin() + static_cast<std::ptrdiff_t>(start));
   stamped_.clear();
 }
 
-bool GridPlanner::line_of_sight(const Vec2& a, const Vec2& b) const {
-  const OccupancyGrid& grid = map_->blocked;
-  const Vec2 pa = (a - grid.origin()) / grid.resolution();
-  const Vec2 pb = (b - grid.origin()) / grid.resolution();
-  Cell cell(static_cast<int>(std::floor(pa.x())), static_cast<int>(std::floor(pa.y())));
-  const Cell end(static_cast<int>(std::floor(pb.x())), static_cast<int>(std::floor(pb.y())));
-  const Vec2 delta = pb - pa;
-  const int step_x = delta.x() > 0 ? 1 : (delta.x() < 0 ? -1 : 0);
-  const int step_y = delta.y() > 0 ? 1 : (delta.y() < 0 ? -1 : 0);
-  const double inf = std::numeric_limits<double>::infinity();
-  const double t_delta_x = step_x != 0 ? 1.0 / std::abs(delta.x()) : inf;
-  const double t_delta_y = step_y != 0 ? 1.0 / std::abs(delta.y()) : inf;
-  double t_max_x = step_x > 0 ? (cell.x() + 1 - pa.x()) * t_delta_x : (step_x < 0 ? (pa.x() - cell.x()) * t_delta_x : inf);
-  double t_max_y = step_y > 0 ? (cell.y() + 1 - pa.y()) * t_delta_y : (step_y < 0 ? (pa.y() - cell.y()) * t_delta_y : inf);
-  int budget = std::abs(end.x() - cell.x()) + std::abs(end.y() - cell.y()) + 2;
-  while (true) {
-    if (blocked(cell)) return false;
-    if (cell == end || budget-- <= 0) return true;
-    if (std::abs(t_max_x - t_max_y) < 1e-9) {
-      // Through a cell corner: both cells beside it must be free too.
-      if (blocked(Cell(cell.x() + step_x, cell.y())) || blocked(Cell(cell.x(), cell.y() + step_y))) return false;
-      cell += Cell(step_x, step_y);
-      t_max_x += t_delta_x;
-      t_max_y += t_delta_y;
-      --budget;
-    } else if (t_max_x < t_max_y) {
-      cell.x() += step_x;
-      t_max_x += t_delta_x;
-    } else {
-      cell.y() += step_y;
-      t_max_y += t_delta_y;
-    }
+bool GridPlanner::line_of_sight(const Vec2& a, const Vec2& b) const { return map_->segment_free(a, b, blocked_); }
+
+void GridPlanner::set_corridor(const std::vector<CellBox>& boxes) {
+  if (corridor_.empty()) corridor_.assign(blocked_.size(), 0);
+  if (++corridor_generation_ == 0) {
+    std::fill(corridor_.begin(), corridor_.end(), 0);
+    corridor_generation_ = 1;
   }
+  const OccupancyGrid& grid = map_->blocked;
+  for (const CellBox& box : boxes)
+    for (int y = std::max(box.low.y(), 0); y <= std::min(box.high.y(), grid.height() - 1); ++y)
+      for (int x = std::max(box.low.x(), 0); x <= std::min(box.high.x(), grid.width() - 1); ++x)
+        corridor_[map_->padded_index(Cell(x, y))] = corridor_generation_;
+  corridor_on_ = true;
 }
 
 bool GridPlanner::nearest_free(const Cell& cell, double within, Cell& out) const {
@@ -212,21 +303,30 @@ GridEndpoints GridPlanner::endpoints(const Vec2& from, const Vec2& to) const {
   return ends;
 }
 
-void GridPlanner::smooth(std::vector<Vec2>& points) const {
+void GridPlanner::smooth(std::vector<Vec2>& points) const { smooth_path(*map_, blocked_, points); }
+
+void smooth_path(const GroundMap& map, const std::vector<std::uint8_t>& blocked, std::vector<Vec2>& points) {
   if (points.size() <= 2) return;
-  // Greedy shortcuts from the start and from the goal; the shorter result wins. From each
-  // anchor the farthest visible point is found by doubling the step, then bisecting.
-  const auto shortcut = [this](const std::vector<Vec2>& dense, std::vector<Vec2>& out) {
+  // Greedy shortcuts from the start (and for a round footprint from the goal too; the shorter result
+  // wins). From each anchor the farthest visible point is found by doubling the step, then bisecting.
+  // A polygon footprint drives forward only, and must be able to turn at each anchor.
+  const bool polygon = !map.round();
+  const auto shortcut = [&](const std::vector<Vec2>& dense, std::vector<Vec2>& out) {
     out.clear();
     out.push_back(dense.front());
     const std::size_t n = dense.size();
     std::size_t anchor = 0;
+    double heading_in = 0.0;
+    const auto visible = [&](std::size_t to) {
+      if (!map.segment_free(dense[anchor], dense[to], blocked)) return false;
+      return !polygon || anchor == 0 || map.turns(dense[anchor], heading_in, heading_of(dense[anchor], dense[to]));
+    };
     while (anchor < n - 1) {
       std::size_t seen = anchor + 1; // always kept: consecutive cells see each other
       std::size_t step = 1;
       std::size_t unseen = n;        // first index known not to be visible
       while (seen + step < n) {
-        if (!line_of_sight(dense[anchor], dense[seen + step])) {
+        if (!visible(seen + step)) {
           unseen = seen + step;
           break;
         }
@@ -234,24 +334,29 @@ void GridPlanner::smooth(std::vector<Vec2>& points) const {
         step *= 2;
       }
       if (unseen == n && seen != n - 1) {
-        if (line_of_sight(dense[anchor], dense[n - 1]))
+        if (visible(n - 1))
           seen = n - 1;
         else
           unseen = n - 1;
       }
       while (unseen - seen > 1) {
         const std::size_t middle = seen + (unseen - seen) / 2;
-        if (line_of_sight(dense[anchor], dense[middle]))
+        if (visible(middle))
           seen = middle;
         else
           unseen = middle;
       }
       out.push_back(dense[seen]);
+      heading_in = heading_of(dense[anchor], dense[seen]);
       anchor = seen;
     }
   };
   std::vector<Vec2> forward, backward;
   shortcut(points, forward);
+  if (polygon) {
+    points = std::move(forward);
+    return;
+  }
   std::reverse(points.begin(), points.end());
   shortcut(points, backward);
   std::reverse(backward.begin(), backward.end());
@@ -275,7 +380,8 @@ GridPath GridPlanner::plan(const Vec2& from, const Vec2& to) {
     generation_ = 1;
   }
   const Moves moves(map_->stride);
-  const std::uint8_t* blocked = blocked_.data();
+  const MoveRule rule(moves, blocked_.data(), *map_);
+  const std::uint32_t* corridor = corridor_on_ ? corridor_.data() : nullptr;
   const std::size_t start = map_->padded_index(ends.start);
   const std::size_t goal = map_->padded_index(ends.goal);
   const int goal_x = ends.goal.x(), goal_y = ends.goal.y();
@@ -302,10 +408,10 @@ GridPath GridPlanner::plan(const Vec2& from, const Vec2& to) {
     }
     const std::uint32_t g_here = g_[index];
     for (int k = 0; k < 8; ++k) {
-      if (!moves.allowed(blocked, index, k)) continue;
+      if (!rule.forward(index, k)) continue;
       const std::size_t i = index + moves.offset[k];
-      if (closed_[i] == generation_) continue;
-      const std::uint32_t g = g_here + moves.cost[k];
+      if (closed_[i] == generation_ || (corridor && corridor[i] != corridor_generation_)) continue;
+      const std::uint32_t g = g_here + rule.cost_into(i, k);
       if (seen_[i] == generation_ && g >= g_[i]) continue;
       seen_[i] = generation_;
       g_[i] = g;
@@ -338,9 +444,9 @@ GoalField::GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal)
   : map_(std::move(map)), goal_(goal), cost_(map_->padded.size(), kUnreached) {
   if (!map_->blocked.contains(goal_) || map_->blocked.occupied(goal_)) return;
   const Moves moves(map_->stride);
-  const std::uint8_t* blocked = map_->padded.data();
+  const MoveRule rule(moves, map_->padded.data(), *map_);
   std::vector<std::uint8_t> done(cost_.size(), 0);
-  BucketQueue open{kDiagonalCost};
+  BucketQueue open{kLongestStep};
   const std::size_t start = map_->padded_index(goal_);
   cost_[start] = 0;
   open.push(0, static_cast<std::uint32_t>(start));
@@ -349,10 +455,11 @@ GoalField::GoalField(std::shared_ptr<const GroundMap> map, const Cell& goal)
     if (done[index]) continue;
     done[index] = 1;
     ++settled_;
+    const std::uint32_t step_factor = rule.factor_into(index);
     for (int k = 0; k < 8; ++k) {
-      if (!moves.allowed(blocked, index, k)) continue;
+      if (!rule.backward(index, k)) continue;
       const std::size_t i = index + moves.offset[k];
-      const std::uint32_t cost = cost_here + moves.cost[k];
+      const std::uint32_t cost = cost_here + moves.cost[k] * step_factor;
       if (done[i] || cost >= cost_[i]) continue;
       cost_[i] = cost;
       open.push(cost, static_cast<std::uint32_t>(i));
@@ -373,7 +480,7 @@ void GoalField::descend(const Cell& from, std::vector<Vec2>& out) const {
   if (!std::isfinite(cost(from))) return;
   const OccupancyGrid& grid = map_->blocked;
   const Moves moves(map_->stride);
-  const std::uint8_t* blocked = map_->padded.data();
+  const MoveRule rule(moves, map_->padded.data(), *map_);
   const std::size_t goal = map_->padded_index(goal_);
   std::size_t at = map_->padded_index(from);
   out.push_back(grid.centre(from));
@@ -382,10 +489,10 @@ void GoalField::descend(const Cell& from, std::vector<Vec2>& out) const {
     std::uint32_t best = kUnreached;
     std::size_t best_index = at;
     for (int k = 0; k < 8; ++k) {
-      if (!moves.allowed(blocked, at, k)) continue;
+      if (!rule.forward(at, k)) continue;
       const std::size_t i = at + moves.offset[k];
       if (cost_[i] >= here) continue;
-      const std::uint32_t through = cost_[i] + moves.cost[k];
+      const std::uint32_t through = cost_[i] + rule.cost_into(i, k);
       if (through < best) {
         best = through;
         best_index = i;

@@ -4,6 +4,7 @@
 // bids. The Bullet backend plans on the compiled world's occupancy grids
 // (GroundPlanner); the kinematic one drives straight (make_straight_navigation).
 
+#include "physics/navigation/footprint.hpp"
 #include "physics/navigation/grid_planner.hpp"
 #include "physics/world.hpp"
 
@@ -17,8 +18,9 @@ public:
   using MapId = std::size_t;
   virtual ~GroundNavigation() = default;
 
-  // The map of a robot of `radius` x `height` on a floor at `floor_z` [m].
-  virtual MapId map_for(double radius, double height, double floor_z) = 0;
+  // The map of a robot of `footprint` x `height` on a floor at `floor_z` [m].
+  virtual MapId map_for(const Footprint& footprint, double height, double floor_z) = 0;
+  MapId map_for(double radius, double height, double floor_z) { return map_for(Footprint::circle(radius), height, floor_z); }
   // The path from -> to that navigation follows (world frame [m]).
   virtual GridPath route(MapId map, const Vec2& from, const Vec2& to) = 0;
   // The length of route(), for estimates; may cache.

@@ -5,7 +5,8 @@ namespace {
 
 class StraightNavigation final : public GroundNavigation {
 public:
-  MapId map_for(double, double, double) override { return 0; }
+  using GroundNavigation::map_for;
+  MapId map_for(const Footprint&, double, double) override { return 0; }
 
   GridPath route(MapId, const Vec2& from, const Vec2& to) override {
     GridPath path;

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace hemuro::physics {
 namespace {
@@ -59,6 +61,32 @@ TEST_F(HospitalWorld, PioneerDrivesFromRoom02ToReception) {
 
 TEST_F(HospitalWorld, RosbotReachesTheStorageRoomFromItsStart) {
   drive_between(hospital_, rosbot_, Vec3(4, 7, 0), at("Storage02"), 0.0);
+}
+
+// A box-shaped UGV of 1.0 x 0.65 m (test/physics/fixtures/robots/box_ugv.urdf): its circumscribed circle of
+// 0.60 m cannot pass the hospital's 1.2 m doors, its outline, lengthwise, can.
+BodySpec box_ugv(bool as_polygon) {
+  BodySpec body;
+  body.model = "box_ugv";
+  body.drive = DriveKind::differential;
+  body.limits = {0.5, 0.8, 1.2, 0.2, 0.5, 1.5};
+  body.geometry = load_urdf(test::source_dir() / "test" / "physics" / "fixtures" / "robots" / "box_ugv.urdf", {});
+  body.radius = body.geometry->footprint_radius;
+  body.height = body.geometry->extent.max().z();
+  if (as_polygon) body.footprint = body.geometry->footprint;
+  return body;
+}
+
+TEST_F(HospitalWorld, ABoxUgvDrivesThroughADoorThatItsCircumscribedCircleCannotPass) {
+  EXPECT_EQ(box_ugv(true).footprint.size(), 4u); // the body's box: the wheels lie inside it
+  EXPECT_NEAR(box_ugv(true).radius, std::hypot(0.5, 0.325), 1e-9);
+  for (const auto& [from, to] : {std::pair{Vec3(4, 7, 0), at("Room01")}, std::pair{at("Room01"), at("Reception")}}) {
+    auto circle = make_bullet_world(hospital_);
+    const RobotIndex round = circle->add_robot("round", box_ugv(false), pose_at(from.x(), from.y()));
+    const PathEstimate no_way = circle->estimate_path(round, from, to, false);
+    EXPECT_FALSE(no_way.reachable) << "the circle passes a door of 1.2 m: " << no_way.length;
+    drive_between(hospital_, box_ugv(true), from, to, 0.0); // arrives, without touching a wall
+  }
 }
 
 TEST_F(HospitalWorld, UnreachableGoalFailsAtOnceWithAReason) {

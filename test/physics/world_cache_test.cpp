@@ -8,6 +8,7 @@
 #include "physics/world_loader.hpp"
 
 #include "asset_test_support.hpp"
+#include "test/physics/test_worlds.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -164,6 +165,63 @@ TEST(StartCheck, OutsideTheWorldOrInsideAnObstacleIsNamed) {
   EXPECT_THAT(overlapping, ::testing::HasSubstr("inside an obstacle: model 'fence' / link 'link' / collision 'north'"));
   body.drive = DriveKind::quadrotor;
   EXPECT_EQ(start_problem(compiled, body, Pose{Vec3(4, 0, 0), 0}), "") << "a quadrotor may start on top of things";
+}
+
+// A 6 x 4 m room whose walls are single-sided quads of one mesh, as published Gazebo worlds have them: no
+// thickness, no inside (a ray from a free point crosses one quad of it, which a parity test reads as inside).
+std::shared_ptr<const StaticWorld> room_of_quads() {
+  auto mesh = std::make_shared<TriangleMesh>();
+  const auto quad = [&](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+    const auto first = static_cast<std::uint32_t>(mesh->vertices.size());
+    for (float z : {0.0f, 2.5f}) {
+      mesh->vertices.emplace_back(a.x(), a.y(), z);
+      mesh->vertices.emplace_back(b.x(), b.y(), z);
+    }
+    mesh->triangles.push_back({first, first + 1, first + 3});
+    mesh->triangles.push_back({first, first + 3, first + 2});
+  };
+  quad({0, 0}, {6, 0});
+  quad({6, 0}, {6, 4});
+  quad({6, 4}, {0, 4});
+  quad({0, 4}, {0, 0});
+  auto world = std::make_shared<StaticWorld>();
+  world->name = "room of quads";
+  Shape floor;
+  floor.kind = ShapeKind::plane;
+  floor.size = Vec3::UnitZ();
+  world->shapes.push_back(floor);
+  Shape walls;
+  walls.kind = ShapeKind::mesh;
+  walls.mesh = mesh;
+  walls.origin = "model 'room' / link 'link' / collision 'walls'";
+  world->shapes.push_back(walls);
+  world->extent = Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(6, 4, 2.5));
+  return world;
+}
+
+TEST(StartCheck, OpenMeshWallsAcceptAFreeStartAndRefuseAStartInTheWall) {
+  const auto compiled = compile_world(room_of_quads());
+  BodySpec body;
+  body.radius = 0.25;
+  for (const Vec3& free : {Vec3(1.5, 2, 0), Vec3(3, 1, 0), Vec3(5.6, 3.6, 0)})
+    EXPECT_EQ(start_problem(compiled, body, Pose{free, 0}), "") << free.transpose();
+  for (const Vec3& wall : {Vec3(3, 0.1, 0), Vec3(6, 2, 0), Vec3(0.2, 3, 0)}) {
+    const std::string problem = start_problem(compiled, body, Pose{wall, 0});
+    EXPECT_THAT(problem, ::testing::HasSubstr("inside an obstacle: model 'room' / link 'link' / collision 'walls' "
+                                              "overlaps its footprint"))
+      << wall.transpose();
+  }
+}
+
+TEST(StartCheck, APolygonFootprintStartsWhereItFitsAtItsHeading) {
+  // A 1.0 x 0.4 m box robot between two walls 0.8 m apart (y 0 and 0.8): lengthwise it fits, across it does not.
+  const auto compiled = compile_world(test::WorldBuilder("gap").floor().wall_x(-5, 5, -0.05).wall_x(-5, 5, 0.85).build());
+  BodySpec body;
+  body.footprint = {{0.5, -0.2}, {0.5, 0.2}, {-0.5, 0.2}, {-0.5, -0.2}};
+  body.radius = std::hypot(0.5, 0.2);
+  EXPECT_EQ(start_problem(compiled, body, Pose{Vec3(0, 0.4, 0), 0.0}), "");
+  EXPECT_THAT(start_problem(compiled, body, Pose{Vec3(0, 0.4, 0), 1.5707963}),
+              ::testing::HasSubstr("inside an obstacle"));
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -184,4 +185,53 @@ TEST(CompiledWorldRun, AModelFileMayGivePackagePathsForAUrdfOutsideItsPackage) {
   const auto& body = prepared.bodies.at("generic_ugv");
   ASSERT_TRUE(body.geometry);
   EXPECT_EQ(body.geometry->links.at(0).collisions.size(), 1u);
+}
+
+// The box UGV of test/physics/fixtures/robots (1.0 x 0.65 m) in the hospital, sent into Room01, with its model
+// file's motion section replaced by `motion` when one is given.
+std::string box_ugv_run(const Scratch& dir, const std::string& motion_lines) {
+  const fs::path robots = source / "test" / "physics" / "fixtures" / "robots";
+  std::string model = read(robots / "box_ugv.yaml");
+  model.replace(model.find("urdf: box_ugv.urdf"), 18, "urdf: " + (robots / "box_ugv.urdf").string());
+  if (!motion_lines.empty()) model.replace(model.find("  arrival_tolerance: 0.2\n"), 25, "  arrival_tolerance: 0.2\n" + motion_lines);
+  std::ofstream(dir.path() / "box_ugv.yaml") << model;
+  return "name: box\nworld: {kind: sdf, file: " + (source / "worlds" / "hospital" / "hospital.sdf").string() +
+         "}\nmodels: [box_ugv.yaml]\nrobots:\n  - {name: Box, model: box_ugv, start: [4, 7]}\n"
+         "missions:\n  - {task: inspectPlace, goals: [Room01], deadline: 300, owner: Box}\n";
+}
+
+TEST(CompiledWorldRun, ABoxUgvWithItsUrdfFootprintDrivesIntoAHospitalRoom) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  const auto prepared = runtime::prepare_run(write_scenario(dir, box_ugv_run(dir, "")).string());
+  const auto& body = prepared.bodies.at("box_ugv");
+  ASSERT_EQ(body.footprint.size(), 4u); // the URDF's box projected to the floor
+  EXPECT_NEAR(body.radius, std::hypot(0.5, 0.325), 1e-9);
+  const auto result = run_to(prepared, {});
+  EXPECT_EQ(result.summary.missions_completed, 1u); // through a 1.2 m door its 0.6 m circle cannot pass
+  EXPECT_EQ(result.summary.collisions_robot_world, 0u);
+}
+
+TEST(CompiledWorldRun, AModelFilesRadiusOrFootprintWinsOverTheUrdfs) {
+  Scratch dir;
+  CacheDir cache((dir.path() / "cache").string());
+  const auto circle = runtime::prepare_run(write_scenario(dir, box_ugv_run(dir, "  radius: 0.3\n")).string());
+  EXPECT_TRUE(circle.bodies.at("box_ugv").footprint.empty());
+  EXPECT_DOUBLE_EQ(circle.bodies.at("box_ugv").radius, 0.3); // smaller than the URDF's 0.596 m: as documented
+  const auto polygon = runtime::prepare_run(
+    write_scenario(dir, box_ugv_run(dir, "  footprint: [[0.4, -0.2], [0.4, 0.2], [-0.4, 0.2], [-0.4, -0.2]]\n")).string());
+  ASSERT_EQ(polygon.bodies.at("box_ugv").footprint.size(), 4u);
+  EXPECT_NEAR(polygon.bodies.at("box_ugv").radius, std::hypot(0.4, 0.2), 1e-9);
+  try {
+    runtime::prepare_run(
+      write_scenario(dir, box_ugv_run(dir, "  radius: 0.3\n  footprint: [[0.4, -0.2], [0.4, 0.2], [-0.4, 0]]\n")).string());
+    ADD_FAILURE() << "radius and footprint together";
+  } catch (const config::ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("give either radius (a circle) or footprint (a polygon), not both"));
+  }
+  for (const char* bad : {"[[0, 0], [1, 0]]", "[[0, 0], [1, 0], [2, 0]]", "[[0, 0, 0], [1, 0, 0], [0, 1, 0]]",
+                                 "0.5", "[[0, 0], [1, 0], [0, 200]]"})
+    EXPECT_THROW(runtime::prepare_run(write_scenario(dir, box_ugv_run(dir, std::string("  footprint: ") + bad + "\n")).string()),
+                 config::ConfigError)
+      << bad;
 }
