@@ -12,11 +12,16 @@
 //   <backend>_<robots>x<missions>_messages_per_mission   actor messages / allocated mission
 //   <backend>_<robots>x<missions>_missions_completed     of the missions declared
 //   <backend>_<robots>x<missions>_makespan_s             simulated
+//   <backend>_<robots>x<missions>_stuck_reallocations    missions given back because a robot was stuck
+// With --backend bullet each case runs on the kinematic backend too, and then
+//   bullet_<robots>x<missions>_wall_vs_kinematic         Bullet's wall time / the kinematic one's
+//   bullet_<robots>x<missions>_cpu_vs_kinematic          the same of CPU time (what counts on a shared machine)
 //
 // Usage: bench_scale [--quick] [--backend kinematic|bullet] [--cases 100x1000,300x3000,...]
 //                    [--offer-to K] [--allocator NAME] [--out DIR]
 //   default cases 100x1000, 300x3000, 1000x10000; --quick: 100x1000 only.
 
+#include "bench/generated_warehouse.hpp"
 #include "config/model_file.hpp"
 #include "physics/compiled_world.hpp"
 #include "runtime/prepared_run.hpp"
@@ -31,7 +36,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -41,8 +49,8 @@ using namespace hemuro;
 
 namespace {
 
-constexpr double kSide = 100.0;        // [m]
-constexpr double kRowPitch = 5.0;      // [m] shelf rows every 5 m, aisles between
+constexpr double kSide = bench::kWarehouseSide;
+constexpr double kRowPitch = bench::kWarehouseRowPitch;
 constexpr double kArrivals = 900.0;    // [s] missions arrive uniformly over this
 
 struct Case {
@@ -65,35 +73,35 @@ double peak_rss_mb() {
   return 0.0;
 }
 
-// Shelves 1 m deep, 8 m long, on rows y = 5, 10, ..., 95, with a cross aisle every 10 m.
-std::shared_ptr<const physics::StaticWorld> warehouse() {
-  auto w = std::make_shared<physics::StaticWorld>();
-  w->name = "generated_warehouse";
-  physics::Shape floor;
-  floor.kind = physics::ShapeKind::plane;
-  floor.size = physics::Vec3::UnitZ();
-  floor.origin = "floor";
-  w->shapes.push_back(floor);
-  w->extent.setEmpty();
-  for (double y = kRowPitch; y < kSide - 1e-9; y += kRowPitch)
-    for (double x = 5.0; x < kSide; x += 10.0) {
-      physics::Shape shelf;
-      shelf.kind = physics::ShapeKind::box;
-      shelf.size = {8.0, 1.0, 2.0};
-      shelf.pose.translation() = physics::Vec3{x, y, 1.0};
-      shelf.origin = "shelf at (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-      w->extent.extend(physics::Vec3{x - 4.0, y - 0.5, 0.0});
-      w->extent.extend(physics::Vec3{x + 4.0, y + 0.5, 2.0});
-      w->shapes.push_back(std::move(shelf));
-    }
-  return w;
-}
-
 // A free place in an aisle: y between two rows of shelves.
 planning::Position aisle_point(std::mt19937_64& rng) {
   std::uniform_int_distribution<int> aisle(0, static_cast<int>(kSide / kRowPitch) - 1);
   std::uniform_real_distribution<double> x(1.0, kSide - 1.0);
   return {x(rng), kRowPitch * aisle(rng) + 0.5 * kRowPitch, 0.0};
+}
+
+// Robots' starts in the aisles, kStartSpacing apart where the aisles have room (bodies that start on top of
+// each other can never part); past kStartTries draws, one as near as it comes.
+constexpr double kStartSpacing = 0.8; // [m] more than two P3DX radii (0.3 m) and the traffic guard
+constexpr int kStartTries = 50;
+std::vector<planning::Position> robot_starts(std::size_t robots, std::mt19937_64& rng) {
+  std::vector<planning::Position> starts;
+  std::map<std::pair<long, long>, std::vector<planning::Position>> cells; // kStartSpacing squares
+  const auto cell = [](double v) { return static_cast<long>(std::floor(v / kStartSpacing)); };
+  const auto clear = [&](const planning::Position& p) {
+    for (long dy = -1; dy <= 1; ++dy)
+      for (long dx = -1; dx <= 1; ++dx)
+        for (const auto& q : cells[{cell(p.x) + dx, cell(p.y) + dy}])
+          if (std::hypot(p.x - q.x, p.y - q.y) < kStartSpacing) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < robots; ++i) {
+    planning::Position p = aisle_point(rng);
+    for (int tries = 1; tries < kStartTries && !clear(p); ++tries) p = aisle_point(rng);
+    cells[{cell(p.x), cell(p.y)}].push_back(p);
+    starts.push_back(p);
+  }
+  return starts;
 }
 
 config::PositionRef at(const planning::Position& p) {
@@ -114,6 +122,7 @@ config::Scenario scenario(const Case& c, const std::string& allocator, std::uint
     s.models.emplace(m.name, m);
   }
   std::mt19937_64 rng(1000 + c.robots);
+  const auto starts = robot_starts(c.robots, rng);
   for (std::size_t i = 0; i < c.robots; ++i) {
     config::RobotSpec r;
     r.name = "R" + std::to_string(i);
@@ -121,7 +130,7 @@ config::Scenario scenario(const Case& c, const std::string& allocator, std::uint
     // battery sits between the low threshold and its next mission's needs never charges (core issues).
     const std::size_t slot = i % 20;  // 35 % P3DX, 35 % ROSbot, 30 % generic UGV
     r.model = slot < 7 ? "p3dx" : slot < 14 ? "rosbot2" : "generic_ugv";
-    r.start = at(aisle_point(rng));
+    r.start = at(starts[i]);
     r.battery = 100.0;
     s.robots.push_back(r);
   }
@@ -181,9 +190,13 @@ config::Scenario scenario(const Case& c, const std::string& allocator, std::uint
 
 std::string out_dir;  // --out: the runs' outputs, for a look at what happened
 
-void run_case(const Case& c, const std::string& backend, const std::string& allocator, std::uint32_t offer_to) {
+struct Figures {
+  double wall_s = 0.0, cpu_s = 0.0;
+};
+
+Figures run_case(const Case& c, const std::string& backend, const std::string& allocator, std::uint32_t offer_to) {
   auto prepared = runtime::prepare_run(scenario(c, allocator, offer_to));
-  prepared.compiled = physics::compile_world(warehouse());
+  prepared.compiled = physics::compile_world(bench::generated_warehouse());
   prepared.world = prepared.compiled->world_ptr();
   prepared.backend = backend;
   runtime::RunOptions options;
@@ -204,7 +217,39 @@ void run_case(const Case& c, const std::string& backend, const std::string& allo
   std::printf("%s_missions_completed %zu missions (of %zu, end: %s)\n", key.c_str(), s.missions_completed,
               s.missions_declared, s.end_reason.c_str());
   std::printf("%s_makespan_s %.1f s\n", key.c_str(), s.makespan_s);
+  const auto stuck = s.reallocations_by_reason.find("stuck");
+  std::printf("%s_stuck_reallocations %llu\n", key.c_str(),
+              static_cast<unsigned long long>(stuck == s.reallocations_by_reason.end() ? 0 : stuck->second));
   std::fflush(stdout);
+  return {s.wall_s, cpu_s()};
+}
+
+// Runs the case in a child process of its own (so that its peak memory is its own); its figures, or none.
+std::optional<Figures> run_in_child(const Case& c, const std::string& backend, const std::string& allocator,
+                                    std::uint32_t offer_to) {
+  std::fflush(stdout);
+  int channel[2];
+  if (pipe(channel) != 0) return std::nullopt;
+  const pid_t child = fork();
+  if (child == 0) {
+    close(channel[0]);
+    try {
+      const Figures figures = run_case(c, backend, allocator, offer_to);
+      if (write(channel[1], &figures, sizeof figures) != static_cast<ssize_t>(sizeof figures)) std::_Exit(1);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_scale: %zux%zu: %s\n", c.robots, c.missions, e.what());
+      std::_Exit(1);
+    }
+    std::_Exit(0);
+  }
+  close(channel[1]);
+  Figures figures;
+  const bool got = read(channel[0], &figures, sizeof figures) == static_cast<ssize_t>(sizeof figures);
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return figures;
 }
 
 std::vector<Case> parse_cases(const std::string& text) {
@@ -245,20 +290,15 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto& c : cases) {
+    const auto figures = run_in_child(c, backend, allocator, offer_to);
+    if (!figures) return 1;
+    if (backend != "bullet") continue;
+    const auto kinematic = run_in_child(c, "kinematic", allocator, offer_to);
+    if (!kinematic) return 1;
+    const std::string key = "bullet_" + std::to_string(c.robots) + "x" + std::to_string(c.missions);
+    std::printf("%s_wall_vs_kinematic %.2f\n", key.c_str(), figures->wall_s / kinematic->wall_s);
+    std::printf("%s_cpu_vs_kinematic %.2f\n", key.c_str(), figures->cpu_s / kinematic->cpu_s);
     std::fflush(stdout);
-    const pid_t child = fork();
-    if (child == 0) {
-      try {
-        run_case(c, backend, allocator, offer_to);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench_scale: %zux%zu: %s\n", c.robots, c.missions, e.what());
-        std::_Exit(1);
-      }
-      std::_Exit(0);
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return 1;
   }
   return 0;
 }

@@ -34,10 +34,14 @@ constexpr double kParkedReplanWait = 0.5;   // [s] before replanning around a ro
 constexpr double kYieldReplanWait = 4.0;    // [s] before replanning around any stationary robot
 constexpr double kReplanInterval = 2.0;     // [s] between two replans of one robot
 constexpr double kProgressStep = 0.05;      // [m] along the path that counts as progress
+constexpr double kPathEnd = 0.05;           // [m] this short of its path's end a robot is at it
+constexpr double kFreshProgress = 2.0;      // [s] a robot that progressed this recently moves: who waits for it is not stuck
 constexpr double kEvadeClearance = 0.3;     // [m] beyond the sum of radii: a spot stepped aside to is this far off the other's path
 constexpr double kEvadeReach = 4.0;         // [m] the farthest spot considered for stepping aside (either axis)
 constexpr double kEvadeHold = 4.0;          // [s] held on the spot before heading for the goal again
 constexpr double kGeometryCheckRange = 0.1; // [m] beyond the footprint: closer to geometry, a move is checked for touching it
+constexpr double kOpenWindow = 10.0;        // [m] each way: on a map with nothing to avoid, the cells replans and steps aside use
+constexpr double kOpenWindowInset = 1.0;    // [m] a replan there heads for the goal, or for where its line leaves the window this far in
 
 } // namespace
 
@@ -99,6 +103,11 @@ void BulletWorld::ensure_map(BulletRobot& robot) {
   robot.has_map = true;
 }
 
+GridPlanner& BulletWorld::planner_near(const BulletRobot& robot, const Vec2& centre) {
+  if (ground_.has_obstacles(robot.map)) return ground_.planner(robot.map);
+  return ground_.open_planner(robot.map, centre, kOpenWindow);
+}
+
 void BulletWorld::start_drive(std::size_t index, const Vec2& goal) {
   BulletRobot& robot = *robots_[index];
   ensure_map(robot);
@@ -156,19 +165,33 @@ bool BulletWorld::replan_around(std::size_t index) {
 bool BulletWorld::replan_around(std::size_t index, double margin) {
   BulletRobot& robot = *robots_[index];
   robot.last_replan = now_;
-  GridPlanner& planner = ground_.planner(robot.map);
   const Vec2 here = robot.state.pose.position.head<2>();
+  GridPlanner& planner = planner_near(robot, here);
   const double cell = planner.map().blocked.resolution();
   planner.clear_stamps();
-  for (std::size_t j = 0; j < agents_.size(); ++j) {
+  for (std::size_t j : robots_near(Eigen::AlignedBox2d(here, here), kStampRange)) {
     const TrafficAgent& other = agents_[j];
     if (j == index || !other.on_ground || (other.driving && j != robot.blocker)) continue;
     const double distance = (other.position - here).norm();
     if (distance > kStampRange) continue;
     planner.stamp_disc(other.position, std::min(robot.footprint + other.radius + margin, distance - cell));
   }
-  const GridPath path = planner.plan(here, robot.goal);
+  // In an open window, towards the goal as far as the window reaches; straight on from there.
+  Vec2 target = robot.goal;
+  const bool open = !ground_.has_obstacles(robot.map);
+  if (open) {
+    const Vec2 centre = here, reach = Vec2::Constant(kOpenWindow - kOpenWindowInset);
+    const Vec2 way = robot.goal - centre;
+    const double scale = std::min(1.0, std::min(reach.x() / std::max(std::abs(way.x()), 1e-9),
+                                                reach.y() / std::max(std::abs(way.y()), 1e-9)));
+    target = centre + way * scale;
+  }
+  GridPath path = planner.plan(here, target);
   planner.clear_stamps();
+  if (path.found && target != robot.goal) {
+    path.points.push_back(robot.goal);
+    path.length = polyline_length(path.points);
+  }
   const std::string& blocker = robot.blocker != kNoRobot ? robots_[robot.blocker]->name : robot.name;
   if (!path.found) {
     spdlog::debug("t={:.2f} {}: no way around {} ({})", now_, robot.name, blocker, path.reason);
@@ -197,16 +220,25 @@ bool BulletWorld::keeps_clear(std::size_t index, std::size_t other, const std::v
   return !std::isfinite(conflict_arc(probe, agents_[other], false, kObstacleSafety));
 }
 
-// Two robots waiting for each other: the one whose goal the other stands on
-// (else the higher index) steps aside to a free spot off the other's path.
+// Robots waiting for each other in a cycle (index -> its blocker -> ... -> index): one steps aside to a
+// free spot off the way of the one it waits for. Of two, the one whose goal the other stands on, else the
+// one that stepped aside less often, else the higher index; of more, traffic.hpp's cycle_victim.
 bool BulletWorld::should_evade(std::size_t index) const {
   const BulletRobot& robot = *robots_[index];
+  const std::vector<std::size_t> cycle = wait_cycle(waits(), robots_.size(), index);
+  if (cycle.empty()) return false;
+  if (cycle.size() > 2) {
+    spdlog::debug("t={:.2f} {}: waits in a cycle of {} robots", now_, robot.name, cycle.size());
+    return index == cycle_victim(cycle);
+  }
   const BulletRobot& other = *robots_[robot.blocker];
-  if (!other.waiting || other.blocker != index) return false;
   const double apart = robot.footprint + other.footprint + robot.body.limits.arrival_tolerance;
   const bool my_goal_taken = (agents_[robot.blocker].position - robot.goal).norm() < apart;
   const bool their_goal_taken = agents_[robot.blocker].has_path && (agents_[index].position - other.goal).norm() < apart;
   if (my_goal_taken != their_goal_taken) return my_goal_taken;
+  // Else the one that stepped aside less often (a step that did not end the wait is the other's turn next), then
+  // the higher index.
+  if (robot.steps_aside != other.steps_aside) return robot.steps_aside < other.steps_aside;
   return index > robot.blocker;
 }
 
@@ -214,8 +246,8 @@ bool BulletWorld::evade(std::size_t index) {
   BulletRobot& robot = *robots_[index];
   const std::size_t blocker_index = robot.blocker;
   const BulletRobot& other = *robots_[blocker_index];
-  GridPlanner& planner = ground_.planner(robot.map);
   const Vec2 here = agents_[index].position;
+  GridPlanner& planner = planner_near(robot, here);
   const Vec2 there = agents_[blocker_index].position;
   const double keep_off = robot.footprint + other.footprint + kEvadeClearance;
   const std::vector<Vec2> way = remaining_way(other, there);
@@ -241,6 +273,7 @@ bool BulletWorld::evade(std::size_t index) {
   robot.blocker = kNoRobot;
   robot.evasion = BulletRobot::Evasion::moving;
   robot.evading = blocker_index;
+  ++robot.steps_aside;
   refresh_agent(index);
   return true;
 }
@@ -250,7 +283,8 @@ std::pair<double, std::size_t> BulletWorld::traffic_stop(std::size_t index) cons
   std::pair<double, std::size_t> stop{std::numeric_limits<double>::infinity(), kNoRobot};
   const TrafficAgent& me = agents_[index];
   const BulletRobot& robot = *robots_[index];
-  for (std::size_t j = 0; j < agents_.size(); ++j) {
+  // Only robots whose trails come within the larger safety of this one's can conflict with it.
+  for (std::size_t j : robots_near(trail_box(me), std::max(kYieldSafety, kObstacleSafety))) {
     if (j == index || !agents_[j].on_ground) continue;
     const bool stepping_aside =
       robot.evasion == BulletRobot::Evasion::moving || robot.evasion == BulletRobot::Evasion::yielding;
@@ -263,6 +297,8 @@ std::pair<double, std::size_t> BulletWorld::traffic_stop(std::size_t index) cons
       const bool already_giving_way = robot.waiting && robot.blocker == j;
       if (!already_giving_way && !gives_way(index, j, arc, conflict_arc(other, me, me.has_path, kYieldSafety)))
         continue;
+      // Never a wait that closes a cycle: whoever `j` waits for, directly or not, does not wait for `j`.
+      if (!already_giving_way && waits_for(waits(), robots_.size(), j, index)) continue;
     } else {
       arc = conflict_arc(me, other, false, kObstacleSafety);
       if (!std::isfinite(arc) || arc >= stop.first) continue;
@@ -272,12 +308,27 @@ std::pair<double, std::size_t> BulletWorld::traffic_stop(std::size_t index) cons
   return stop;
 }
 
+// Whether `index` waits, directly or through others, for a robot that progressed along its way of late.
+bool BulletWorld::waits_on_progress(std::size_t index) const {
+  std::size_t at = index;
+  for (std::size_t hops = 0; hops <= robots_.size(); ++hops) {
+    const BulletRobot& robot = *robots_[at];
+    if (!robot.waiting || robot.blocker == kNoRobot) {
+      if (at == index) return false;
+      return (motion_active(robot.state) || robot.evasion == BulletRobot::Evasion::yielding) &&
+             now_ - robot.last_progress < kFreshProgress;
+    }
+    at = robot.blocker;
+    if (at == index) return false; // a cycle of waits: nobody in it moves
+  }
+  return false;
+}
+
 // Waiting for a robot that stands in the way: replan around it when waiting will not help.
 bool BulletWorld::maybe_replan(std::size_t index) {
   BulletRobot& robot = *robots_[index];
   if (now_ - robot.last_replan < kReplanInterval) return false;
-  const BulletRobot& other = *robots_[robot.blocker];
-  const bool yields_to_me = other.waiting && other.blocker == index;
+  const bool yields_to_me = waits_for(waits(), robots_.size(), robot.blocker, index); // a cycle: waiting will not help
   const bool parked = !agents_[robot.blocker].has_path;
   const double waited = now_ - robot.wait_since;
   if (!(yields_to_me || (parked && waited >= kParkedReplanWait) || waited >= kYieldReplanWait)) return false;
@@ -312,7 +363,7 @@ bool BulletWorld::advance_evasion(std::size_t index, double h) {
   robot.drive = brake(robot.body.drive, robot.body.limits, robot.drive, h);
   Pose next = robot.state.pose;
   integrate_drive(next, robot.drive, h);
-  if (move_blocker(agents_, index, next.position.head<2>(), kGuard) == kNoRobot) robot.state.pose = next;
+  if (move_blocker(agents_, traffic_, index, next.position.head<2>(), kGuard, near_) == kNoRobot) robot.state.pose = next;
   refresh_agent(index);
   if (now_ - robot.last_progress > options_.stuck_timeout)
     fail(robot, fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f}) after stepping aside",
@@ -325,6 +376,16 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
   const DriveLimits& limits = robot.body.limits;
   if ((robot.goal - robot.state.pose.position.head<2>()).norm() < limits.arrival_tolerance) return succeed(robot);
   if (advance_evasion(index, h)) return;
+  if (robot.follower.length() - robot.follower.progress() < kPathEnd && now_ - robot.last_replan >= kReplanInterval) {
+    // At the end of a path that stopped short of the goal (a replan's, snapped off a goal another robot stood on).
+    robot.last_replan = now_;
+    const GridPath path = ground_.route(robot.map, robot.state.pose.position.head<2>(), robot.goal);
+    if (path.found) {
+      robot.follower.start(path.points);
+      robot.best_progress = 0.0;
+      refresh_agent(index);
+    }
+  }
 
   follow_path(index, h, robot.command.speed_scale, true);
   const Vec2 here = robot.state.pose.position.head<2>();
@@ -332,6 +393,8 @@ void BulletWorld::advance_drive(std::size_t index, double h) {
   if (robot.follower.progress() > robot.best_progress + kProgressStep) {
     robot.best_progress = robot.follower.progress();
     robot.last_progress = now_;
+  } else if (waits_on_progress(index)) {
+    robot.last_progress = now_; // a queue that moves: not stuck
   } else if (now_ - robot.last_progress > options_.stuck_timeout) {
     std::string reason = fmt::format("stuck: no progress for {:.0f} s at ({:.2f}, {:.2f})", options_.stuck_timeout,
                                      here.x(), here.y());
@@ -345,6 +408,7 @@ void BulletWorld::follow_path(std::size_t index, double h, double speed_scale, b
   const Vec2 here = robot.state.pose.position.head<2>();
   PathGuidance guidance = robot.follower.update(here, kLookahead);
   set_trail(agents_[index], robot.follower, traffic_lookahead(robot));
+  traffic_.update(index, agents_[index]);
   auto [stop_arc, blocker] = traffic_stop(index);
   if (blocker != kNoRobot) {
     if (!robot.waiting || robot.blocker != blocker) robot.wait_since = now_;
@@ -366,7 +430,8 @@ void BulletWorld::follow_path(std::size_t index, double h, double speed_scale, b
 
   Pose next = robot.state.pose;
   integrate_drive(next, robot.drive, h);
-  if (const std::size_t guard = move_blocker(agents_, index, next.position.head<2>(), kGuard); guard != kNoRobot) {
+  if (const std::size_t guard = move_blocker(agents_, traffic_, index, next.position.head<2>(), kGuard, near_);
+      guard != kNoRobot) {
     // Held back by the guard: that is waiting too, so that replanning and stepping aside apply.
     robot.drive.linear = 0.0;
     next = robot.state.pose;

@@ -12,16 +12,46 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 #include <stdexcept>
 
 namespace hemuro::physics {
 namespace detail {
+namespace {
+
+// Bullet's collision configurations, built once per process: each holds pools of contact manifolds and
+// algorithms, empty again once the world that used it is gone.
+class ConfigurationPool {
+public:
+  btDefaultCollisionConfiguration* take() {
+    std::lock_guard lock(mutex_);
+    if (free_.empty()) return new btDefaultCollisionConfiguration();
+    auto configuration = std::move(free_.back());
+    free_.pop_back();
+    return configuration.release();
+  }
+  void give_back(btDefaultCollisionConfiguration* configuration) {
+    std::lock_guard lock(mutex_);
+    free_.emplace_back(configuration);
+  }
+
+private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<btDefaultCollisionConfiguration>> free_;
+};
+
+ConfigurationPool& configurations() {
+  static ConfigurationPool* pool = new ConfigurationPool; // never destroyed: worlds may end after static destruction
+  return *pool;
+}
+
+} // namespace
 
 BulletWorld::BulletWorld(std::shared_ptr<const CompiledWorld> world, BulletOptions options)
   : compiled_(world ? std::move(world) : throw std::invalid_argument("make_bullet_world: null world")),
-    world_(&compiled_->world()), options_(options), dispatcher_(&configuration_),
-    collision_(&dispatcher_, &broadphase_, &configuration_),
+    world_(&compiled_->world()), options_(options), configuration_(configurations().take()),
+    dispatcher_(configuration_.get()), collision_(&dispatcher_, &broadphase_, configuration_.get()),
     ground_(compiled_, GroundPlannerOptions{options.grid_resolution, options.floor_clearance, options.planning_margin}) {
   if (!(options_.max_step > 0.0)) options_.max_step = 0.05;
   collision_.setForceUpdateAllAabbs(false); // static objects sleep: their bounds never change
@@ -43,6 +73,10 @@ BulletWorld::~BulletWorld() {
   // Bullet's world must not outlive the objects in it, nor see them deleted while they are.
   for (auto& robot : robots_) collision_.removeCollisionObject(robot->object.get());
   for (auto& object : static_objects_) collision_.removeCollisionObject(object.get());
+}
+
+void BulletWorld::BackToPool::operator()(btDefaultCollisionConfiguration* configuration) const {
+  configurations().give_back(configuration);
 }
 
 RobotIndex BulletWorld::add_robot(const std::string& name, const BodySpec& body, const Pose& start) {
@@ -100,6 +134,8 @@ void BulletWorld::command(RobotIndex index, const MotionCommand& cmd) {
   robot.waiting = false;
   robot.blocker = kNoRobot;
   robot.evasion = BulletRobot::Evasion::none;
+  robot.steps_aside = 0;
+  wake(index);
   begin_motion(robot.state);
   refresh_agent(index);
 
@@ -133,10 +169,35 @@ void BulletWorld::step(double dt) {
   const double h = dt / substeps;
   for (int s = 0; s < substeps; ++s) {
     now_ = time_ + h;
-    for (std::size_t i = 0; i < robots_.size(); ++i) refresh_agent(i);
-    for (std::size_t i = 0; i < robots_.size(); ++i) advance(i, h);
+    for (std::size_t i = 0; i < robots_.size(); ++i)
+      if (!robots_[i]->asleep) refresh_agent(i);
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      BulletRobot& robot = *robots_[i];
+      if (robot.asleep) {
+        robot.state.motion.elapsed += h; // as account_step counts it for a robot that stands still
+        continue;
+      }
+      const Pose before = robot.state.pose;
+      advance(i, h);
+      const bool moved = robot.state.pose.position != before.position || robot.state.pose.yaw != before.yaw;
+      robot.still = !moved && idle(robot);
+      if (moved && robot.resting) {
+        robot.resting = false;
+        robot.object->forceActivationState(DISABLE_DEACTIVATION);
+      }
+      robot.moved = moved;
+    }
     collision_.performDiscreteCollisionDetection();
     count_contacts();
+    // At rest in Bullet once its contacts where it stands are known (Bullet keeps them and skips the pairs of two
+    // bodies at rest); asleep, not stepped at all, when it has nothing to do either.
+    for (auto& robot : robots_) {
+      if (!robot->moved && !robot->resting) {
+        robot->resting = true;
+        robot->object->forceActivationState(ISLAND_SLEEPING);
+      }
+      robot->asleep = robot->asleep || robot->still;
+    }
     time_ = now_;
   }
 }
@@ -179,6 +240,23 @@ const BulletRobot& BulletWorld::at(RobotIndex robot) const {
   return *robots_[robot];
 }
 
+void BulletWorld::wake(std::size_t index) {
+  BulletRobot& robot = *robots_[index];
+  robot.still = false;
+  robot.asleep = false;
+}
+
+// Nothing to do until a command or a request to make way.
+bool BulletWorld::idle(const BulletRobot& robot) {
+  return !motion_active(robot.state) && robot.evasion != BulletRobot::Evasion::yielding && !robot.state.airborne &&
+         robot.drive.linear == 0.0 && robot.drive.angular == 0.0;
+}
+
+const std::vector<std::size_t>& BulletWorld::robots_near(const Eigen::AlignedBox2d& box, double reach) const {
+  traffic_.near(Eigen::AlignedBox2d(box.min() - Vec2::Constant(reach), box.max() + Vec2::Constant(reach)), near_);
+  return near_;
+}
+
 void BulletWorld::refresh_agent(std::size_t i) {
   const BulletRobot& robot = *robots_[i];
   TrafficAgent& agent = agents_[i];
@@ -193,6 +271,7 @@ void BulletWorld::refresh_agent(std::size_t i) {
     agent.trail[0] = agent.position;
     agent.trail_size = 1;
   }
+  traffic_.update(i, agent);
 }
 
 void BulletWorld::fail(BulletRobot& robot, std::string reason) {
@@ -230,7 +309,8 @@ void BulletWorld::advance(std::size_t index, double h) {
       if (robot.drive.linear > 0.0) {
         Pose next = robot.state.pose;
         integrate_drive(next, robot.drive, h);
-        if (move_blocker(agents_, index, next.position.head<2>(), kGuard) == kNoRobot) robot.state.pose = next;
+        if (move_blocker(agents_, traffic_, index, next.position.head<2>(), kGuard, near_) == kNoRobot)
+          robot.state.pose = next;
       }
       if (robot.drive.linear <= 0.0) succeed(robot);
       break;

@@ -57,6 +57,10 @@ struct BulletRobot {
   double slab_height = 0.0; // [m] height of the body above its floor
   GroundPlanner::MapId map = 0;
   bool has_map = false;
+  bool moved = false;       // in the last step
+  bool resting = false;     // at rest in Bullet (unmoved since its contacts were last found): skipped against static geometry and other resting bodies
+  bool still = false;       // idle and unmoved in the last step: asleep after its contacts are found
+  bool asleep = false;      // idle and at rest: not stepped
 
   // ground motion
   PathFollower follower;
@@ -73,6 +77,7 @@ struct BulletRobot {
   enum class Evasion { none, moving, holding, yielding } evasion = Evasion::none;
   double hold_until = 0.0;      // [s] holding: when to head for the goal again
   std::size_t evading = kNoRobot; // the robot it steps aside for (only the guard keeps them apart meanwhile)
+  std::uint32_t steps_aside = 0;  // under its current command
 
   // flight
   FlightFollower flight;
@@ -133,6 +138,10 @@ private:
   BulletRobot& at(RobotIndex robot);
   const BulletRobot& at(RobotIndex robot) const;
   void refresh_agent(std::size_t index);
+  void wake(std::size_t index);
+  static bool idle(const BulletRobot& robot);
+  // The robots whose trails come within `reach` of `box` (ascending); valid until the next call.
+  const std::vector<std::size_t>& robots_near(const Eigen::AlignedBox2d& box, double reach) const;
   void advance(std::size_t index, double h);
   void count_contacts();
   static void fail(BulletRobot& robot, std::string reason);
@@ -140,6 +149,8 @@ private:
 
   // bullet_ground_motion.cpp
   void ensure_map(BulletRobot& robot);
+  // The planner for searches around `centre`: the robot's map's, or on a map with nothing to avoid, an open window.
+  GridPlanner& planner_near(const BulletRobot& robot, const Vec2& centre);
   void start_drive(std::size_t index, const Vec2& goal);
   void advance_drive(std::size_t index, double h);
   double traffic_lookahead(const BulletRobot& robot) const;
@@ -152,6 +163,11 @@ private:
   bool replan_around(std::size_t index, double margin);
   bool keeps_clear(std::size_t index, std::size_t other, const std::vector<Vec2>& points) const;
   bool should_evade(std::size_t index) const;
+  bool waits_on_progress(std::size_t index) const;
+  // Whom each robot waits for (kNoRobot: nobody), as traffic.hpp's waits_for and wait_cycle read it.
+  auto waits() const {
+    return [this](std::size_t i) { return robots_[i]->waiting ? robots_[i]->blocker : kNoRobot; };
+  }
   bool evade(std::size_t index);
   bool advance_evasion(std::size_t index, double h);
   // One step along the follower's path: steer at the look-ahead point, stop short of other robots'
@@ -178,7 +194,11 @@ private:
   const StaticWorld* world_;
   BulletOptions options_;
   std::shared_ptr<const StaticScene> scene_;
-  btDefaultCollisionConfiguration configuration_;
+  // Bullet's collision configuration, from the process's pool and back to it (destroyed after the world below).
+  struct BackToPool {
+    void operator()(btDefaultCollisionConfiguration* configuration) const;
+  };
+  std::unique_ptr<btDefaultCollisionConfiguration, BackToPool> configuration_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btCollisionWorld collision_;
@@ -187,6 +207,8 @@ private:
   ContactCounter contacts_;
   std::vector<std::unique_ptr<BulletRobot>> robots_;
   std::vector<TrafficAgent> agents_; // robots_[i] as traffic sees it
+  TrafficIndex traffic_;             // agents_ by where their trails lie
+  mutable std::vector<std::size_t> near_; // robots_near's answer
   std::map<std::tuple<int, long, long, long, long, long>, PathEstimate> flight_estimates_; // (robot, from, to) in mm
   double time_ = 0.0; // [s] simulated
   double now_ = 0.0;  // [s] end of the sub-step being integrated

@@ -45,15 +45,15 @@ bool BulletWorld::ask_to_yield(std::size_t index) {
   const std::size_t parked_index = asker.blocker;
   BulletRobot& parked = *robots_[parked_index];
   asker.last_replan = now_;
-  GridPlanner& planner = ground_.planner(parked.map);
   const Vec2 here = agents_[parked_index].position;
+  GridPlanner& planner = planner_near(parked, here);
   const std::vector<Vec2> way = remaining_way(asker, agents_[index].position);
   const double keep_off = asker.footprint + parked.footprint + kYieldClearance;
   auto out_of_the_way = [&](const Vec2& p) {
     return (p - asker.goal).norm() >= keep_off && distance_to_way(p, way) >= keep_off;
   };
   planner.clear_stamps();
-  for (std::size_t j = 0; j < agents_.size(); ++j) {
+  for (std::size_t j : robots_near(Eigen::AlignedBox2d(here, here), kYieldStampRange)) {
     const TrafficAgent& other = agents_[j];
     if (j == parked_index || !other.on_ground || (other.position - here).norm() > kYieldStampRange) continue;
     planner.stamp_disc(other.position, parked.footprint + other.radius + kYieldStampMargin);
@@ -68,6 +68,7 @@ bool BulletWorld::ask_to_yield(std::size_t index) {
   }
   spdlog::debug("t={:.2f} {}: makes way for {} to ({:.2f}, {:.2f})", now_, parked.name, asker.name,
                 path.points.back().x(), path.points.back().y());
+  wake(parked_index);
   parked.follower.start(path.points);
   parked.goal = path.points.back();
   parked.evasion = BulletRobot::Evasion::yielding;

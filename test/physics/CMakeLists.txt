@@ -4,6 +4,7 @@ hemuro_test(occupancy_grid_test SOURCES occupancy_grid_test.cpp LIBS hemuro_phys
 hemuro_test(grid_planner_test SOURCES grid_planner_test.cpp LIBS hemuro_physics)
 hemuro_test(bullet_world_test SOURCES bullet_world_test.cpp LIBS hemuro_physics)
 hemuro_test(bullet_yield_test SOURCES bullet_yield_test.cpp LIBS hemuro_physics)
+hemuro_test(bullet_traffic_test SOURCES bullet_traffic_test.cpp LIBS hemuro_physics)
 hemuro_test(road_map_test SOURCES road_map_test.cpp LIBS hemuro_physics)
 # -- asset loaders (URDF, meshes, SDF worlds) and the project's own robots and worlds --
 hemuro_test(asset_loader_test
