@@ -20,6 +20,7 @@
 // Usage: bench_scale [--quick] [--backend kinematic|bullet] [--cases 100x1000,300x3000,...]
 //                    [--offer-to K] [--allocator NAME] [--out DIR]
 //   default cases 100x1000, 300x3000, 1000x10000; --quick: 100x1000 only.
+//   --out DIR: each run's outputs in DIR/<backend>_<robots>x<missions>.
 
 #include "bench/generated_warehouse.hpp"
 #include "config/model_file.hpp"
@@ -203,7 +204,7 @@ Figures run_case(const Case& c, const std::string& backend, const std::string& a
   options.trace_level = actors::TraceLevel::missions;
   options.trace_samples = false;
   options.log_level = out_dir.empty() ? actors::LogLevel::off : actors::LogLevel::info;
-  if (!out_dir.empty()) options.out_dir = out_dir + "/" + std::to_string(c.robots) + "x" + std::to_string(c.missions);
+  if (!out_dir.empty()) options.out_dir = out_dir + "/" + backend + "_" + std::to_string(c.robots) + "x" + std::to_string(c.missions);
   const auto result = runtime::run_scenario(prepared, options);
   const auto& s = result.summary;
   std::size_t allocated = 0;
