@@ -1,7 +1,7 @@
 #pragma once
 // A world as the runs use it: the StaticWorld, plus what is derived from it
 // once and shared read-only by every run of the process: occupancy grids and
-// distance fields per robot slab, the inflated maps per robot radius, and the
+// distance fields per robot slab, the inflated maps per robot footprint, and the
 // backend's collision scene. It replaces caches that used to be function
 // statics; the prepared run holds it, and the world cache (world_cache.hpp)
 // stores it on disk. Derived parts are built on first use, under a lock.

@@ -687,7 +687,8 @@ COMPILED_WORLDS_TEXT = [
     "`hemuro check-world FILE --compile` fills it: a compiled world is a compact binary file (format in "
     "`physics/compiled/world_cache.cpp`) with the collision shapes and their triangles (a mesh used by several "
     "shapes stored once), the named positions, the warnings, and the occupancy grids and distance fields per robot "
-    "slab that runs built (the maps per robot radius are thresholds of those, rebuilt when loaded). It is read "
+    "slab that runs built (the maps per robot footprint, a radius or a polygon, are built from those when loaded; "
+    "format 2 added the polygons). It is read "
     "without libsdformat or assimp: the AWS small warehouse in 0.14 s and 7.5 MB instead of 3.4 s and 150 MB "
     "(`bench_world_load`).", "",
     "- **Where**: `$HEMURO_CACHE_DIR/worlds`, else `$XDG_CACHE_HOME/hemuro/worlds`, else "
