@@ -21,5 +21,6 @@ hemuro_layer(hemuro_planning
     refusal.cpp
     robot_book.cpp
     schedule_problem.cpp
+    station_reach.cpp
     work_log.cpp
     work_queue.cpp)
