@@ -233,7 +233,7 @@ hemuro_cli_test(check_lists_unused_parameters
                 EXPECT "allocator = joint \\(joint\\|contract_net, default joint; no effect\\).*warning .*parameter 'allocator' has no effect")
 hemuro_cli_test(run_prints_only_parameters_in_effect
                 ARGS run ${FIXTURES}/extends_parameters/replaces_auction.yaml --set allocator=contract_net --quiet
-                     --out ${CMAKE_CURRENT_BINARY_DIR}/out_replaces_auction
+                     --force --out ${CMAKE_CURRENT_BINARY_DIR}/out_replaces_auction
                 EXPECT "parameter 'allocator' has no effect.*parameters +fleet=2 start_battery=80 rounds=1 emergency=false pace=relaxed deadline=90[\r\n]")
 hemuro_cli_test(check_reports_robots_cut_by_the_base
                 ARGS check ${FIXTURES}/extends_parameters/own_robots.yaml
