@@ -306,6 +306,7 @@ private:
       double drained_at = -1.0;      // [s] a drain injected into it
       double stalled_until = -1.0;   // [s] the end of a stall injected into it
       bool depleted = false;
+      bool to_charge = false;        // on its way to a spot
     };
     std::map<std::string, Since> robots;
     for (const auto& e : h_) {
@@ -315,6 +316,7 @@ private:
       else if (e.kind == Kind::execution_began && e.name != planning::land_at_task && e.name != "emergencyLanding")
         robots[e.robot].out_of_reach = false;
       else if (e.kind == Kind::fault_injected && e.reason == "drain") robots[e.name].drained_at = e.time;
+      if (e.kind == Kind::execution_began) robots[e.robot].to_charge = e.name == planning::charging_task;
       else if (e.kind == Kind::fault_injected && e.reason == "stall")
         robots[e.name].stalled_until = std::max(robots[e.name].stalled_until, e.time + e.value + b_.slack);
       if (e.robot.empty()) continue;
@@ -324,8 +326,9 @@ private:
       auto& r = robots[e.robot];
       if (r.depleted) continue;
       r.depleted = true;
-      // Excused: nothing was in reach, a drain emptied it at once, or a stall held it where it was.
-      const bool excused = r.out_of_reach || (r.drained_at >= 0 && e.time <= r.drained_at + epsilon) ||
+      // Excused: nothing was in reach, a drain emptied it at once or left it short on its way to a spot, or a
+      // stall held it where it was.
+      const bool excused = r.out_of_reach || (r.drained_at >= 0 && (e.time <= r.drained_at + epsilon || r.to_charge)) ||
                            e.time <= r.stalled_until;
       if (!excused)
         fail("charged_in_reach", e.time, e.robot + "'s battery reached 0 % while a charging spot was in reach");
@@ -349,6 +352,9 @@ private:
     for (const auto& e : h_)
       if ((e.kind == Kind::execution_ended && !e.ok) || e.kind == Kind::reservation_lapsed)
         unfinished[{e.mission, e.auction, e.robot}].push_back(&e);
+    std::vector<const Event*> quiet;
+    for (const auto& e : h_)
+      if ((e.kind == Kind::fault_injected && e.reason == "mute") || e.kind == Kind::actor_restarted) quiet.push_back(&e);
     for (const auto& [id, events] : lifecycle_) {
       for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& start = *events[i];
@@ -368,7 +374,7 @@ private:
               break;
             }
         if (!gave_up) continue;
-        const double by = gave_up->time + b_.outcome_bound();
+        const double by = heard_by(gave_up->time, start.robot, start.owner, quiet);
         if (next ? next->time > by : by < end_)
           fail("outcomes_heard", gave_up->time,
                id + ": " + start.robot + " gave auction " + std::to_string(start.auction) + " up at " + fmt(gave_up->time) +
@@ -376,6 +382,30 @@ private:
                  "), but its owner had it running until " + (next ? fmt(next->time) : std::string{"the end"}));
       }
     }
+  }
+
+  // When the owner must have heard of a give-up at `t`: within the outcome bound, counted again from the end
+  // of every fault that kept the robot quiet (mute) or the owner away (down until its restart) meanwhile.
+  // `quiet`: the run's mutes and restarts.
+  double heard_by(double t, const std::string& robot, const std::string& owner, const std::vector<const Event*>& quiet) const {
+    double by = t + b_.outcome_bound();
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const Event* q : quiet) {
+        const Event& e = *q;
+        double quiet_until = -1.0;
+        if (e.kind == Kind::fault_injected && e.name == robot && e.time <= by && e.time + e.value >= t)
+          quiet_until = e.time + e.value;
+        if (e.kind == Kind::actor_restarted && (e.name == owner || e.name == owner + "/owner") && e.time >= t &&
+            e.time <= by)
+          quiet_until = e.time;
+        if (quiet_until >= 0 && quiet_until + b_.outcome_bound() > by) {
+          by = quiet_until + b_.outcome_bound();
+          moved = true;
+        }
+      }
+    }
+    return by;
   }
 
   void failures_explained() {

@@ -269,6 +269,12 @@ TEST(Invariants, ABatteryEmptyWhereNothingWasInReachOrAfterAnInjectedDrainIsExcu
   EXPECT_TRUE(broken(with(good(), {named(10, Kind::fault_injected, "A", "drain"), battery_at(10, "A", 0.0)})).empty());
   EXPECT_THAT(joined(with(good(), {named(8, Kind::fault_injected, "A", "drain"), battery_at(10, "A", 0.0)})),
               HasSubstr("charged_in_reach")) << "a drain that left it something to get to a spot with";
+  // A drain that left it short on its way to a spot: it did what it could.
+  Event to_spot = exec(8.5, Kind::execution_began, "A", "A#1");
+  to_spot.name = "lowBattery";
+  EXPECT_TRUE(broken(with(good(), {named(8, Kind::fault_injected, "A", "drain"), to_spot, battery_at(10, "A", 0.0)})).empty());
+  EXPECT_THAT(joined(with(good(), {to_spot, battery_at(10, "A", 0.0)})), HasSubstr("charged_in_reach"))
+    << "on its way to a spot without a drain";
   Event stall = named(8, Kind::fault_injected, "A", "stall");
   stall.value = 30;
   EXPECT_TRUE(broken(with(good(), {stall, battery_at(10, "A", 0.0)})).empty());
