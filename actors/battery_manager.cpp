@@ -110,6 +110,7 @@ public:
           case ChargeTimerKind::award_window:
             return carry_out(session_.award_window_passed(request, token, position_, travel_speed(), now()));
           case ChargeTimerKind::lapse: return carry_out(session_.lapse(request, token));
+          case ChargeTimerKind::arrival_retry: return carry_out(session_.arrival_retry(request, token, now()));
         }
       },
     };
@@ -125,6 +126,7 @@ private:
   void set_level(double level) {
     const double before = level_;
     level_ = level;
+    if (level_ > before) session_.on_charging(session_.request());
     if (level_ != before) report();
     // Crossing the low threshold is checked at once, not only at the next periodic check.
     if (before > config_.rule.low_threshold && level_ <= config_.rule.low_threshold) check();

@@ -307,6 +307,8 @@ private:
       double stalled_until = -1.0;   // [s] the end of a stall injected into it
       bool depleted = false;
       bool to_charge = false;        // on its way to a spot
+      double battery = -1.0;         // [%] its last known level
+      bool drained_empty = false;    // a drain took at least all it had
     };
     std::map<std::string, Since> robots;
     for (const auto& e : h_) {
@@ -315,11 +317,16 @@ private:
       // Out of reach excuses a robot that stays where it is, or comes down: not one that sets off again.
       else if (e.kind == Kind::execution_began && e.name != planning::land_at_task && e.name != "emergencyLanding")
         robots[e.robot].out_of_reach = false;
-      else if (e.kind == Kind::fault_injected && e.reason == "drain") robots[e.name].drained_at = e.time;
+      else if (e.kind == Kind::fault_injected && e.reason == "drain") {
+        auto& r = robots[e.name];
+        r.drained_at = e.time;
+        r.drained_empty = r.drained_empty || (r.battery >= 0 && r.battery - e.value <= epsilon);
+      }
       if (e.kind == Kind::execution_began) robots[e.robot].to_charge = e.name == planning::charging_task;
       else if (e.kind == Kind::fault_injected && e.reason == "stall")
         robots[e.name].stalled_until = std::max(robots[e.name].stalled_until, e.time + e.value + b_.slack);
       if (e.robot.empty()) continue;
+      if (e.battery != -1.0) robots[e.robot].battery = e.battery;
       const bool empty = (e.battery != -1.0 && e.battery <= 0.0) ||
                          (e.kind == Kind::execution_ended && e.reason == "battery_depleted");
       if (!empty) continue;
@@ -328,7 +335,8 @@ private:
       r.depleted = true;
       // Excused: nothing was in reach, a drain emptied it at once or left it short on its way to a spot, or a
       // stall held it where it was.
-      const bool excused = r.out_of_reach || (r.drained_at >= 0 && (e.time <= r.drained_at + epsilon || r.to_charge)) ||
+      const bool excused = r.out_of_reach || r.drained_empty ||
+                           (r.drained_at >= 0 && (e.time <= r.drained_at + epsilon || r.to_charge)) ||
                            e.time <= r.stalled_until;
       if (!excused)
         fail("charged_in_reach", e.time, e.robot + "'s battery reached 0 % while a charging spot was in reach");

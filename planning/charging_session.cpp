@@ -124,10 +124,24 @@ charge::Actions ChargingSession::on_docked(const std::string& request, double fi
   charge::Actions out;
   if (phase_ != Phase::reserved || request != request_) return out;
   phase_ = Phase::docked;
+  charging_ = false;
   out.emplace_back(charge::Log{charge::Milestone::arrived, {}});
   out.emplace_back(charge::SendArrived{request_});
   // Bounded: twice the time to fill up, plus a minute.
   out.emplace_back(charge::Timer{ChargeTimerKind::lapse, now + 2.0 * fill_time + 60.0, request_, ++phase_id_});
+  out.emplace_back(charge::Timer{ChargeTimerKind::arrival_retry, now + arrival_retry_period, request_, phase_id_});
+  return out;
+}
+
+void ChargingSession::on_charging(const std::string& request) {
+  if (phase_ == Phase::docked && request == request_) charging_ = true;
+}
+
+charge::Actions ChargingSession::arrival_retry(const std::string& request, std::uint32_t phase_id, double now) {
+  charge::Actions out;
+  if (request != request_ || phase_id != phase_id_ || phase_ != Phase::docked || charging_) return out;
+  out.emplace_back(charge::SendArrived{request_});
+  out.emplace_back(charge::Timer{ChargeTimerKind::arrival_retry, now + arrival_retry_period, request_, phase_id_});
   return out;
 }
 

@@ -10,6 +10,7 @@
 //     (a station that did not answer in time is told to free what it may have reserved: its answer may be lost)
 //   reserved --lapse: never arrived--> idle;  docked --lapse: charging never ended--> idle
 //   reserved | docked --cancel--> idle (the spot is told, so it is free again)
+//   docked, the battery not rising --arrival_retry (every 5 s)--> ChargeArrived again (a lost one costs 5 s)
 
 #include "planning/charging.hpp"
 
@@ -29,7 +30,7 @@ struct SpotReservationInfo {
   double reserved_until = 0.0;      // [s] the robot must arrive by then
 };
 
-enum class ChargeTimerKind : std::uint8_t { close_bids, award_window, lapse };
+enum class ChargeTimerKind : std::uint8_t { close_bids, award_window, lapse, arrival_retry };
 
 namespace charge {
 
@@ -73,6 +74,8 @@ public:
   charge::Actions on_accept(const SpotReservationInfo& reservation, double now);
   // The robot reached the spot: charging starts; `fill_time` [s] bounds how long it may take.
   charge::Actions on_docked(const std::string& request, double fill_time, double now);
+  // The battery rises while docked: the spot got the arrival, no more retries.
+  void on_charging(const std::string& request);
   charge::Actions on_complete(const std::string& request, bool full, const std::string& reason);
   charge::Actions cancel(const std::string& request, const std::string& reason);
 
@@ -81,6 +84,8 @@ public:
   charge::Actions award_window_passed(const std::string& request, std::uint32_t offer, const Position& robot,
                                       double speed, double now);
   charge::Actions lapse(const std::string& request, std::uint32_t phase_id);
+  charge::Actions arrival_retry(const std::string& request, std::uint32_t phase_id, double now);
+  static constexpr double arrival_retry_period = 5.0;  // [s]
 
 private:
   charge::Actions award_best(const Position& robot, double speed, double now);
@@ -98,6 +103,7 @@ private:
   std::vector<SpotOffer> offers_;   // not yet tried, in arrival order
   std::uint64_t arrivals_ = 0;
   std::uint32_t awards_ = 0;        // tells an award window of the current award from an old one
+  bool charging_ = false;           // docked, and the battery rose
   SpotOffer awarded_;
   std::uint32_t phase_id_ = 0;      // tells a lapse of the current phase from an old one
   SpotReservationInfo reservation_;

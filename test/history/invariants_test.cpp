@@ -275,6 +275,13 @@ TEST(Invariants, ABatteryEmptyWhereNothingWasInReachOrAfterAnInjectedDrainIsExcu
   EXPECT_TRUE(broken(with(good(), {named(8, Kind::fault_injected, "A", "drain"), to_spot, battery_at(10, "A", 0.0)})).empty());
   EXPECT_THAT(joined(with(good(), {to_spot, battery_at(10, "A", 0.0)})), HasSubstr("charged_in_reach"))
     << "on its way to a spot without a drain";
+  // A drain of at least all it had, noticed a little later.
+  Event took_all = named(8, Kind::fault_injected, "A", "drain");
+  took_all.value = 40;
+  EXPECT_TRUE(broken(with(good(), {battery_at(7, "A", 30.0), took_all, battery_at(10, "A", 0.0)})).empty());
+  took_all.value = 20;
+  EXPECT_THAT(joined(with(good(), {battery_at(7, "A", 30.0), took_all, battery_at(10, "A", 0.0)})),
+              HasSubstr("charged_in_reach"));
   Event stall = named(8, Kind::fault_injected, "A", "stall");
   stall.value = 30;
   EXPECT_TRUE(broken(with(good(), {stall, battery_at(10, "A", 0.0)})).empty());

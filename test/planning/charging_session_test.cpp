@@ -122,6 +122,22 @@ TEST_F(SessionTest, DockingStartsChargingUntilCompleteAndAnOldLapseIsStale) {
   EXPECT_EQ(session.request(), "Thor#2");
 }
 
+TEST_F(SessionTest, ALostArrivalIsSentAgainUntilTheBatteryRises) {
+  bid({offer("A", 1.0)});
+  session.close_bids("Thor#1", here, 1.0, 15.0);
+  session.on_accept({"Thor#1", "A", "A/Spot1", {1, 0, 0}, 0.0, 60.0}, 15.5);
+  const auto docked = session.on_docked("Thor#1", 20.0, 30.0);
+  const auto retry = all<Timer>(docked).at(1);
+  EXPECT_EQ(retry.kind, ChargeTimerKind::arrival_retry);
+  EXPECT_DOUBLE_EQ(retry.at, 30.0 + ChargingSession::arrival_retry_period);
+  const auto again = session.arrival_retry("Thor#1", retry.token, retry.at);
+  EXPECT_EQ(all<SendArrived>(again).size(), 1u);
+  EXPECT_DOUBLE_EQ(all<Timer>(again).at(0).at, retry.at + ChargingSession::arrival_retry_period);
+  session.on_charging("Thor#1");
+  EXPECT_TRUE(session.arrival_retry("Thor#1", retry.token, retry.at + 5.0).empty()) << "the spot charges";
+  EXPECT_TRUE(session.arrival_retry("Thor#1", retry.token + 7, retry.at + 5.0).empty());
+}
+
 TEST_F(SessionTest, CancellingAReservationFreesTheSpot) {
   bid({offer("A", 1.0)});
   session.close_bids("Thor#1", here, 1.0, 15.0);
