@@ -180,6 +180,7 @@ private:
       case M::requested:
         e.kind = history::Kind::charge_requested;
         e.reason = reason_;
+        e.value = reach_;
         break;
       case M::completed:
       case M::aborted:
@@ -272,6 +273,7 @@ private:
   void decide(double reach) {
     checking_ = false;
     if (level_ <= 0.0) return;  // an empty robot cannot reach a spot: it is out of service
+    reach_ = reach;
     const auto verdict = planning::check_battery(level_, reach, remaining_, config_.rule, wanted_);
     // A landed UAV that cannot fly to any station stays where it is, safe, rather than fall on the way.
     const bool stranded = config_.robot.model->category == planning::Category::uav && !airborne_ &&
@@ -328,6 +330,7 @@ private:
   double wanted_ = 0.0;  // [%] work declined for the battery, for the next check
   bool checking_ = false;
   bool stranded_ = false;  // a landed UAV with no station in reach (said once)
+  double reach_ = 0.0;     // [%] the energy to the nearest spot, as the last check estimated it
   std::string reason_;
   Session session_;
   std::map<std::string, proto::ChargingStation> stations_;

@@ -44,7 +44,8 @@ enum class Kind : std::uint8_t {
   robot_sample,        // robot, position, yaw, battery [%]: at every status period while it moves
                        // and at every battery change
   // -- charging --
-  charge_requested,    // robot, name = request, reason = low | cannot_finish | short_for_work, battery
+  charge_requested,    // robot, name = request, reason = low | cannot_finish | short_for_work, battery,
+                       // value = the energy to the nearest spot as the robot estimated it [%]
   spot_reserved,       // robot, name = request, station = "Station/Spot", value = expiry [s]
   spot_occupied,       // robot, name = request, station = "Station/Spot", battery
   spot_released,       // robot, name = request, station = "Station/Spot", reason

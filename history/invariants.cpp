@@ -307,13 +307,17 @@ private:
       double stalled_until = -1.0;   // [s] the end of a stall injected into it
       bool depleted = false;
       bool to_charge = false;        // on its way to a spot
+      bool believed_in_reach = false;  // its last charge request: a spot within its estimated reach
       double battery = -1.0;         // [%] its last known level
       bool drained_empty = false;    // a drain took at least all it had
     };
     std::map<std::string, Since> robots;
     for (const auto& e : h_) {
       if (e.kind == Kind::charge_ended && e.ok) robots[e.robot] = {};
-      else if (e.kind == Kind::out_of_reach) robots[e.robot].out_of_reach = true;
+      else if (e.kind == Kind::out_of_reach) {
+        robots[e.robot].out_of_reach = true;
+        robots[e.robot].believed_in_reach = false;  // what it estimated at its request no longer holds
+      }
       // Out of reach excuses a robot that stays where it is, or comes down: not one that sets off again.
       else if (e.kind == Kind::execution_began && e.name != planning::land_at_task && e.name != "emergencyLanding")
         robots[e.robot].out_of_reach = false;
@@ -323,6 +327,7 @@ private:
         r.drained_empty = r.drained_empty || (r.battery >= 0 && r.battery - e.value <= epsilon);
       }
       if (e.kind == Kind::execution_began) robots[e.robot].to_charge = e.name == planning::charging_task;
+      if (e.kind == Kind::charge_requested) robots[e.robot].believed_in_reach = e.value < e.battery;
       else if (e.kind == Kind::fault_injected && e.reason == "stall")
         robots[e.name].stalled_until = std::max(robots[e.name].stalled_until, e.time + e.value + b_.slack);
       if (e.robot.empty()) continue;
@@ -333,10 +338,10 @@ private:
       auto& r = robots[e.robot];
       if (r.depleted) continue;
       r.depleted = true;
-      // Excused: nothing was in reach, a drain emptied it at once or left it short on its way to a spot, or a
-      // stall held it where it was.
+      // Excused: nothing was in reach, a drain emptied it at once, or left it short on its way to a spot it
+      // estimated in reach, or a stall held it where it was.
       const bool excused = r.out_of_reach || r.drained_empty ||
-                           (r.drained_at >= 0 && (e.time <= r.drained_at + epsilon || r.to_charge)) ||
+                           (r.drained_at >= 0 && (e.time <= r.drained_at + epsilon || (r.to_charge && r.believed_in_reach))) ||
                            e.time <= r.stalled_until;
       if (!excused)
         fail("charged_in_reach", e.time, e.robot + "'s battery reached 0 % while a charging spot was in reach");

@@ -272,7 +272,15 @@ TEST(Invariants, ABatteryEmptyWhereNothingWasInReachOrAfterAnInjectedDrainIsExcu
   // A drain that left it short on its way to a spot: it did what it could.
   Event to_spot = exec(8.5, Kind::execution_began, "A", "A#1");
   to_spot.name = "lowBattery";
-  EXPECT_TRUE(broken(with(good(), {named(8, Kind::fault_injected, "A", "drain"), to_spot, battery_at(10, "A", 0.0)})).empty());
+  Event request = ev(8.2, Kind::charge_requested);
+  request.robot = "A";
+  request.battery = 12.0;
+  request.value = 4.0;  // the spot it estimated 4 % away
+  EXPECT_TRUE(
+    broken(with(good(), {named(8, Kind::fault_injected, "A", "drain"), request, to_spot, battery_at(10, "A", 0.0)})).empty());
+  request.value = 14.0;  // it knew the spot beyond its reach, and set off anyway
+  EXPECT_THAT(joined(with(good(), {named(8, Kind::fault_injected, "A", "drain"), request, to_spot, battery_at(10, "A", 0.0)})),
+              HasSubstr("charged_in_reach"));
   EXPECT_THAT(joined(with(good(), {to_spot, battery_at(10, "A", 0.0)})), HasSubstr("charged_in_reach"))
     << "on its way to a spot without a drain";
   // A drain of at least all it had, noticed a little later.

@@ -8,14 +8,13 @@
 #include "history/refusals.hpp"
 #include "runtime/prepared_run.hpp"
 #include "runtime/run.hpp"
+#include "test/runtime/run_files.hpp"
 #include "test/runtime/run_helpers.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace hemuro;
 using ::testing::HasSubstr;
@@ -90,12 +89,7 @@ runtime::PreparedRun with_mission(const runtime::PreparedRun& base, std::string 
   return r;
 }
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read;
 
 TEST(Unallocated, AMissionNoRobotCanDoEndsAtOnceWithEveryRobotsReason) {
   const fs::path out = fs::temp_directory_path() / ("hemuro_unallocated_" + std::to_string(::getpid()));
