@@ -326,10 +326,10 @@ private:
         r.drained_at = e.time;
         r.drained_empty = r.drained_empty || (r.battery >= 0 && r.battery - e.value <= epsilon);
       }
-      if (e.kind == Kind::execution_began) robots[e.robot].to_charge = e.name == planning::charging_task;
-      if (e.kind == Kind::charge_requested) robots[e.robot].believed_in_reach = e.value < e.battery;
       else if (e.kind == Kind::fault_injected && e.reason == "stall")
         robots[e.name].stalled_until = std::max(robots[e.name].stalled_until, e.time + e.value + b_.slack);
+      if (e.kind == Kind::execution_began) robots[e.robot].to_charge = e.name == planning::charging_task;
+      if (e.kind == Kind::charge_requested) robots[e.robot].believed_in_reach = e.value < e.battery;
       if (e.robot.empty()) continue;
       if (e.battery != -1.0) robots[e.robot].battery = e.battery;
       const bool empty = (e.battery != -1.0 && e.battery <= 0.0) ||

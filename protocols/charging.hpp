@@ -11,7 +11,9 @@
 //     |                                      |                            |   the station reserved for it is freed
 //     |<-- ChargeAccept(spot, position) -----|<-- SpotReserved | refusal -|   reserved until ETA + margin
 //     |        the robot drives there (its lowBattery sequence)           |
-//     |--- ChargeArrived ------------------------------------------------>|   expired reservation: refused
+//     |--- ChargeArrived ------------------------------------------------>|   expired reservation: refused; sent
+//     |                                                                   |   again every 5 s until the battery
+//     |                                                                   |   rises (a repeated one is ignored)
 //     |        the spot charges the robot's battery in the world every tick (ChargeBattery)
 //     |<-- ChargeComplete --------------------------------------------------|   full: the spot is free again
 //     |--- ChargeAbort ---------------------------------------------------->|   the robot gives up: the spot is free
