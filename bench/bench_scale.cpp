@@ -353,7 +353,7 @@ bool run_user_case(const Case& c, const std::string& dir) {
                  check.exit_code, folder.c_str());
     return false;
   }
-  std::vector<std::string> run_args = {"run", file, "--quiet", "--out", folder + "/out"};
+  std::vector<std::string> run_args = {"run", file, "--quiet", "--force", "--out", folder + "/out"};
   if (no_sync) run_args.push_back("--no-sync");
   const Child run = run_hemuro(run_args, folder + "/run.log");
   if (run.exit_code != 0 && run.exit_code != 2) {

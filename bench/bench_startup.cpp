@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     print("help_cpu", help_cpu, 1e3, "ms");
 
     const std::vector<std::string> run{"run", "scenarios/hospital.yaml", "--set", "robots=4", "--set", "rounds=4",
-                                       "--quiet", "--out", (out / "hospital").string()};
+                                       "--quiet", "--force", "--out", (out / "hospital").string()};
     timed_run(hemuro, run, log);  // the cache of compiled worlds warm, as for a user's second run
     Figure wall, cpu, rtf, run_phase;
     double makespan = 0.0;
