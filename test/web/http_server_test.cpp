@@ -24,11 +24,18 @@ using namespace hemuro::test;
 const std::string get_ping = "GET /ping HTTP/1.1\r\nHost: x\r\n\r\n";
 
 // A stream that says "tick" every time it is asked while `on`, and is done once `done` is set.
+// Ticks until told it is done, then gives its last chunk; it is done once that chunk was taken (the flag read
+// once per chunk: a stream told between a chunk and the server's question still gives its last one).
 struct Ticks : EventStream {
   std::atomic<bool>* done_flag;
+  std::atomic<bool> gave_last{false};
   explicit Ticks(std::atomic<bool>* d) : done_flag(d) {}
-  std::string next(Clock::time_point) override { return done_flag->load() ? "data: last\n\n" : "data: tick\n\n"; }
-  bool done() const override { return done_flag->load(); }
+  std::string next(Clock::time_point) override {
+    if (!done_flag->load()) return "data: tick\n\n";
+    gave_last = true;
+    return "data: last\n\n";
+  }
+  bool done() const override { return gave_last.load(); }
 };
 
 struct Fixture {
