@@ -144,9 +144,14 @@ async function checkReplay(browser) {
   const end = await page.locator('#map g.robot-mark').evaluateAll((gs) => gs.map((g) => g.getAttribute('transform')));
   await page.locator('#slider').evaluate((s) => { s.value = '5'; s.dispatchEvent(new Event('input')); });
   await page.waitForFunction(() => document.querySelector('#slider-time').textContent === '5.0 s', null, within);
-  const early = await page.locator('#map g.robot-mark').evaluateAll((gs) => gs.map((g) => g.getAttribute('transform')));
-  expect(JSON.stringify(early) !== JSON.stringify(end), 'the slider moves the robots back in time');
-  expect((await page.locator('#missions tbody tr.completed').count()) < 5, 'at 5 s, not every mission has completed');
+  // The page draws on the next animation frame: wait for it (or the bound) before judging.
+  const moved = await page.waitForFunction(
+    (endJson) => JSON.stringify([...document.querySelectorAll('#map g.robot-mark')].map((g) => g.getAttribute('transform'))) !== endJson,
+    JSON.stringify(end), within).then(() => true, () => false);
+  expect(moved, 'the slider moves the robots back in time');
+  const fewer = await page.waitForFunction(() => document.querySelectorAll('#missions tbody tr.completed').length < 5, null, within)
+    .then(() => true, () => false);
+  expect(fewer, 'at 5 s, not every mission has completed');
   await page.screenshot({ path: path.join(shots, 'replay.png'), fullPage: true });
   failures.push(...problems);
   await page.close();
