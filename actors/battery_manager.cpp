@@ -121,7 +121,10 @@ private:
     if (session_.answered_by_all()) carry_out(session_.close_bids(session_.request(), position_, travel_speed(), now()));
   }
 
-  void report() { send(config_.host, proto::BatteryLevel{level_, session_.active()}); }
+  void report() {
+    reported_active_ = session_.active();
+    send(config_.host, proto::BatteryLevel{level_, reported_active_});
+  }
 
   void set_level(double level) {
     const double before = level_;
@@ -168,6 +171,8 @@ private:
         say(note->text);
       }
     }
+    // A session that ended without a spot (no offer) tells the robot too: it would stay busy otherwise.
+    if (session_.active() != reported_active_) report();
   }
 
   void milestone(const planning::charge::Log& log) {
@@ -330,6 +335,7 @@ private:
   double wanted_ = 0.0;  // [%] work declined for the battery, for the next check
   bool checking_ = false;
   bool stranded_ = false;  // a landed UAV with no station in reach (said once)
+  bool reported_active_ = false;  // what the robot was last told of the session
   double reach_ = 0.0;     // [%] the energy to the nearest spot, as the last check estimated it
   std::string reason_;
   Session session_;

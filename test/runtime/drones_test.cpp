@@ -88,6 +88,19 @@ TEST(Drones, ADroneStrandedWhereNoStationIsInReachSaysSoAndItsMissionsFailWithTh
   EXPECT_TRUE(out_of_reach);
 }
 
+// A charging auction whose only offer went unanswered (a lost message) ends without a spot: the drone must be
+// free to ask again when it declines the next call for its battery (it stayed "charging requested" until the
+// absolute deadline failed its mission; a 30-schedule chaos campaign, seed 5, run 17).
+TEST(Drones, AChargingAuctionThatEndsWithoutASpotLeavesTheDroneFreeToAskAgain) {
+  auto o = test::test_options({"drain Hermes at 18.8 by 26.6"});
+  o.seed = 479625461;
+  o.expires_after = 710.287;
+  o.faults.link = {0.029, 0.32, 0.006, 0.029};
+  const auto r = runtime::run_scenario(full_warehouse(), o);
+  EXPECT_TRUE(r.summary.verdict.ok()) << verdict(r);
+  EXPECT_EQ(r.summary.missions_completed, r.summary.missions_declared);
+}
+
 // -- broken variants --
 
 TEST(DronesBrokenVariants, ADroneThatHoversInsteadOfLandingIsCaught) {
