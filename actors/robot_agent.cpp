@@ -196,6 +196,18 @@ private:
 
   // -- carrying out the book's decisions --
 
+  // This robot's event about a mission of an owner's auction.
+  history::Event mission_event(history::Kind kind, const std::string& mission, std::uint32_t auction,
+                               const std::string& owner) const {
+    history::Event e;
+    e.kind = kind;
+    e.robot = agent();
+    e.mission = mission;
+    e.auction = auction;
+    e.owner = owner;
+    return e;
+  }
+
   void carry_out(const act::Actions& actions) {
     for (const auto& action : actions) std::visit([this](const auto& a) { act(a); }, action);
   }
@@ -280,22 +292,12 @@ private:
     if (journal_) journal_->append(planning::encode(j.record), j.record.must_sync());
   }
   void act(const act::Began& b) {
-    history::Event e;
-    e.kind = history::Kind::execution_began;
-    e.robot = agent();
-    e.mission = b.mission;
-    e.auction = b.auction;
-    e.owner = b.owner;
+    auto e = mission_event(history::Kind::execution_began, b.mission, b.auction, b.owner);
     e.name = b.task;
     trace(std::move(e));
   }
   void act(const act::Ended& x) {
-    history::Event e;
-    e.kind = history::Kind::execution_ended;
-    e.robot = agent();
-    e.mission = x.mission;
-    e.auction = x.auction;
-    e.owner = x.owner;
+    auto e = mission_event(history::Kind::execution_ended, x.mission, x.auction, x.owner);
     e.ok = x.ok;
     e.reason = x.ok ? std::string{} : std::string{proto::to_string(x.reason)};
     e.detail = x.detail;
@@ -303,21 +305,12 @@ private:
     trace(std::move(e));
   }
   void act(const act::StatusChanged& s) {
-    history::Event e;
-    e.kind = history::Kind::robot_status;
-    e.robot = agent();
+    auto e = mission_event(history::Kind::robot_status, s.mission, 0, {});
     e.name = std::string{proto::to_string(s.status)};
-    e.mission = s.mission;
     trace(std::move(e));
   }
   void act(const act::Lapsed& l) {
-    history::Event e;
-    e.kind = history::Kind::reservation_lapsed;
-    e.robot = agent();
-    e.mission = l.mission;
-    e.auction = l.auction;
-    e.owner = l.owner;
-    trace(std::move(e));
+    trace(mission_event(history::Kind::reservation_lapsed, l.mission, l.auction, l.owner));
   }
   void act(const act::Publish& p) { send(reporter_, snapshot_of(p.view)); }
   void act(const act::OutOfReach& o) {
